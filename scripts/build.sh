@@ -7,7 +7,13 @@ export PATH=/usr/bin:/bin:/usr/sbin:/sbin:$PATH
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 BUILD="${DRIFT_SEAKEEPING_BUILD_DIR:-$ROOT/build}"
 JOBS="${JOBS:-$(nproc)}"
-cmake -S "$ROOT" -B "$BUILD" -DCMAKE_BUILD_TYPE=Release \
+# ccache, when installed, shares objects between checkouts (CCACHE_BASEDIR makes paths relative)
+LAUNCHER=()
+if command -v ccache > /dev/null 2>&1; then
+  export CCACHE_BASEDIR="${CCACHE_BASEDIR:-$(dirname "$ROOT")}"
+  LAUNCHER=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+fi
+cmake -S "$ROOT" -B "$BUILD" -DCMAKE_BUILD_TYPE=Release "${LAUNCHER[@]}" \
   -DPYTHON_EXECUTABLE=/usr/bin/python3 -DPython3_EXECUTABLE=/usr/bin/python3 \
   -DCATKIN_ENABLE_TESTING=ON > /tmp/drift_seakeeping_configure.log 2>&1 || { cat /tmp/drift_seakeeping_configure.log; exit 1; }
 cmake --build "$BUILD" -- -j"$JOBS"

@@ -23,6 +23,7 @@
 #include <string>
 #include <vector>
 
+#include "drift_seakeeping/cancellation.hpp"
 #include "drift_seakeeping/drift_correction.hpp"
 #include "drift_seakeeping/hull.hpp"
 #include "drift_seakeeping/hull_description.hpp"
@@ -121,8 +122,12 @@ class SeakeepingModel {
   explicit SeakeepingModel(const HullDescription& description, const SeakeepingOptions& options = {});
   ~SeakeepingModel();
 
-  CoefficientSet coefficients(StripMethod method, const ShipCondition& condition, const std::vector<double>& omegas);
-  MotionSet motions(StripMethod method, const ShipCondition& condition, const std::vector<double>& omegas);
+  /// `cancel` (optional) is polled between section solves and frequencies; a cancelled token
+  /// ends the call with ComputationCancelled (cancellation.hpp).
+  CoefficientSet coefficients(StripMethod method, const ShipCondition& condition, const std::vector<double>& omegas,
+                              const CancellationToken* cancel = nullptr);
+  MotionSet motions(StripMethod method, const ShipCondition& condition, const std::vector<double>& omegas,
+                    const CancellationToken* cancel = nullptr);
 
   /// Checks a request; throws std::invalid_argument whose message names the bad field.
   static void validateRequest(const ShipCondition& condition, const std::vector<double>& omegas);

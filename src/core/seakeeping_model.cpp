@@ -253,8 +253,9 @@ Matrix6d SeakeepingModel::rotationFor(StripMethod method, double drift_angle) co
 }
 
 CoefficientSet SeakeepingModel::coefficients(StripMethod method, const ShipCondition& condition,
-                                             const std::vector<double>& omegas) {
+                                             const std::vector<double>& omegas, const CancellationToken* cancel) {
   validateRequest(condition, omegas);
+  throwIfCancelled(cancel);
   std::lock_guard<std::mutex> lock(impl_->mutex);
   const MethodFrame frame = frameOf(method, condition);
   SectionDatabase& db = impl_->prepared(method, condition, omegas);
@@ -266,6 +267,7 @@ CoefficientSet SeakeepingModel::coefficients(StripMethod method, const ShipCondi
   out.frequencies.resize(omegas.size());
   const Matrix6d rotation = rotationFor(method, condition.drift_angle);
   parallelFor(static_cast<int>(omegas.size()), options_.threads, [&](int i) {
+    throwIfCancelled(cancel);
     HydrodynamicsAtFrequency& f = out.frequencies[i];
     f.omega = omegas[i];
     f.encounter_frequency = encounterFrequency(method, condition, omegas[i]);
@@ -330,8 +332,9 @@ FrequencyMotions SeakeepingModel::motionsAt(StripMethod method, const ShipCondit
 }
 
 MotionSet SeakeepingModel::motions(StripMethod method, const ShipCondition& condition,
-                                   const std::vector<double>& omegas) {
+                                   const std::vector<double>& omegas, const CancellationToken* cancel) {
   validateRequest(condition, omegas);
+  throwIfCancelled(cancel);
   std::lock_guard<std::mutex> lock(impl_->mutex);
   SectionDatabase& db = impl_->prepared(method, condition, omegas);
   // the fraction-of-critical model's constant viscous roll damping, from the method's own
@@ -346,7 +349,10 @@ MotionSet SeakeepingModel::motions(StripMethod method, const ShipCondition& cond
   out.condition = condition;
   out.frequencies.resize(omegas.size());
   parallelFor(static_cast<int>(omegas.size()), options_.threads,
-              [&](int i) { out.frequencies[i] = motionsAt(method, condition, omegas[i], db, linear_roll); });
+              [&](int i) {
+                throwIfCancelled(cancel);
+                out.frequencies[i] = motionsAt(method, condition, omegas[i], db, linear_roll);
+              });
   return out;
 }
 
