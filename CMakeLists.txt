@@ -10,7 +10,7 @@ add_compile_options(-Wall -Wextra)
 
 find_package(catkin REQUIRED COMPONENTS
   roscpp std_msgs geometry_msgs visualization_msgs diagnostic_updater
-  tf2 tf2_ros tf2_geometry_msgs message_generation)
+  tf2 tf2_ros tf2_geometry_msgs message_generation std_srvs)
 find_package(Eigen3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(Threads REQUIRED)
@@ -23,7 +23,7 @@ catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${PROJECT_NAME}_core ${PROJECT_NAME}_ros
   CATKIN_DEPENDS roscpp std_msgs geometry_msgs visualization_msgs diagnostic_updater
-                 tf2 tf2_ros tf2_geometry_msgs message_runtime
+                 tf2 tf2_ros tf2_geometry_msgs message_runtime std_srvs
   DEPENDS EIGEN3)
 
 # ---------------------------------------------------------------------------------------------
@@ -115,6 +115,8 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_input_tracker ${PROJECT_NAME}_ros gtest_main)
   catkin_add_gtest(test_ros_conversions test/ros/test_ros_conversions.cpp)
   target_link_libraries(test_ros_conversions ${PROJECT_NAME}_ros gtest_main)
+  catkin_add_gtest(test_node_health test/ros/test_node_health.cpp)
+  target_link_libraries(test_node_health ${PROJECT_NAME}_ros gtest_main)
   find_package(rostest REQUIRED)
   add_rostest_gtest(test_node_interface test/ros/node_interface.test
     test/ros/test_node_interface.cpp test/ros/core_reference.cpp)
@@ -127,4 +129,14 @@ if(CATKIN_ENABLE_TESTING)
   target_include_directories(test_node_bad_parameters PRIVATE ${catkin_INCLUDE_DIRS})
   target_compile_definitions(test_node_bad_parameters PRIVATE DS_NODE_BINARY="$<TARGET_FILE:drift_seakeeping_node>")
   add_dependencies(test_node_bad_parameters drift_seakeeping_node)
+  add_rostest_gtest(test_node_robustness test/ros/node_robustness.test test/ros/test_node_robustness.cpp)
+  target_link_libraries(test_node_robustness ${PROJECT_NAME}_ros)
+  target_compile_definitions(test_node_robustness PRIVATE DS_NODE_BINARY="$<TARGET_FILE:drift_seakeeping_node>")
+  add_dependencies(test_node_robustness drift_seakeeping_node ${PROJECT_NAME}_generate_messages_cpp)
+  # a real master restart: the test starts and restarts its own roscore (not rostest's)
+  add_test(NAME test_node_master_restart
+    COMMAND ${CATKIN_DEVEL_PREFIX}/env.sh /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test/ros/test_master_restart.py
+            $<TARGET_FILE:drift_seakeeping_node> ${DS_CONFIG_DIR})
+  add_rostest_gtest(test_node_launch_config test/ros/node_launch_config.test test/ros/test_node_launch_config.cpp)
+  target_link_libraries(test_node_launch_config ${PROJECT_NAME}_ros)
 endif()

@@ -23,6 +23,7 @@
   <depend>tf2_ros</depend>
   <!-- tf2/utils.h includes tf2_geometry_msgs on Debian's tf2 0.7 -->
   <depend>tf2_geometry_msgs</depend>
+  <depend>std_srvs</depend>                 <!-- ~reload (std_srvs/Trigger) -->
   <depend>eigen</depend>
   <depend>yaml-cpp</depend>
 
@@ -39,5 +40,13 @@
   <exec_depend>rospy</exec_depend>
   <exec_depend>rosgraph</exec_depend>
   <exec_depend>roslaunch</exec_depend>
+  <!-- Message classes that the documented commands load in Python (rostopic echo /diagnostics,
+       /strip_markers, rosservice call ~reload): Debian ships their Python bindings separately
+       (python3-diagnostic-msgs, python3-visualization-msgs, python3-geometry-msgs,
+       python3-std-srvs); the node itself publishes /diagnostics. -->
+  <exec_depend>diagnostic_msgs</exec_depend>
+  <exec_depend>rosmsg</exec_depend>
+  <exec_depend>rosparam</exec_depend>
+  <exec_depend>rosnode</exec_depend>
   <test_depend>diagnostic_msgs</test_depend>
 </package>

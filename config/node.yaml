@@ -3,6 +3,9 @@
 # and headings are ENU yaw angles (counter-clockwise from east). docs/ROS_INTERFACE.md has the
 # full parameter table.
 
+# Method of the topic predictions and of service requests with an empty method.
+method: asm                      # asm, strip or drift_correction
+
 # Wave frequencies of the published RAOs, omega [rad/s]: a list, or {min, max, step}.
 wave_frequencies: {min: 0.2, max: 1.6, step: 0.035}
 
@@ -40,5 +43,19 @@ strip_count: 30
 threads: 2
 
 # Frames: with heading_source tf the heading is the yaw of base_frame in world_frame; outputs and
-# the strip markers are in frame_id (default: base_frame) with the origin at G.
+# the strip markers are in frame_id (default: base_frame) with the origin at G. The launch file
+# keeps these unless its arguments of the same names are given.
+heading_source: topic            # topic (std_msgs/Float64 on heading) or tf
+world_frame: map
+base_frame: base_link
+# frame_id: base_link            # default: base_frame
 tf_rate: 20.0                    # [Hz] heading look-ups with heading_source tf
+
+# Limits and health (docs/ROS_INTERFACE.md): frequencies per service request, /diagnostics WARN
+# when an input change waits longer than max_prediction_age [s] for its prediction or a
+# computation runs longer than computation_budget [s]; master_check_period [s] of the master
+# watchdog (re-registration after a master restart).
+max_request_frequencies: 1000
+max_prediction_age: 5.0
+computation_budget: 2.0
+master_check_period: 1.0

@@ -11,6 +11,11 @@ PACKAGES=(
   libtf2-ros-dev libtf2-geometry-msgs-dev
   libdiagnostic-updater-dev libvisualization-msgs-dev
   python3-rostest librostest-dev python3-rosservice python3-rostopic python3-roslaunch
+  libstd-srvs-dev                    # ~reload (std_srvs/Trigger)
+  # Python message classes of the README commands (rostopic echo /diagnostics, /strip_markers,
+  # /motion_amplitudes; rosservice call ~reload) and of the rospy scripts and tests
+  python3-std-msgs python3-geometry-msgs python3-visualization-msgs python3-diagnostic-msgs
+  python3-std-srvs python3-rosmsg python3-rosparam python3-rosnode python3-rospy python3-rosgraph
   libeigen3-dev libyaml-cpp-dev
   googletest libgtest-dev
   python3-matplotlib python3-numpy   # plots written by scripts/plot_*.py

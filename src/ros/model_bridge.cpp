@@ -50,12 +50,24 @@ struct ModelBridge::Impl {
 };
 
 ModelBridge::ModelBridge(const HullDescription& description, const ModelSettings& settings)
-    : impl_(std::make_unique<Impl>(description, settings)) {}
+    : impl_(std::make_shared<Impl>(description, settings)) {}
 
 ModelBridge::~ModelBridge() = default;
 
-MotionResult ModelBridge::motions(const ModelRequest& request) {
-  const MotionSet set = impl_->model.motions(parseMethod(request.method), conditionOf(request), request.wave_frequencies);
+std::shared_ptr<ModelBridge::Impl> ModelBridge::current() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return impl_;
+}
+
+void ModelBridge::replace(const HullDescription& description, const ModelSettings& settings) {
+  auto next = std::make_shared<Impl>(description, settings);  // throws before anything changes
+  std::lock_guard<std::mutex> lock(mutex_);
+  impl_ = std::move(next);
+}
+
+MotionResult ModelBridge::motions(const ModelRequest& request, const CancellationToken* cancel) {
+  const MotionSet set =
+      current()->model.motions(parseMethod(request.method), conditionOf(request), request.wave_frequencies, cancel);
   MotionResult out;
   out.method = methodName(set.method);
   for (const FrequencyMotions& f : set.frequencies) {
@@ -67,9 +79,9 @@ MotionResult ModelBridge::motions(const ModelRequest& request) {
   return out;
 }
 
-CoefficientResult ModelBridge::coefficients(const ModelRequest& request) {
-  const CoefficientSet set =
-      impl_->model.coefficients(parseMethod(request.method), conditionOf(request), request.wave_frequencies);
+CoefficientResult ModelBridge::coefficients(const ModelRequest& request, const CancellationToken* cancel) {
+  const CoefficientSet set = current()->model.coefficients(parseMethod(request.method), conditionOf(request),
+                                                           request.wave_frequencies, cancel);
   CoefficientResult out;
   out.method = methodName(set.method);
   out.mass = set.mass;
@@ -83,18 +95,18 @@ CoefficientResult ModelBridge::coefficients(const ModelRequest& request) {
 Vector5 ModelBridge::significantAmplitudes(const ModelRequest& request, const SeaStateSpec& sea, int frequency_count,
                                            int direction_count) {
   const IrregularSeaResponse response =
-      irregularSeaResponse(impl_->model, parseMethod(request.method), conditionOf(request),
+      irregularSeaResponse(current()->model, parseMethod(request.method), conditionOf(request),
                            relativeSeaState(sea, request.wave_heading), frequency_count, direction_count);
   return response.statistics.significant_amplitude;
 }
 
 StripSet ModelBridge::strips(const std::string& method, double drift_angle) {
-  return impl_->model.strips(parseMethod(method), drift_angle);
+  return current()->model.strips(parseMethod(method), drift_angle);
 }
 
-double ModelBridge::centreOfGravityHeight() const { return impl_->model.centreOfGravityHeight(); }
+double ModelBridge::centreOfGravityHeight() const { return current()->model.centreOfGravityHeight(); }
 
-const Hydrostatics& ModelBridge::hydrostatics() const { return impl_->model.hydrostatics(); }
+Hydrostatics ModelBridge::hydrostatics() const { return current()->model.hydrostatics(); }
 
 }  // namespace ros_interface
 }  // namespace drift_seakeeping

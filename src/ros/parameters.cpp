@@ -17,13 +17,16 @@ namespace ros_interface {
 namespace {
 
 constexpr size_t kMaxFrequencies = 1000;
+// Upper end of ~max_request_frequencies: 1e5 frequencies already take about a minute.
+constexpr int kMaxRequestFrequencies = 100000;
 
 const std::vector<std::string> kParameters = {
     "hull", "mass", "water", "method", "wave_frequencies", "speed", "initial_heading", "sea_state",
     "spectral_frequencies", "spectral_directions", "heading_source", "world_frame", "base_frame", "frame_id",
     "tf_rate", "drift_angle_threshold", "heading_threshold", "speed_threshold", "early_publication_time",
     "strip_count", "threads",
-    "diagnostic_period"};  // also read by diagnostic_updater
+    "diagnostic_period",  // also read by diagnostic_updater
+    "max_request_frequencies", "max_prediction_age", "computation_budget", "master_check_period"};
 
 // Path of the private namespace in the tree: messages name the parameter, parseNodeOptions adds "~".
 const std::string kTopLevel = "";
@@ -158,6 +161,12 @@ void parseTimes(const ConfigNode& params, NodeOptions& o) {
   requireNonNegative(o.early_publication_time, "early_publication_time", " s");
   o.diagnostic_period = numberOr(params, "diagnostic_period", kTopLevel, o.diagnostic_period);
   requirePositive(o.diagnostic_period, "diagnostic_period", " s");
+  o.max_prediction_age = numberOr(params, "max_prediction_age", kTopLevel, o.max_prediction_age);
+  requirePositive(o.max_prediction_age, "max_prediction_age", " s");
+  o.computation_budget = numberOr(params, "computation_budget", kTopLevel, o.computation_budget);
+  requirePositive(o.computation_budget, "computation_budget", " s");
+  o.master_check_period = numberOr(params, "master_check_period", kTopLevel, o.master_check_period);
+  requirePositive(o.master_check_period, "master_check_period", " s");
 }
 
 void collectUnknown(const ConfigNode& params, NodeOptions& o) {
@@ -188,6 +197,8 @@ NodeOptions parseUnprefixed(const ConfigNode& params) {
   parseFrames(params, o);
   parseThresholds(params, o);
   parseTimes(params, o);
+  o.max_request_frequencies =
+      integerOr(params, "max_request_frequencies", o.max_request_frequencies, 1, kMaxRequestFrequencies);
   collectUnknown(params, o);
   return o;
 }
@@ -291,7 +302,10 @@ std::string describe(const NodeOptions& o) {
       << "\n"
       << "thresholds: drift_angle " << o.drift_angle_threshold << " rad, heading " << o.heading_threshold
       << " rad, speed " << o.speed_threshold << " m/s; early_publication_time " << o.early_publication_time
-      << " s; diagnostic_period " << o.diagnostic_period << " s";
+      << " s; diagnostic_period " << o.diagnostic_period << " s\n"
+      << "limits: max_request_frequencies " << o.max_request_frequencies << ", max_prediction_age "
+      << o.max_prediction_age << " s, computation_budget " << o.computation_budget << " s, master_check_period "
+      << o.master_check_period << " s";
   return out.str();
 }
 

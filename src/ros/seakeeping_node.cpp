@@ -111,16 +111,70 @@ std::string age(const ros::Time& now, const ros::Time& then) {
   return then.isZero() ? "never" : std::to_string((now - then).toSec());
 }
 
+// A service request may carry at most ~max_request_frequencies frequencies.
+void checkRequestSize(size_t count, int max_count) {
+  if (count > static_cast<size_t>(max_count))
+    throw std::invalid_argument("wave_frequencies: at most " + std::to_string(max_count) +
+                                " frequencies per request (~max_request_frequencies), got " + std::to_string(count));
+}
+
+// The parameters that only take effect at start-up: topics, timers and tf are set up once.
+const char* const kRestartOnly[] = {"heading_source", "world_frame", "base_frame", "frame_id",
+                                    "tf_rate", "diagnostic_period", "master_check_period"};
+
+void keepRestartOnly(const NodeOptions& started, NodeOptions& next) {
+  next.heading_source = started.heading_source;
+  next.world_frame = started.world_frame;
+  next.base_frame = started.base_frame;
+  next.frame_id = started.frame_id;
+  next.tf_rate = started.tf_rate;
+  next.diagnostic_period = started.diagnostic_period;
+  next.master_check_period = started.master_check_period;
+}
+
+// Restart-only parameters of `next` that differ from the running node's, comma-separated.
+std::string restartOnlyChanges(const NodeOptions& started, const NodeOptions& next) {
+  const bool differs[] = {next.heading_source != started.heading_source, next.world_frame != started.world_frame,
+                          next.base_frame != started.base_frame, next.frame_id != started.frame_id,
+                          next.tf_rate != started.tf_rate, next.diagnostic_period != started.diagnostic_period,
+                          next.master_check_period != started.master_check_period};
+  std::string out;
+  for (size_t i = 0; i < sizeof(differs) / sizeof(differs[0]); ++i)
+    if (differs[i]) out += std::string(out.empty() ? "" : ", ") + "~" + kRestartOnly[i];
+  return out;
+}
+
+bool sameSeaState(const SeaStateSpec& a, const SeaStateSpec& b) {
+  return a.significant_wave_height == b.significant_wave_height && a.peak_period == b.peak_period &&
+         a.mean_direction == b.mean_direction && a.spectrum == b.spectrum && a.jonswap_gamma == b.jonswap_gamma &&
+         a.spreading_exponent == b.spreading_exponent;
+}
+
+// What a reload did, for its response and the log.
+std::string describeChanges(const NodeOptions& next, const NodeOptions& started) {
+  std::string out = "new model built (hull " + next.hull.hull.name + ", " +
+                    std::to_string(next.hull.hull.sections.size()) + " sections, strip_count " +
+                    std::to_string(next.model.strip_count) + ")";
+  out += "; method " + next.method + ", " + std::to_string(next.wave_frequencies.size()) +
+         " wave frequencies, thresholds, sea state and limits applied";
+  const std::string ignored = restartOnlyChanges(started, next);
+  if (!ignored.empty()) out += "; changed but only applied at a restart: " + ignored;
+  return out;
+}
+
 }  // namespace
 
 SeakeepingNode::SeakeepingNode(const ros::NodeHandle& nh, const ros::NodeHandle& pnh, NodeOptions options)
     : options_(std::move(options)),
       model_(options_.hull, options_.model),
+      service_model_(options_.hull, options_.model),
       nh_(nh),
       pnh_(pnh),
       service_spinner_(2, &service_queue_),
       updater_(nh, pnh),
-      tracker_(initialInputs(options_), thresholdsOf(options_)) {
+      tracker_(initialInputs(options_), thresholdsOf(options_)),
+      settings_(std::make_shared<const NodeOptions>(options_)) {
+  clock_.inputPending(monotonicNow());  // the start-up prediction
   ROS_INFO_STREAM("drift_seakeeping_node configuration:\n" << describe(options_));
   for (const std::string& w : options_.warnings) ROS_WARN("%s", w.c_str());
   for (const std::string& w : options_.hull.warnings) ROS_WARN("hull: %s", w.c_str());
@@ -132,6 +186,7 @@ SeakeepingNode::SeakeepingNode(const ros::NodeHandle& nh, const ros::NodeHandle&
 }
 
 SeakeepingNode::~SeakeepingNode() {
+  cancelComputations();  // first: the spinner and the worker wait for their callbacks to return
   service_spinner_.stop();
   {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -149,6 +204,7 @@ void SeakeepingNode::advertise() {
   coefficients_service_ =
       service_node.advertiseService("compute_coefficients", &SeakeepingNode::onComputeCoefficients, this);
   motions_service_ = service_node.advertiseService("compute_motions", &SeakeepingNode::onComputeMotions, this);
+  reload_service_ = service_node.advertiseService("reload", &SeakeepingNode::onReload, this);
 }
 
 void SeakeepingNode::subscribe() {
@@ -168,6 +224,7 @@ void SeakeepingNode::setUpDiagnostics() {
   updater_.setHardwareID("none");
   updater_.add("model", this, &SeakeepingNode::diagnoseModel);
   updater_.add("predictions", this, &SeakeepingNode::diagnosePredictions);
+  updater_.add("computations", this, &SeakeepingNode::diagnoseComputations);
   // The timer sets the period: update() would skip ticks that come a little early against the
   // updater's own schedule.
   diagnostics_timer_ = nh_.createTimer(ros::Duration(options_.diagnostic_period),
@@ -244,7 +301,9 @@ void SeakeepingNode::rejectInput(const std::string& reason) {
 }
 
 void SeakeepingNode::notifyIfPending() {
-  if (tracker_.hasPending()) wake_.notify_one();
+  if (!tracker_.hasPending()) return;
+  clock_.inputPending(monotonicNow());
+  wake_.notify_one();
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -252,16 +311,108 @@ void SeakeepingNode::notifyIfPending() {
 
 bool SeakeepingNode::onComputeCoefficients(::drift_seakeeping::ComputeCoefficients::Request& request,
                                            ::drift_seakeeping::ComputeCoefficients::Response& response) {
-  answer("compute_coefficients", response,
-         [&] { fillCoefficientsResponse(model_.coefficients(toModelRequest(request, options_.method)), response); });
+  const auto s = settings();
+  answer("compute_coefficients", response, [&] {
+    checkRequestSize(request.wave_frequencies.size(), s->max_request_frequencies);
+    timedServiceCall([&] {
+      fillCoefficientsResponse(service_model_.coefficients(toModelRequest(request, s->method), &cancel_), response);
+    });
+  });
   return true;
 }
 
 bool SeakeepingNode::onComputeMotions(::drift_seakeeping::ComputeMotions::Request& request,
                                       ::drift_seakeeping::ComputeMotions::Response& response) {
-  answer("compute_motions", response,
-         [&] { fillMotionsResponse(model_.motions(toModelRequest(request, options_.method)), response); });
+  const auto s = settings();
+  answer("compute_motions", response, [&] {
+    checkRequestSize(request.wave_frequencies.size(), s->max_request_frequencies);
+    timedServiceCall(
+        [&] { fillMotionsResponse(service_model_.motions(toModelRequest(request, s->method), &cancel_), response); });
+  });
   return true;
+}
+
+bool SeakeepingNode::onReload(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& response) {
+  std::string message;
+  response.success = reload(message);
+  response.message = message;
+  if (response.success) {
+    ROS_INFO("~reload: %s", message.c_str());
+  } else {
+    ROS_WARN("~reload refused, the node keeps its model and settings: %s", message.c_str());
+  }
+  return true;
+}
+
+template <class Compute>
+void SeakeepingNode::timedServiceCall(Compute compute) {
+  int id = 0;
+  const double start = monotonicNow();
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    id = next_service_id_++;
+    clock_.serviceStarted(id, start);
+  }
+  try {
+    compute();
+  } catch (...) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    clock_.serviceFinished(id, monotonicNow() - start);
+    throw;
+  }
+  std::lock_guard<std::mutex> lock(mutex_);
+  clock_.serviceFinished(id, monotonicNow() - start);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Runtime changes and shutdown
+
+void SeakeepingNode::cancelComputations() { cancel_.cancel(); }
+
+std::shared_ptr<const NodeOptions> SeakeepingNode::settings() const {
+  std::lock_guard<std::mutex> lock(const_cast<std::mutex&>(mutex_));
+  return settings_;
+}
+
+double SeakeepingNode::monotonicNow() const { return secondsSince(epoch_); }
+
+bool SeakeepingNode::reload(std::string& message) {
+  std::lock_guard<std::mutex> one_at_a_time(reload_mutex_);
+  NodeOptions next;
+  try {
+    next = loadNodeOptions(pnh_);
+    message = applyOptions(next);
+  } catch (const std::exception& e) {
+    message = e.what();
+    return false;
+  }
+  for (const std::string& w : next.warnings) ROS_WARN("~reload: %s", w.c_str());
+  for (const std::string& w : next.hull.warnings) ROS_WARN("~reload: hull: %s", w.c_str());
+  return true;
+}
+
+std::string SeakeepingNode::applyOptions(const NodeOptions& next) {
+  const auto current = settings();
+  // A new model (its caches start empty): a hull that cannot be meshed throws in the first
+  // replace and the node keeps both models. The worker and the services switch at their next
+  // computation; one that is running finishes on the old model.
+  model_.replace(next.hull, next.model);
+  service_model_.replace(next.hull, next.model);
+  auto applied = std::make_shared<NodeOptions>(next);
+  keepRestartOnly(options_, *applied);
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    settings_ = applied;
+    ++settings_generation_;
+    tracker_.setThresholds(thresholdsOf(*applied));
+    if (!sameSeaState(current->sea_state, applied->sea_state)) {
+      status_.sea_state = ros::Time::now();
+      tracker_.setSeaState(applied->sea_state, status_.sea_state);
+    }
+    tracker_.requestComputation(ros::Time::now(), "reload");
+    notifyIfPending();
+  }
+  return describeChanges(next, options_);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -275,6 +426,7 @@ void SeakeepingNode::workerLoop() {
       wake_.wait(lock, [this] { return stopping_ || tracker_.hasPending(); });
       if (stopping_) return;
       inputs = tracker_.takePending();
+      clock_.predictionStarted(monotonicNow());
     }
     predict(inputs);
   }
@@ -293,19 +445,23 @@ void SeakeepingNode::predict(const InputState& inputs) {
 
 SeakeepingNode::PredictionRecord SeakeepingNode::computeAndPublish(const InputState& inputs) {
   const Clock::time_point start = Clock::now();
-  const ModelRequest request = requestFor(inputs, options_);
+  const auto s = settings();
+  const ModelRequest request = requestFor(inputs, *s);
   PredictionRecord record;
   record.trigger = inputs.trigger;
   try {
-    const MotionResult raos = model_.motions(request);
+    const MotionResult raos = model_.motions(request, &cancel_);
     record.rao_time = secondsSince(start);
-    if (record.rao_time > options_.early_publication_time) {  // cold: new sections were solved
+    if (record.rao_time > s->early_publication_time) {  // cold: new sections were solved
       publishChecked(toMotionAmplitudes(raos, inputs, request.wave_heading, nullptr, options_.frame_id));
       record.early_raos_published = true;
     }
-    const Vector5 significant = model_.significantAmplitudes(request, inputs.sea_state, options_.spectral_frequencies,
-                                                             options_.spectral_directions);
+    const Vector5 significant =
+        model_.significantAmplitudes(request, inputs.sea_state, s->spectral_frequencies, s->spectral_directions);
     publishChecked(toMotionAmplitudes(raos, inputs, request.wave_heading, &significant, options_.frame_id));
+  } catch (const ComputationCancelled&) {
+    record.ok = false;
+    record.error = "cancelled: the node is shutting down";
   } catch (const std::exception& e) {
     record.ok = false;
     record.error = e.what();
@@ -323,16 +479,25 @@ void SeakeepingNode::publishChecked(const ::drift_seakeeping::MotionAmplitudes& 
 }
 
 void SeakeepingNode::publishStripsIfChanged(double drift_angle, const ros::Time& stamp) {
-  const bool depends_on_drift = options_.method == "asm";
+  const auto s = settings();
+  std::uint64_t generation = 0;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    generation = settings_generation_;
+  }
+  const bool depends_on_drift = s->method == "asm";
+  if (generation != strips_generation_) strips_published_ = false;  // reloaded: method or hull may differ
   if (strips_published_ && (!depends_on_drift || drift_angle == strips_drift_angle_)) return;
-  const StripSet strips = model_.strips(options_.method, drift_angle);
+  const StripSet strips = model_.strips(s->method, drift_angle);
   strip_publisher_.publish(stripMarkers(strips, model_.centreOfGravityHeight(), options_.frame_id, stamp));
   strips_published_ = true;
   strips_drift_angle_ = drift_angle;
+  strips_generation_ = generation;
 }
 
 void SeakeepingNode::recordPrediction(const PredictionRecord& record) {
   std::lock_guard<std::mutex> lock(mutex_);
+  clock_.predictionFinished(record.solve_time);
   ++status_.predictions;
   if (!record.ok) ++status_.failures;
   status_.last = record;
@@ -342,24 +507,28 @@ void SeakeepingNode::recordPrediction(const PredictionRecord& record) {
 // Diagnostics
 
 void SeakeepingNode::diagnoseModel(diagnostic_updater::DiagnosticStatusWrapper& status) {
-  const HullDescription& h = options_.hull;
+  const auto s = settings();
+  const HullDescription& h = s->hull;
   const Hydrostatics& hydro = model_.hydrostatics();
   status.summaryf(diagnostic_updater::DiagnosticStatusWrapper::OK, "model valid: %s, method %s", h.hull.name.c_str(),
-                  options_.method.c_str());
+                  s->method.c_str());
   status.add("hull", h.hull.name);
   status.add("sections", h.hull.sections.size());
   status.add("displacement [t]", hydro.displacement_mass / 1000.0);
   status.add("GM transverse [m]", hydro.gm_transverse);
-  status.add("method", options_.method);
-  status.add("strip_count", options_.model.strip_count);
-  status.add("wave frequencies", options_.wave_frequencies.size());
+  status.add("method", s->method);
+  status.add("strip_count", s->model.strip_count);
+  status.add("wave frequencies", s->wave_frequencies.size());
   status.add("hull warnings", h.warnings.size());
 }
 
 void SeakeepingNode::diagnosePredictions(diagnostic_updater::DiagnosticStatusWrapper& status) {
   std::lock_guard<std::mutex> lock(mutex_);
   using Level = diagnostic_updater::DiagnosticStatusWrapper;
-  if (!status_.last.ok) {
+  const HealthVerdict overdue = clock_.predictionAge(monotonicNow(), settings_->max_prediction_age);
+  if (overdue.warn) {
+    status.summary(Level::WARN, overdue.message);
+  } else if (!status_.last.ok) {
     status.summary(Level::WARN, std::string("last prediction failed (") +
                                     publishedBeforeFailure(status_.last.early_raos_published) +
                                     "): " + status_.last.error);
@@ -381,6 +550,22 @@ void SeakeepingNode::diagnosePredictions(diagnostic_updater::DiagnosticStatusWra
   status.add("speed input age [s]", age(now, status_.speed));
   status.add("sea_state input age [s]", age(now, status_.sea_state));
   status.add("tf failures", status_.tf_failures);
+}
+
+void SeakeepingNode::diagnoseComputations(diagnostic_updater::DiagnosticStatusWrapper& status) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  using Level = diagnostic_updater::DiagnosticStatusWrapper;
+  const HealthVerdict slow = clock_.budget(monotonicNow(), settings_->computation_budget);
+  if (slow.warn) {
+    status.summary(Level::WARN, slow.message);
+  } else {
+    status.summary(Level::OK, "computations within budget");
+  }
+  status.add("running service computations", clock_.runningServices());
+  status.add("last prediction time [ms]", 1000.0 * clock_.lastPredictionDuration());
+  status.add("last service time [ms]", 1000.0 * clock_.lastServiceDuration());
+  status.add("computation budget [s]", settings_->computation_budget);
+  status.add("max prediction age [s]", settings_->max_prediction_age);
 }
 
 }  // namespace ros_interface

@@ -51,6 +51,10 @@ class InputTracker {
   /// The inputs to compute now (the latest values); clears the pending flag.
   InputState takePending();
   const InputState& latest() const { return latest_; }
+  /// New thresholds for the next inputs (~reload, dynamic_reconfigure).
+  void setThresholds(const InputThresholds& thresholds) { thresholds_ = thresholds; }
+  /// Makes the latest inputs pending with `trigger` (a setting changed: compute them again).
+  void requestComputation(const ros::Time& stamp, const char* trigger) { update(true, stamp, trigger); }
 
  private:
   void update(bool exceeded, const ros::Time& stamp, const char* trigger);

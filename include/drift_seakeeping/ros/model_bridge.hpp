@@ -12,11 +12,13 @@
 
 #include <complex>
 #include <memory>
+#include <mutex>
 #include <string>
 #include <vector>
 
 #include <Eigen/Core>
 
+#include "drift_seakeeping/cancellation.hpp"
 #include "drift_seakeeping/conventions.hpp"
 #include "drift_seakeeping/hull_description.hpp"
 #include "drift_seakeeping/hydrostatics.hpp"
@@ -92,8 +94,9 @@ void validateMethod(const std::string& method);
 void validateSpeed(double speed);
 void validateDriftAngle(double drift_angle);
 
-/// Owns the node's SeakeepingModel. Thread-safe (the model serialises calls); keeping one model
-/// keeps its section caches, so heading, speed and sea-state changes only re-assemble.
+/// Owns one SeakeepingModel. Thread-safe (the model serialises calls); keeping one model keeps
+/// its section caches, so heading, speed and sea-state changes only re-assemble. replace() swaps
+/// in a new model (~reload); calls already running finish on the model they started with.
 class ModelBridge {
  public:
   ModelBridge(const HullDescription& description, const ModelSettings& settings);
@@ -103,9 +106,10 @@ class ModelBridge {
 
   /// RAOs; throws std::invalid_argument naming the bad request field (method, speed, drift_angle,
   /// wave_heading, wave_frequencies[i]: parseMethod and SeakeepingModel::validateRequest).
-  MotionResult motions(const ModelRequest& request);
+  /// A cancelled `cancel` ends the call with ComputationCancelled (cancellation.hpp).
+  MotionResult motions(const ModelRequest& request, const CancellationToken* cancel = nullptr);
   /// Added mass, damping, restoring and exciting force; throws like motions().
-  CoefficientResult coefficients(const ModelRequest& request);
+  CoefficientResult coefficients(const ModelRequest& request, const CancellationToken* cancel = nullptr);
   /// Significant single amplitudes 2 sqrt(m0) of sway, heave [m], roll, pitch, yaw [rad] in `sea`
   /// (irregularSeaResponse). The sea's mean direction relative to the ship is request.wave_heading
   /// (mu); sea.mean_direction (ENU) is not used and request.wave_frequencies are ignored: the sea
@@ -117,11 +121,17 @@ class ModelBridge {
   StripSet strips(const std::string& method, double drift_angle);
   /// Height of G above the still waterline [m] (KG - draft).
   double centreOfGravityHeight() const;
-  const Hydrostatics& hydrostatics() const;
+  Hydrostatics hydrostatics() const;
+  /// Builds a model of `description` and, when that succeeds, uses it from the next call on; throws
+  /// std::exception (and keeps the current model) when the hull cannot be meshed.
+  void replace(const HullDescription& description, const ModelSettings& settings);
 
  private:
   struct Impl;
-  std::unique_ptr<Impl> impl_;
+  std::shared_ptr<Impl> current() const;
+
+  mutable std::mutex mutex_;  // impl_ (the pointer, not the model)
+  std::shared_ptr<Impl> impl_;
 };
 
 }  // namespace ros_interface

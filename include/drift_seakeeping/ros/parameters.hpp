@@ -47,6 +47,18 @@ struct NodeOptions {
   double early_publication_time = 0.1;
   /// ~diagnostic_period [s] of /diagnostics; diagnostic_updater reads the same parameter.
   double diagnostic_period = 1.0;
+  /// ~max_request_frequencies: most wave_frequencies one service request may carry (more are
+  /// refused naming the field), so that one call cannot hold a service thread for minutes.
+  int max_request_frequencies = 1000;
+  /// ~max_prediction_age [s]: /diagnostics WARN when an input change has waited longer than this
+  /// for its prediction (the last prediction is older than this and a newer input is pending).
+  double max_prediction_age = 5.0;
+  /// ~computation_budget [s]: /diagnostics WARN when a prediction or service computation runs
+  /// (or the last one ran) longer than this.
+  double computation_budget = 2.0;
+  /// ~master_check_period [s]: how often the node checks that the ROS master is there (and the
+  /// same one); after a master restart it restores its parameters and re-registers.
+  double master_check_period = 1.0;
   /// Non-fatal findings (unknown top-level parameters); the hull's own are in hull.warnings.
   std::vector<std::string> warnings;
 };

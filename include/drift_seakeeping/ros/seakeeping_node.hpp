@@ -3,11 +3,14 @@
 // Threading: input callbacks (drift_angle, heading or tf, speed, sea_state) only validate, store
 // the value in the InputTracker and notify the worker thread, which computes the latest pending
 // inputs and publishes. Services run on their own callback queue and spinner, so a long service
-// call never delays the input callbacks; but the model serialises computations (one mutex for the
-// services and the worker), so it does delay the next prediction. The model keeps its section
-// caches between computations. Takes (nh, pnh) and creates no handles of its own.
+// call never delays the input callbacks. The worker and the services have a model each, so a long
+// service call never delays a prediction either. Each model keeps its section caches between
+// computations. Shutdown cancels running computations (CancellationToken). ~reload re-reads the
+// parameters (docs/ROS_INTERFACE.md, runtime changes). Takes (nh, pnh) and creates no handles of
+// its own.
 #pragma once
 
+#include <chrono>
 #include <condition_variable>
 #include <cstdint>
 #include <memory>
@@ -19,6 +22,7 @@
 #include <ros/callback_queue.h>
 #include <ros/ros.h>
 #include <std_msgs/Float64.h>
+#include <std_srvs/Trigger.h>
 #include <tf2_ros/buffer.h>
 #include <tf2_ros/transform_listener.h>
 
@@ -29,6 +33,7 @@
 
 #include "drift_seakeeping/ros/input_tracker.hpp"
 #include "drift_seakeeping/ros/model_bridge.hpp"
+#include "drift_seakeeping/ros/node_health.hpp"
 #include "drift_seakeeping/ros/parameters.hpp"
 
 namespace drift_seakeeping {
@@ -40,8 +45,13 @@ class SeakeepingNode {
   /// subscribes, and starts the worker with the initial inputs (drift 0, ~initial_heading, ~speed,
   /// ~sea_state).
   SeakeepingNode(const ros::NodeHandle& nh, const ros::NodeHandle& pnh, NodeOptions options);
-  /// Stops the service spinner and the worker.
+  /// Cancels running computations, then stops the service spinner and the worker.
   ~SeakeepingNode();
+  /// Cancels running computations and refuses new ones (the node is shutting down); idempotent.
+  void cancelComputations();
+  /// Re-reads and validates the private parameters and applies them (as ~reload does). Returns
+  /// false with the reason, keeping the current model and settings, when they are invalid.
+  bool reload(std::string& message);
   SeakeepingNode(const SeakeepingNode&) = delete;
   SeakeepingNode& operator=(const SeakeepingNode&) = delete;
 
@@ -81,6 +91,16 @@ class SeakeepingNode {
                              ::drift_seakeeping::ComputeCoefficients::Response& response);
   bool onComputeMotions(::drift_seakeeping::ComputeMotions::Request& request,
                         ::drift_seakeeping::ComputeMotions::Response& response);
+  bool onReload(std_srvs::Trigger::Request& request, std_srvs::Trigger::Response& response);
+  /// The settings that can change at runtime (method, frequencies, thresholds, ...; ~reload).
+  std::shared_ptr<const NodeOptions> settings() const;
+  /// Applies validated options: new models when the hull or model settings changed, then the
+  /// runtime settings; triggers a prediction. Returns the restart-only parameters that differ.
+  std::string applyOptions(const NodeOptions& next);
+  /// Runs one service computation on the service model with its budget bookkeeping.
+  template <class Compute>
+  void timedServiceCall(Compute compute);
+  double monotonicNow() const;
 
   // worker
   void workerLoop();
@@ -93,15 +113,18 @@ class SeakeepingNode {
   // diagnostics
   void diagnoseModel(diagnostic_updater::DiagnosticStatusWrapper& status);
   void diagnosePredictions(diagnostic_updater::DiagnosticStatusWrapper& status);
+  void diagnoseComputations(diagnostic_updater::DiagnosticStatusWrapper& status);
 
-  const NodeOptions options_;
-  ModelBridge model_;
+  const NodeOptions options_;  // as started; settings_ holds what changed at runtime
+  ModelBridge model_;          // topic predictions (worker thread)
+  ModelBridge service_model_;  // services, so that they never delay a prediction
   ros::NodeHandle nh_, pnh_;
   ros::CallbackQueue service_queue_;
   ros::AsyncSpinner service_spinner_;
   ros::Publisher motion_publisher_, strip_publisher_;
   ros::Subscriber drift_angle_subscriber_, heading_subscriber_, speed_subscriber_, sea_state_subscriber_;
   ros::ServiceServer coefficients_service_, motions_service_;
+  ros::ServiceServer reload_service_;
   tf2_ros::Buffer tf_buffer_;
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;  // heading_source tf only
   ros::Timer tf_timer_, diagnostics_timer_;
@@ -115,6 +138,15 @@ class SeakeepingNode {
   bool strips_published_ = false;     // worker thread only
   double strips_drift_angle_ = 0.0;   // worker thread only [rad]
   std::thread worker_;
+
+  std::shared_ptr<const NodeOptions> settings_;  // guarded by mutex_
+  std::uint64_t settings_generation_ = 0;        // guarded by mutex_; +1 per applied reload
+  std::uint64_t strips_generation_ = 0;          // worker thread only: generation of the strips
+  ComputationClock clock_;                       // guarded by mutex_
+  int next_service_id_ = 0;                      // guarded by mutex_
+  std::mutex reload_mutex_;                      // one reload at a time
+  CancellationToken cancel_;                     // cancelled on shutdown
+  const std::chrono::steady_clock::time_point epoch_ = std::chrono::steady_clock::now();
 };
 
 }  // namespace ros_interface

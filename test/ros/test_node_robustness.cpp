@@ -1,0 +1,212 @@
+// A node that cannot be knocked over (issue 9): the test starts the node binary itself
+// (node_robustness.test prepares /robust_node), so that it can signal it.
+//  * a service request above ~max_request_frequencies is refused naming the field;
+//  * ~reload applies a new method, and refuses an invalid hull keeping the old model;
+//  * a long service computation delays neither a topic prediction nor other inputs (own model),
+//    and /diagnostics goes WARN when it runs past ~computation_budget;
+//  * SIGINT during that computation cancels it: the process exits with status 0 within 1 s.
+// Every wait is bounded and waits for an event; nothing sleeps for a fixed time.
+#include <gtest/gtest.h>
+
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <cstdlib>
+#include <string>
+#include <thread>
+
+#include <diagnostic_msgs/DiagnosticArray.h>
+#include <ros/ros.h>
+#include <std_msgs/Float64.h>
+#include <std_srvs/Trigger.h>
+
+#include <drift_seakeeping/ComputeMotions.h>
+#include <drift_seakeeping/MotionAmplitudes.h>
+
+#include "inbox.hpp"
+
+namespace drift_seakeeping_test {
+namespace {
+
+using drift_seakeeping::ComputeMotions;
+using drift_seakeeping::MotionAmplitudes;
+using Clock = std::chrono::steady_clock;
+
+const std::string kNode = "/robust_node";
+
+pid_t startNode() {
+  const pid_t pid = fork();
+  if (pid == 0) {
+    const std::string log = std::string(std::getenv("HOME") ? std::getenv("HOME") : "/tmp") + "/robust_node.log";
+    if (freopen(log.c_str(), "w", stdout) == nullptr) _exit(127);
+    dup2(fileno(stdout), fileno(stderr));
+    execl(DS_NODE_BINARY, DS_NODE_BINARY, "__name:=robust_node", static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  return pid;
+}
+
+// Waits up to `timeout` [s] for the process to exit; returns its wait status or -1.
+int waitForExit(pid_t pid, double timeout, double* waited) {
+  const Clock::time_point start = Clock::now();
+  int status = 0;
+  while (true) {
+    const pid_t done = waitpid(pid, &status, WNOHANG);
+    *waited = std::chrono::duration<double>(Clock::now() - start).count();
+    if (done == pid) return status;
+    if (*waited > timeout) return -1;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));  // poll interval, not a timing assumption
+  }
+}
+
+ComputeMotions motionsRequest(size_t frequencies) {
+  ComputeMotions srv;
+  srv.request.speed = 5.0;
+  srv.request.drift_angle = 0.05;
+  srv.request.wave_heading = 3.0;
+  for (size_t i = 0; i < frequencies; ++i) srv.request.wave_frequencies.push_back(0.3 + 1.2 * (i % 41) / 40.0);
+  return srv;
+}
+
+const diagnostic_msgs::DiagnosticStatus* findStatus(const diagnostic_msgs::DiagnosticArray& a, const std::string& name) {
+  for (const auto& s : a.status)
+    if (s.name == "robust_node: " + name) return &s;
+  return nullptr;
+}
+
+std::string value(const diagnostic_msgs::DiagnosticStatus& s, const std::string& key) {
+  for (const auto& kv : s.values)
+    if (kv.key == key) return kv.value;
+  return "";
+}
+
+class Robustness : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() { pid_ = startNode(); }
+  static void TearDownTestSuite() {
+    if (pid_ > 0 && kill(pid_, 0) == 0) {
+      kill(pid_, SIGKILL);
+      waitpid(pid_, nullptr, 0);
+    }
+  }
+  void SetUp() override {
+    ASSERT_GT(pid_, 0);
+    ASSERT_TRUE(ros::service::waitForService(kNode + "/compute_motions", ros::Duration(60.0)));
+  }
+  ros::NodeHandle nh_;
+  static pid_t pid_;
+};
+
+pid_t Robustness::pid_ = -1;
+
+TEST_F(Robustness, RequestAboveTheFrequencyCapIsRefusedNamingTheField) {
+  ComputeMotions srv = motionsRequest(100001);
+  ASSERT_TRUE(ros::service::call(kNode + "/compute_motions", srv));
+  EXPECT_FALSE(srv.response.success);
+  EXPECT_NE(srv.response.message.find("wave_frequencies: at most 100000 frequencies per request "
+                                      "(~max_request_frequencies), got 100001"),
+            std::string::npos)
+      << srv.response.message;
+}
+
+TEST_F(Robustness, ReloadAppliesANewMethodAndKeepsTheModelWhenTheHullIsInvalid) {
+  Inbox<MotionAmplitudes> predictions(nh_, "/motion_amplitudes");
+  ros::param::set(kNode + "/method", std::string("strip"));
+  std_srvs::Trigger reload;
+  ASSERT_TRUE(ros::service::call(kNode + "/reload", reload));
+  EXPECT_TRUE(reload.response.success) << reload.response.message;
+  MotionAmplitudes msg;
+  EXPECT_TRUE(predictions.waitFor([](const MotionAmplitudes& m) { return m.method == "strip" && m.has_significant; },
+                                  30.0, &msg));
+  EXPECT_EQ(msg.header.frame_id, "base_link");
+
+  // an invalid hull: refused naming the field, the node keeps serving with the model it had
+  double draft = 0.0;
+  ASSERT_TRUE(ros::param::get(kNode + "/hull/draft", draft));
+  ros::param::set(kNode + "/hull/draft", -1.0);
+  ros::param::set(kNode + "/frame_id", std::string("other_frame"));
+  std_srvs::Trigger bad;
+  ASSERT_TRUE(ros::service::call(kNode + "/reload", bad));
+  EXPECT_FALSE(bad.response.success);
+  EXPECT_NE(bad.response.message.find("~hull.draft"), std::string::npos) << bad.response.message;
+  ComputeMotions srv = motionsRequest(3);
+  ASSERT_TRUE(ros::service::call(kNode + "/compute_motions", srv));
+  EXPECT_TRUE(srv.response.success) << srv.response.message;
+  EXPECT_EQ(srv.response.method, "strip");  // the settings of the last good reload
+
+  // back to the start-up parameters; frame_id needs a restart and the response says so
+  ros::param::set(kNode + "/hull/draft", draft);
+  ros::param::set(kNode + "/method", std::string("asm"));
+  std_srvs::Trigger good;
+  ASSERT_TRUE(ros::service::call(kNode + "/reload", good));
+  EXPECT_TRUE(good.response.success) << good.response.message;
+  EXPECT_NE(good.response.message.find("only applied at a restart: ~frame_id"), std::string::npos)
+      << good.response.message;
+  ros::param::set(kNode + "/frame_id", std::string("base_link"));
+  EXPECT_TRUE(predictions.waitFor([](const MotionAmplitudes& m) { return m.method == "asm" && m.has_significant; },
+                                  30.0, &msg));
+  EXPECT_EQ(msg.header.frame_id, "base_link");  // restart-only: unchanged
+}
+
+// Runs last (gtest keeps the order of definition): it ends the node.
+TEST_F(Robustness, LongServiceCallDelaysNoPredictionAndSigintEndsItWithinOneSecond) {
+  Inbox<MotionAmplitudes> predictions(nh_, "/motion_amplitudes");
+  Inbox<diagnostic_msgs::DiagnosticArray> diagnostics(nh_, "/diagnostics");
+  ros::Publisher drift = nh_.advertise<std_msgs::Float64>("/drift_angle", 10);
+  ASSERT_TRUE(waitForSubscriber(drift, 30.0));
+
+  std::atomic<bool> service_returned{false};
+  ComputeMotions long_call = motionsRequest(100000);
+  std::thread client([&] {
+    ros::service::call(kNode + "/compute_motions", long_call);  // fails or is cancelled
+    service_returned = true;
+  });
+  // the service computation runs (diagnostics count it) ...
+  auto running = [](const diagnostic_msgs::DiagnosticArray& a) {
+    const auto* s = findStatus(a, "computations");
+    return s && value(*s, "running service computations") == "1";
+  };
+  ASSERT_TRUE(diagnostics.waitFor(running, 60.0));
+  // ... and a drift change is predicted meanwhile, on the prediction model
+  std_msgs::Float64 beta;
+  beta.data = 0.08;
+  drift.publish(beta);
+  MotionAmplitudes msg;
+  EXPECT_TRUE(predictions.waitFor([](const MotionAmplitudes& m) { return m.drift_angle == 0.08 && m.has_significant; },
+                                  30.0, &msg));
+  EXPECT_FALSE(service_returned.load()) << "the service call ended too early to show anything";
+  // past ~computation_budget (1 s) the computation is reported
+  auto over_budget = [](const diagnostic_msgs::DiagnosticArray& a) {
+    const auto* s = findStatus(a, "computations");
+    return s && s->level == diagnostic_msgs::DiagnosticStatus::WARN &&
+           s->message.find("service computation has been running for") != std::string::npos;
+  };
+  EXPECT_TRUE(diagnostics.waitFor(over_budget, 30.0));
+  ASSERT_FALSE(service_returned.load()) << "the computation must still run when SIGINT comes";
+
+  ASSERT_EQ(kill(pid_, SIGINT), 0);
+  double waited = 0.0;
+  const int status = waitForExit(pid_, 1.0, &waited);
+  ASSERT_NE(status, -1) << "the node did not exit within 1 s of SIGINT";
+  pid_ = -1;
+  std::printf("node exited %.3f s after SIGINT\n", waited);
+  EXPECT_TRUE(WIFEXITED(status)) << "killed by signal " << (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
+  EXPECT_EQ(WEXITSTATUS(status), 0);
+  client.join();  // the connection is gone: the call returns
+  EXPECT_TRUE(service_returned.load());
+}
+
+}  // namespace
+}  // namespace drift_seakeeping_test
+
+int main(int argc, char** argv) {
+  testing::InitGoogleTest(&argc, argv);
+  ros::init(argc, argv, "test_node_robustness");
+  ros::NodeHandle nh;
+  ros::AsyncSpinner spinner(2);
+  spinner.start();
+  return RUN_ALL_TESTS();
+}
