@@ -10,7 +10,7 @@ add_compile_options(-Wall -Wextra)
 
 find_package(catkin REQUIRED COMPONENTS
   roscpp std_msgs geometry_msgs visualization_msgs diagnostic_updater
-  tf2 tf2_ros tf2_geometry_msgs message_generation std_srvs)
+  tf2 tf2_ros tf2_geometry_msgs message_generation std_srvs dynamic_reconfigure)
 find_package(Eigen3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(Threads REQUIRED)
@@ -18,12 +18,13 @@ find_package(Threads REQUIRED)
 add_message_files(FILES FrequencyCoefficients.msg SeaState.msg MotionAmplitudes.msg)
 add_service_files(FILES ComputeCoefficients.srv ComputeMotions.srv)
 generate_messages(DEPENDENCIES std_msgs)
+generate_dynamic_reconfigure_options(cfg/Seakeeping.cfg)  # runtime changes of the node
 
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${PROJECT_NAME}_core ${PROJECT_NAME}_ros
   CATKIN_DEPENDS roscpp std_msgs geometry_msgs visualization_msgs diagnostic_updater
-                 tf2 tf2_ros tf2_geometry_msgs message_runtime std_srvs
+                 tf2 tf2_ros tf2_geometry_msgs message_runtime std_srvs dynamic_reconfigure
   DEPENDS EIGEN3)
 
 # ---------------------------------------------------------------------------------------------
@@ -77,7 +78,8 @@ add_library(${PROJECT_NAME}_ros ${ROS_SOURCES})
 target_include_directories(${PROJECT_NAME}_ros PUBLIC include
   ${CATKIN_DEVEL_PREFIX}/${CATKIN_GLOBAL_INCLUDE_DESTINATION} ${catkin_INCLUDE_DIRS})
 target_link_libraries(${PROJECT_NAME}_ros PUBLIC ${PROJECT_NAME}_core ${catkin_LIBRARIES})
-add_dependencies(${PROJECT_NAME}_ros ${PROJECT_NAME}_generate_messages_cpp ${catkin_EXPORTED_TARGETS})
+add_dependencies(${PROJECT_NAME}_ros ${PROJECT_NAME}_generate_messages_cpp ${PROJECT_NAME}_gencfg
+  ${catkin_EXPORTED_TARGETS})
 
 add_executable(drift_seakeeping_node src/ros/drift_seakeeping_node.cpp)
 target_link_libraries(drift_seakeeping_node ${PROJECT_NAME}_ros)

@@ -24,6 +24,7 @@
   <!-- tf2/utils.h includes tf2_geometry_msgs on Debian's tf2 0.7 -->
   <depend>tf2_geometry_msgs</depend>
   <depend>std_srvs</depend>                 <!-- ~reload (std_srvs/Trigger) -->
+  <depend>dynamic_reconfigure</depend>      <!-- cfg/Seakeeping.cfg -->
   <depend>eigen</depend>
   <depend>yaml-cpp</depend>
 

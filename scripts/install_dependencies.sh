@@ -12,6 +12,7 @@ PACKAGES=(
   libdiagnostic-updater-dev libvisualization-msgs-dev
   python3-rostest librostest-dev python3-rosservice python3-rostopic python3-roslaunch
   libstd-srvs-dev                    # ~reload (std_srvs/Trigger)
+  libdynamic-reconfigure-config-init-mutex-dev python3-dynamic-reconfigure   # cfg/Seakeeping.cfg
   # Python message classes of the README commands (rostopic echo /diagnostics, /strip_markers,
   # /motion_amplitudes; rosservice call ~reload) and of the rospy scripts and tests
   python3-std-msgs python3-geometry-msgs python3-visualization-msgs python3-diagnostic-msgs

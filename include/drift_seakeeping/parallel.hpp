@@ -12,7 +12,9 @@
 namespace drift_seakeeping {
 
 /// Runs work(i) for i in [0, count) on up to `threads` threads (items are taken dynamically, so
-/// uneven item costs balance out). The first exception thrown by an item is rethrown.
+/// uneven item costs balance out). The first exception thrown by an item is rethrown; after it no
+/// further items are started (a cancelled computation, cancellation.hpp, then ends after the items
+/// already running instead of throwing once per remaining item).
 inline void parallelFor(int count, int threads, const std::function<void(int)>& work) {
   threads = std::max(1, std::min(threads, count));
   if (threads == 1) {
@@ -20,15 +22,17 @@ inline void parallelFor(int count, int threads, const std::function<void(int)>& 
     return;
   }
   std::atomic<int> next{0};
+  std::atomic<bool> failed{false};
   std::exception_ptr failure;
   std::mutex failure_mutex;
   auto run = [&] {
-    for (int i = next++; i < count; i = next++) {
+    for (int i = next++; i < count && !failed.load(); i = next++) {
       try {
         work(i);
       } catch (...) {
         std::lock_guard<std::mutex> lock(failure_mutex);
         if (!failure) failure = std::current_exception();
+        failed = true;
       }
     }
   };

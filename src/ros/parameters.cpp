@@ -26,7 +26,10 @@ const std::vector<std::string> kParameters = {
     "tf_rate", "drift_angle_threshold", "heading_threshold", "speed_threshold", "early_publication_time",
     "strip_count", "threads",
     "diagnostic_period",  // also read by diagnostic_updater
-    "max_request_frequencies", "max_prediction_age", "computation_budget", "master_check_period"};
+    "max_request_frequencies", "max_prediction_age", "computation_budget", "master_check_period",
+    // written by dynamic_reconfigure (cfg/Seakeeping.cfg); the node reads ~sea_state
+    "sea_state_significant_wave_height", "sea_state_peak_period", "sea_state_mean_direction", "sea_state_spectrum",
+    "sea_state_jonswap_gamma", "sea_state_spreading_exponent"};
 
 // Path of the private namespace in the tree: messages name the parameter, parseNodeOptions adds "~".
 const std::string kTopLevel = "";

@@ -150,6 +150,62 @@ bool sameSeaState(const SeaStateSpec& a, const SeaStateSpec& b) {
          a.spreading_exponent == b.spreading_exponent;
 }
 
+using ::drift_seakeeping::SeakeepingConfig;
+
+SeakeepingConfig configOf(const NodeOptions& o) {
+  SeakeepingConfig c;
+  c.method = o.method;
+  c.drift_angle_threshold = o.drift_angle_threshold;
+  c.heading_threshold = o.heading_threshold;
+  c.speed_threshold = o.speed_threshold;
+  c.early_publication_time = o.early_publication_time;
+  c.sea_state_significant_wave_height = o.sea_state.significant_wave_height;
+  c.sea_state_peak_period = o.sea_state.peak_period;
+  c.sea_state_mean_direction = o.sea_state.mean_direction;
+  c.sea_state_spectrum = o.sea_state.spectrum;
+  c.sea_state_jonswap_gamma = o.sea_state.jonswap_gamma;
+  c.sea_state_spreading_exponent = o.sea_state.spreading_exponent;
+  c.max_request_frequencies = o.max_request_frequencies;
+  c.max_prediction_age = o.max_prediction_age;
+  c.computation_budget = o.computation_budget;
+  return c;
+}
+
+bool operator==(const SeakeepingConfig& a, const SeakeepingConfig& b) {
+  return a.method == b.method && a.drift_angle_threshold == b.drift_angle_threshold &&
+         a.heading_threshold == b.heading_threshold && a.speed_threshold == b.speed_threshold &&
+         a.early_publication_time == b.early_publication_time &&
+         a.sea_state_significant_wave_height == b.sea_state_significant_wave_height &&
+         a.sea_state_peak_period == b.sea_state_peak_period && a.sea_state_mean_direction == b.sea_state_mean_direction &&
+         a.sea_state_spectrum == b.sea_state_spectrum && a.sea_state_jonswap_gamma == b.sea_state_jonswap_gamma &&
+         a.sea_state_spreading_exponent == b.sea_state_spreading_exponent &&
+         a.max_request_frequencies == b.max_request_frequencies && a.max_prediction_age == b.max_prediction_age &&
+         a.computation_budget == b.computation_budget;
+}
+
+// A dynamic_reconfigure request on top of `o`, checked as the parameters are at start-up
+// (the .cfg ranges are only clamped by the server). Throws naming the field.
+void applyConfig(const SeakeepingConfig& c, NodeOptions& o) {
+  validateMethod(c.method);
+  SeaStateSpec sea;
+  sea.significant_wave_height = c.sea_state_significant_wave_height;
+  sea.peak_period = c.sea_state_peak_period;
+  sea.mean_direction = wrapAngle(c.sea_state_mean_direction);
+  sea.spectrum = c.sea_state_spectrum;
+  sea.jonswap_gamma = c.sea_state_jonswap_gamma;
+  sea.spreading_exponent = c.sea_state_spreading_exponent;
+  validateSeaState(sea, "sea_state");
+  o.method = c.method;
+  o.sea_state = sea;
+  o.drift_angle_threshold = c.drift_angle_threshold;
+  o.heading_threshold = c.heading_threshold;
+  o.speed_threshold = c.speed_threshold;
+  o.early_publication_time = c.early_publication_time;
+  o.max_request_frequencies = c.max_request_frequencies;
+  o.max_prediction_age = c.max_prediction_age;
+  o.computation_budget = c.computation_budget;
+}
+
 // What a reload did, for its response and the log.
 std::string describeChanges(const NodeOptions& next, const NodeOptions& started) {
   std::string out = "new model built (hull " + next.hull.hull.name + ", " +
@@ -181,6 +237,7 @@ SeakeepingNode::SeakeepingNode(const ros::NodeHandle& nh, const ros::NodeHandle&
   advertise();
   subscribe();
   setUpDiagnostics();
+  setUpReconfigure();
   service_spinner_.start();
   worker_ = std::thread(&SeakeepingNode::workerLoop, this);
 }
@@ -392,27 +449,75 @@ bool SeakeepingNode::reload(std::string& message) {
 }
 
 std::string SeakeepingNode::applyOptions(const NodeOptions& next) {
-  const auto current = settings();
   // A new model (its caches start empty): a hull that cannot be meshed throws in the first
   // replace and the node keeps both models. The worker and the services switch at their next
   // computation; one that is running finishes on the old model.
   model_.replace(next.hull, next.model);
   service_model_.replace(next.hull, next.model);
+  applySettings(next, "reload");
+  if (reconfigure_) reconfigure_->updateConfig(configOf(next));
+  return describeChanges(next, options_);
+}
+
+void SeakeepingNode::applySettings(const NodeOptions& next, const char* trigger) {
   auto applied = std::make_shared<NodeOptions>(next);
   keepRestartOnly(options_, *applied);
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    settings_ = applied;
-    ++settings_generation_;
-    tracker_.setThresholds(thresholdsOf(*applied));
-    if (!sameSeaState(current->sea_state, applied->sea_state)) {
-      status_.sea_state = ros::Time::now();
-      tracker_.setSeaState(applied->sea_state, status_.sea_state);
-    }
-    tracker_.requestComputation(ros::Time::now(), "reload");
-    notifyIfPending();
+  std::lock_guard<std::mutex> lock(mutex_);
+  const SeaStateSpec previous_sea = settings_->sea_state;
+  settings_ = applied;
+  ++settings_generation_;
+  tracker_.setThresholds(thresholdsOf(*applied));
+  if (!sameSeaState(previous_sea, applied->sea_state)) {
+    status_.sea_state = ros::Time::now();
+    tracker_.setSeaState(applied->sea_state, status_.sea_state);
   }
-  return describeChanges(next, options_);
+  tracker_.requestComputation(ros::Time::now(), trigger);
+  notifyIfPending();
+}
+
+// ---------------------------------------------------------------------------------------------
+// dynamic_reconfigure
+
+void SeakeepingNode::setUpReconfigure() {
+  reconfigure_ = std::make_unique<dynamic_reconfigure::Server<::drift_seakeeping::SeakeepingConfig>>(
+      reconfigure_mutex_, pnh_);
+  reconfigure_->updateConfig(configOf(*settings()));  // the validated start-up values
+  reconfigure_->setCallback(
+      [this](::drift_seakeeping::SeakeepingConfig& config, uint32_t level) { onReconfigure(config, level); });
+}
+
+void SeakeepingNode::onReconfigure(::drift_seakeeping::SeakeepingConfig& config, uint32_t) {
+  const auto current = settings();
+  if (configOf(*current) == config) return;  // setCallback's first call, or nothing changed
+  NodeOptions next = *current;
+  try {
+    applyConfig(config, next);
+  } catch (const std::exception& e) {
+    ROS_WARN("dynamic_reconfigure refused, the node keeps its settings: %s", e.what());
+    config = configOf(*current);  // the server publishes what the node really uses
+    return;
+  }
+  applySettings(next, "reconfigure");
+  writeBackParameters(next);
+  ROS_INFO("dynamic_reconfigure: method %s, thresholds, sea state and limits applied", next.method.c_str());
+}
+
+// The private parameters follow dynamic_reconfigure, so ~reload and a master restart keep it.
+void SeakeepingNode::writeBackParameters(const NodeOptions& o) {
+  pnh_.setParam("method", o.method);
+  pnh_.setParam("drift_angle_threshold", o.drift_angle_threshold);
+  pnh_.setParam("heading_threshold", o.heading_threshold);
+  pnh_.setParam("speed_threshold", o.speed_threshold);
+  pnh_.setParam("early_publication_time", o.early_publication_time);
+  pnh_.setParam("max_request_frequencies", o.max_request_frequencies);
+  pnh_.setParam("max_prediction_age", o.max_prediction_age);
+  pnh_.setParam("computation_budget", o.computation_budget);
+  pnh_.setParam("sea_state/significant_wave_height", o.sea_state.significant_wave_height);
+  pnh_.setParam("sea_state/peak_period", o.sea_state.peak_period);
+  pnh_.setParam("sea_state/mean_direction", o.sea_state.mean_direction);
+  pnh_.setParam("sea_state/spectrum", o.sea_state.spectrum);
+  pnh_.setParam("sea_state/jonswap_gamma", o.sea_state.jonswap_gamma);
+  pnh_.setParam("sea_state/spreading_exponent", o.sea_state.spreading_exponent);
 }
 
 // ---------------------------------------------------------------------------------------------

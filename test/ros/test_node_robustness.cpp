@@ -2,6 +2,7 @@
 // (node_robustness.test prepares /robust_node), so that it can signal it.
 //  * a service request above ~max_request_frequencies is refused naming the field;
 //  * ~reload applies a new method, and refuses an invalid hull keeping the old model;
+//  * dynamic_reconfigure changes method and sea state, refuses an unknown spectrum;
 //  * a long service computation delays neither a topic prediction nor other inputs (own model),
 //    and /diagnostics goes WARN when it runs past ~computation_budget;
 //  * SIGINT during that computation cancels it: the process exits with status 0 within 1 s.
@@ -21,6 +22,7 @@
 #include <diagnostic_msgs/DiagnosticArray.h>
 #include <ros/ros.h>
 #include <std_msgs/Float64.h>
+#include <dynamic_reconfigure/Reconfigure.h>
 #include <std_srvs/Trigger.h>
 
 #include <drift_seakeeping/ComputeMotions.h>
@@ -151,6 +153,64 @@ TEST_F(Robustness, ReloadAppliesANewMethodAndKeepsTheModelWhenTheHullIsInvalid) 
   EXPECT_EQ(msg.header.frame_id, "base_link");  // restart-only: unchanged
 }
 
+dynamic_reconfigure::Reconfigure reconfigureRequest(const std::string& method, const std::string& spectrum,
+                                                    double significant_wave_height) {
+  dynamic_reconfigure::Reconfigure srv;
+  dynamic_reconfigure::StrParameter s;
+  s.name = "method";
+  s.value = method;
+  srv.request.config.strs.push_back(s);
+  s.name = "sea_state_spectrum";
+  s.value = spectrum;
+  srv.request.config.strs.push_back(s);
+  dynamic_reconfigure::DoubleParameter d;
+  d.name = "sea_state_significant_wave_height";
+  d.value = significant_wave_height;
+  srv.request.config.doubles.push_back(d);
+  return srv;
+}
+
+std::string strValue(const dynamic_reconfigure::Config& c, const std::string& name) {
+  for (const auto& p : c.strs)
+    if (p.name == name) return p.value;
+  return "";
+}
+
+TEST_F(Robustness, DynamicReconfigureChangesMethodAndSeaStateAndRefusesInvalidValues) {
+  Inbox<MotionAmplitudes> predictions(nh_, "/motion_amplitudes");
+  ASSERT_TRUE(ros::service::waitForService(kNode + "/set_parameters", ros::Duration(30.0)));
+  dynamic_reconfigure::Reconfigure srv = reconfigureRequest("strip", "pierson_moskowitz", 5.0);
+  ASSERT_TRUE(ros::service::call(kNode + "/set_parameters", srv));
+  EXPECT_EQ(strValue(srv.response.config, "method"), "strip");
+  MotionAmplitudes msg;
+  EXPECT_TRUE(predictions.waitFor(
+      [](const MotionAmplitudes& m) {
+        return m.method == "strip" && m.has_significant && m.sea_state.significant_wave_height == 5.0 &&
+               m.sea_state.spectrum == "pierson_moskowitz";
+      },
+      30.0, &msg));
+  std::string method;
+  double hs = 0.0;
+  ASSERT_TRUE(ros::param::get(kNode + "/method", method));  // written back for ~reload
+  ASSERT_TRUE(ros::param::get(kNode + "/sea_state/significant_wave_height", hs));
+  EXPECT_EQ(method, "strip");
+  EXPECT_EQ(hs, 5.0);
+
+  // an unknown spectrum is refused as a whole: the response shows the values still in use
+  dynamic_reconfigure::Reconfigure bad = reconfigureRequest("asm", "bretschneider", 4.0);
+  ASSERT_TRUE(ros::service::call(kNode + "/set_parameters", bad));
+  EXPECT_EQ(strValue(bad.response.config, "method"), "strip");
+  EXPECT_EQ(strValue(bad.response.config, "sea_state_spectrum"), "pierson_moskowitz");
+  ComputeMotions empty_method = motionsRequest(2);
+  ASSERT_TRUE(ros::service::call(kNode + "/compute_motions", empty_method));
+  EXPECT_EQ(empty_method.response.method, "strip");
+
+  dynamic_reconfigure::Reconfigure back = reconfigureRequest("asm", "jonswap", 3.0);
+  ASSERT_TRUE(ros::service::call(kNode + "/set_parameters", back));
+  EXPECT_TRUE(predictions.waitFor(
+      [](const MotionAmplitudes& m) { return m.method == "asm" && m.sea_state.significant_wave_height == 3.0; }, 30.0));
+}
+
 // Runs last (gtest keeps the order of definition): it ends the node.
 TEST_F(Robustness, LongServiceCallDelaysNoPredictionAndSigintEndsItWithinOneSecond) {
   Inbox<MotionAmplitudes> predictions(nh_, "/motion_amplitudes");
@@ -189,10 +249,11 @@ TEST_F(Robustness, LongServiceCallDelaysNoPredictionAndSigintEndsItWithinOneSeco
 
   ASSERT_EQ(kill(pid_, SIGINT), 0);
   double waited = 0.0;
-  const int status = waitForExit(pid_, 1.0, &waited);
-  ASSERT_NE(status, -1) << "the node did not exit within 1 s of SIGINT";
+  const int status = waitForExit(pid_, 10.0, &waited);  // bounded; the requirement is checked below
+  ASSERT_NE(status, -1) << "the node did not exit within 10 s of SIGINT";
   pid_ = -1;
   std::printf("node exited %.3f s after SIGINT\n", waited);
+  EXPECT_LE(waited, 1.0) << "the node must exit within 1 s of SIGINT";
   EXPECT_TRUE(WIFEXITED(status)) << "killed by signal " << (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
   EXPECT_EQ(WEXITSTATUS(status), 0);
   client.join();  // the connection is gone: the call returns

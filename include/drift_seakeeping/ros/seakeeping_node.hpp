@@ -18,7 +18,9 @@
 #include <string>
 #include <thread>
 
+#include <boost/thread/recursive_mutex.hpp>
 #include <diagnostic_updater/diagnostic_updater.h>
+#include <dynamic_reconfigure/server.h>
 #include <ros/callback_queue.h>
 #include <ros/ros.h>
 #include <std_msgs/Float64.h>
@@ -30,6 +32,7 @@
 #include <drift_seakeeping/ComputeMotions.h>
 #include <drift_seakeeping/MotionAmplitudes.h>
 #include <drift_seakeeping/SeaState.h>
+#include <drift_seakeeping/SeakeepingConfig.h>
 
 #include "drift_seakeeping/ros/input_tracker.hpp"
 #include "drift_seakeeping/ros/model_bridge.hpp"
@@ -94,9 +97,15 @@ class SeakeepingNode {
   bool onReload(std_srvs::Trigger::Request& request, std_srvs::Trigger::Response& response);
   /// The settings that can change at runtime (method, frequencies, thresholds, ...; ~reload).
   std::shared_ptr<const NodeOptions> settings() const;
-  /// Applies validated options: new models when the hull or model settings changed, then the
-  /// runtime settings; triggers a prediction. Returns the restart-only parameters that differ.
+  /// Applies validated options: new models, then the runtime settings; triggers a prediction.
+  /// Returns what was applied and the restart-only parameters that differ.
   std::string applyOptions(const NodeOptions& next);
+  /// Makes `next` the runtime settings (restart-only fields kept) and triggers a prediction.
+  void applySettings(const NodeOptions& next, const char* trigger);
+  // dynamic_reconfigure (cfg/Seakeeping.cfg)
+  void setUpReconfigure();
+  void onReconfigure(::drift_seakeeping::SeakeepingConfig& config, uint32_t level);
+  void writeBackParameters(const NodeOptions& applied);
   /// Runs one service computation on the service model with its budget bookkeeping.
   template <class Compute>
   void timedServiceCall(Compute compute);
@@ -146,6 +155,8 @@ class SeakeepingNode {
   int next_service_id_ = 0;                      // guarded by mutex_
   std::mutex reload_mutex_;                      // one reload at a time
   CancellationToken cancel_;                     // cancelled on shutdown
+  boost::recursive_mutex reconfigure_mutex_;     // of the dynamic_reconfigure server
+  std::unique_ptr<dynamic_reconfigure::Server<::drift_seakeeping::SeakeepingConfig>> reconfigure_;
   const std::chrono::steady_clock::time_point epoch_ = std::chrono::steady_clock::now();
 };
 
