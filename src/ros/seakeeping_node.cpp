@@ -426,8 +426,8 @@ void SeakeepingNode::timedServiceCall(Compute compute) {
 
 void SeakeepingNode::cancelComputations() { cancel_.cancel(); }
 
-std::shared_ptr<const NodeOptions> SeakeepingNode::settings() const {
-  std::lock_guard<std::mutex> lock(const_cast<std::mutex&>(mutex_));
+std::shared_ptr<const NodeOptions> SeakeepingNode::settings() {
+  std::lock_guard<std::mutex> lock(mutex_);
   return settings_;
 }
 

@@ -96,7 +96,7 @@ class SeakeepingNode {
                         ::drift_seakeeping::ComputeMotions::Response& response);
   bool onReload(std_srvs::Trigger::Request& request, std_srvs::Trigger::Response& response);
   /// The settings that can change at runtime (method, frequencies, thresholds, ...; ~reload).
-  std::shared_ptr<const NodeOptions> settings() const;
+  std::shared_ptr<const NodeOptions> settings();
   /// Applies validated options: new models, then the runtime settings; triggers a prediction.
   /// Returns what was applied and the restart-only parameters that differ.
   std::string applyOptions(const NodeOptions& next);
