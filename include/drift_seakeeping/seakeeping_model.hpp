@@ -29,6 +29,7 @@
 #include "drift_seakeeping/hull_description.hpp"
 #include "drift_seakeeping/hydrostatics.hpp"
 #include "drift_seakeeping/motion_solver.hpp"
+#include "drift_seakeeping/section_cache.hpp"
 #include "drift_seakeeping/section_database.hpp"
 #include "drift_seakeeping/strip_sections.hpp"
 #include "drift_seakeeping/strip_synthesis.hpp"
@@ -63,6 +64,9 @@ struct SeakeepingOptions {
   int threads = 2;
   /// ASM strip sets kept in memory (one per recent drift angle).
   int cached_drift_angles = 4;
+  /// Persistent section lattice files (section_cache.hpp, docs/CACHE_FORMAT.md); off unless
+  /// cache.directory is set.
+  SectionCacheOptions cache;
 
   static SectionSolverOptions defaultStripSectionOptions();
 };

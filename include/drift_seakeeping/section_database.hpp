@@ -72,6 +72,18 @@ class SectionDatabase {
   /// The solver of strip i, or nullptr for a strip without wetted area.
   const SectionSolver* solver(size_t i) const { return solvers_[i].get(); }
 
+  /// Lattice spacing [rad/s] (0: exact solves, no lattice).
+  double frequencyStep() const { return step_; }
+  /// The solved lattice nodes by index n (omega_n = n step), every strip's data (for the
+  /// persistent cache, section_cache.hpp).
+  std::map<int, std::vector<SectionFrequencyData>> solvedNodes() const;
+  size_t solvedNodeCount() const;
+  /// Adds nodes solved earlier (a cache file); nodes already present are kept. Each node must
+  /// hold one entry per strip (std::invalid_argument otherwise).
+  void addSolvedNodes(std::map<int, std::vector<SectionFrequencyData>> nodes);
+  /// Solves lattice node `index` of strip `strip` afresh, without storing it (spot check).
+  SectionFrequencyData solveNode(size_t strip, int index) const;
+
  private:
   bool interpolated(double omega) const { return step_ > 0.0 && omega >= 2.0 * step_; }
   int stencilStart(double omega) const;

@@ -19,28 +19,36 @@ namespace {
 std::string optionsHelp() {
   const SeakeepingOptions defaults;
   return "  --hull FILE.yaml        hull description (docs/HULL_FORMAT.md)\n"
-         "  --speed U               speed through the water along the track [m/s] (default 0)\n"
-         "  --heading-deg MU        wave heading: from the ship's +x axis to the direction the waves travel,\n"
+         "  --speed LIST            speed(s) through the water along the track [m/s] (default 0)\n"
+         "  --heading-deg LIST      wave heading(s): from the ship's +x axis to the direction the waves travel,\n"
          "                          counter-clockwise seen from above (180 head seas, 0 following,\n"
          "                          90 waves travelling towards port) (default 180)\n"
-         "  --drift-deg BETA        drift angle atan2(v, u), positive when moving towards port (default 0)\n"
+         "  --drift-deg LIST        drift angle(s) atan2(v, u), positive when moving towards port (default 0)\n"
+         "                          LIST is a,b,c or start:stop:step; every speed x heading x drift\n"
+         "                          combination is one case of the deck, all in one CSV\n"
          "  --method M              asm (default), strip or drift_correction\n"
          "  --omega LIST            wave frequencies [rad/s]: a,b,c or start:stop:step (default 0.2:1.6:0.02)\n"
+         "  --wavelength-lpp LIST   wave lengths lambda/Lpp instead of --omega (deep water)\n"
          "  --strips N              number of strips (default " + std::to_string(defaults.strip_count) + ")\n"
          "  --panels N              panels per section (default " + std::to_string(defaults.section.panels.panels) + ")\n"
          "  --frequency-step W      section lattice spacing [rad/s] (default 0.15 sqrt(g/B));\n"
          "                          0 solves every frequency exactly\n"
          "  --no-rotation           ASM: solve in track axes instead of rotating to ship axes\n"
          "  --diffraction D         exact (default) or equivalent_depth (Yasukawa's NSM shortcut)\n"
-         "  --threads N             worker threads (default " + std::to_string(defaults.threads) + ")\n";
+         "  --threads N             worker threads (default " + std::to_string(defaults.threads) + ")\n"
+         "  --cache-dir DIR         section lattice cache directory (default $XDG_CACHE_HOME/drift_seakeeping,\n"
+         "                          else ~/.cache/drift_seakeeping; docs/CACHE_FORMAT.md)\n"
+         "  --no-cache              neither read nor write section cache files\n";
 }
 
 const std::set<std::string> kKnown = {"hull", "speed", "heading-deg", "drift-deg", "method", "omega", "strips",
-                                      "panels", "frequency-step", "no-rotation", "diffraction", "threads", "help"};
+                                      "panels", "frequency-step", "no-rotation", "diffraction", "threads", "help",
+                                      "wavelength-lpp", "cache-dir", "no-cache"};
 
+// One call: a deck of conditions (every speed x heading x drift angle) at the same frequencies.
 struct Request {
   StripMethod method;
-  ShipCondition condition;
+  std::vector<ShipCondition> conditions;
   std::vector<double> omegas;
 };
 
@@ -62,6 +70,8 @@ std::unique_ptr<SeakeepingModel> modelFrom(const Arguments& args) {
   if (options.strip_count < 4) throw UsageError("--strips must be at least 4");
   if (options.section.panels.panels < 8) throw UsageError("--panels must be at least 8");
   if (options.threads < 1) throw UsageError("--threads must be at least 1");
+  if (args.has("cache-dir") && args.has("no-cache")) throw UsageError("--cache-dir and --no-cache exclude each other");
+  if (!args.has("no-cache")) options.cache.directory = args.text("cache-dir", defaultSectionCacheDirectory());
   return std::make_unique<SeakeepingModel>(loadHullArgument(args), options);
 }
 
@@ -72,25 +82,45 @@ Request requestFrom(const Arguments& args) {
   } catch (const std::invalid_argument& e) {
     throw UsageError(std::string("--") + e.what());
   }
-  r.condition.speed = args.number("speed", 0.0);
-  r.condition.wave_heading = toRadians(args.number("heading-deg", 180.0));
-  const double drift_deg = args.number("drift-deg", 0.0);
-  if (std::abs(drift_deg) >= 90.0) throw UsageError("--drift-deg must lie between -90 and 90");
-  r.condition.drift_angle = toRadians(drift_deg);
+  auto list = [&](const std::string& name, double fallback) {
+    return args.has(name) ? args.numberList(name) : std::vector<double>{fallback};
+  };
+  const std::vector<double> speeds = list("speed", 0.0), headings_deg = list("heading-deg", 180.0),
+                            drifts_deg = list("drift-deg", 0.0);
+  for (double speed : speeds)
+    if (!(speed >= 0.0)) throw UsageError("--speed must be >= 0 m/s, got " + std::to_string(speed));
+  for (double drift_deg : drifts_deg)
+    if (std::abs(drift_deg) >= 90.0) throw UsageError("--drift-deg must lie between -90 and 90");
+  for (double speed : speeds)
+    for (double heading_deg : headings_deg)
+      for (double drift_deg : drifts_deg) {
+        ShipCondition c;
+        c.speed = speed;
+        c.wave_heading = toRadians(heading_deg);
+        c.drift_angle = toRadians(drift_deg);
+        r.conditions.push_back(c);
+      }
+  if (args.has("omega") && args.has("wavelength-lpp")) throw UsageError("--omega and --wavelength-lpp exclude each other");
   r.omegas = args.has("omega") ? args.numberList("omega") : parseNumberList("0.2:1.6:0.02", "--omega");
   for (double omega : r.omegas)
     if (!(omega > 0.0)) throw UsageError("--omega: frequencies must be > 0 rad/s, got " + std::to_string(omega));
-  try {
-    SeakeepingModel::validateRequest(r.condition, r.omegas);
-  } catch (const std::invalid_argument& e) {
-    throw UsageError(e.what());
-  }
+  if (args.has("wavelength-lpp")) r.omegas = args.numberList("wavelength-lpp");  // converted in prepare()
+  for (double ratio : r.omegas)
+    if (!(ratio > 0.0)) throw UsageError("--wavelength-lpp: wave lengths must be > 0, got " + std::to_string(ratio));
   return r;
 }
 
-void warnNearZero(const std::vector<double>& flagged_omegas) {
+double toDegrees(double radians) { return radians * 180.0 / kPi; }
+
+// The deck columns of a row: speed [m/s], heading and drift angle [deg].
+void printCondition(const ShipCondition& c) {
+  std::printf("%.6g,%.6g,%.6g", c.speed, toDegrees(c.wave_heading), toDegrees(c.drift_angle));
+}
+
+void warnNearZero(const ShipCondition& c, const std::vector<double>& flagged_omegas) {
   if (flagged_omegas.empty()) return;
-  std::cerr << "warning: |omega_e| is below the reliable limit (speed terms ~ U/omega_e) at omega =";
+  std::cerr << "warning: speed " << c.speed << " m/s, heading " << toDegrees(c.wave_heading) << " deg, drift "
+            << toDegrees(c.drift_angle) << " deg: |omega_e| is below the reliable limit (speed terms ~ U/omega_e) at omega =";
   for (double w : flagged_omegas) std::cerr << " " << w;
   std::cerr << " rad/s\n";
 }
@@ -102,14 +132,25 @@ struct Prepared {
 };
 
 std::optional<Prepared> prepare(int argc, char** argv, const std::string& command, const char* output_help) {
-  const Arguments args(argc, argv, 2, kKnown, {"no-rotation", "help"});
+  const Arguments args(argc, argv, 2, kKnown, {"no-rotation", "no-cache", "help"});
   if (args.has("help")) {
     std::cout << "usage: drift_seakeeping_cli " << command << " --hull FILE.yaml [options]\n"
               << optionsHelp() << output_help;
     return std::nullopt;
   }
   Request request = requestFrom(args);
-  return Prepared{std::move(request), modelFrom(args)};
+  std::unique_ptr<SeakeepingModel> model = modelFrom(args);
+  if (args.has("wavelength-lpp")) {  // deep water: omega = sqrt(2 pi g / lambda)
+    const double length = model->description().hull.length_between_perpendiculars;
+    for (double& omega : request.omegas)
+      omega = std::sqrt(2.0 * kPi * model->description().water.gravity / (omega * length));
+  }
+  try {
+    for (const ShipCondition& c : request.conditions) SeakeepingModel::validateRequest(c, request.omegas);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(e.what());
+  }
+  return Prepared{std::move(request), std::move(model)};
 }
 
 int runMotions(int argc, char** argv) {
@@ -120,22 +161,25 @@ int runMotions(int argc, char** argv) {
   if (!prepared) return 0;
   const Request& request = prepared->request;
   const auto& model = prepared->model;
-  const MotionSet motions = model->motions(request.method, request.condition, request.omegas);
   const double length = model->description().hull.length_between_perpendiculars;
   const double g = model->description().water.gravity;
   std::printf(
-      "omega,omega_e,wavelength_over_lpp,sway_amp,sway_phase_deg,heave_amp,heave_phase_deg,roll_amp,roll_phase_deg,"
-      "pitch_amp,pitch_phase_deg,yaw_amp,yaw_phase_deg\n");
-  std::vector<double> flagged;
-  for (const FrequencyMotions& m : motions.frequencies) {
-    const double wavelength = 2.0 * kPi * g / (m.omega * m.omega);
-    std::printf("%.6g,%.6g,%.6g", m.omega, m.encounter_frequency, wavelength / length);
-    for (int mode = 0; mode < 5; ++mode)
-      std::printf(",%.8g,%.4f", std::abs(m.amplitude(mode)), std::arg(m.amplitude(mode)) * 180.0 / kPi);
-    std::printf("\n");
-    if (m.near_zero_encounter) flagged.push_back(m.omega);
+      "speed,heading_deg,drift_deg,omega,omega_e,wavelength_over_lpp,sway_amp,sway_phase_deg,heave_amp,heave_phase_deg,"
+      "roll_amp,roll_phase_deg,pitch_amp,pitch_phase_deg,yaw_amp,yaw_phase_deg\n");
+  for (const ShipCondition& condition : request.conditions) {
+    const MotionSet motions = model->motions(request.method, condition, request.omegas);
+    std::vector<double> flagged;
+    for (const FrequencyMotions& m : motions.frequencies) {
+      const double wavelength = 2.0 * kPi * g / (m.omega * m.omega);
+      printCondition(condition);
+      std::printf(",%.6g,%.6g,%.6g", m.omega, m.encounter_frequency, wavelength / length);
+      for (int mode = 0; mode < 5; ++mode)
+        std::printf(",%.8g,%.4f", std::abs(m.amplitude(mode)), std::arg(m.amplitude(mode)) * 180.0 / kPi);
+      std::printf("\n");
+      if (m.near_zero_encounter) flagged.push_back(m.omega);
+    }
+    warnNearZero(condition, flagged);
   }
-  warnNearZero(flagged);
   return 0;
 }
 
@@ -147,24 +191,27 @@ int runCoefficients(int argc, char** argv) {
   if (!prepared) return 0;
   const Request& request = prepared->request;
   const auto& model = prepared->model;
-  const CoefficientSet set = model->coefficients(request.method, request.condition, request.omegas);
-  std::string header = "omega,omega_e";
+  std::string header = "speed,heading_deg,drift_deg,omega,omega_e";
   for (const char* name : {"A", "B"})
     for (int j = 2; j <= 6; ++j)
       for (int k = 2; k <= 6; ++k) header += "," + std::string(name) + std::to_string(j) + std::to_string(k);
   for (int j = 2; j <= 6; ++j) header += ",F" + std::to_string(j) + "_re,F" + std::to_string(j) + "_im";
   std::printf("%s\n", header.c_str());
-  std::vector<double> flagged;
-  for (const HydrodynamicsAtFrequency& f : set.frequencies) {
-    std::printf("%.6g,%.6g", f.omega, f.encounter_frequency);
-    for (const Matrix6d* m : {&f.added_mass, &f.damping})
-      for (int j = 1; j < 6; ++j)
-        for (int k = 1; k < 6; ++k) std::printf(",%.8g", (*m)(j, k));
-    for (int j = 1; j < 6; ++j) std::printf(",%.8g,%.8g", f.exciting_force(j).real(), f.exciting_force(j).imag());
-    std::printf("\n");
-    if (f.near_zero_encounter) flagged.push_back(f.omega);
+  for (const ShipCondition& condition : request.conditions) {
+    const CoefficientSet set = model->coefficients(request.method, condition, request.omegas);
+    std::vector<double> flagged;
+    for (const HydrodynamicsAtFrequency& f : set.frequencies) {
+      printCondition(condition);
+      std::printf(",%.6g,%.6g", f.omega, f.encounter_frequency);
+      for (const Matrix6d* m : {&f.added_mass, &f.damping})
+        for (int j = 1; j < 6; ++j)
+          for (int k = 1; k < 6; ++k) std::printf(",%.8g", (*m)(j, k));
+      for (int j = 1; j < 6; ++j) std::printf(",%.8g,%.8g", f.exciting_force(j).real(), f.exciting_force(j).imag());
+      std::printf("\n");
+      if (f.near_zero_encounter) flagged.push_back(f.omega);
+    }
+    warnNearZero(condition, flagged);
   }
-  warnNearZero(flagged);
   return 0;
 }
 

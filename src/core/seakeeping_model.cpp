@@ -4,7 +4,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <list>
+#include <map>
 #include <stdexcept>
 
 #include "drift_seakeeping/drift_correction.hpp"
@@ -98,9 +100,76 @@ struct SeakeepingModel::Impl {
 
   explicit Impl(SeakeepingModel& m) : model(m) {}
 
-  std::unique_ptr<SectionDatabase> makeDatabase(const StripSet& strips, SectionNodeSolver solver) const {
-    return std::make_unique<SectionDatabase>(strips, model.options_.section, model.description_.water, frequency_step,
-                                             model.options_.threads, std::move(solver));
+  // persistent lattice files of the databases that have one (section_cache.hpp)
+  struct CacheState {
+    SectionCacheFile file;
+    size_t stored_nodes = 0;
+  };
+  std::map<const SectionDatabase*, CacheState> cache_files;
+
+  std::unique_ptr<SectionDatabase> makeDatabase(const StripSet& strips, SectionNodeSolver solver,
+                                                const std::string& solver_tag = radiationNodeSolverTag(),
+                                                bool cacheable = true) {
+    auto db = std::make_unique<SectionDatabase>(strips, model.options_.section, model.description_.water,
+                                                frequency_step, model.options_.threads, std::move(solver));
+    const SectionCacheOptions& cache = model.options_.cache;
+    if (!cache.directory.empty() && frequency_step > 0.0 && cacheable) attachCache(*db, solver_tag);
+    return db;
+  }
+
+  // Loads the database's file if it has one that the current code reproduces (one node of one
+  // strip solved again and compared), and remembers the file for storeNewNodes().
+  void attachCache(SectionDatabase& db, const std::string& solver_tag) {
+    SectionCacheFile file(model.options_.cache,
+                          sectionCacheKey(db.strips(), model.options_.section, model.description_.water, frequency_step,
+                                          solver_tag));
+    std::map<int, std::vector<SectionFrequencyData>> nodes = file.load(db.strips().strips.size());
+    if (!nodes.empty() && !reproduces(db, nodes)) {
+      file.warn("section cache " + file.path() + " rejected (stale: a re-solved node differs); the sections are solved again");
+      nodes.clear();
+    }
+    db.addSolvedNodes(std::move(nodes));
+    cache_files.emplace(&db, CacheState{std::move(file), db.solvedNodeCount()});
+  }
+
+  // Spot check of a loaded lattice: the middle node of the middle wetted strip, solved again,
+  // must agree to 1e-9 of its largest entry (the same code gives the same bits; a compiler or
+  // library change may move the last digits, a physics change moves far more).
+  static bool reproduces(const SectionDatabase& db, const std::map<int, std::vector<SectionFrequencyData>>& nodes) {
+    auto middle = nodes.begin();
+    std::advance(middle, nodes.size() / 2);
+    const size_t count = db.strips().strips.size();
+    for (size_t k = 0; k < count; ++k) {
+      const size_t i = (count / 2 + k) % count;
+      if (!db.solver(i)) continue;
+      const SectionFrequencyData fresh = db.solveNode(i, middle->first);
+      const SectionFrequencyData& stored = middle->second[i];
+      bool same = true;
+      auto compare = [&same](const auto& a, const auto& b) {
+        if (a.rows() != b.rows() || a.cols() != b.cols()) {
+          same = false;
+          return;
+        }
+        if (a.size() == 0) return;
+        same = same && (a - b).cwiseAbs().maxCoeff() <= 1e-9 * std::max(a.cwiseAbs().maxCoeff(), 1e-300);
+      };
+      compare(fresh.coefficients, stored.coefficients);
+      compare(fresh.potentials, stored.potentials);
+      compare(fresh.first_order_coefficients, stored.first_order_coefficients);
+      compare(fresh.first_order_potentials, stored.first_order_potentials);
+      compare(fresh.diffraction_functionals, stored.diffraction_functionals);
+      return same;
+    }
+    return true;  // no wetted strip: nothing to compare
+  }
+
+  // Rewrites the database's file when new nodes were solved since it was loaded or stored.
+  void storeNewNodes(const SectionDatabase& db) {
+    const auto it = cache_files.find(&db);
+    if (it == cache_files.end() || db.solvedNodeCount() == it->second.stored_nodes) return;
+    const std::map<int, std::vector<SectionFrequencyData>> nodes = db.solvedNodes();
+    it->second.file.store(nodes);
+    it->second.stored_nodes = nodes.size();  // also after a failed write: warn once, not per call
   }
 
   SectionDatabase& database(StripMethod method, double drift_angle) {
@@ -111,9 +180,10 @@ struct SeakeepingModel::Impl {
     if (method == StripMethod::kDriftCorrection) {
       if (!drift_correction) {
         const DriftCorrectionTerms terms = model.options_.drift_terms;
-        drift_correction = makeDatabase(model.strips(method, 0.0), [terms](const SectionSolver& s, double w, const Water& water) {
-          return solveFirstOrderNode(s, w, water, terms);
-        });
+        drift_correction = makeDatabase(
+            model.strips(method, 0.0),
+            [terms](const SectionSolver& s, double w, const Water& water) { return solveFirstOrderNode(s, w, water, terms); },
+            firstOrderNodeSolverTag(terms));
       }
       return *drift_correction;
     }
@@ -122,8 +192,12 @@ struct SeakeepingModel::Impl {
         asm_sets.splice(asm_sets.begin(), asm_sets, it);  // most recently used first
         return *asm_sets.front().second;
       }
-    asm_sets.emplace_front(drift_angle, makeDatabase(model.strips(method, drift_angle), solveRadiationNode));
-    while (static_cast<int>(asm_sets.size()) > std::max(1, model.options_.cached_drift_angles)) asm_sets.pop_back();
+    asm_sets.emplace_front(drift_angle, makeDatabase(model.strips(method, drift_angle), solveRadiationNode,
+                                                     radiationNodeSolverTag(), model.options_.cache.asm_sets));
+    while (static_cast<int>(asm_sets.size()) > std::max(1, model.options_.cached_drift_angles)) {
+      cache_files.erase(asm_sets.back().second.get());
+      asm_sets.pop_back();
+    }
     return *asm_sets.front().second;
   }
 
@@ -133,6 +207,7 @@ struct SeakeepingModel::Impl {
     std::vector<double> section_frequencies;
     for (double omega : omegas) section_frequencies.push_back(sectionFrequency(model.encounterFrequency(method, condition, omega)));
     db.prepare(section_frequencies);
+    storeNewNodes(db);
     return db;
   }
 
@@ -353,6 +428,7 @@ MotionSet SeakeepingModel::motions(StripMethod method, const ShipCondition& cond
                 throwIfCancelled(cancel);
                 out.frequencies[i] = motionsAt(method, condition, omegas[i], db, linear_roll);
               });
+  impl_->storeNewNodes(db);  // nodes the roll-damping model asked for
   return out;
 }
 

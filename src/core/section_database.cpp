@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <set>
+#include <string>
 #include <type_traits>
 #include <stdexcept>
 
@@ -99,6 +100,29 @@ const std::vector<SectionFrequencyData>& SectionDatabase::node(int index) {
   prepare({(index + 1.5) * step_});
   std::lock_guard<std::mutex> lock(mutex_);
   return nodes_.at(index);
+}
+
+std::map<int, std::vector<SectionFrequencyData>> SectionDatabase::solvedNodes() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return nodes_;
+}
+
+size_t SectionDatabase::solvedNodeCount() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return nodes_.size();
+}
+
+void SectionDatabase::addSolvedNodes(std::map<int, std::vector<SectionFrequencyData>> nodes) {
+  for (const auto& [index, data] : nodes)
+    if (data.size() != solvers_.size() || index < 0)
+      throw std::invalid_argument("section lattice node " + std::to_string(index) + " does not fit this strip set");
+  std::lock_guard<std::mutex> lock(mutex_);
+  for (auto& [index, data] : nodes) nodes_.emplace(index, std::move(data));
+}
+
+SectionFrequencyData SectionDatabase::solveNode(size_t strip, int index) const {
+  if (strip >= solvers_.size() || !solvers_[strip]) return {};
+  return node_solver_(*solvers_[strip], index * step_, water_);
 }
 
 std::vector<SectionFrequencyData> SectionDatabase::at(double omega) {
