@@ -82,14 +82,27 @@ FreeSurfaceQuadrature freeSurfaceQuadrature(const SectionPanels& panels, double 
   return q;
 }
 
-// Derivative along the unit vector e (with respect to Q) of the Green function for a field point
-// P on the free surface, from the terms of f at Q: there ln r - ln r1 vanishes with its gradient,
-// so only the wave part -2 Re f(Z) + 2 pi i exp(-Z) remains, with dZ/de = K (-i s e_y - e_z),
-// s = sgn(y_P - y_Q), and f' = -f - 1/Z.
-cd surfaceGreenDerivative(const Vector2d& e, double K, double s, const WaveFunctionTerms& t, cd z) {
-  const cd dz = K * cd(-e.y(), -s * e.x());
-  const cd df = -t.f - 1.0 / z;
-  return -2.0 * (df * dz).real() - cd(0.0, 2.0 * kPi) * t.exp_minus_z * dz;
+// exp(-Z) for Z = K (-y + i |eta - x|) between a point (x, y) and a free-surface point (eta, 0),
+// as a product of per-point factors: exp(K y) exp(-+ i K x) and exp(+- i K eta), the sign that
+// of eta - x (no exponential or sine per pair; THEORY.md 2.2 writes exp(-Z) the same way).
+struct SeparableExponential {
+  double decay;        // exp(K y)
+  cd exp_i_k_x;        // exp(i K x)
+  double x;
+  // exp(K y - i K |eta - x|) from exp(i K eta)
+  cd at(double eta, cd exp_i_k_eta) const {
+    return eta > x ? decay * exp_i_k_x * std::conj(exp_i_k_eta) : decay * std::conj(exp_i_k_x) * exp_i_k_eta;
+  }
+};
+
+SeparableExponential separableExponential(const Vector2d& point, double K) {
+  return {std::exp(K * point.y()), std::polar(1.0, K * point.x()), point.x()};
+}
+
+// f(Z) and exp(-Z) without f + ln Z: ln Z is only needed by the power series, used for |Z| <= 4
+// (exponential_integral.hpp); computed for |Z|^2 <= 17 to stay clear of that bound.
+WaveFunctionTerms waveTermsWithoutLog(cd z, cd exp_minus_z) {
+  return waveFunctionTermsGiven(z, std::norm(z) <= 17.0 ? std::log(z) : cd(0.0), exp_minus_z);
 }
 
 // phi0 and d(phi0)/dy at a free-surface point P for potentials `phi` with normal velocities `q`
@@ -97,36 +110,55 @@ cd surfaceGreenDerivative(const Vector2d& e, double K, double s, const WaveFunct
 // 2 pi phi(P) = sum_p [ q_p int G ds - phi_p int dG/dn ds ], differentiated with respect to y_P
 // through the panel end values: d/dy_P int G ds = -t_y [G]_A^B - n_y int dG/dn ds and
 // d/dy_P int dG/dn ds = -t_y [dG/dn]_A^B + n_y [dG/ds]_A^B (G harmonic in Q). f is evaluated once
-// per vertex; the Rankine parts vanish for P on z = 0.
+// per vertex, with exp(-Z) from the vertices' separable factors; the Rankine parts vanish for P
+// on z = 0.
 void freeSurfacePotential(const SectionSolver& solver, double K, const Eigen::MatrixXcd& phi, const Eigen::MatrixXcd& q,
-                          double eta, Eigen::VectorXcd& potential, Eigen::VectorXcd& slope) {
+                          const std::vector<SeparableExponential>& vertex_exponentials, double eta,
+                          Eigen::VectorXcd& potential, Eigen::VectorXcd& slope) {
   const SectionPanels& p = solver.panels();
   const Vector2d point(eta, 0.0);
-  std::vector<WaveFunctionTerms> terms(p.vertices.size());
-  std::vector<cd> z(p.vertices.size());
-  for (size_t v = 0; v < p.vertices.size(); ++v) {
-    z[v] = cd(-K * p.vertices[v].y(), K * std::abs(eta - p.vertices[v].x()));
-    terms[v] = waveFunctionTerms(z[v]);
+  const size_t vertices = p.vertices.size();
+  const cd exp_i_k_eta = std::polar(1.0, K * eta);
+  std::vector<WaveFunctionTerms> terms(vertices);
+  std::vector<cd> value(vertices), df(vertices);
+  std::vector<double> side(vertices);
+  for (size_t v = 0; v < vertices; ++v) {
+    const cd z(-K * p.vertices[v].y(), K * std::abs(eta - p.vertices[v].x()));
+    terms[v] = waveFunctionTermsGiven(z, std::log(z), vertex_exponentials[v].at(eta, exp_i_k_eta));
+    value[v] = -2.0 * terms[v].f.real() + cd(0.0, 2.0 * kPi) * terms[v].exp_minus_z;
+    df[v] = -terms[v].f - 1.0 / z;  // f' = -f - 1/Z
+    side[v] = eta - p.vertices[v].x() < 0.0 ? -1.0 : 1.0;
   }
-  auto value = [&](int v) { return -2.0 * terms[v].f.real() + cd(0.0, 2.0 * kPi) * terms[v].exp_minus_z; };
+  // Derivative along the unit vector e (with respect to Q) of the Green function for the field
+  // point P on the free surface: there ln r - ln r1 vanishes with its gradient, so only the wave
+  // part -2 Re f(Z) + 2 pi i exp(-Z) remains, with dZ/de = K (-i s e_y - e_z), s = sgn(y_P - y_Q).
   auto along = [&](int v, const Vector2d& e) {
-    const double s = eta - p.vertices[v].x() < 0.0 ? -1.0 : 1.0;
-    return surfaceGreenDerivative(e, K, s, terms[v], z[v]);
+    const cd dz = K * cd(-e.y(), -side[v] * e.x());
+    return -2.0 * (df[v] * dz).real() - cd(0.0, 2.0 * kPi) * terms[v].exp_minus_z * dz;
   };
-  potential = Eigen::VectorXcd::Zero(phi.cols());
-  slope = Eigen::VectorXcd::Zero(phi.cols());
+  const int problems = static_cast<int>(phi.cols());
+  potential = Eigen::VectorXcd::Zero(problems);
+  slope = Eigen::VectorXcd::Zero(problems);
   for (int j = 0; j < p.panelCount(); ++j) {
     const int a = p.start[j], b = p.end[j];
     const Vector2d& t = p.tangents[j];
     const Vector2d& n = p.normals[j];
     const PanelIntegral integral = wavePanelIntegral(point, p.vertices[a], p.vertices[b], terms[a], terms[b], K);
-    const cd d_value = -t.x() * (value(b) - value(a)) - n.x() * integral.normal_derivative;
+    const cd d_value = -t.x() * (value[b] - value[a]) - n.x() * integral.normal_derivative;
     const cd d_normal = -t.x() * (along(b, n) - along(a, n)) + n.x() * (along(b, t) - along(a, t));
-    potential += q.row(j).transpose() * integral.value - phi.row(j).transpose() * integral.normal_derivative;
-    slope += q.row(j).transpose() * d_value - phi.row(j).transpose() * d_normal;
+    for (int c = 0; c < problems; ++c) {
+      potential(c) += q(j, c) * integral.value - phi(j, c) * integral.normal_derivative;
+      slope(c) += q(j, c) * d_value - phi(j, c) * d_normal;
+    }
   }
   potential /= 2.0 * kPi;
   slope /= 2.0 * kPi;
+}
+
+std::vector<SeparableExponential> vertexExponentials(const SectionPanels& p, double K) {
+  std::vector<SeparableExponential> out;
+  for (const Vector2d& v : p.vertices) out.push_back(separableExponential(v, K));
+  return out;
 }
 
 // Panel neighbours along each piece (-1 at the waterline ends of open pieces).
@@ -224,8 +256,8 @@ Eigen::MatrixXd functionalWeights(const SectionSolver& solver) {
 
 FreeSurfaceValues freeSurfaceValues(const SectionSolver& solver, const SectionHydrodynamics& zeroth, double eta) {
   Eigen::VectorXcd potential, slope;
-  freeSurfacePotential(solver, zeroth.wavenumber, zeroth.potentials, solver.generalisedNormals().cast<cd>(), eta,
-                       potential, slope);
+  freeSurfacePotential(solver, zeroth.wavenumber, zeroth.potentials, solver.generalisedNormals().cast<cd>(),
+                       vertexExponentials(solver.panels(), zeroth.wavenumber), eta, potential, slope);
   FreeSurfaceValues out;
   out.potential = potential;
   out.slope = slope;
@@ -241,7 +273,11 @@ Eigen::MatrixXcd crossFlowPotentials(const SectionSolver& solver, const SectionS
   const int points = static_cast<int>(q.eta.size());
   const int problems = static_cast<int>(potentials.cols());
   std::vector<Eigen::VectorXcd> phi(points), dphi(points);
-  for (int k = 0; k < points; ++k) freeSurfacePotential(solver, K, potentials, normal_velocities, q.eta[k], phi[k], dphi[k]);
+  const std::vector<SeparableExponential> vertex_exponentials = vertexExponentials(p, K);
+  for (int k = 0; k < points; ++k)
+    freeSurfacePotential(solver, K, potentials, normal_velocities, vertex_exponentials, q.eta[k], phi[k], dphi[k]);
+  std::vector<cd> exp_i_k_eta(points);
+  for (int k = 0; k < points; ++k) exp_i_k_eta[k] = std::polar(1.0, K * q.eta[k]);
   Eigen::VectorXcd kochin_plus, kochin_minus;
   kochinOf(p, K, potentials, normal_velocities, kochin_plus, kochin_minus);
   // right-hand side -2i int_FS G(P; eta, 0) dphi0/deta deta at every field point, with the
@@ -250,10 +286,13 @@ Eigen::MatrixXcd crossFlowPotentials(const SectionSolver& solver, const SectionS
   Eigen::MatrixXcd rhs = Eigen::MatrixXcd::Zero(rows, problems);
   for (int r = 0; r < rows; ++r) {
     const Vector2d point = solver.fieldPoint(r);
+    const SeparableExponential exponential = separableExponential(point, K);
     Eigen::VectorXcd sum = Eigen::VectorXcd::Zero(problems);
     for (int k = 0; k < points; ++k) {  // G(P; eta, 0): the Rankine parts cancel for a source on z = 0
-      const WaveFunctionTerms t = waveTermsBetween(point, Vector2d(q.eta[k], 0.0), K);
-      sum += q.weight[k] * (-2.0 * t.f.real() + cd(0.0, 2.0 * kPi) * t.exp_minus_z) * dphi[k];
+      const cd z(-K * point.y(), K * std::abs(point.x() - q.eta[k]));
+      const WaveFunctionTerms t = waveTermsWithoutLog(z, exponential.at(q.eta[k], exp_i_k_eta[k]));
+      const cd g = q.weight[k] * (-2.0 * t.f.real() + cd(0.0, 2.0 * kPi) * t.exp_minus_z);
+      for (int c = 0; c < problems; ++c) sum(c) += g * dphi[k](c);
     }
     const cd tail_plus = kPi * std::exp(cd(K * point.y(), K * point.x() - 2.0 * K * q.outer_plus));
     const cd tail_minus = -kPi * std::exp(cd(K * point.y(), -K * point.x() + 2.0 * K * q.outer_minus));
