@@ -33,6 +33,8 @@ SeakeepingOptions modelOptions(const ModelSettings& settings) {
   SeakeepingOptions options;
   options.strip_count = settings.strip_count;
   options.threads = settings.threads;
+  options.cache.directory = settings.section_cache_directory;
+  options.cache.asm_sets = false;  // one file per drift angle: not for a continuously changing estimate
   return options;
 }
 

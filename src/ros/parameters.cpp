@@ -22,7 +22,7 @@ const std::vector<std::string> kParameters = {
     "hull", "mass", "water", "method", "wave_frequencies", "speed", "initial_heading", "sea_state",
     "spectral_frequencies", "spectral_directions", "heading_source", "world_frame", "base_frame", "frame_id",
     "tf_rate", "drift_angle_threshold", "heading_threshold", "speed_threshold", "early_publication_time",
-    "strip_count", "threads",
+    "strip_count", "threads", "section_cache_dir",
     "diagnostic_period"};  // also read by diagnostic_updater
 
 // Path of the private namespace in the tree: messages name the parameter, parseNodeOptions adds "~".
@@ -172,6 +172,7 @@ NodeOptions parseUnprefixed(const ConfigNode& params) {
   o.hull = parseHull(params);
   o.model.strip_count = integerOr(params, "strip_count", o.model.strip_count, 4, 400);
   o.model.threads = integerOr(params, "threads", o.model.threads, 1, 64);
+  o.model.section_cache_directory = stringOr(params, "section_cache_dir", o.model.section_cache_directory);
   o.method = stringOr(params, "method", o.method);
   try {
     validateMethod(o.method);

@@ -53,6 +53,9 @@ struct SeaStateSpec {
 struct ModelSettings {
   int strip_count = kDefaultStripCount;  ///< strips along the track
   int threads = 2;                       ///< worker threads for section solves
+  /// Directory of the section lattice cache files (docs/CACHE_FORMAT.md); empty: no cache. The
+  /// node caches the strip and drift-correction lattices, not the per-drift-angle ASM ones.
+  std::string section_cache_directory;
 };
 
 /// RAOs at G per wave frequency (SeakeepingModel::motions).
