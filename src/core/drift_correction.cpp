@@ -112,29 +112,63 @@ WaveFunctionTerms waveTermsWithoutLog(cd z, cd exp_minus_z) {
 // d/dy_P int dG/dn ds = -t_y [dG/dn]_A^B + n_y [dG/ds]_A^B (G harmonic in Q). f is evaluated once
 // per vertex, with exp(-Z) from the vertices' separable factors; the Rankine parts vanish for P
 // on z = 0.
-void freeSurfacePotential(const SectionSolver& solver, double K, const Eigen::MatrixXcd& phi, const Eigen::MatrixXcd& q,
-                          const std::vector<SeparableExponential>& vertex_exponentials, double eta,
-                          Eigen::VectorXcd& potential, Eigen::VectorXcd& slope) {
-  const SectionPanels& p = solver.panels();
-  const Vector2d point(eta, 0.0);
+// The wave terms of G between a free-surface point (eta, 0) and every panel vertex.
+struct VertexWaveTerms {
+  std::vector<WaveFunctionTerms> terms;
+  std::vector<cd> value;      // -2 Re f + 2 pi i exp(-Z)
+  std::vector<cd> df;         // f' = -f - 1/Z
+  std::vector<double> side;   // sgn(eta - x_v)
+};
+
+VertexWaveTerms vertexWaveTerms(const SectionPanels& p, double K,
+                                const std::vector<SeparableExponential>& vertex_exponentials, double eta) {
   const size_t vertices = p.vertices.size();
   const cd exp_i_k_eta = std::polar(1.0, K * eta);
-  std::vector<WaveFunctionTerms> terms(vertices);
-  std::vector<cd> value(vertices), df(vertices);
-  std::vector<double> side(vertices);
+  VertexWaveTerms out;
+  out.terms.resize(vertices);
+  out.value.resize(vertices);
+  out.df.resize(vertices);
+  out.side.resize(vertices);
   for (size_t v = 0; v < vertices; ++v) {
     const cd z(-K * p.vertices[v].y(), K * std::abs(eta - p.vertices[v].x()));
-    terms[v] = waveFunctionTermsGiven(z, std::log(z), vertex_exponentials[v].at(eta, exp_i_k_eta));
-    value[v] = -2.0 * terms[v].f.real() + cd(0.0, 2.0 * kPi) * terms[v].exp_minus_z;
-    df[v] = -terms[v].f - 1.0 / z;  // f' = -f - 1/Z
-    side[v] = eta - p.vertices[v].x() < 0.0 ? -1.0 : 1.0;
+    out.terms[v] = waveFunctionTermsGiven(z, std::log(z), vertex_exponentials[v].at(eta, exp_i_k_eta));
+    out.value[v] = -2.0 * out.terms[v].f.real() + cd(0.0, 2.0 * kPi) * out.terms[v].exp_minus_z;
+    out.df[v] = -out.terms[v].f - 1.0 / z;
+    out.side[v] = eta - p.vertices[v].x() < 0.0 ? -1.0 : 1.0;
   }
+  return out;
+}
+
+// The terms at -eta of a section that is its own mirror image (vertex v at (-x, y) is
+// vertex_mirror[v]): Z is the same as at (eta, mirror vertex), the side flips.
+VertexWaveTerms mirroredWaveTerms(const VertexWaveTerms& at_eta, const std::vector<int>& vertex_mirror) {
+  VertexWaveTerms out = at_eta;
+  for (size_t v = 0; v < vertex_mirror.size(); ++v) {
+    const int m = vertex_mirror[v];
+    out.terms[v] = at_eta.terms[m];
+    out.value[v] = at_eta.value[m];
+    out.df[v] = at_eta.df[m];
+    out.side[v] = -at_eta.side[m];
+  }
+  return out;
+}
+
+// phi0 and d(phi0)/dy at a free-surface point P = (eta, 0) for potentials `phi` with normal
+// velocities `q` on the panels (one column per problem), from Green's representation
+// 2 pi phi(P) = sum_p [ q_p int G ds - phi_p int dG/dn ds ], differentiated with respect to y_P
+// through the panel end values: d/dy_P int G ds = -t_y [G]_A^B - n_y int dG/dn ds and
+// d/dy_P int dG/dn ds = -t_y [dG/dn]_A^B + n_y [dG/ds]_A^B (G harmonic in Q). f is evaluated once
+// per vertex (`w`); the Rankine parts vanish for P on z = 0.
+void freeSurfacePotential(const SectionSolver& solver, double K, const Eigen::MatrixXcd& phi, const Eigen::MatrixXcd& q,
+                          const VertexWaveTerms& w, double eta, Eigen::VectorXcd& potential, Eigen::VectorXcd& slope) {
+  const SectionPanels& p = solver.panels();
+  const Vector2d point(eta, 0.0);
   // Derivative along the unit vector e (with respect to Q) of the Green function for the field
   // point P on the free surface: there ln r - ln r1 vanishes with its gradient, so only the wave
   // part -2 Re f(Z) + 2 pi i exp(-Z) remains, with dZ/de = K (-i s e_y - e_z), s = sgn(y_P - y_Q).
   auto along = [&](int v, const Vector2d& e) {
-    const cd dz = K * cd(-e.y(), -side[v] * e.x());
-    return -2.0 * (df[v] * dz).real() - cd(0.0, 2.0 * kPi) * terms[v].exp_minus_z * dz;
+    const cd dz = K * cd(-e.y(), -w.side[v] * e.x());
+    return -2.0 * (w.df[v] * dz).real() - cd(0.0, 2.0 * kPi) * w.terms[v].exp_minus_z * dz;
   };
   const int problems = static_cast<int>(phi.cols());
   potential = Eigen::VectorXcd::Zero(problems);
@@ -143,8 +177,8 @@ void freeSurfacePotential(const SectionSolver& solver, double K, const Eigen::Ma
     const int a = p.start[j], b = p.end[j];
     const Vector2d& t = p.tangents[j];
     const Vector2d& n = p.normals[j];
-    const PanelIntegral integral = wavePanelIntegral(point, p.vertices[a], p.vertices[b], terms[a], terms[b], K);
-    const cd d_value = -t.x() * (value[b] - value[a]) - n.x() * integral.normal_derivative;
+    const PanelIntegral integral = wavePanelIntegral(point, p.vertices[a], p.vertices[b], w.terms[a], w.terms[b], K);
+    const cd d_value = -t.x() * (w.value[b] - w.value[a]) - n.x() * integral.normal_derivative;
     const cd d_normal = -t.x() * (along(b, n) - along(a, n)) + n.x() * (along(b, t) - along(a, t));
     for (int c = 0; c < problems; ++c) {
       potential(c) += q(j, c) * integral.value - phi(j, c) * integral.normal_derivative;
@@ -153,6 +187,58 @@ void freeSurfacePotential(const SectionSolver& solver, double K, const Eigen::Ma
   }
   potential /= 2.0 * kPi;
   slope /= 2.0 * kPi;
+}
+
+// Index of the mirror image (-x, y) of every point in the same list, or an empty vector when a
+// point has none within `tolerance` [m] (an unsymmetrical section: no mirror shortcut).
+std::vector<int> mirrorIndices(const std::vector<Vector2d>& points, double tolerance) {
+  // by (x, y) and by (-x, y): the i-th of one order is the mirror image of the i-th of the other
+  std::vector<int> by_x(points.size()), by_minus_x(points.size());
+  for (size_t i = 0; i < points.size(); ++i) by_x[i] = by_minus_x[i] = static_cast<int>(i);
+  std::sort(by_x.begin(), by_x.end(), [&](int a, int b) {
+    return points[a].x() != points[b].x() ? points[a].x() < points[b].x() : points[a].y() < points[b].y();
+  });
+  std::sort(by_minus_x.begin(), by_minus_x.end(), [&](int a, int b) {
+    return points[a].x() != points[b].x() ? points[a].x() > points[b].x() : points[a].y() < points[b].y();
+  });
+  std::vector<int> mirror(points.size());
+  for (size_t i = 0; i < points.size(); ++i) {
+    const Vector2d& a = points[by_x[i]];
+    const Vector2d& b = points[by_minus_x[i]];
+    if (std::abs(a.x() + b.x()) > tolerance || std::abs(a.y() - b.y()) > tolerance) return {};
+    mirror[by_x[i]] = by_minus_x[i];
+  }
+  for (size_t i = 0; i < points.size(); ++i)
+    if (mirror[mirror[i]] != static_cast<int>(i)) return {};
+  return mirror;
+}
+
+// Mirror maps of a section symmetric about x = 0 (vertices, field points, free-surface quadrature
+// points with equal weights); empty when it is not: every strip at zero drift of a ship hull is.
+// A mirror pair has the same Z in every wave term of G, so each f is evaluated once per pair.
+struct SectionMirror {
+  std::vector<int> vertex, row, point;
+  bool symmetric() const { return !point.empty(); }
+};
+
+SectionMirror sectionMirror(const SectionSolver& solver, const std::vector<double>& eta, const std::vector<double>& weight) {
+  const SectionPanels& p = solver.panels();
+  double scale = 1.0;
+  for (const Vector2d& v : p.vertices) scale = std::max(scale, std::abs(v.x()));
+  const double tolerance = 1e-10 * scale;  // [m]: Z moves by K * 1e-10 B, far below the quadrature error
+  SectionMirror m;
+  m.vertex = mirrorIndices(p.vertices, tolerance);
+  if (m.vertex.empty()) return {};
+  std::vector<Vector2d> field(solver.fieldPointCount());
+  for (int r = 0; r < solver.fieldPointCount(); ++r) field[r] = solver.fieldPoint(r);
+  m.row = mirrorIndices(field, tolerance);
+  if (m.row.empty()) return {};
+  std::vector<Vector2d> surface;
+  for (double e : eta) surface.emplace_back(e, 0.0);
+  m.point = mirrorIndices(surface, tolerance);
+  for (size_t k = 0; k < m.point.size(); ++k)
+    if (std::abs(weight[m.point[k]] - weight[k]) > 1e-10 * weight[k]) return {};
+  return m;
 }
 
 std::vector<SeparableExponential> vertexExponentials(const SectionPanels& p, double K) {
@@ -256,8 +342,10 @@ Eigen::MatrixXd functionalWeights(const SectionSolver& solver) {
 
 FreeSurfaceValues freeSurfaceValues(const SectionSolver& solver, const SectionHydrodynamics& zeroth, double eta) {
   Eigen::VectorXcd potential, slope;
-  freeSurfacePotential(solver, zeroth.wavenumber, zeroth.potentials, solver.generalisedNormals().cast<cd>(),
-                       vertexExponentials(solver.panels(), zeroth.wavenumber), eta, potential, slope);
+  const double K = zeroth.wavenumber;
+  freeSurfacePotential(solver, K, zeroth.potentials, solver.generalisedNormals().cast<cd>(),
+                       vertexWaveTerms(solver.panels(), K, vertexExponentials(solver.panels(), K), eta), eta, potential,
+                       slope);
   FreeSurfaceValues out;
   out.potential = potential;
   out.slope = slope;
@@ -272,10 +360,19 @@ Eigen::MatrixXcd crossFlowPotentials(const SectionSolver& solver, const SectionS
   const FreeSurfaceQuadrature q = freeSurfaceQuadrature(p, K, quadrature);
   const int points = static_cast<int>(q.eta.size());
   const int problems = static_cast<int>(potentials.cols());
+  // a symmetric section evaluates f once per mirror pair of points (SectionMirror)
+  const SectionMirror mirror = sectionMirror(solver, q.eta, q.weight);
   std::vector<Eigen::VectorXcd> phi(points), dphi(points);
   const std::vector<SeparableExponential> vertex_exponentials = vertexExponentials(p, K);
-  for (int k = 0; k < points; ++k)
-    freeSurfacePotential(solver, K, potentials, normal_velocities, vertex_exponentials, q.eta[k], phi[k], dphi[k]);
+  for (int k = 0; k < points; ++k) {
+    if (mirror.symmetric() && mirror.point[k] < k) continue;  // done with its partner
+    const VertexWaveTerms w = vertexWaveTerms(p, K, vertex_exponentials, q.eta[k]);
+    freeSurfacePotential(solver, K, potentials, normal_velocities, w, q.eta[k], phi[k], dphi[k]);
+    if (!mirror.symmetric() || mirror.point[k] == k) continue;
+    const int m = mirror.point[k];
+    freeSurfacePotential(solver, K, potentials, normal_velocities, mirroredWaveTerms(w, mirror.vertex), q.eta[m], phi[m],
+                         dphi[m]);
+  }
   std::vector<cd> exp_i_k_eta(points);
   for (int k = 0; k < points; ++k) exp_i_k_eta[k] = std::polar(1.0, K * q.eta[k]);
   Eigen::VectorXcd kochin_plus, kochin_minus;
@@ -283,15 +380,26 @@ Eigen::MatrixXcd crossFlowPotentials(const SectionSolver& solver, const SectionS
   // right-hand side -2i int_FS G(P; eta, 0) dphi0/deta deta at every field point, with the
   // closed-form far-field tails (Abel sums) beyond the outer ends
   const int rows = solver.fieldPointCount();
+  // G(P_r; eta_k, 0): the Rankine parts cancel for a source on z = 0; equal for mirror pairs
+  Eigen::MatrixXcd green(rows, points);
+  for (int r = 0; r < rows; ++r) {
+    if (mirror.symmetric() && mirror.row[r] < r) continue;
+    const Vector2d point = solver.fieldPoint(r);
+    const SeparableExponential exponential = separableExponential(point, K);
+    for (int k = 0; k < points; ++k) {
+      const cd z(-K * point.y(), K * std::abs(point.x() - q.eta[k]));
+      const WaveFunctionTerms t = waveTermsWithoutLog(z, exponential.at(q.eta[k], exp_i_k_eta[k]));
+      green(r, k) = -2.0 * t.f.real() + cd(0.0, 2.0 * kPi) * t.exp_minus_z;
+    }
+    if (mirror.symmetric() && mirror.row[r] != r)
+      for (int k = 0; k < points; ++k) green(mirror.row[r], mirror.point[k]) = green(r, k);
+  }
   Eigen::MatrixXcd rhs = Eigen::MatrixXcd::Zero(rows, problems);
   for (int r = 0; r < rows; ++r) {
     const Vector2d point = solver.fieldPoint(r);
-    const SeparableExponential exponential = separableExponential(point, K);
     Eigen::VectorXcd sum = Eigen::VectorXcd::Zero(problems);
-    for (int k = 0; k < points; ++k) {  // G(P; eta, 0): the Rankine parts cancel for a source on z = 0
-      const cd z(-K * point.y(), K * std::abs(point.x() - q.eta[k]));
-      const WaveFunctionTerms t = waveTermsWithoutLog(z, exponential.at(q.eta[k], exp_i_k_eta[k]));
-      const cd g = q.weight[k] * (-2.0 * t.f.real() + cd(0.0, 2.0 * kPi) * t.exp_minus_z);
+    for (int k = 0; k < points; ++k) {
+      const cd g = q.weight[k] * green(r, k);
       for (int c = 0; c < problems; ++c) sum(c) += g * dphi[k](c);
     }
     const cd tail_plus = kPi * std::exp(cd(K * point.y(), K * point.x() - 2.0 * K * q.outer_plus));
