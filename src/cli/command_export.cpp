@@ -1,0 +1,159 @@
+// `drift_seakeeping_cli export`: the hull's results in other programs' formats (docs/INTEROP.md).
+//   --format wamit  one WAMIT file set (.1 .3 .4 .hst .gdf .pot .info) per (speed, drift) condition
+//   --format stl    the closed hull mesh (hull frame, m), ASCII or --binary
+#include <cctype>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <set>
+#include <string>
+
+#include "cli_args.hpp"
+#include "commands.hpp"
+#include "drift_seakeeping/mesh_export.hpp"
+#include "drift_seakeeping/seakeeping_model.hpp"
+#include "drift_seakeeping/wamit_export.hpp"
+
+namespace drift_seakeeping {
+namespace cli {
+namespace {
+
+const char* kHelp =
+    "usage: drift_seakeeping_cli export --hull FILE.yaml --format wamit|stl --out DIR [options]\n"
+    "  --format F              wamit: .1 .3 .4 .hst .gdf .pot .info per (speed, drift) condition;\n"
+    "                          stl: the closed hull mesh <name>.stl (x from the AP, z up from the waterline, m)\n"
+    "  --out DIR               output directory (created)\n"
+    "  --name BASE             file base name (default: the hull name; wamit adds _U<speed>_drift<deg>)\n"
+    "  --binary                stl: binary instead of ASCII\n"
+    "wamit options:\n"
+    "  --speed LIST            speeds U along the track [m/s] (default 0); one file set per speed and drift\n"
+    "  --drift-deg LIST        drift angles atan2(v, u), > 0 moving towards port (default 0)\n"
+    "  --headings LIST         wave headings [deg] from +x to the wave travel direction, CCW (default 180)\n"
+    "  --method M              asm (default), strip or drift_correction\n"
+    "  --omega LIST            wave frequencies [rad/s] (default 0.2:1.6:0.05); the .1 file is evaluated at\n"
+    "                          these as encounter frequencies\n"
+    "  --periods P             wave (default): .3/.4 keyed by the wave period; encounter: by 2 pi/|omega_e|\n"
+    "                          (one heading; .1 then uses the same encounter periods)\n"
+    "  --ulen L                WAMIT length scale ULEN [m] (default 1)\n"
+    "  --strips N, --panels N, --frequency-step W, --threads N   as for `motions`\n";
+
+const std::set<std::string> kKnown = {"hull",   "format", "out",   "name",     "binary", "speed",
+                                      "drift-deg", "headings", "method", "omega", "periods", "ulen",
+                                      "strips", "panels", "frequency-step", "threads", "help"};
+
+double toRadians(double degrees) { return degrees * kPi / 180.0; }
+
+std::string conditionName(const std::string& base, double speed, double drift_deg) {
+  char text[64];
+  std::snprintf(text, sizeof(text), "_U%.2f_drift%.1f", speed, drift_deg);
+  return base + text;
+}
+
+// Spaces and slashes are not safe in file names.
+std::string fileSafe(std::string name) {
+  for (char& c : name)
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.')) c = '_';
+  return name;
+}
+
+SeakeepingOptions optionsFrom(const Arguments& args) {
+  SeakeepingOptions options;
+  options.strip_count = args.integer("strips", options.strip_count);
+  options.section.panels.panels = args.integer("panels", options.section.panels.panels);
+  options.frequency_step = args.number("frequency-step", options.frequency_step);
+  options.threads = args.integer("threads", options.threads);
+  if (options.strip_count < 4) throw UsageError("--strips must be at least 4");
+  if (options.section.panels.panels < 8) throw UsageError("--panels must be at least 8");
+  if (options.threads < 1) throw UsageError("--threads must be at least 1");
+  return options;
+}
+
+WamitRequest wamitRequestFrom(const Arguments& args) {
+  WamitRequest r;
+  try {
+    r.method = parseMethod(args.text("method", "asm"));
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(std::string("--") + e.what());
+  }
+  r.headings.clear();
+  for (double deg : args.has("headings") ? args.numberList("headings") : std::vector<double>{180.0})
+    r.headings.push_back(toRadians(deg));
+  r.omegas = args.has("omega") ? args.numberList("omega") : parseNumberList("0.2:1.6:0.05", "--omega");
+  r.ulen = args.number("ulen", 1.0);
+  const std::string periods = args.text("periods", "wave");
+  if (periods == "encounter") {
+    r.periods = WamitPeriods::kEncounter;
+  } else if (periods != "wave") {
+    throw UsageError("--periods must be wave or encounter, got '" + periods + "'");
+  }
+  return r;
+}
+
+int exportWamit(const Arguments& args) {
+  const std::string out = args.text("out");
+  SeakeepingModel model(loadHullArgument(args), optionsFrom(args));
+  WamitRequest request = wamitRequestFrom(args);
+  const std::vector<double> speeds = args.has("speed") ? args.numberList("speed") : std::vector<double>{0.0};
+  const std::vector<double> drifts =
+      args.has("drift-deg") ? args.numberList("drift-deg") : std::vector<double>{0.0};
+  const std::string base = fileSafe(args.text("name", model.description().hull.name));
+  for (double speed : speeds)
+    for (double drift_deg : drifts) {
+      if (std::abs(drift_deg) >= 90.0) throw UsageError("--drift-deg must lie between -90 and 90");
+      request.speed = speed;
+      request.drift_angle = toRadians(drift_deg);
+      WamitExport data;
+      try {
+        data = computeWamitExport(model, request);
+      } catch (const std::invalid_argument& e) {
+        throw UsageError(std::string("--") + e.what());
+      }
+      if (!data.skipped_omegas.empty())
+        std::cerr << "warning: U = " << speed << " m/s, drift " << drift_deg << " deg: " << data.skipped_omegas.size()
+                  << " frequencies skipped (|omega_e| below the reliable limit), listed in the .info file\n";
+      for (const std::string& path : writeWamitFileSet(out, conditionName(base, speed, drift_deg), data))
+        std::cout << path << "\n";
+    }
+  return 0;
+}
+
+int exportStl(const Arguments& args) {
+  const std::string out = args.text("out");
+  const HullDescription description = loadHullArgument(args);
+  const Hull hull(description.hull);
+  const std::string base = fileSafe(args.text("name", description.hull.name));
+  std::error_code error;
+  std::filesystem::create_directories(out, error);
+  if (error) throw std::runtime_error("--out: cannot create directory " + out + ": " + error.message());
+  const std::string path = (std::filesystem::path(out) / (base + ".stl")).string();
+  std::ofstream file(path, std::ios::binary);
+  if (!file) throw std::runtime_error("cannot write " + path);
+  if (args.has("binary")) {
+    writeStlBinary(file, hull.mesh(), description.hull.name);
+  } else {
+    writeStlAscii(file, hull.mesh(), base);
+  }
+  if (!file) throw std::runtime_error("error while writing " + path);
+  std::cout << path << "\n";
+  return 0;
+}
+
+int runExport(int argc, char** argv) {
+  const Arguments args(argc, argv, 2, kKnown, {"binary", "help"});
+  if (args.has("help")) {
+    std::cout << kHelp;
+    return 0;
+  }
+  const std::string format = args.text("format");
+  if (format == "wamit") return exportWamit(args);
+  if (format == "stl") return exportStl(args);
+  throw UsageError("--format must be wamit or stl, got '" + format + "'");
+}
+
+const CommandRegistration kExport("export", "WAMIT file sets (.1 .3 .4 .hst .gdf) or an STL of the hull", runExport);
+
+}  // namespace
+}  // namespace cli
+}  // namespace drift_seakeeping
