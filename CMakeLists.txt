@@ -21,7 +21,7 @@ generate_messages(DEPENDENCIES std_msgs)
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES ${PROJECT_NAME}_core ${PROJECT_NAME}_ros
+  LIBRARIES ${PROJECT_NAME}_core ${PROJECT_NAME}_mesh ${PROJECT_NAME}_ros
   CATKIN_DEPENDS roscpp std_msgs geometry_msgs visualization_msgs diagnostic_updater
                  tf2 tf2_ros tf2_geometry_msgs message_runtime
   DEPENDS EIGEN3)
@@ -47,18 +47,25 @@ if(YAML_SOURCES)
   set(DS_YAML_LIBRARY ${PROJECT_NAME}_yaml)
 endif()
 
+# Mesh hulls (src/mesh, docs/HULL_FORMAT.md): STL/OBJ/PLY through assimp into the core's
+# TriangleMesh (mesh_hull.hpp); also reads hull files whose hull is `mesh:` (needs the YAML lib).
+find_package(assimp REQUIRED)
+file(GLOB MESH_SOURCES CONFIGURE_DEPENDS src/mesh/*.cpp)
+add_library(${PROJECT_NAME}_mesh ${MESH_SOURCES})
+target_link_libraries(${PROJECT_NAME}_mesh PUBLIC ${PROJECT_NAME}_core ${DS_YAML_LIBRARY} assimp::assimp)
+
 # Command-line tool (rosrun drift_seakeeping drift_seakeeping_cli ...)
 file(GLOB CLI_SOURCES CONFIGURE_DEPENDS src/cli/*.cpp)
 add_executable(drift_seakeeping_cli ${CLI_SOURCES})
-target_link_libraries(drift_seakeeping_cli ${PROJECT_NAME}_core ${DS_YAML_LIBRARY})
+target_link_libraries(drift_seakeeping_cli ${PROJECT_NAME}_core ${DS_YAML_LIBRARY} ${PROJECT_NAME}_mesh)
 
 # Benchmarks: print timings, never asserted in tests.
 file(GLOB BENCH_SOURCES CONFIGURE_DEPENDS bench/*.cpp)
 add_executable(drift_seakeeping_bench ${BENCH_SOURCES})
-target_link_libraries(drift_seakeeping_bench ${PROJECT_NAME}_core ${DS_YAML_LIBRARY})
+target_link_libraries(drift_seakeeping_bench ${PROJECT_NAME}_core ${DS_YAML_LIBRARY} ${PROJECT_NAME}_mesh)
 target_compile_definitions(drift_seakeeping_bench PRIVATE DS_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/config")
 
-install(TARGETS ${PROJECT_NAME}_core ${DS_YAML_LIBRARY} drift_seakeeping_cli drift_seakeeping_bench
+install(TARGETS ${PROJECT_NAME}_core ${DS_YAML_LIBRARY} ${PROJECT_NAME}_mesh drift_seakeeping_cli drift_seakeeping_bench
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
@@ -76,7 +83,7 @@ list(REMOVE_ITEM ROS_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/src/ros/drift_seakeepin
 add_library(${PROJECT_NAME}_ros ${ROS_SOURCES})
 target_include_directories(${PROJECT_NAME}_ros PUBLIC include
   ${CATKIN_DEVEL_PREFIX}/${CATKIN_GLOBAL_INCLUDE_DESTINATION} ${catkin_INCLUDE_DIRS})
-target_link_libraries(${PROJECT_NAME}_ros PUBLIC ${PROJECT_NAME}_core ${catkin_LIBRARIES})
+target_link_libraries(${PROJECT_NAME}_ros PUBLIC ${PROJECT_NAME}_core ${PROJECT_NAME}_mesh ${catkin_LIBRARIES})
 add_dependencies(${PROJECT_NAME}_ros ${PROJECT_NAME}_generate_messages_cpp ${catkin_EXPORTED_TARGETS})
 
 add_executable(drift_seakeeping_node src/ros/drift_seakeeping_node.cpp)
@@ -106,6 +113,10 @@ if(CATKIN_ENABLE_TESTING)
     target_compile_definitions(${core_test} PRIVATE
       DS_TEST_DATA_DIR="${DS_TEST_DATA_DIR}" DS_CONFIG_DIR="${DS_CONFIG_DIR}")
   endforeach()
+  # mesh hulls through assimp (STL round trip of the S-175, mesh hull files)
+  catkin_add_gtest(test_mesh_import test/mesh/test_mesh_import.cpp)
+  target_link_libraries(test_mesh_import ${PROJECT_NAME}_mesh gtest_main)
+  target_compile_definitions(test_mesh_import PRIVATE DS_CONFIG_DIR="${DS_CONFIG_DIR}")
   # ROS node tests: gtests without a master (parameters, conversions, input tracker) and rostests
   # of the running node (each .test starts its own master).
   catkin_add_gtest(test_ros_parameters test/ros/test_ros_parameters.cpp)

@@ -11,7 +11,7 @@ PACKAGES=(
   libtf2-ros-dev libtf2-geometry-msgs-dev
   libdiagnostic-updater-dev libvisualization-msgs-dev
   python3-rostest librostest-dev python3-rosservice python3-rostopic python3-roslaunch
-  libeigen3-dev libyaml-cpp-dev
+  libeigen3-dev libyaml-cpp-dev libassimp-dev
   googletest libgtest-dev
   python3-matplotlib python3-numpy   # plots written by scripts/plot_*.py
 )

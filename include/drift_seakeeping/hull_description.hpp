@@ -11,6 +11,7 @@
 //   "hull.sections[3].z: values must not decrease (z[4] = 2.0 < z[3] = 3.0) at station x = 26.25 m".
 #pragma once
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -18,6 +19,8 @@
 #include "drift_seakeeping/conventions.hpp"
 
 namespace drift_seakeeping {
+
+struct HullMesh;  // hull.hpp
 
 /// One transverse section of the starboard half (the hull is symmetric about its centre plane).
 struct HullSection {
@@ -32,6 +35,9 @@ struct HullGeometry {
   double length_between_perpendiculars = 0.0;  ///< Lpp [m]
   double draft = 0.0;                          ///< T [m] above the base line, even keel
   std::vector<HullSection> sections;           ///< at least two, x strictly increasing
+  /// Hull from a triangle mesh (mesh_hull.hpp): the displaced-volume mesh in the hull frame, used
+  /// by Hull for strips and hydrostatics; `sections` are then cuts of it. Null for offset hulls.
+  std::shared_ptr<const HullMesh> mesh;
 };
 
 /// Bilge-keel attachment point on one section: x from the AP, y half-breadth, z above base [m].

@@ -5,6 +5,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "drift_seakeeping/mesh_import.hpp"
 #include "drift_seakeeping/yaml_config.hpp"
 
 namespace drift_seakeeping {
@@ -100,7 +101,7 @@ std::vector<double> parseNumberList(const std::string& text, const std::string& 
 }
 
 HullDescription loadHullArgument(const Arguments& args) {
-  HullDescription description = loadHullDescription(args.text("hull"));
+  HullDescription description = loadHullFile(args.text("hull"));  // offsets or a mesh (mesh_import.hpp)
   for (const std::string& warning : description.warnings) std::cerr << "warning: " << warning << "\n";
   return description;
 }

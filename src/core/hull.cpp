@@ -352,6 +352,7 @@ Hull::Hull(const HullGeometry& geometry) : geometry_(geometry) {
     }
   }
   length_scale_ = std::max({xFore() - xAft(), 2.0 * max_half_breadth, geometry_.draft - min_height});
+  if (geometry_.mesh) mesh_ = *geometry_.mesh;  // a mesh hull (mesh_hull.hpp): its sections are cuts of it
 }
 
 std::vector<Vector2d> Hull::halfSection(double x) const {

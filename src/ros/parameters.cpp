@@ -10,6 +10,7 @@
 #include <ros/param.h>
 
 #include "drift_seakeeping/conventions.hpp"
+#include "drift_seakeeping/mesh_import.hpp"
 #include "drift_seakeeping/wave_spectrum.hpp"
 
 namespace drift_seakeeping {
@@ -82,7 +83,7 @@ HullDescription parseHull(const ConfigNode& params) {
   ConfigNode root = ConfigNode::map();
   for (const char* key : {"hull", "mass", "water"})
     if (const ConfigNode* node = params.find(key)) root.set(key, *node);
-  return parseHullDescription(root);
+  return parseHullDescriptionWithMesh(root, "");  // ~hull/mesh: an absolute path (mesh_import.hpp)
 }
 
 std::vector<double> parseFrequencies(const ConfigNode& params) {
