@@ -101,18 +101,19 @@ struct DirectedEdge {
 };
 
 // Directed edges of the clipped surface without a reverse twin: the waterline (open boundary).
+// Sorted keys instead of a hash map: ~3 N edges, one sort.
 std::vector<DirectedEdge> boundaryEdges(const HullMesh& mesh) {
   auto directed = [](int a, int b) { return (static_cast<std::uint64_t>(a) << 32) | static_cast<std::uint32_t>(b); };
-  std::unordered_map<std::uint64_t, int> count;
-  count.reserve(3 * mesh.triangles.size());
+  std::vector<std::uint64_t> edges;
+  edges.reserve(3 * mesh.triangles.size());
   for (const auto& t : mesh.triangles)
-    for (int k = 0; k < 3; ++k) ++count[directed(t[k], t[(k + 1) % 3])];
+    for (int k = 0; k < 3; ++k) edges.push_back(directed(t[k], t[(k + 1) % 3]));
+  std::sort(edges.begin(), edges.end());
   std::vector<DirectedEdge> out;
-  for (const auto& t : mesh.triangles)
-    for (int k = 0; k < 3; ++k) {
-      const int a = t[k], b = t[(k + 1) % 3];
-      if (!count.count(directed(b, a))) out.push_back({a, b});
-    }
+  for (std::uint64_t e : edges) {
+    const int a = static_cast<int>(e >> 32), b = static_cast<int>(e & 0xffffffffu);
+    if (!std::binary_search(edges.begin(), edges.end(), directed(b, a))) out.push_back({a, b});
+  }
   return out;
 }
 
@@ -179,10 +180,10 @@ void addLid(HullMesh& mesh, const std::vector<DirectedEdge>& edges, const std::s
 }
 
 // Starboard half of the plane cut x = station: (half-breadth, height above the lowest point).
-HullSection syntheticSection(const HullMesh& mesh, double station, double draft, double tolerance) {
+HullSection syntheticSection(const HullMesh& mesh, const std::vector<int>& triangles, double station, double draft,
+                             double tolerance) {
   std::vector<Eigen::Vector2d> points;
-  for (size_t t = 0; t < mesh.triangles.size(); ++t) {
-    if (mesh.kinds[t] == HullFaceKind::kLid) continue;
+  for (int t : triangles) {
     const auto& tri = mesh.triangles[t];
     for (int k = 0; k < 3; ++k) {
       const Vector3d& p = mesh.vertices[tri[k]];
@@ -263,21 +264,28 @@ TriangleMesh placeMesh(const TriangleMesh& mesh, const MeshPlacement& placement,
 }
 
 void checkClosedMesh(const TriangleMesh& mesh, const std::string& path) {
-  std::unordered_map<std::uint64_t, std::array<int, 2>> uses;  // [low -> high, high -> low]
+  // every edge as (undirected key, direction), sorted: equal keys are the uses of one edge
+  std::vector<std::pair<std::uint64_t, int>> edges;
+  edges.reserve(3 * mesh.triangles.size());
   for (const auto& t : mesh.triangles) {
     if (degenerate(t)) continue;
     for (int k = 0; k < 3; ++k) {
       const int a = t[k], b = t[(k + 1) % 3];
-      ++uses[edgeKey(a, b)][a < b ? 0 : 1];
+      edges.emplace_back(edgeKey(a, b), a < b ? 0 : 1);
     }
   }
+  std::sort(edges.begin(), edges.end());
   size_t open = 0, flipped = 0, shared = 0;
   std::uint64_t open_at = 0, flipped_at = 0, shared_at = 0;  // one example edge of each
-  for (const auto& entry : uses) {
-    const int total = entry.second[0] + entry.second[1];
-    if (total == 1 && open++ == 0) open_at = entry.first;
-    if (total > 2 && shared++ == 0) shared_at = entry.first;
-    if (total == 2 && entry.second[0] != 1 && flipped++ == 0) flipped_at = entry.first;
+  for (size_t i = 0; i < edges.size();) {
+    size_t j = i;
+    int forward = 0;
+    while (j < edges.size() && edges[j].first == edges[i].first) forward += edges[j++].second == 0 ? 1 : 0;
+    const size_t total = j - i;
+    if (total == 1 && open++ == 0) open_at = edges[i].first;
+    if (total > 2 && shared++ == 0) shared_at = edges[i].first;
+    if (total == 2 && forward != 1 && flipped++ == 0) flipped_at = edges[i].first;
+    i = j;
   }
   auto at = [&](std::uint64_t key) {
     const Vector3d& p = mesh.vertices[static_cast<int>(key >> 32)];
@@ -350,9 +358,22 @@ HullGeometry meshHullGeometry(const HullMesh& displaced, const std::string& name
   geometry.draft = -lo.z();
   geometry.length_between_perpendiculars = lpp > 0.0 ? lpp : wl_hi - wl_lo;
   const double tolerance = 1e-9 * (hi - lo).maxCoeff();
+  const double spacing = (hi.x() - lo.x()) / station_count;
+  std::vector<std::vector<int>> buckets(station_count);  // the triangles each station may cut
+  for (size_t t = 0; t < displaced.triangles.size(); ++t) {
+    if (displaced.kinds[t] == HullFaceKind::kLid) continue;
+    double x0 = 1e300, x1 = -1e300;
+    for (int v : displaced.triangles[t]) {
+      x0 = std::min(x0, displaced.vertices[v].x());
+      x1 = std::max(x1, displaced.vertices[v].x());
+    }
+    const int first = std::max(0, static_cast<int>(std::floor((x0 - lo.x()) / spacing - 0.5)));
+    const int last = std::min(station_count - 1, static_cast<int>(std::ceil((x1 - lo.x()) / spacing - 0.5)));
+    for (int i = first; i <= last; ++i) buckets[i].push_back(static_cast<int>(t));
+  }
   for (int i = 0; i < station_count; ++i) {
-    const double x = lo.x() + (hi.x() - lo.x()) * (i + 0.5) / station_count;
-    HullSection section = syntheticSection(displaced, x, geometry.draft, tolerance);
+    const double x = lo.x() + spacing * (i + 0.5);
+    HullSection section = syntheticSection(displaced, buckets[i], x, geometry.draft, tolerance);
     if (section.y.size() >= 2) geometry.sections.push_back(std::move(section));
   }
   if (geometry.sections.size() < 2) throw ConfigError("hull.mesh: fewer than two stations cut the wetted mesh");

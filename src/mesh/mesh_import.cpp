@@ -113,8 +113,9 @@ ConfigNode offsetsNode(const HullGeometry& g) {
 TriangleMesh importTriangleMesh(const std::string& file, const std::string& path) {
   if (!std::filesystem::is_regular_file(file)) throw ConfigError(path + ": no such mesh file " + file);
   Assimp::Importer importer;
-  // no aiProcess_FixInfacingNormals or _FindDegenerates: a bad mesh is reported, not repaired
-  const aiScene* scene = importer.ReadFile(file, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices);
+  // no aiProcess_FixInfacingNormals or _FindDegenerates: a bad mesh is reported, not repaired;
+  // vertices are welded by position below (faster than aiProcess_JoinIdenticalVertices)
+  const aiScene* scene = importer.ReadFile(file, aiProcess_Triangulate);
   if (!scene || !scene->HasMeshes())
     throw ConfigError(path + ": cannot read " + file + " (" + importer.GetErrorString() + ")");
   TriangleMesh mesh = collectTriangles(*scene);
