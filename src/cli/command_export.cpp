@@ -1,6 +1,7 @@
 // `drift_seakeeping_cli export`: the hull's results in other programs' formats (docs/INTEROP.md).
 //   --format wamit  one WAMIT file set (.1 .3 .4 .hst .gdf .pot .info) per (speed, drift) condition
 //   --format stl    the closed hull mesh (hull frame, m), ASCII or --binary
+//   --format gazebo constant coefficients for VRX, gz-sim Hydrodynamics and uuv_simulator
 #include <cctype>
 #include <cmath>
 #include <cstdio>
@@ -14,6 +15,7 @@
 #include "commands.hpp"
 #include "drift_seakeeping/mesh_export.hpp"
 #include "drift_seakeeping/seakeeping_model.hpp"
+#include "drift_seakeeping/simulator_constants.hpp"
 #include "drift_seakeeping/wamit_export.hpp"
 
 namespace drift_seakeeping {
@@ -21,9 +23,11 @@ namespace cli {
 namespace {
 
 const char* kHelp =
-    "usage: drift_seakeeping_cli export --hull FILE.yaml --format wamit|stl --out DIR [options]\n"
+    "usage: drift_seakeeping_cli export --hull FILE.yaml --format wamit|stl|gazebo --out DIR [options]\n"
     "  --format F              wamit: .1 .3 .4 .hst .gdf .pot .info per (speed, drift) condition;\n"
     "                          stl: the closed hull mesh <name>.stl (x from the AP, z up from the waterline, m)\n"
+    "                          gazebo: constant coefficients for VRX usv_gazebo_plugins, gz-sim Hydrodynamics\n"
+    "                          and uuv_simulator (one --speed and --drift-deg; docs/INTEROP.md)\n"
     "  --out DIR               output directory (created)\n"
     "  --name BASE             file base name (default: the hull name; wamit adds _U<speed>_drift<deg>)\n"
     "  --binary                stl: binary instead of ASCII\n"
@@ -140,6 +144,41 @@ int exportStl(const Arguments& args) {
   return 0;
 }
 
+int exportGazebo(const Arguments& args) {
+  const std::string out = args.text("out");
+  SeakeepingModel model(loadHullArgument(args), optionsFrom(args));
+  StripMethod method;
+  try {
+    method = parseMethod(args.text("method", "asm"));
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(std::string("--") + e.what());
+  }
+  const double speed = args.number("speed", 0.0), drift_deg = args.number("drift-deg", 0.0);
+  if (std::abs(drift_deg) >= 90.0) throw UsageError("--drift-deg must lie between -90 and 90");
+  SimulatorConstants constants;
+  try {
+    constants = computeSimulatorConstants(model, method, speed, toRadians(drift_deg));
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(e.what());
+  }
+  std::error_code error;
+  std::filesystem::create_directories(out, error);
+  if (error) throw std::runtime_error("--out: cannot create directory " + out + ": " + error.message());
+  const std::string base = conditionName(fileSafe(args.text("name", model.description().hull.name)), speed, drift_deg);
+  auto write = [&](const std::string& suffix, void (*writer)(std::ostream&, const SimulatorConstants&)) {
+    const std::string path = (std::filesystem::path(out) / (base + suffix)).string();
+    std::ofstream file(path);
+    if (!file) throw std::runtime_error("cannot write " + path);
+    writer(file, constants);
+    std::cout << path << "\n";
+  };
+  write("_usv_gazebo_plugin.sdf", writeVrxPlugin);
+  write("_gz_hydrodynamics.sdf", writeGzHydrodynamics);
+  write("_uuv_hydro_model.xacro", writeUuvHydroModel);
+  write("_constants.csv", writeConstantsTable);
+  return 0;
+}
+
 int runExport(int argc, char** argv) {
   const Arguments args(argc, argv, 2, kKnown, {"binary", "help"});
   if (args.has("help")) {
@@ -149,10 +188,12 @@ int runExport(int argc, char** argv) {
   const std::string format = args.text("format");
   if (format == "wamit") return exportWamit(args);
   if (format == "stl") return exportStl(args);
-  throw UsageError("--format must be wamit or stl, got '" + format + "'");
+  if (format == "gazebo") return exportGazebo(args);
+  throw UsageError("--format must be wamit, stl or gazebo, got '" + format + "'");
 }
 
-const CommandRegistration kExport("export", "WAMIT file sets (.1 .3 .4 .hst .gdf) or an STL of the hull", runExport);
+const CommandRegistration kExport("export", "WAMIT file sets, simulator constants (gazebo) or an STL of the hull",
+                                  runExport);
 
 }  // namespace
 }  // namespace cli
