@@ -132,3 +132,33 @@ TEST(MeshImport, MissingOrUnreadableFileIsNamed) {
   }
   EXPECT_NE(e.find("hull.mesh"), std::string::npos) << e;
 }
+
+// OBJ and PLY come with assimp: a 20 x 6 x 5 m box drawn in millimetres, y forward, with a draft of
+// 2 m, displaces exactly 20 x 6 x 2 = 240 m^3 (the mesh is exact).
+TEST(MeshImport, ObjAndPlyBoxInMillimetres) {
+  const double v[8][3] = {{0, 0, 0},     {6000, 0, 0},     {0, 20000, 0},     {6000, 20000, 0},
+                          {0, 0, 5000},  {6000, 0, 5000},  {0, 20000, 5000},  {6000, 20000, 5000}};
+  // outward (counter-clockwise seen from outside) with x to starboard, y forward, z up
+  const int f[12][3] = {{0, 2, 3}, {0, 3, 1}, {4, 5, 7}, {4, 7, 6}, {0, 1, 5}, {0, 5, 4},
+                        {2, 6, 7}, {2, 7, 3}, {0, 4, 6}, {0, 6, 2}, {1, 3, 7}, {1, 7, 5}};
+  {
+    std::ofstream obj(tempPath("box.obj"));
+    for (const auto& p : v) obj << "v " << p[0] << ' ' << p[1] << ' ' << p[2] << '\n';
+    for (const auto& t : f) obj << "f " << t[0] + 1 << ' ' << t[1] + 1 << ' ' << t[2] + 1 << '\n';
+    std::ofstream ply(tempPath("box.ply"));
+    ply << "ply\nformat ascii 1.0\nelement vertex 8\nproperty float x\nproperty float y\nproperty float z\n"
+           "element face 12\nproperty list uchar int vertex_indices\nend_header\n";
+    for (const auto& p : v) ply << p[0] << ' ' << p[1] << ' ' << p[2] << '\n';
+    for (const auto& t : f) ply << "3 " << t[0] << ' ' << t[1] << ' ' << t[2] << '\n';
+  }
+  for (const char* name : {"box.obj", "box.ply"}) {
+    const ConfigNode root = parseYamlString(std::string("hull: {mesh: ") + tempPath(name) +
+                                            ", units: mm, forward_axis: y, up_axis: z, draft: 2.0}\n"
+                                            "mass: {lcg: 10.0, kg: 2.0, radii_of_gyration: {roll: 2.1, pitch: 5.0, yaw: 5.0}}\n");
+    const HullDescription d = parseHullDescriptionWithMesh(root, "");
+    ASSERT_TRUE(d.hull.mesh) << name;
+    EXPECT_NEAR(d.hull.mesh->volumeMoments().volume, 240.0, 1e-9 * 240.0) << name;
+    EXPECT_NEAR(d.hull.draft, 2.0, 1e-12) << name;
+    EXPECT_NEAR(d.hull.length_between_perpendiculars, 20.0, 1e-9) << name;
+  }
+}

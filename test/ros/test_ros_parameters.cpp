@@ -5,6 +5,9 @@
 #include <cmath>
 #include <string>
 
+#include <fstream>
+
+#include "drift_seakeeping/mesh_export.hpp"
 #include "drift_seakeeping/ros/parameters.hpp"
 #include "drift_seakeeping/yaml_config.hpp"
 #include "test_helpers.hpp"
@@ -272,6 +275,26 @@ TEST(Describe, ListsTheEffectiveValues) {
                                "speed: 5 m/s", "sea_state: Hs 3 m, Tp 10 s", "heading_source: topic",
                                "drift_angle 0.00349066 rad"})
     EXPECT_NE(text.find(expected), std::string::npos) << expected << "\n" << text;
+}
+
+// ~hull/mesh: a hull given as a closed triangle mesh (absolute path) instead of offsets. The S-175
+// written as STL from its offsets gives the same displaced volume (0.1 %, test_mesh_import).
+TEST(NodeOptions, HullFromAMeshFile) {
+  const HullDescription offsets = loadHullDescription(kConfigDir + "/s175.yaml");
+  const std::string stl = testing::TempDir() + "/node_s175.stl";
+  {
+    std::ofstream out(stl, std::ios::binary);
+    writeStlBinary(out, Hull(offsets.hull).mesh(), "S-175");
+  }
+  ConfigNode params = launchParameters();
+  params.set("hull", yamlNode("{name: S-175 mesh, mesh: '" + stl + "', origin: [0, 0, 0], "
+                              "length_between_perpendiculars: 175.0}"));
+  const NodeOptions options = parseNodeOptions(params);
+  ASSERT_TRUE(options.hull.hull.mesh);
+  EXPECT_NEAR(options.hull.hull.mesh->volumeMoments().volume, Hull(offsets.hull).mesh().volumeMoments().volume,
+              1e-3 * Hull(offsets.hull).mesh().volumeMoments().volume);
+  EXPECT_NE(errorWith("hull", "{mesh: /no/such/file.stl, draft: 9.5}").find("hull.mesh: no such mesh file"),
+            std::string::npos);
 }
 
 }  // namespace
