@@ -27,6 +27,7 @@
   <depend>dynamic_reconfigure</depend>      <!-- cfg/Seakeeping.cfg -->
   <depend>eigen</depend>
   <depend>yaml-cpp</depend>
+  <depend>assimp</depend>
 
   <build_depend>message_generation</build_depend>
   <exec_depend>message_runtime</exec_depend>

@@ -17,7 +17,7 @@ PACKAGES=(
   # /motion_amplitudes; rosservice call ~reload) and of the rospy scripts and tests
   python3-std-msgs python3-geometry-msgs python3-visualization-msgs python3-diagnostic-msgs
   python3-std-srvs python3-rosmsg python3-rosparam python3-rosnode python3-rospy python3-rosgraph
-  libeigen3-dev libyaml-cpp-dev
+  libeigen3-dev libyaml-cpp-dev libassimp-dev   # mesh hulls (STL, OBJ, PLY)
   googletest libgtest-dev
   python3-matplotlib python3-numpy   # plots written by scripts/plot_*.py
 )
