@@ -9,7 +9,7 @@ endif()
 add_compile_options(-Wall -Wextra)
 
 find_package(catkin REQUIRED COMPONENTS
-  roscpp std_msgs geometry_msgs visualization_msgs diagnostic_updater
+  roscpp std_msgs geometry_msgs nav_msgs visualization_msgs diagnostic_updater
   tf2 tf2_ros tf2_geometry_msgs message_generation)
 find_package(Eigen3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
@@ -22,7 +22,7 @@ generate_messages(DEPENDENCIES std_msgs)
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${PROJECT_NAME}_core ${PROJECT_NAME}_ros
-  CATKIN_DEPENDS roscpp std_msgs geometry_msgs visualization_msgs diagnostic_updater
+  CATKIN_DEPENDS roscpp std_msgs geometry_msgs nav_msgs visualization_msgs diagnostic_updater
                  tf2 tf2_ros tf2_geometry_msgs message_runtime
   DEPENDS EIGEN3)
 
@@ -115,6 +115,8 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_input_tracker ${PROJECT_NAME}_ros gtest_main)
   catkin_add_gtest(test_ros_conversions test/ros/test_ros_conversions.cpp)
   target_link_libraries(test_ros_conversions ${PROJECT_NAME}_ros gtest_main)
+  catkin_add_gtest(test_navigation_input test/ros/test_navigation_input.cpp)
+  target_link_libraries(test_navigation_input ${PROJECT_NAME}_ros gtest_main)
   find_package(rostest REQUIRED)
   add_rostest_gtest(test_node_interface test/ros/node_interface.test
     test/ros/test_node_interface.cpp test/ros/core_reference.cpp)
@@ -122,6 +124,9 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_definitions(test_node_interface PRIVATE DS_CONFIG_DIR="${DS_CONFIG_DIR}")
   add_rostest_gtest(test_node_tf test/ros/node_tf.test test/ros/test_node_tf.cpp)
   target_link_libraries(test_node_tf ${PROJECT_NAME}_ros)
+  # Odometry / TwistStamped / current inputs; frames from tf2_ros static_transform_publisher
+  add_rostest_gtest(test_node_navigation test/ros/node_navigation.test test/ros/test_node_navigation.cpp)
+  target_link_libraries(test_node_navigation ${PROJECT_NAME}_ros)
   add_rostest_gtest(test_node_bad_parameters test/ros/node_bad_parameters.test test/ros/test_node_bad_parameters.cpp)
   target_link_libraries(test_node_bad_parameters ${catkin_LIBRARIES})
   target_include_directories(test_node_bad_parameters PRIVATE ${catkin_INCLUDE_DIRS})

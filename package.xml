@@ -17,6 +17,8 @@
   <depend>roscpp</depend>
   <depend>std_msgs</depend>
   <depend>geometry_msgs</depend>
+  <!-- the optional nav_msgs/Odometry input (~navigation_input odometry) -->
+  <depend>nav_msgs</depend>
   <depend>visualization_msgs</depend>
   <depend>diagnostic_updater</depend>
   <depend>tf2</depend>
@@ -40,4 +42,6 @@
   <exec_depend>rosgraph</exec_depend>
   <exec_depend>roslaunch</exec_depend>
   <test_depend>diagnostic_msgs</test_depend>
+  <!-- static_transform_publisher of tf2_ros (Debian: tf2-tools, in scripts/install_dependencies.sh)
+       is used by test/ros/node_navigation.test and launch/navigation_example.launch -->
 </package>

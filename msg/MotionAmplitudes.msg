@@ -48,3 +48,19 @@ float64 significant_heave         # [m]
 float64 significant_roll          # [rad]
 float64 significant_pitch         # [rad]
 float64 significant_yaw           # [rad]
+
+# Navigation inputs of this prediction (docs/ROS_INTERFACE.md, "Wiring into a navigation stack")
+string velocity_source            # "topics" (Float64 drift_angle, heading, speed), "odometry" or "twist"
+time velocity_stamp               # stamp of the velocity used: Odometry / TwistStamped header.stamp, or the
+                                  # receipt time of the speed topic (0: the ~speed parameter)
+time heading_stamp                # stamp of the heading used: Odometry header.stamp, the tf transform's
+                                  # stamp, or the receipt time of the heading topic (0: ~initial_heading)
+bool current_applied              # true: a water current was subtracted; speed and drift_angle are
+                                  # through the water, else over ground (navigation inputs)
+time current_stamp                # header.stamp of the current used (0 when none)
+float64 current_east              # [m/s] ENU east component of the subtracted water velocity (towards)
+float64 current_north             # [m/s] ENU north component
+float64 speed_over_ground         # [m/s] sqrt(u^2 + v^2) of the navigation velocity before the current
+                                  # and the low-pass (0 with the Float64 topics)
+bool low_speed                    # speed below ~low_speed_guard: drift_angle is undefined and held at
+                                  # the last valid value (0 before any)

@@ -9,6 +9,8 @@ PACKAGES=(
   build-essential cmake
   ros-core-dev                       # roscpp, catkin, rosmaster, roslaunch, message generation
   libtf2-ros-dev libtf2-geometry-msgs-dev
+  libnav-msgs-dev python3-nav-msgs  # nav_msgs/Odometry input (node, scripts/demo.py)
+  tf2-tools                          # static_transform_publisher (navigation rostest, example launch)
   libdiagnostic-updater-dev libvisualization-msgs-dev
   python3-rostest librostest-dev python3-rosservice python3-rostopic python3-roslaunch
   libeigen3-dev libyaml-cpp-dev

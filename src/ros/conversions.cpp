@@ -70,6 +70,18 @@ std::string firstNonFiniteRao(const Msg& msg) {
 
 std::string nonFiniteScalar(const std::string& name, double value) { return std::isfinite(value) ? "" : name; }
 
+void fillNavigation(const NavigationInfo& info, ::drift_seakeeping::MotionAmplitudes& msg) {
+  msg.velocity_source = info.velocity_source;
+  msg.velocity_stamp = info.velocity_stamp;
+  msg.heading_stamp = info.heading_stamp;
+  msg.current_applied = info.current_applied;
+  msg.current_stamp = info.current_stamp;
+  msg.current_east = info.current_east;
+  msg.current_north = info.current_north;
+  msg.speed_over_ground = info.speed_over_ground;
+  msg.low_speed = info.low_speed;
+}
+
 }  // namespace
 
 void toRowMajor(const Matrix6& m, boost::array<double, 36>& out) {
@@ -115,6 +127,7 @@ void fillMotionsResponse(const MotionResult& result, ::drift_seakeeping::Compute
   msg.heading = inputs.heading;
   msg.wave_heading = wave_heading;
   msg.sea_state = toMsg(inputs.sea_state, inputs.sea_state_stamp);  // the estimate's own time
+  fillNavigation(inputs.navigation, msg);
   msg.has_significant = significant != nullptr;
   if (significant) {
     msg.significant_sway = (*significant)(0);
@@ -155,7 +168,9 @@ std::string firstNonFinite(const ::drift_seakeeping::MotionAmplitudes& msg) {
       {"speed", msg.speed}, {"drift_angle", msg.drift_angle}, {"heading", msg.heading},
       {"wave_heading", msg.wave_heading}, {"significant_sway", msg.significant_sway},
       {"significant_heave", msg.significant_heave}, {"significant_roll", msg.significant_roll},
-      {"significant_pitch", msg.significant_pitch}, {"significant_yaw", msg.significant_yaw}};
+      {"significant_pitch", msg.significant_pitch}, {"significant_yaw", msg.significant_yaw},
+      {"current_east", msg.current_east}, {"current_north", msg.current_north},
+      {"speed_over_ground", msg.speed_over_ground}};
   for (const auto& s : scalars)
     if (!std::isfinite(s.second)) return s.first;
   return firstNonFiniteRao(msg);

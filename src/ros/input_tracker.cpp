@@ -18,11 +18,13 @@ void InputTracker::setDriftAngle(double drift_angle, const ros::Time& stamp) {
 
 void InputTracker::setHeading(double heading, const ros::Time& stamp) {
   latest_.heading = heading;
+  latest_.navigation.heading_stamp = stamp;
   update(std::abs(wrapAngle(heading - reference_.heading)) > thresholds_.heading, stamp, "heading");
 }
 
 void InputTracker::setSpeed(double speed, const ros::Time& stamp) {
   latest_.speed = speed;
+  latest_.navigation.velocity_stamp = stamp;
   update(std::abs(speed - reference_.speed) > thresholds_.speed, stamp, "speed");
 }
 
@@ -30,6 +32,20 @@ void InputTracker::setSeaState(const SeaStateSpec& sea_state, const ros::Time& s
   latest_.sea_state = sea_state;
   latest_.sea_state_stamp = stamp;
   update(true, stamp, "sea_state");
+}
+
+void InputTracker::setNavigation(double drift_angle, double heading, double speed, const NavigationInfo& info,
+                                 const ros::Time& stamp) {
+  const bool exceeded = std::abs(drift_angle - reference_.drift_angle) > thresholds_.drift_angle ||
+                        std::abs(wrapAngle(heading - reference_.heading)) > thresholds_.heading ||
+                        std::abs(speed - reference_.speed) > thresholds_.speed ||
+                        info.current_applied != reference_.navigation.current_applied ||
+                        info.low_speed != reference_.navigation.low_speed;
+  latest_.drift_angle = drift_angle;
+  latest_.heading = heading;
+  latest_.speed = speed;
+  latest_.navigation = info;
+  update(exceeded, stamp, info.velocity_source.c_str());
 }
 
 // An input past its threshold triggers (and names) a computation; while one is pending, any

@@ -23,6 +23,8 @@ const std::vector<std::string> kParameters = {
     "spectral_frequencies", "spectral_directions", "heading_source", "world_frame", "base_frame", "frame_id",
     "tf_rate", "drift_angle_threshold", "heading_threshold", "speed_threshold", "early_publication_time",
     "strip_count", "threads",
+    "navigation_input", "use_current", "low_speed_guard", "velocity_time_constant", "max_input_age",
+    "max_current_age",
     "diagnostic_period"};  // also read by diagnostic_updater
 
 // Path of the private namespace in the tree: messages name the parameter, parseNodeOptions adds "~".
@@ -160,6 +162,35 @@ void parseTimes(const ConfigNode& params, NodeOptions& o) {
   requirePositive(o.diagnostic_period, "diagnostic_period", " s");
 }
 
+NavigationInput parseNavigationInput(const ConfigNode& params) {
+  const std::string input = stringOr(params, "navigation_input", "none");
+  if (input == "none") return NavigationInput::kTopics;
+  if (input == "odometry") return NavigationInput::kOdometry;
+  if (input == "twist") return NavigationInput::kTwist;
+  throw ConfigError("navigation_input: must be 'none', 'odometry' or 'twist', got '" + input + "'");
+}
+
+// ~navigation_input and its settings; after parseFrames (twist needs the heading from tf).
+void parseNavigation(const ConfigNode& params, NodeOptions& o) {
+  o.navigation_input = parseNavigationInput(params);
+  if (o.navigation_input == NavigationInput::kTwist && o.heading_source != HeadingSource::kTf)
+    throw ConfigError("navigation_input: 'twist' takes the heading from tf; set ~heading_source: tf");
+  if (o.navigation_input == NavigationInput::kOdometry && o.heading_source == HeadingSource::kTf)
+    o.warnings.push_back("~heading_source: tf is not used with ~navigation_input odometry (heading from the pose)");
+  if (const ConfigNode* node = params.find("use_current")) o.use_current = node->asBool("use_current");
+  if (o.use_current && o.navigation_input == NavigationInput::kTopics)
+    throw ConfigError("use_current: needs ~navigation_input odometry or twist (the Float64 speed and drift_angle "
+                      "are taken as through the water)");
+  o.low_speed_guard = numberOr(params, "low_speed_guard", kTopLevel, o.low_speed_guard);
+  requireNonNegative(o.low_speed_guard, "low_speed_guard", " m/s");
+  o.velocity_time_constant = numberOr(params, "velocity_time_constant", kTopLevel, o.velocity_time_constant);
+  requireNonNegative(o.velocity_time_constant, "velocity_time_constant", " s");
+  o.max_input_age = numberOr(params, "max_input_age", kTopLevel, o.max_input_age);
+  requirePositive(o.max_input_age, "max_input_age", " s");
+  o.max_current_age = numberOr(params, "max_current_age", kTopLevel, o.max_current_age);
+  requirePositive(o.max_current_age, "max_current_age", " s");
+}
+
 void collectUnknown(const ConfigNode& params, NodeOptions& o) {
   for (const std::string& key : params.keys())
     if (std::find(kParameters.begin(), kParameters.end(), key) == kParameters.end())
@@ -188,6 +219,7 @@ NodeOptions parseUnprefixed(const ConfigNode& params) {
   parseFrames(params, o);
   parseThresholds(params, o);
   parseTimes(params, o);
+  parseNavigation(params, o);
   collectUnknown(params, o);
   return o;
 }
@@ -270,6 +302,14 @@ std::vector<double> frequencyRange(double min, double max, double step, const st
   return out;
 }
 
+const char* navigationInputName(NavigationInput input) {
+  switch (input) {
+    case NavigationInput::kOdometry: return "odometry";
+    case NavigationInput::kTwist: return "twist";
+    default: return "none";
+  }
+}
+
 std::string describe(const NodeOptions& o) {
   std::ostringstream out;
   out << std::setprecision(6);
@@ -291,7 +331,11 @@ std::string describe(const NodeOptions& o) {
       << "\n"
       << "thresholds: drift_angle " << o.drift_angle_threshold << " rad, heading " << o.heading_threshold
       << " rad, speed " << o.speed_threshold << " m/s; early_publication_time " << o.early_publication_time
-      << " s; diagnostic_period " << o.diagnostic_period << " s";
+      << " s; diagnostic_period " << o.diagnostic_period << " s\n"
+      << "navigation_input: " << navigationInputName(o.navigation_input) << ", use_current "
+      << (o.use_current ? "true" : "false") << ", low_speed_guard " << o.low_speed_guard
+      << " m/s, velocity_time_constant " << o.velocity_time_constant << " s, max_input_age " << o.max_input_age
+      << " s, max_current_age " << o.max_current_age << " s";
   return out.str();
 }
 

@@ -12,6 +12,7 @@
 
 #include "drift_seakeeping/conventions.hpp"
 #include "drift_seakeeping/ros/conversions.hpp"
+#include "drift_seakeeping/ros/navigation_messages.hpp"
 
 namespace drift_seakeeping {
 namespace ros_interface {
@@ -153,6 +154,11 @@ void SeakeepingNode::advertise() {
 
 void SeakeepingNode::subscribe() {
   const ros::TransportHints hints = ros::TransportHints().tcpNoDelay();
+  if (options_.navigation_input != NavigationInput::kTopics) {  // replaces drift_angle, heading, speed, tf timer
+    subscribeNavigation(hints);
+    sea_state_subscriber_ = nh_.subscribe("sea_state", 10, &SeakeepingNode::onSeaState, this, hints);
+    return;
+  }
   drift_angle_subscriber_ = nh_.subscribe("drift_angle", 10, &SeakeepingNode::onDriftAngle, this, hints);
   speed_subscriber_ = nh_.subscribe("speed", 10, &SeakeepingNode::onSpeed, this, hints);
   sea_state_subscriber_ = nh_.subscribe("sea_state", 10, &SeakeepingNode::onSeaState, this, hints);
@@ -168,6 +174,8 @@ void SeakeepingNode::setUpDiagnostics() {
   updater_.setHardwareID("none");
   updater_.add("model", this, &SeakeepingNode::diagnoseModel);
   updater_.add("predictions", this, &SeakeepingNode::diagnosePredictions);
+  if (options_.navigation_input != NavigationInput::kTopics)
+    updater_.add("navigation", this, &SeakeepingNode::diagnoseNavigation);
   // The timer sets the period: update() would skip ticks that come a little early against the
   // updater's own schedule.
   diagnostics_timer_ = nh_.createTimer(ros::Duration(options_.diagnostic_period),
@@ -245,6 +253,128 @@ void SeakeepingNode::rejectInput(const std::string& reason) {
 
 void SeakeepingNode::notifyIfPending() {
   if (tracker_.hasPending()) wake_.notify_one();
+}
+
+// ---------------------------------------------------------------------------------------------
+// Navigation inputs (docs/ROS_INTERFACE.md, "Wiring into a navigation stack")
+
+void SeakeepingNode::subscribeNavigation(const ros::TransportHints& hints) {
+  tf_listener_ = std::make_unique<tf2_ros::TransformListener>(tf_buffer_, nh_);
+  if (options_.navigation_input == NavigationInput::kOdometry)
+    odometry_subscriber_ = nh_.subscribe("odometry", 10, &SeakeepingNode::onOdometry, this, hints);
+  else
+    twist_subscriber_ = nh_.subscribe("twist", 10, &SeakeepingNode::onTwist, this, hints);
+  if (options_.use_current) current_subscriber_ = nh_.subscribe("current", 10, &SeakeepingNode::onCurrent, this, hints);
+}
+
+// Heading = yaw of base_frame in world_frame: q_WB = q_WP q_PC q_CB (P header.frame_id, C
+// child_frame_id); velocity = the twist of C (its origin, in C's axes) moved to B's origin.
+void SeakeepingNode::onOdometry(const nav_msgs::Odometry::ConstPtr& msg) {
+  try {
+    const ros::Time stamp = stampOrReceipt(msg->header.stamp);
+    requireFrameId(msg->header.frame_id, "odometry header.frame_id");
+    requireFrameId(msg->child_frame_id, "odometry child_frame_id");
+    const Eigen::Quaterniond pose = rotationOf(msg->pose.pose.orientation, "odometry pose.pose.orientation");
+    const Twist twist = twistOf(msg->twist.twist, "odometry twist.twist");
+    const RigidTransform world_from_parent =
+        lookupRigid(options_.world_frame, msg->header.frame_id, msg->header.stamp, "odometry header.frame_id");
+    const RigidTransform base_from_child =
+        lookupRigid(options_.base_frame, msg->child_frame_id, msg->header.stamp, "odometry child_frame_id");
+    NavigationSample sample;
+    sample.orientation = world_from_parent.rotation * pose * base_from_child.rotation.conjugate();
+    sample.velocity = twistOfFrame(twist, base_from_child).linear;
+    sample.stamp = stamp.toSec();
+    sample.source = "odometry";
+    takeNavigationSample(sample, stamp, stamp);
+  } catch (const std::invalid_argument& e) {
+    rejectInput(e.what());
+  }
+}
+
+// Heading from tf (world_frame -> base_frame at the twist's stamp); the twist in header.frame_id:
+// world_frame (a velocity in world axes, rotated into the body) or a frame on the ship.
+void SeakeepingNode::onTwist(const geometry_msgs::TwistStamped::ConstPtr& msg) {
+  try {
+    const ros::Time stamp = stampOrReceipt(msg->header.stamp);
+    requireFrameId(msg->header.frame_id, "twist header.frame_id");
+    const Twist twist = twistOf(msg->twist, "twist twist");
+    ros::Time heading_stamp;
+    const RigidTransform world_from_base = lookupRigid(options_.world_frame, options_.base_frame, msg->header.stamp,
+                                                       "twist: heading (tf " + options_.world_frame + " -> " +
+                                                           options_.base_frame + ")",
+                                                       &heading_stamp);
+    NavigationSample sample;
+    sample.orientation = world_from_base.rotation;
+    if (msg->header.frame_id == options_.world_frame)
+      sample.velocity = world_from_base.rotation.conjugate() * twist.linear;
+    else
+      sample.velocity = twistOfFrame(twist, lookupRigid(options_.base_frame, msg->header.frame_id, msg->header.stamp,
+                                                        "twist header.frame_id"))
+                            .linear;
+    sample.stamp = stamp.toSec();
+    sample.source = "twist";
+    takeNavigationSample(sample, stamp, heading_stamp.isZero() ? stamp : heading_stamp);
+  } catch (const std::invalid_argument& e) {
+    rejectInput(e.what());
+  }
+}
+
+void SeakeepingNode::onCurrent(const geometry_msgs::Vector3Stamped::ConstPtr& msg) {
+  try {
+    const ros::Time stamp = stampOrReceipt(msg->header.stamp);
+    requireFrameId(msg->header.frame_id, "current header.frame_id");
+    const Eigen::Vector3d velocity = vectorOf(msg->vector, "current vector");
+    const RigidTransform world_from_frame =
+        lookupRigid(options_.world_frame, msg->header.frame_id, msg->header.stamp, "current header.frame_id");
+    std::lock_guard<std::mutex> lock(mutex_);
+    current_.velocity = world_from_frame.rotation * velocity;  // a vector: rotation only
+    current_.stamp = stamp.toSec();
+    current_received_ = stamp;
+    has_current_ = true;
+  } catch (const std::invalid_argument& e) {
+    rejectInput(e.what());
+  }
+}
+
+RigidTransform SeakeepingNode::lookupRigid(const std::string& target, const std::string& source,
+                                           const ros::Time& stamp, const std::string& field,
+                                           ros::Time* transform_stamp) {
+  if (transform_stamp) *transform_stamp = stamp;
+  if (source == target) return RigidTransform();
+  try {
+    const geometry_msgs::TransformStamped t = tf_buffer_.lookupTransform(target, source, stamp, kNavigationTfTimeout);
+    if (transform_stamp) *transform_stamp = t.header.stamp;
+    return rigidTransformOf(t.transform, field);
+  } catch (const tf2::TransformException& e) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    ++status_.tf_failures;
+    throw std::invalid_argument(field + " '" + source + "': no transform to '" + target + "': " + e.what());
+  }
+}
+
+void SeakeepingNode::takeNavigationSample(const NavigationSample& sample, const ros::Time& stamp,
+                                          const ros::Time& heading_stamp) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  const NavigationEstimate estimate = navigation_filter_.update(sample, has_current_ ? &current_ : nullptr);
+  NavigationInfo info;
+  info.velocity_source = sample.source;
+  info.velocity_stamp = stamp;
+  info.heading_stamp = heading_stamp;
+  info.current_applied = estimate.current_applied;
+  if (estimate.current_applied) {
+    info.current_stamp = current_received_;
+    info.current_east = current_.velocity.x();
+    info.current_north = current_.velocity.y();
+  }
+  info.speed_over_ground = estimate.speed_over_ground;
+  info.low_speed = estimate.low_speed;
+  navigation_ = info;
+  estimate_ = estimate;
+  has_navigation_ = true;
+  status_.drift_angle = status_.speed = stamp;
+  status_.heading = heading_stamp;
+  tracker_.setNavigation(estimate.drift_angle, estimate.heading, estimate.speed, info, stamp);
+  notifyIfPending();
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -381,6 +511,53 @@ void SeakeepingNode::diagnosePredictions(diagnostic_updater::DiagnosticStatusWra
   status.add("speed input age [s]", age(now, status_.speed));
   status.add("sea_state input age [s]", age(now, status_.sea_state));
   status.add("tf failures", status_.tf_failures);
+}
+
+void SeakeepingNode::diagnoseNavigation(diagnostic_updater::DiagnosticStatusWrapper& status) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  using Level = diagnostic_updater::DiagnosticStatusWrapper;
+  const ros::Time now = ros::Time::now();
+  const std::string source = navigationInputName(options_.navigation_input);
+  std::vector<std::string> problems;
+  if (!has_navigation_) {
+    problems.push_back("no " + source + " message accepted yet");
+  } else {
+    const double velocity_age = (now - navigation_.velocity_stamp).toSec();
+    const double heading_age = (now - navigation_.heading_stamp).toSec();
+    if (velocity_age > options_.max_input_age)
+      problems.push_back("stale input: the " + source + " velocity is " + secondsText(velocity_age) +
+                         " s old (max_input_age " + secondsText(options_.max_input_age) + " s)");
+    if (heading_age > options_.max_input_age)
+      problems.push_back("stale input: the heading is " + secondsText(heading_age) + " s old (max_input_age " +
+                         secondsText(options_.max_input_age) + " s)");
+  }
+  if (options_.use_current && !has_current_) problems.push_back("no current received: velocities are over ground");
+  const double current_age = (now - current_received_).toSec();
+  if (options_.use_current && has_current_ && current_age > options_.max_current_age)
+    problems.push_back("stale current: " + secondsText(current_age) + " s old (max_current_age " +
+                       secondsText(options_.max_current_age) + " s), still applied");
+  if (!problems.empty()) {
+    std::string summary = problems.front();
+    for (size_t i = 1; i < problems.size(); ++i) summary += "; " + problems[i];
+    status.summary(Level::WARN, summary);
+  } else {
+    status.summary(Level::OK, std::string("navigation inputs fresh, current ") +
+                                  (navigation_.current_applied ? "applied" : "not applied") +
+                                  (navigation_.low_speed ? "; low speed: drift angle held" : ""));
+  }
+  status.add("navigation_input", source);
+  status.add("velocity age [s]", has_navigation_ ? secondsText((now - navigation_.velocity_stamp).toSec()) : "never");
+  status.add("heading age [s]", has_navigation_ ? secondsText((now - navigation_.heading_stamp).toSec()) : "never");
+  status.add("current applied", navigation_.current_applied ? "yes" : "no");
+  status.add("current east [m/s]", navigation_.current_east);
+  status.add("current north [m/s]", navigation_.current_north);
+  status.add("current age [s]", has_current_ ? secondsText(current_age) : "never");
+  status.add("speed over ground [m/s]", estimate_.speed_over_ground);
+  status.add("speed through water [m/s]", estimate_.speed);
+  status.add("drift angle [rad]", estimate_.drift_angle);
+  status.add("heading [rad]", estimate_.heading);
+  status.add("low speed (drift angle held)", navigation_.low_speed ? "yes" : "no");
+  status.add("low_speed_guard [m/s]", options_.low_speed_guard);
 }
 
 }  // namespace ros_interface

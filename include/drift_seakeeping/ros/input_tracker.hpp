@@ -18,6 +18,19 @@
 namespace drift_seakeeping {
 namespace ros_interface {
 
+/// Where the velocity and heading of a prediction came from, with the stamps of the inputs used
+/// (the MotionAmplitudes fields velocity_source ... low_speed).
+struct NavigationInfo {
+  std::string velocity_source = "topics";  ///< "topics" (Float64 inputs), "odometry" or "twist"
+  ros::Time velocity_stamp;  ///< of the velocity (Odometry/TwistStamped stamp, speed receipt time; 0 = ~speed)
+  ros::Time heading_stamp;   ///< of the heading (Odometry stamp, tf stamp, heading receipt; 0 = ~initial_heading)
+  ros::Time current_stamp;   ///< of the current subtracted (0: none)
+  bool current_applied = false;
+  double current_east = 0.0, current_north = 0.0;  ///< [m/s] ENU current subtracted (towards)
+  double speed_over_ground = 0.0;  ///< [m/s] before the current (navigation inputs only)
+  bool low_speed = false;          ///< U below ~low_speed_guard: drift angle held
+};
+
 /// The world-frame inputs a prediction is computed for.
 struct InputState {
   double drift_angle = 0.0;  ///< beta [rad], > 0 moving towards port
@@ -29,6 +42,7 @@ struct InputState {
   /// while it was pending.
   ros::Time stamp;
   std::string trigger;  ///< the input that last exceeded its threshold ("start-up", "drift_angle", ...)
+  NavigationInfo navigation;  ///< source and stamps of heading, speed and drift angle
 };
 
 struct InputThresholds {
@@ -46,6 +60,10 @@ class InputTracker {
   void setHeading(double heading, const ros::Time& stamp);
   void setSpeed(double speed, const ros::Time& stamp);
   void setSeaState(const SeaStateSpec& sea_state, const ros::Time& stamp);
+  /// Heading, speed and drift angle of one navigation sample (one instant): triggers, named
+  /// info.velocity_source, when any passes its threshold or current_applied / low_speed changes.
+  void setNavigation(double drift_angle, double heading, double speed, const NavigationInfo& info,
+                     const ros::Time& stamp);
 
   bool hasPending() const { return pending_; }
   /// The inputs to compute now (the latest values); clears the pending flag.

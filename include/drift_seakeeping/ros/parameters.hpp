@@ -21,6 +21,9 @@ namespace drift_seakeeping {
 namespace ros_interface {
 
 enum class HeadingSource { kTopic, kTf };
+/// Where heading, speed and drift angle come from (docs/ROS_INTERFACE.md, "Wiring into a
+/// navigation stack"): the std_msgs/Float64 topics, nav_msgs/Odometry, or TwistStamped + tf.
+enum class NavigationInput { kTopics, kOdometry, kTwist };
 
 /// The validated configuration of the node.
 struct NodeOptions {
@@ -47,6 +50,13 @@ struct NodeOptions {
   double early_publication_time = 0.1;
   /// ~diagnostic_period [s] of /diagnostics; diagnostic_updater reads the same parameter.
   double diagnostic_period = 1.0;
+  /// ~navigation_input: "none" (Float64 drift_angle, heading, speed), "odometry" or "twist".
+  NavigationInput navigation_input = NavigationInput::kTopics;
+  bool use_current = false;              ///< ~use_current: subtract the `current` topic (Vector3Stamped)
+  double low_speed_guard = 0.5;          ///< ~low_speed_guard [m/s]: below it the drift angle is held
+  double velocity_time_constant = 0.0;   ///< ~velocity_time_constant [s] low-pass of U and beta; 0 off
+  double max_input_age = 1.0;            ///< ~max_input_age [s]: older navigation inputs -> diagnostics WARN
+  double max_current_age = 60.0;         ///< ~max_current_age [s]: older currents -> diagnostics WARN
   /// Non-fatal findings (unknown top-level parameters); the hull's own are in hull.warnings.
   std::vector<std::string> warnings;
 };
@@ -73,6 +83,9 @@ void validateSeaState(const SeaStateSpec& sea, const std::string& path);
 /// The frequencies of {min, max, step} [rad/s]: min, min + step, ... up to max (inclusive within
 /// 1e-9 step). Throws ConfigError with paths under `path`.
 std::vector<double> frequencyRange(double min, double max, double step, const std::string& path);
+
+/// "none", "odometry" or "twist" (the ~navigation_input value).
+const char* navigationInputName(NavigationInput input);
 
 /// The effective configuration, one "name: value" per line, for the start-up log.
 std::string describe(const NodeOptions& options);

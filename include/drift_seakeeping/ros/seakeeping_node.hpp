@@ -16,6 +16,9 @@
 #include <thread>
 
 #include <diagnostic_updater/diagnostic_updater.h>
+#include <geometry_msgs/TwistStamped.h>
+#include <geometry_msgs/Vector3Stamped.h>
+#include <nav_msgs/Odometry.h>
 #include <ros/callback_queue.h>
 #include <ros/ros.h>
 #include <std_msgs/Float64.h>
@@ -29,6 +32,7 @@
 
 #include "drift_seakeeping/ros/input_tracker.hpp"
 #include "drift_seakeeping/ros/model_bridge.hpp"
+#include "drift_seakeeping/ros/navigation_input.hpp"
 #include "drift_seakeeping/ros/parameters.hpp"
 
 namespace drift_seakeeping {
@@ -76,6 +80,21 @@ class SeakeepingNode {
   void rejectInput(const std::string& reason);
   void notifyIfPending();
 
+  // navigation inputs (~navigation_input odometry / twist, ~use_current): validate, convert with
+  // tf2 and NavigationFilter, store in the tracker, notify
+  void subscribeNavigation(const ros::TransportHints& hints);
+  void onOdometry(const nav_msgs::Odometry::ConstPtr& msg);
+  void onTwist(const geometry_msgs::TwistStamped::ConstPtr& msg);
+  void onCurrent(const geometry_msgs::Vector3Stamped::ConstPtr& msg);
+  /// Pose of `source` in `target` at `stamp` (0: latest; identity when equal), waiting up to
+  /// kNavigationTfTimeout; *transform_stamp gets the transform's stamp. Throws
+  /// std::invalid_argument naming `field` when tf2 has no such transform.
+  RigidTransform lookupRigid(const std::string& target, const std::string& source, const ros::Time& stamp,
+                             const std::string& field, ros::Time* transform_stamp = nullptr);
+  /// Filter, tracker and notification of one validated sample (throws std::invalid_argument).
+  void takeNavigationSample(const NavigationSample& sample, const ros::Time& stamp, const ros::Time& heading_stamp);
+  void diagnoseNavigation(diagnostic_updater::DiagnosticStatusWrapper& status);
+
   // services (always return true; errors are success = false with a message)
   bool onComputeCoefficients(::drift_seakeeping::ComputeCoefficients::Request& request,
                              ::drift_seakeeping::ComputeCoefficients::Response& response);
@@ -115,6 +134,16 @@ class SeakeepingNode {
   bool strips_published_ = false;     // worker thread only
   double strips_drift_angle_ = 0.0;   // worker thread only [rad]
   std::thread worker_;
+
+  // navigation inputs; guarded by mutex_
+  ros::Subscriber odometry_subscriber_, twist_subscriber_, current_subscriber_;
+  NavigationFilter navigation_filter_{NavigationSettings{options_.low_speed_guard, options_.velocity_time_constant}};
+  bool has_current_ = false;
+  WaterCurrent current_;          // latest current (world frame), valid when has_current_
+  ros::Time current_received_;    // its header.stamp (receipt time when 0)
+  NavigationInfo navigation_;     // of the latest accepted sample
+  NavigationEstimate estimate_;   // of the latest accepted sample
+  bool has_navigation_ = false;   // a sample has been accepted
 };
 
 }  // namespace ros_interface

@@ -1,0 +1,39 @@
+// Message side of the navigation inputs: geometry_msgs fields -> the plain types of
+// navigation_input.hpp, each checked with errors that name the field ("odometry
+// twist.twist.linear.y: must be finite, got nan"). Pure functions, testable without a master.
+#pragma once
+
+#include <string>
+
+#include <geometry_msgs/Quaternion.h>
+#include <geometry_msgs/Transform.h>
+#include <geometry_msgs/Twist.h>
+#include <geometry_msgs/Vector3.h>
+#include <ros/duration.h>
+#include <ros/time.h>
+
+#include "drift_seakeeping/ros/navigation_input.hpp"
+
+namespace drift_seakeeping {
+namespace ros_interface {
+
+/// How long a navigation callback waits for tf2 to have the transform at the message's stamp [s].
+const ros::Duration kNavigationTfTimeout(0.1);
+
+/// The message stamp, or the receipt time (ros::Time::now()) when it is zero.
+ros::Time stampOrReceipt(const ros::Time& stamp);
+
+/// Throws std::invalid_argument naming `field` for an empty frame id.
+void requireFrameId(const std::string& frame_id, const std::string& field);
+
+/// Checked conversions (std::invalid_argument naming `field`.x ...).
+Eigen::Vector3d vectorOf(const geometry_msgs::Vector3& v, const std::string& field);
+Eigen::Quaterniond rotationOf(const geometry_msgs::Quaternion& q, const std::string& field);
+Twist twistOf(const geometry_msgs::Twist& twist, const std::string& field);  ///< field.linear.x ...
+RigidTransform rigidTransformOf(const geometry_msgs::Transform& transform, const std::string& field);
+
+/// A number of seconds for messages ("5.02").
+std::string secondsText(double seconds);
+
+}  // namespace ros_interface
+}  // namespace drift_seakeeping

@@ -1,0 +1,49 @@
+// geometry_msgs -> navigation plain types (see navigation_messages.hpp).
+#include "drift_seakeeping/ros/navigation_messages.hpp"
+
+#include <iomanip>
+#include <sstream>
+#include <stdexcept>
+
+namespace drift_seakeeping {
+namespace ros_interface {
+
+ros::Time stampOrReceipt(const ros::Time& stamp) { return stamp.isZero() ? ros::Time::now() : stamp; }
+
+void requireFrameId(const std::string& frame_id, const std::string& field) {
+  if (frame_id.empty()) throw std::invalid_argument(field + ": empty frame id");
+}
+
+Eigen::Vector3d vectorOf(const geometry_msgs::Vector3& v, const std::string& field) {
+  requireFinite(v.x, field + ".x");
+  requireFinite(v.y, field + ".y");
+  requireFinite(v.z, field + ".z");
+  return Eigen::Vector3d(v.x, v.y, v.z);
+}
+
+Eigen::Quaterniond rotationOf(const geometry_msgs::Quaternion& q, const std::string& field) {
+  return unitQuaternion(q.x, q.y, q.z, q.w, field);
+}
+
+Twist twistOf(const geometry_msgs::Twist& twist, const std::string& field) {
+  Twist out;
+  out.linear = vectorOf(twist.linear, field + ".linear");
+  out.angular = vectorOf(twist.angular, field + ".angular");
+  return out;
+}
+
+RigidTransform rigidTransformOf(const geometry_msgs::Transform& transform, const std::string& field) {
+  RigidTransform out;
+  out.rotation = rotationOf(transform.rotation, field + " (transform rotation)");
+  out.translation = vectorOf(transform.translation, field + " (transform translation)");
+  return out;
+}
+
+std::string secondsText(double seconds) {
+  std::ostringstream out;
+  out << std::fixed << std::setprecision(2) << seconds;
+  return out.str();
+}
+
+}  // namespace ros_interface
+}  // namespace drift_seakeeping
