@@ -3,7 +3,8 @@
 # never contains NaN or infinity (an invalid result is reported on /diagnostics instead).
 #
 # header.stamp: stamp of the input that triggered this prediction (receipt time for
-#   std_msgs/Float64 inputs, the transform stamp with heading from tf, SeaState header.stamp),
+#   std_msgs/Float64 inputs, the transform stamp with heading from tf, SeaState header.stamp,
+#   the Odometry / TwistStamped header.stamp with ~navigation_input),
 #   or of the latest input folded into it while it waited (a flood is coalesced).
 # header.frame_id: the node's ~frame_id, a REP 103 body frame (x forward, y port, z up); the
 #   motions are those of the centre of gravity G.

@@ -6,7 +6,11 @@ Starts its own roscore and the node (launch/drift_seakeeping.launch), then
   2. sets the ship heading so the waves meet it at --wave-heading-deg, publishes a sweep of drift
      angles 0 ... 10 deg on drift_angle and prints what the node predicts for each (peak RAOs of
      heave, pitch and roll and the significant amplitudes in the node's sea state),
-  3. writes PNG plots (RAOs of every mode for each drift angle, significant amplitudes against the
+  3. starts a second node from launch/navigation_example.launch (namespace demo_nav, heading, speed
+     and drift angle from nav_msgs/Odometry on /odometry/filtered), publishes one Odometry message
+     with known yaw, surge u and sway v, and prints the prediction next to the expected
+     U = sqrt(u^2 + v^2), beta = atan2(v, u) and mu (checked to 1e-9),
+  4. writes PNG plots (RAOs of every mode for each drift angle, significant amplitudes against the
      drift angle) and the sweep as CSV into --out (default out/demo),
 and stops every process it started (by pid). Exits non-zero on any failure.
 
@@ -16,6 +20,7 @@ Run after `source <build>/devel/setup.bash` with `export PATH=/usr/bin:/bin:$PAT
 import argparse
 import math
 import os
+import subprocess
 import sys
 
 import matplotlib
@@ -23,12 +28,15 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import rospy  # noqa: E402
+from nav_msgs.msg import Odometry  # noqa: E402
 from std_msgs.msg import Float64  # noqa: E402
 
 from drift_seakeeping.srv import ComputeMotions, ComputeMotionsRequest  # noqa: E402
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from latency_benchmark import NODE, PredictionInbox, RosSession, wait_for_subscriber  # noqa: E402
+from latency_benchmark import NODE, PredictionInbox, RosSession, stop_process, wait_for_subscriber  # noqa: E402
+
+NAV_NS = "demo_nav"  # namespace of the Odometry-driven node
 
 MODES = ("sway", "heave", "roll", "pitch", "yaw")
 ROTATIONS = ("roll", "pitch", "yaw")
@@ -84,6 +92,66 @@ def sweep(drift_degrees, mu, mean_direction):
             raise RuntimeError(f"no prediction for drift angle {degrees} deg")
         out.append((degrees, found[1]))
     return out
+
+
+def odometry_message(yaw, surge, sway):
+    """A robot_localization-style Odometry: pose in odom (ENU), twist of base_link in base_link."""
+    msg = Odometry()
+    msg.header.stamp = rospy.Time.now()
+    msg.header.frame_id = "odom"
+    msg.child_frame_id = "base_link"
+    msg.pose.pose.orientation.z = math.sin(yaw / 2.0)
+    msg.pose.pose.orientation.w = math.cos(yaw / 2.0)
+    msg.twist.twist.linear.x = surge
+    msg.twist.twist.linear.y = sway
+    return msg
+
+
+def odometry_prediction(log_dir, yaw=0.7, surge=6.0, sway=0.8):
+    """Starts launch/navigation_example.launch in NAV_NS, publishes one Odometry message and returns
+    (message, complete prediction); stops that launch by pid."""
+    log = open(os.path.join(log_dir, "navigation_node.log"), "w")
+    launch = subprocess.Popen(["roslaunch", "drift_seakeeping", "navigation_example.launch", f"ns:={NAV_NS}",
+                               "output:=log"], stdout=log, stderr=subprocess.STDOUT)
+    try:
+        rospy.wait_for_service(f"/{NAV_NS}{NODE}/compute_motions", timeout=60.0)
+        inbox = PredictionInbox(f"/{NAV_NS}/motion_amplitudes")
+        odometry = rospy.Publisher("/odometry/filtered", Odometry, queue_size=1, tcp_nodelay=True)
+        wait_for_subscriber(odometry)
+        msg = odometry_message(yaw, surge, sway)
+        mark = inbox.mark()
+        odometry.publish(msg)
+        found = inbox.wait_for(lambda m: m.has_significant and m.velocity_source == "odometry", mark, 10.0)
+        if found is None:
+            raise RuntimeError(f"no prediction for the Odometry message (see {log.name})")
+        return msg, found[1]
+    finally:
+        stop_process(launch, "roslaunch navigation_example.launch")
+
+
+def check_odometry_prediction(odometry, prediction, mean_direction):
+    """Prints the prediction against U, beta, heading and mu from the definitions; raises on a miss."""
+    u, v = odometry.twist.twist.linear.x, odometry.twist.twist.linear.y
+    q = odometry.pose.pose.orientation
+    yaw = math.atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z))
+    expected = {"speed": math.hypot(u, v), "drift_angle": math.atan2(v, u), "heading": yaw,
+                "wave_heading": wrap(mean_direction - yaw)}
+    print(f"\nOdometry-driven prediction (launch/navigation_example.launch, /odometry/filtered in "
+          f"{odometry.header.frame_id}, child {odometry.child_frame_id}; no current: over ground):")
+    print(f"  sent: yaw {yaw:.4f} rad, u {u:.3f} m/s, v {v:.3f} m/s")
+    for name, value in expected.items():
+        got = getattr(prediction, name)
+        print(f"  {name:12s} expected {value:10.6f}  node {got:10.6f}  {'(rad)' if name != 'speed' else '(m/s)'}")
+        if abs(wrap(got - value) if name != "speed" else got - value) > 1e-9:
+            raise RuntimeError(f"Odometry prediction: {name} {got} differs from {value}")
+    stamps = (prediction.header.stamp, prediction.velocity_stamp, prediction.heading_stamp)
+    if any(stamp != odometry.header.stamp for stamp in stamps):
+        raise RuntimeError("Odometry prediction: the stamps are not the Odometry stamp")
+    print(f"  header.stamp = velocity_stamp = heading_stamp = the Odometry stamp; current_applied "
+          f"{prediction.current_applied}, low_speed {prediction.low_speed}")
+    print(f"  significant heave {prediction.significant_heave:.3f} m, pitch "
+          f"{math.degrees(prediction.significant_pitch):.3f} deg, roll {math.degrees(prediction.significant_roll):.3f} "
+          f"deg (Hs {prediction.sea_state.significant_wave_height} m, Tp {prediction.sea_state.peak_period} s)")
 
 
 def peak(msg, mode):
@@ -175,10 +243,16 @@ def main():
             print_service_table(mu, speed)
             results = sweep(drift_degrees, mu, mean_direction)
             log_dir = session.log_dir
+            odometry, odometry_result = odometry_prediction(log_dir)
     except (RuntimeError, rospy.ROSException, rospy.ServiceException, KeyError) as e:
         print(f"demo: {e}", file=sys.stderr)
         return 1
     print_sweep(results)
+    try:
+        check_odometry_prediction(odometry, odometry_result, mean_direction)
+    except RuntimeError as e:
+        print(f"demo: {e}", file=sys.stderr)
+        return 1
     csv_path = os.path.join(args.out, "sweep.csv")
     write_csv(results, csv_path)
     files = plot(results, args.out)

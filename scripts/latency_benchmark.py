@@ -105,10 +105,10 @@ class RosSession:
 class PredictionInbox:
     """Receipt times [s, time.monotonic] of motion_amplitudes messages."""
 
-    def __init__(self):
+    def __init__(self, topic="motion_amplitudes"):
         self.entries = []  # (receipt time, message)
         self.condition = threading.Condition()
-        self.subscriber = rospy.Subscriber("motion_amplitudes", MotionAmplitudes, self._receive, queue_size=1000,
+        self.subscriber = rospy.Subscriber(topic, MotionAmplitudes, self._receive, queue_size=1000,
                                            tcp_nodelay=True)
 
     def _receive(self, msg):

@@ -527,7 +527,7 @@ void SeakeepingNode::diagnoseNavigation(diagnostic_updater::DiagnosticStatusWrap
     if (velocity_age > options_.max_input_age)
       problems.push_back("stale input: the " + source + " velocity is " + secondsText(velocity_age) +
                          " s old (max_input_age " + secondsText(options_.max_input_age) + " s)");
-    if (heading_age > options_.max_input_age)
+    if (heading_age > options_.max_input_age && navigation_.heading_stamp != navigation_.velocity_stamp)
       problems.push_back("stale input: the heading is " + secondsText(heading_age) + " s old (max_input_age " +
                          secondsText(options_.max_input_age) + " s)");
   }

@@ -232,8 +232,11 @@ TEST_F(OdometryInput, StaleInputsRaiseTheDiagnostic) {
         return navigationStatus(a, DiagnosticStatus::WARN, "stale input: the odometry velocity is");
       },
       5.0, &warned));
-  for (const auto& s : warned.status)
-    if (s.name == "drift_seakeeping_node: navigation") EXPECT_NE(s.message.find("max_input_age 1.00 s"), std::string::npos) << s.message;
+  for (const auto& s : warned.status) {
+    if (s.name == "drift_seakeeping_node: navigation") {
+      EXPECT_NE(s.message.find("max_input_age 1.00 s"), std::string::npos) << s.message;
+    }
+  }
 }
 
 TEST_F(OdometryInput, BadMessagesAreRefusedWithAWarningNamingTheField) {

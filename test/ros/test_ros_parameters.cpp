@@ -274,6 +274,62 @@ TEST(Describe, ListsTheEffectiveValues) {
     EXPECT_NE(text.find(expected), std::string::npos) << expected << "\n" << text;
 }
 
+// ~navigation_input and its settings (docs/ROS_INTERFACE.md, "Wiring into a navigation stack").
+TEST(NavigationParameters, DefaultsAndValues) {
+  const NodeOptions defaults = parseNodeOptions(hullOnly());
+  EXPECT_EQ(defaults.navigation_input, NavigationInput::kTopics);
+  EXPECT_FALSE(defaults.use_current);
+  EXPECT_EQ(defaults.low_speed_guard, 0.5);
+  EXPECT_EQ(defaults.velocity_time_constant, 0.0);
+  EXPECT_EQ(defaults.max_input_age, 1.0);
+  EXPECT_EQ(defaults.max_current_age, 60.0);
+  ConfigNode params = launchParameters();
+  params.set("navigation_input", yamlNode("twist"));
+  params.set("heading_source", yamlNode("tf"));
+  params.set("use_current", yamlNode("true"));
+  params.set("low_speed_guard", yamlNode("0.8"));
+  params.set("velocity_time_constant", yamlNode("2"));
+  params.set("max_input_age", yamlNode("0.5"));
+  params.set("max_current_age", yamlNode("300"));
+  const NodeOptions o = parseNodeOptions(params);
+  EXPECT_EQ(o.navigation_input, NavigationInput::kTwist);
+  EXPECT_TRUE(o.use_current);
+  EXPECT_EQ(o.low_speed_guard, 0.8);
+  EXPECT_EQ(o.velocity_time_constant, 2.0);
+  EXPECT_EQ(o.max_input_age, 0.5);
+  EXPECT_EQ(o.max_current_age, 300.0);
+  EXPECT_TRUE(o.warnings.empty());
+  EXPECT_NE(describe(o).find("navigation_input: twist, use_current true"), std::string::npos) << describe(o);
+}
+
+TEST(NavigationParameters, ErrorsNameTheParameter) {
+  const BadParameter cases[] = {
+      {"navigation_input", "gps", "~navigation_input: must be 'none', 'odometry' or 'twist'"},
+      {"navigation_input", "twist", "~navigation_input: 'twist' takes the heading from tf"},  // heading_source topic
+      {"use_current", "true", "~use_current: needs ~navigation_input odometry or twist"},
+      {"use_current", "3", "~use_current:"},
+      {"low_speed_guard", "-0.1", "~low_speed_guard: must be >= 0"},
+      {"velocity_time_constant", ".nan", "~velocity_time_constant:"},
+      {"max_input_age", "0", "~max_input_age: must be > 0"},
+      {"max_current_age", "-5", "~max_current_age: must be > 0"},
+  };
+  for (const BadParameter& c : cases) {
+    ConfigNode params = launchParameters();
+    const std::string key = c.key;
+    if (key != "navigation_input" && key != "use_current") params.set("navigation_input", yamlNode("odometry"));
+    params.set(c.key, yamlNode(c.yaml_value));
+    const std::string message = errorOf<ConfigError>([&] { parseNodeOptions(params); });
+    EXPECT_EQ(message.rfind(c.expected_prefix, 0), 0u)
+        << c.key << " = " << c.yaml_value << "\n  got:      " << message << "\n  expected: " << c.expected_prefix;
+  }
+  ConfigNode odometry_with_tf = launchParameters();
+  odometry_with_tf.set("navigation_input", yamlNode("odometry"));
+  odometry_with_tf.set("heading_source", yamlNode("tf"));
+  const NodeOptions o = parseNodeOptions(odometry_with_tf);
+  ASSERT_EQ(o.warnings.size(), 1u);
+  EXPECT_NE(o.warnings[0].find("~heading_source"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace ros_interface
 }  // namespace drift_seakeeping
