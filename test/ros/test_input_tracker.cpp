@@ -106,6 +106,51 @@ TEST(InputTracker, SeaStateStampIsKeptForLaterComputations) {
   EXPECT_EQ(s.sea_state_stamp, ros::Time(4.0));
 }
 
+// One navigation sample (Odometry / TwistStamped) sets heading, speed and drift angle together.
+TEST(InputTracker, NavigationSampleIsOneSnapshot) {
+  InputTracker tracker(initial(), kThresholds);
+  tracker.takePending();
+  NavigationInfo info;
+  info.velocity_source = "odometry";
+  info.velocity_stamp = info.heading_stamp = ros::Time(2.0);
+  tracker.setNavigation(0.005, 0.01, 5.05, info, ros::Time(2.0));  // each below its threshold
+  EXPECT_FALSE(tracker.hasPending());
+  EXPECT_EQ(tracker.latest().navigation.velocity_stamp, ros::Time(2.0));
+  tracker.setNavigation(0.005, 0.03, 5.05, info, ros::Time(3.0));  // heading 0.03 > 0.02
+  ASSERT_TRUE(tracker.hasPending());
+  const InputState s = tracker.takePending();
+  EXPECT_EQ(s.trigger, "odometry");
+  EXPECT_EQ(s.stamp, ros::Time(3.0));
+  EXPECT_EQ(s.drift_angle, 0.005);
+  EXPECT_EQ(s.heading, 0.03);
+  EXPECT_EQ(s.speed, 5.05);
+  EXPECT_EQ(s.navigation.velocity_source, "odometry");
+}
+
+TEST(InputTracker, LowSpeedOrCurrentFlagChangeTriggers) {
+  InputTracker tracker(initial(), kThresholds);
+  tracker.takePending();
+  NavigationInfo info;
+  info.velocity_source = "twist";
+  info.low_speed = true;  // same values, flag changed
+  tracker.setNavigation(0.0, 0.0, 5.0, info, ros::Time(2.0));
+  ASSERT_TRUE(tracker.hasPending());
+  EXPECT_TRUE(tracker.takePending().navigation.low_speed);
+  info.current_applied = true;
+  tracker.setNavigation(0.0, 0.0, 5.0, info, ros::Time(3.0));
+  EXPECT_TRUE(tracker.hasPending());
+}
+
+TEST(InputTracker, TopicInputsCarryTheirStamps) {
+  InputTracker tracker(initial(), kThresholds);
+  tracker.setHeading(0.5, ros::Time(4.0));
+  tracker.setSpeed(6.0, ros::Time(5.0));
+  const InputState s = tracker.takePending();
+  EXPECT_EQ(s.navigation.velocity_source, "topics");
+  EXPECT_EQ(s.navigation.heading_stamp, ros::Time(4.0));
+  EXPECT_EQ(s.navigation.velocity_stamp, ros::Time(5.0));
+}
+
 }  // namespace
 }  // namespace ros_interface
 }  // namespace drift_seakeeping

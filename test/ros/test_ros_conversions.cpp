@@ -114,6 +114,32 @@ TEST(Conversions, EmbeddedSeaStateKeepsItsOwnStamp) {
   EXPECT_EQ(msg.sea_state.header.stamp, ros::Time(8.0));
 }
 
+TEST(Conversions, NavigationFieldsCarryTheStampsOfTheInputsUsed) {
+  InputState inputs;
+  inputs.stamp = ros::Time(30.0);
+  inputs.navigation.velocity_source = "odometry";
+  inputs.navigation.velocity_stamp = ros::Time(30.0);
+  inputs.navigation.heading_stamp = ros::Time(29.5);
+  inputs.navigation.current_applied = true;
+  inputs.navigation.current_stamp = ros::Time(3.0);
+  inputs.navigation.current_east = 0.4;
+  inputs.navigation.current_north = -0.2;
+  inputs.navigation.speed_over_ground = 6.5;
+  inputs.navigation.low_speed = true;
+  const auto msg = toMotionAmplitudes(twoFrequencyResult(), inputs, 1.0, nullptr, "ship");
+  EXPECT_EQ(msg.velocity_source, "odometry");
+  EXPECT_EQ(msg.velocity_stamp, ros::Time(30.0));
+  EXPECT_EQ(msg.heading_stamp, ros::Time(29.5));
+  EXPECT_TRUE(msg.current_applied);
+  EXPECT_EQ(msg.current_stamp, ros::Time(3.0));
+  EXPECT_EQ(msg.current_east, 0.4);
+  EXPECT_EQ(msg.current_north, -0.2);
+  EXPECT_EQ(msg.speed_over_ground, 6.5);
+  EXPECT_TRUE(msg.low_speed);
+  InputState topics;  // the Float64 inputs
+  EXPECT_EQ(toMotionAmplitudes(twoFrequencyResult(), topics, 1.0, nullptr, "ship").velocity_source, "topics");
+}
+
 TEST(Conversions, FirstNonFiniteNamesTheField) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   MotionResult r = twoFrequencyResult();
