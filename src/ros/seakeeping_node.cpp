@@ -300,17 +300,16 @@ void SeakeepingNode::onTwist(const geometry_msgs::TwistStamped::ConstPtr& msg) {
     const Twist twist = twistOf(msg->twist, "twist twist");
     ros::Time heading_stamp;
     const RigidTransform world_from_base = lookupRigid(options_.world_frame, options_.base_frame, msg->header.stamp,
-                                                       "twist: heading (tf " + options_.world_frame + " -> " +
-                                                           options_.base_frame + ")",
-                                                       &heading_stamp);
+                                                       "twist heading: ~base_frame", &heading_stamp);
     NavigationSample sample;
     sample.orientation = world_from_base.rotation;
-    if (msg->header.frame_id == options_.world_frame)
+    if (msg->header.frame_id == options_.world_frame) {
       sample.velocity = world_from_base.rotation.conjugate() * twist.linear;
-    else
-      sample.velocity = twistOfFrame(twist, lookupRigid(options_.base_frame, msg->header.frame_id, msg->header.stamp,
-                                                        "twist header.frame_id"))
-                            .linear;
+    } else {
+      const RigidTransform base_from_sensor =
+          lookupRigid(options_.base_frame, msg->header.frame_id, msg->header.stamp, "twist header.frame_id");
+      sample.velocity = twistOfFrame(twist, base_from_sensor).linear;
+    }
     sample.stamp = stamp.toSec();
     sample.source = "twist";
     takeNavigationSample(sample, stamp, heading_stamp.isZero() ? stamp : heading_stamp);
