@@ -169,6 +169,34 @@ TEST_F(OdometryInput, CurrentIsSubtracted) {
   EXPECT_NEAR(m.current_east, kCurrentEast, kTolerance);
   EXPECT_NEAR(m.current_north, kCurrentNorth, kTolerance);
 
+  // the same current given in odom (map -> odom yaw 0.3): components rotated by -0.3, applied
+  // after the rotation back into map
+  geometry_msgs::Vector3Stamped in_odom;
+  in_odom.header.stamp = ros::Time::now();
+  in_odom.header.frame_id = "odom";
+  in_odom.vector.x = kCurrentEast * std::cos(0.3) + kCurrentNorth * std::sin(0.3);
+  in_odom.vector.y = -kCurrentEast * std::sin(0.3) + kCurrentNorth * std::cos(0.3);
+  current_.publish(in_odom);
+  // surge alternates between 6.5 and 6.8 m/s, so that every sample is due for a prediction
+  // whether or not the new current has arrived yet; the one used is read back from
+  // speed_over_ground
+  const size_t odom_mark = inbox_.count();
+  found = false;
+  for (int i = 0; i < 20 && !found; ++i) {
+    odometry_.publish(odometry("map", "base_link", psi, i % 2 == 0 ? 6.5 : 6.8, v));
+    found = inbox_.waitFor(
+        [&](const MotionAmplitudes& a) { return a.has_significant && a.current_stamp == in_odom.header.stamp; }, 0.5,
+        &m, odom_mark);
+  }
+  ASSERT_TRUE(found);
+  const double u_used = std::abs(m.speed_over_ground - std::hypot(6.5, v)) < kTolerance ? 6.5 : 6.8;
+  EXPECT_NEAR(m.speed_over_ground, std::hypot(u_used, v), kTolerance);
+  throughWater(psi, u_used, v, &uw, &vw);
+  EXPECT_NEAR(m.current_east, kCurrentEast, kTolerance);
+  EXPECT_NEAR(m.current_north, kCurrentNorth, kTolerance);
+  EXPECT_NEAR(m.speed, std::hypot(uw, vw), kTolerance);
+  EXPECT_NEAR(m.drift_angle, std::atan2(vw, uw), kTolerance);
+
   // /diagnostics says so
   Inbox<diagnostic_msgs::DiagnosticArray> diagnostics(nh_, "/diagnostics");
   EXPECT_TRUE(diagnostics.waitFor(
