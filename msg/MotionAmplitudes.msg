@@ -48,3 +48,7 @@ float64 significant_heave         # [m]
 float64 significant_roll          # [rad]
 float64 significant_pitch         # [rad]
 float64 significant_yaw           # [rad]
+
+bool[] outside_validity           # per frequency: the method is outside its documented validity
+                                  # (drift_correction: v/(|omega_e| B) > 0.15, B the largest waterline
+                                  # breadth; asm: |drift_angle| > 10 deg; docs/DRIFT_METHODS.md)

@@ -54,6 +54,15 @@ struct SeakeepingOptions {
   /// variant for comparison: the track-axis coefficients are used as if the track axes were the
   /// ship axes (docs/DRIFT_METHODS.md explains why rotating is the default).
   bool asm_rotate_to_ship_axes = true;
+  /// ASM, rotated: keep the lateral-speed parts of the rotated track-axis pitch speed terms,
+  /// sin^2(beta) (U/omega_e)^2 A33' = (v/omega_e)^2 A33' in A44 and (v/omega_e)^2 B33' in B44
+  /// (docs/DRIFT_METHODS.md, "The speed-squared terms"). Default false: the same STF
+  /// U^2/omega_e^2 term overpredicts the Wigley's B55 1.5-2.5 times (VALIDATION.md), the
+  /// drift correction has no such term (O(tau^2)), and at 10 deg, 15 kn they triple A44 and put
+  /// B44 at 16 % of critical. The uv/omega_e^2 roll-pitch parts and the pitch's (u/omega_e)^2
+  /// parts stay.
+  bool asm_lateral_speed_squared_added_mass = false;
+  bool asm_lateral_speed_squared_damping = false;
   DiffractionModel diffraction = DiffractionModel::kExactSectional;
   /// Froude-Krylov pitch/yaw moments of the longitudinal pressure components (exact long-wave
   /// limits); false reproduces classical STF (and VERES).
@@ -74,11 +83,24 @@ struct ShipCondition {
   double wave_heading = kPi;  ///< mu [rad], from body +x to the wave travel direction, CCW
 };
 
+/// Validity limits of the drift methods (docs/DRIFT_METHODS.md, "Which method to use"), and the
+/// reason codes of the per-frequency flag `outside_validity`.
+/// drift_correction: the body-condition and stream-pressure terms are O(v/(omega_e B)); beyond
+/// this ratio the O(tau) correction is no longer small (yaw grows without bound in long waves).
+constexpr double kDriftCorrectionLateralRatioLimit = 0.15;  ///< v / (|omega_e| B) [-]
+constexpr const char* kValidityLowEncounter = "drift_correction_low_encounter";
+/// asm: the documented range of the drift angle (slenderness along the track degrades).
+constexpr double kAsmDriftAngleLimit = 10.0 * kPi / 180.0;  ///< |beta| [rad]
+constexpr const char* kValidityDriftAngle = "asm_drift_angle";
+
 /// Coefficients at one wave frequency.
 struct HydrodynamicsAtFrequency {
   double omega = 0.0;                ///< wave frequency [rad/s]
   double encounter_frequency = 0.0;  ///< omega_e [rad/s] of the method (signed)
   bool near_zero_encounter = false;  ///< |omega_e| below the reliable limit (see encounterLimit)
+  /// The method is outside its documented validity here (SeakeepingModel::validityReason).
+  bool outside_validity = false;
+  std::string validity_reason;  ///< empty, or the reason code (kValidity* below)
   Matrix6d added_mass = Matrix6d::Zero();
   Matrix6d damping = Matrix6d::Zero();          ///< potential (wave) damping only
   /// Per metre of wave amplitude, phase relative to the crest above G. For omega_e < 0 it is
@@ -100,6 +122,8 @@ struct FrequencyMotions {
   double omega = 0.0;
   double encounter_frequency = 0.0;
   bool near_zero_encounter = false;
+  bool outside_validity = false;  ///< as in HydrodynamicsAtFrequency
+  std::string validity_reason;
   /// Complex amplitudes per metre of wave amplitude (sway, heave [m/m], roll, pitch, yaw [rad/m]),
   /// phase relative to the incident wave elevation above G. For omega_e < 0 they are expressed
   /// with the time factor exp(+i |omega_e| t), so a positive phase always means the motion leads.
@@ -137,6 +161,11 @@ class SeakeepingModel {
   static void validateCondition(const ShipCondition& condition);
   /// Encounter frequency of a method (strip ignores the drift).
   double encounterFrequency(StripMethod method, const ShipCondition& condition, double omega) const;
+  /// Why the method is outside its documented validity at this signed omega_e, or "" (codes
+  /// kValidity*: drift_correction with v/(|omega_e| B) > kDriftCorrectionLateralRatioLimit, B the
+  /// largest waterline breadth; asm with |beta| > kAsmDriftAngleLimit; strip has no drift limit,
+  /// it ignores the drift by design).
+  std::string validityReason(StripMethod method, const ShipCondition& condition, double encounter_frequency) const;
   /// |omega_e| below which results are flagged near_zero_encounter [rad/s].
   double encounterLimit(double speed) const;
 

@@ -36,6 +36,9 @@ struct SectionFrequencyData {
   /// that the first-order diffraction needs, per unit normal velocity on each panel
   /// (diffractionFunctionals() in drift_correction.hpp).
   Eigen::MatrixXcd diffraction_functionals;
+  /// ASM oblique cuts only (oblique_cuts.hpp): the potentials per unit normal velocity of the
+  /// lever modes (z - z_G) n_s and s n_s on the panels (two columns); empty otherwise.
+  Eigen::MatrixXcd lever_potentials;
 };
 
 /// Section data at a signed encounter frequency from those at |omega_e| (PDStrip 11): the

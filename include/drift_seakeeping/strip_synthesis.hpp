@@ -13,10 +13,14 @@
 // potential is (-x + theta) times the heave potential, and Tuck's theorem turns the -U d/dx
 // pressure into the (x + theta) force lever). Unsymmetrical sections give every coupling; the
 // levers are built as matrices and multiplied, never listed by hand.
+// ASM's oblique cuts (docs/DRIFT_METHODS.md, "Oblique cuts"): the along-track normal
+// q = tan(beta) n_s adds the surge lever tan(beta) e2 to L and R (f_xi = tan(beta) f_s), the
+// along-track Froude-Krylov force (Gauss) to F_surge, tan(beta) n_s cos mu to the lateral
+// diffraction slope, and the two lever modes of oblique_cuts.hpp to pitch and yaw.
 // Exciting force per metre of wave amplitude, phase relative to the wave crest at the origin:
 //     F = sum_strips w exp(-i k x cos mu) [L0 f_FK(x) + L f_D(x)],  L0 = L with theta = 0,
 //     f_FK_l = -rho g int_C n_l exp(k z - i k s sin mu) ds,
-//     f_D_l  =  rho omega omega_e int_C phi_l (n_z - i n_y sin mu) exp(k z - i k s sin mu) ds,
+//     f_D_l  =  rho omega omega_e int_C phi_l (n_z - i n_y (sin mu + tan(beta) cos mu)) exp(k z - i k s sin mu) ds,
 // the exact sectional integral with the radiation potentials phi_l at |omega_e| (STF's
 // approximation; THEORY.md 2.6). For omega_e < 0 the sectional quantities are the complex
 // conjugates of those at |omega_e| (PDStrip section 11); the drift correction's first-order data
@@ -52,6 +56,11 @@ struct SectionExcitation {
   /// V (z_B - z_G)): pitch then tends to k zeta in long head waves (docs/STRIP_THEORY.md).
   std::complex<double> longitudinal_pitch_moment = 0.0;
   std::complex<double> longitudinal_yaw_moment = 0.0;
+  /// Along-strip-axis Froude-Krylov force per metre [N/m per m] of the same longitudinal pressure
+  /// components, by Gauss' theorem over the section (docs/DRIFT_METHODS.md, oblique cuts):
+  ///   f_xi = i k cos(mu) rho g int_A e^{kz - i k s sin mu} dA.
+  /// Strip theory drops it on ordinary strips (surge); an ASM cut needs it for the rotation.
+  std::complex<double> along_track_force = 0.0;
 };
 
 /// The incident wave's depth decay and lateral phase at a section's panel vertices,
@@ -69,7 +78,7 @@ Eigen::VectorXcd incidentWavePanelIntegrals(const SectionPanels& panels, const I
 /// omega_e < 0), wave number k = omega^2/g, heading mu relative to the strip axis.
 SectionExcitation sectionExcitation(const SectionSolver& solver, const SectionFrequencyData& data, double wavenumber,
                                     double wave_heading, double omega, double encounter_frequency,
-                                    DiffractionModel model, const Water& water);
+                                    DiffractionModel model, const Water& water, double along_track_slope = 0.0);
 
 /// Conditions of one strip integration.
 struct StripSynthesisInput {
@@ -90,8 +99,12 @@ struct ShipCoefficients {
 };
 
 /// Force (6x3) and motion (3x6) lever matrices of a strip at position x with theta = U/(i omega_e).
-Eigen::Matrix<std::complex<double>, 6, 3> forceLevers(double x, std::complex<double> theta);
-Eigen::Matrix<std::complex<double>, 3, 6> motionLevers(double x, std::complex<double> theta);
+/// `along_track_slope` = tan(beta) of an ASM cut (0 for ordinary strips) adds the along-track
+/// (surge-row/column) part of the body normal, q = tan(beta) n_s (docs/DRIFT_METHODS.md).
+Eigen::Matrix<std::complex<double>, 6, 3> forceLevers(double x, std::complex<double> theta, double along_track_slope = 0.0);
+Eigen::Matrix<std::complex<double>, 3, 6> motionLevers(double x, std::complex<double> theta, double along_track_slope = 0.0);
+/// tan(beta) of the database's strip set [-]: q / n_s of its cuts.
+double alongTrackSlope(const SectionDatabase& database);
 
 /// Integrates the strips of `database` with the sectional data `sections` (from database.at()).
 ShipCoefficients integrateStrips(const SectionDatabase& database, const std::vector<SectionFrequencyData>& sections,

@@ -31,12 +31,14 @@ std::string optionsHelp() {
          "  --frequency-step W      section lattice spacing [rad/s] (default 0.15 sqrt(g/B));\n"
          "                          0 solves every frequency exactly\n"
          "  --no-rotation           ASM: solve in track axes instead of rotating to ship axes\n"
+         "  --lateral-speed-squared ASM: keep (v/omega_e)^2 A33 in A44 and (v/omega_e)^2 B33 in B44\n"
+         "                          (default: left out, docs/DRIFT_METHODS.md)\n"
          "  --diffraction D         exact (default) or equivalent_depth (Yasukawa's NSM shortcut)\n"
          "  --threads N             worker threads (default " + std::to_string(defaults.threads) + ")\n";
 }
 
 const std::set<std::string> kKnown = {"hull", "speed", "heading-deg", "drift-deg", "method", "omega", "strips",
-                                      "panels", "frequency-step", "no-rotation", "diffraction", "threads", "help"};
+                                      "panels", "frequency-step", "no-rotation", "lateral-speed-squared", "diffraction", "threads", "help"};
 
 struct Request {
   StripMethod method;
@@ -52,6 +54,8 @@ std::unique_ptr<SeakeepingModel> modelFrom(const Arguments& args) {
   options.section.panels.panels = args.integer("panels", options.section.panels.panels);
   options.frequency_step = args.number("frequency-step", options.frequency_step);
   options.asm_rotate_to_ship_axes = !args.has("no-rotation");
+  options.asm_lateral_speed_squared_added_mass = args.has("lateral-speed-squared");
+  options.asm_lateral_speed_squared_damping = args.has("lateral-speed-squared");
   options.threads = args.integer("threads", options.threads);
   const std::string diffraction = args.text("diffraction", "exact");
   if (diffraction == "equivalent_depth") {
@@ -102,7 +106,7 @@ struct Prepared {
 };
 
 std::optional<Prepared> prepare(int argc, char** argv, const std::string& command, const char* output_help) {
-  const Arguments args(argc, argv, 2, kKnown, {"no-rotation", "help"});
+  const Arguments args(argc, argv, 2, kKnown, {"no-rotation", "lateral-speed-squared", "help"});
   if (args.has("help")) {
     std::cout << "usage: drift_seakeeping_cli " << command << " --hull FILE.yaml [options]\n"
               << optionsHelp() << output_help;
@@ -125,14 +129,14 @@ int runMotions(int argc, char** argv) {
   const double g = model->description().water.gravity;
   std::printf(
       "omega,omega_e,wavelength_over_lpp,sway_amp,sway_phase_deg,heave_amp,heave_phase_deg,roll_amp,roll_phase_deg,"
-      "pitch_amp,pitch_phase_deg,yaw_amp,yaw_phase_deg\n");
+      "pitch_amp,pitch_phase_deg,yaw_amp,yaw_phase_deg,outside_validity,validity_reason\n");
   std::vector<double> flagged;
   for (const FrequencyMotions& m : motions.frequencies) {
     const double wavelength = 2.0 * kPi * g / (m.omega * m.omega);
     std::printf("%.6g,%.6g,%.6g", m.omega, m.encounter_frequency, wavelength / length);
     for (int mode = 0; mode < 5; ++mode)
       std::printf(",%.8g,%.4f", std::abs(m.amplitude(mode)), std::arg(m.amplitude(mode)) * 180.0 / kPi);
-    std::printf("\n");
+    std::printf(",%d,%s\n", m.outside_validity ? 1 : 0, m.validity_reason.c_str());
     if (m.near_zero_encounter) flagged.push_back(m.omega);
   }
   warnNearZero(flagged);
@@ -153,6 +157,7 @@ int runCoefficients(int argc, char** argv) {
     for (int j = 2; j <= 6; ++j)
       for (int k = 2; k <= 6; ++k) header += "," + std::string(name) + std::to_string(j) + std::to_string(k);
   for (int j = 2; j <= 6; ++j) header += ",F" + std::to_string(j) + "_re,F" + std::to_string(j) + "_im";
+  header += ",outside_validity,validity_reason";
   std::printf("%s\n", header.c_str());
   std::vector<double> flagged;
   for (const HydrodynamicsAtFrequency& f : set.frequencies) {
@@ -161,7 +166,7 @@ int runCoefficients(int argc, char** argv) {
       for (int j = 1; j < 6; ++j)
         for (int k = 1; k < 6; ++k) std::printf(",%.8g", (*m)(j, k));
     for (int j = 1; j < 6; ++j) std::printf(",%.8g,%.8g", f.exciting_force(j).real(), f.exciting_force(j).imag());
-    std::printf("\n");
+    std::printf(",%d,%s\n", f.outside_validity ? 1 : 0, f.validity_reason.c_str());
     if (f.near_zero_encounter) flagged.push_back(f.omega);
   }
   warnNearZero(flagged);

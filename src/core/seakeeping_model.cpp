@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "drift_seakeeping/drift_correction.hpp"
+#include "drift_seakeeping/oblique_cuts.hpp"
 #include "drift_seakeeping/parallel.hpp"
 #include "drift_seakeeping/viscous_roll_damping.hpp"
 
@@ -32,6 +33,18 @@ Matrix6d trackToShip(double drift_angle) {
 void dropSurge(Matrix6d& m) {
   m.row(kSurge).setZero();
   m.col(kSurge).setZero();
+}
+
+// The lateral-speed parts of ASM's rotated pitch speed term, sin^2(b) (U/omega_e)^2 {A33', B33'}
+// = (v/omega_e)^2 {A33', B33'} in the ship's roll (T E55 T^T has sin^2(b) at (roll, roll)),
+// removed from the ship-axis A44 and B44 unless the options keep them (DRIFT_METHODS.md).
+// `track` holds the track-axis coefficients (A33', B33' carry no speed terms).
+void applyLateralSpeedSquared(const SeakeepingOptions& options, StripMethod method, const ShipCondition& c,
+                              double omega_e, const ShipCoefficients& track, Matrix6d& added, Matrix6d& damping) {
+  if (method != StripMethod::kAlternativeStrip || !options.asm_rotate_to_ship_axes) return;
+  const double factor = std::pow(c.speed * std::sin(c.drift_angle) / omega_e, 2);  // (v/omega_e)^2 [m^2]
+  if (!options.asm_lateral_speed_squared_added_mass) added(kRoll, kRoll) -= factor * track.added_mass(kHeave, kHeave);
+  if (!options.asm_lateral_speed_squared_damping) damping(kRoll, kRoll) -= factor * track.damping(kHeave, kHeave);
 }
 
 // How a method sees the ship: strip axis, speed in the theta terms, heading, lateral speed.
@@ -122,7 +135,9 @@ struct SeakeepingModel::Impl {
         asm_sets.splice(asm_sets.begin(), asm_sets, it);  // most recently used first
         return *asm_sets.front().second;
       }
-    asm_sets.emplace_front(drift_angle, makeDatabase(model.strips(method, drift_angle), solveRadiationNode));
+    // oblique cuts also solve the two lever modes of the along-track normal (oblique_cuts.hpp)
+    asm_sets.emplace_front(drift_angle, makeDatabase(model.strips(method, drift_angle),
+                                                     drift_angle == 0.0 ? solveRadiationNode : solveObliqueCutNode));
     while (static_cast<int>(asm_sets.size()) > std::max(1, model.options_.cached_drift_angles)) asm_sets.pop_back();
     return *asm_sets.front().second;
   }
@@ -167,15 +182,20 @@ struct SeakeepingModel::Impl {
 
   // Radiation-only coefficients in ship axes at an encounter frequency (for the natural roll
   // frequency of the fraction-of-critical damping model).
-  ShipCoefficients radiationInShipAxes(const MethodFrame& frame, SectionDatabase& db, double encounter_frequency,
-                                       const Matrix6d& rotation) const {
+  ShipCoefficients radiationInShipAxes(StripMethod method, const ShipCondition& condition, const MethodFrame& frame,
+                                       SectionDatabase& db, double encounter_frequency, const Matrix6d& rotation) const {
     const double w = sectionFrequency(encounter_frequency);
     const std::vector<SectionFrequencyData> sections = db.at(w);
     std::vector<Matrix3cd> z;
     for (const auto& s : sections) z.push_back(s.coefficients);
-    ShipCoefficients out = radiationCoefficients(integrateRadiation(db, z, w, frame.speed), w);
-    out.added_mass = rotation * out.added_mass * rotation.transpose();
-    out.damping = rotation * out.damping * rotation.transpose();
+    const ShipCoefficients track = radiationCoefficients(
+        integrateRadiation(db, z, w, frame.speed) +
+            leverRadiation(db, sections, w, frame.speed, model.description_.water.density),
+        w);
+    ShipCoefficients out = track;
+    out.added_mass = rotation * track.added_mass * rotation.transpose();
+    out.damping = rotation * track.damping * rotation.transpose();
+    applyLateralSpeedSquared(model.options_, method, condition, w, track, out.added_mass, out.damping);
     return out;
   }
 };
@@ -208,6 +228,17 @@ double SeakeepingModel::encounterLimit(double speed) const {
   // of 0.1 sqrt(g/L), where wave lengths exceed ~600 L and the sections approach their
   // logarithmic low-frequency limit
   return std::max(2.0 * speed / length, 0.1 * std::sqrt(description_.water.gravity / length));
+}
+
+std::string SeakeepingModel::validityReason(StripMethod method, const ShipCondition& c, double omega_e) const {
+  if (method == StripMethod::kAlternativeStrip && std::abs(c.drift_angle) > kAsmDriftAngleLimit) return kValidityDriftAngle;
+  if (method == StripMethod::kDriftCorrection) {
+    const double v = std::abs(c.speed * std::sin(c.drift_angle));  // lateral speed [m/s]
+    // v/(|omega_e| B) > limit, written without dividing by omega_e (which may be 0)
+    if (v > kDriftCorrectionLateralRatioLimit * std::abs(omega_e) * hydrostatics_.max_waterline_breadth)
+      return kValidityLowEncounter;
+  }
+  return "";
 }
 
 double SeakeepingModel::encounterFrequency(StripMethod method, const ShipCondition& c, double omega) const {
@@ -272,9 +303,12 @@ CoefficientSet SeakeepingModel::coefficients(StripMethod method, const ShipCondi
     f.omega = omegas[i];
     f.encounter_frequency = encounterFrequency(method, condition, omegas[i]);
     f.near_zero_encounter = std::abs(f.encounter_frequency) < encounterLimit(condition.speed);
+    f.validity_reason = validityReason(method, condition, f.encounter_frequency);
+    f.outside_validity = !f.validity_reason.empty();
     const NativeCoefficients n = impl_->native(method, frame, db, omegas[i], f.encounter_frequency);
     f.added_mass = rotation * (n.zeroth.added_mass + n.tau * n.first_order.added_mass) * rotation.transpose();
     f.damping = rotation * (n.zeroth.damping + n.tau * n.first_order.damping) * rotation.transpose();
+    applyLateralSpeedSquared(options_, method, condition, n.encounter_frequency, n.zeroth, f.added_mass, f.damping);
     f.exciting_force = rotation.cast<cd>() * (n.zeroth.exciting_force + n.tau * n.first_order.exciting_force);
     if (n.encounter_frequency < 0.0) f.exciting_force = f.exciting_force.conjugate();  // exp(+i|omega_e|t)
     dropSurge(f.added_mass);
@@ -297,10 +331,13 @@ FrequencyMotions SeakeepingModel::motionsAt(StripMethod method, const ShipCondit
   m.omega = omega;
   m.encounter_frequency = encounterFrequency(method, condition, omega);
   m.near_zero_encounter = std::abs(m.encounter_frequency) < encounterLimit(condition.speed);
+  m.validity_reason = validityReason(method, condition, m.encounter_frequency);
+  m.outside_validity = !m.validity_reason.empty();
   const NativeCoefficients n = impl_->native(method, frame, db, omega, m.encounter_frequency);
   const double omega_e = n.encounter_frequency;
   Matrix6d added = rotation * n.zeroth.added_mass * rotation.transpose();
   Matrix6d damping = rotation * n.zeroth.damping * rotation.transpose();
+  applyLateralSpeedSquared(options_, method, condition, omega_e, n.zeroth, added, damping);
   const Vector6cd force = rotation.cast<cd>() * n.zeroth.exciting_force;
   dropSurge(added);
   dropSurge(damping);
@@ -342,7 +379,7 @@ MotionSet SeakeepingModel::motions(StripMethod method, const ShipCondition& cond
   const MethodFrame frame = frameOf(method, condition);
   const Matrix6d rotation = rotationFor(method, condition.drift_angle);
   const RollDampingRequest roll_request{
-      [&](double omega_e) { return impl_->radiationInShipAxes(frame, db, omega_e, rotation); }};
+      [&](double omega_e) { return impl_->radiationInShipAxes(method, condition, frame, db, omega_e, rotation); }};
   const double linear_roll = impl_->roll_damping->linearDamping(roll_request);
   MotionSet out;
   out.method = method;

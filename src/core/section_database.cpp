@@ -30,6 +30,7 @@ void accumulate(SectionFrequencyData& sum, const SectionFrequencyData& node, dou
   sum.first_order_coefficients += weight * first_order_scale * node.first_order_coefficients;
   add(sum.first_order_potentials, node.first_order_potentials, weight * first_order_scale);
   add(sum.diffraction_functionals, node.diffraction_functionals, weight);
+  add(sum.lever_potentials, node.lever_potentials, weight);
 }
 
 }  // namespace

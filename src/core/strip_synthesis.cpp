@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "drift_seakeeping/oblique_cuts.hpp"
+
 namespace drift_seakeeping {
 namespace {
 
@@ -30,12 +32,18 @@ cd linearTimesExponential(double length, cd alpha_a, cd alpha_b, cd exp_a, cd ex
 // Gauss' theorem as int_C F n_z ds with F = int_0^z g dz' (zero on the waterline lid):
 //   (z - z_r):  F = [z e^{kz}/k - (e^{kz} - 1)/k^2 - z_r (e^{kz} - 1)/k] e^{-i kappa s},
 //   s:          F = s (e^{kz} - 1)/k e^{-i kappa s},
+//   1:          F = (e^{kz} - 1)/k e^{-i kappa s}   (the plain area integral, along-track force),
 // each a combination of linear-times-exponential panel integrals of e^{kz - i kappa s} (alpha) and
 // e^{-i kappa s} (beta) with the vertex exponentials already known.
-std::pair<cd, cd> sectionAreaMoments(const SectionPanels& panels, double k, double z_r, const std::vector<cd>& alpha,
+struct AreaIntegrals {
+  cd vertical_moment = 0.0;  // int_A (z - z_r) e^{kz - i kappa s} dA [m^3]
+  cd lateral_moment = 0.0;   // int_A s e^{kz - i kappa s} dA [m^3]
+  cd area = 0.0;             // int_A e^{kz - i kappa s} dA [m^2]
+};
+AreaIntegrals sectionAreaMoments(const SectionPanels& panels, double k, double z_r, const std::vector<cd>& alpha,
                                      const std::vector<cd>& exp_alpha, const std::vector<cd>& beta,
                                      const std::vector<cd>& exp_beta) {
-  cd vertical = 0.0, lateral = 0.0;
+  AreaIntegrals out;
   for (int j = 0; j < panels.panelCount(); ++j) {
     const double nz = panels.normals[j].y();
     if (nz == 0.0) continue;
@@ -46,16 +54,20 @@ std::pair<cd, cd> sectionAreaMoments(const SectionPanels& panels, double k, doub
     auto with_alpha = [&](cd ga, cd gb) { return linearTimesExponential(length, alpha[a], alpha[b], exp_alpha[a], exp_alpha[b], ga, gb); };
     auto with_beta = [&](cd ga, cd gb) { return linearTimesExponential(length, beta[a], beta[b], exp_beta[a], exp_beta[b], ga, gb); };
     const cd plain_difference = with_alpha(1.0, 1.0) - with_beta(1.0, 1.0);
-    vertical += nz * (with_alpha(pa.y(), pb.y()) / k - plain_difference / (k * k) - z_r * plain_difference / k);
-    lateral += nz * (with_alpha(pa.x(), pb.x()) - with_beta(pa.x(), pb.x())) / k;
+    out.vertical_moment += nz * (with_alpha(pa.y(), pb.y()) / k - plain_difference / (k * k) - z_r * plain_difference / k);
+    out.lateral_moment += nz * (with_alpha(pa.x(), pb.x()) - with_beta(pa.x(), pb.x())) / k;
+    out.area += nz * plain_difference / k;
   }
-  return {vertical, lateral};
+  return out;
 }
 
 }  // namespace
 
-Eigen::Matrix<cd, 6, 3> forceLevers(double x, cd theta) {
+double alongTrackSlope(const SectionDatabase& database) { return std::tan(database.strips().drift_angle); }
+
+Eigen::Matrix<cd, 6, 3> forceLevers(double x, cd theta, double along_track_slope) {
   Eigen::Matrix<cd, 6, 3> levers = Eigen::Matrix<cd, 6, 3>::Zero();
+  levers(kSurge, kSectionSway) = along_track_slope;  // f_xi = tan(beta) f_s (DRIFT_METHODS.md, oblique cuts)
   levers(kSway, kSectionSway) = 1.0;
   levers(kHeave, kSectionHeave) = 1.0;
   levers(kRoll, kSectionRoll) = 1.0;
@@ -64,8 +76,9 @@ Eigen::Matrix<cd, 6, 3> forceLevers(double x, cd theta) {
   return levers;
 }
 
-Eigen::Matrix<cd, 3, 6> motionLevers(double x, cd theta) {
+Eigen::Matrix<cd, 3, 6> motionLevers(double x, cd theta, double along_track_slope) {
   Eigen::Matrix<cd, 3, 6> levers = Eigen::Matrix<cd, 3, 6>::Zero();
+  levers(kSectionSway, kSurge) = along_track_slope;  // body condition q eta_xi = tan(beta) n_s eta_xi
   levers(kSectionSway, kSway) = 1.0;
   levers(kSectionHeave, kHeave) = 1.0;
   levers(kSectionRoll, kRoll) = 1.0;
@@ -103,19 +116,21 @@ Eigen::VectorXcd incidentWavePanelIntegrals(const SectionPanels& panels, const I
 
 SectionExcitation sectionExcitation(const SectionSolver& solver, const SectionFrequencyData& data, double k,
                                     double wave_heading, double omega, double encounter_frequency,
-                                    DiffractionModel model, const Water& water) {
+                                    DiffractionModel model, const Water& water, double along_track_slope) {
   const SectionPanels& panels = solver.panels();
   const auto& normals = solver.generalisedNormals();
   SectionExcitation out;
   const bool conjugate = encounter_frequency < 0.0;
   const IncidentWaveAtVertices wave = incidentWaveAtVertices(panels, k, wave_heading);
   const Eigen::VectorXcd panel_integrals = incidentWavePanelIntegrals(panels, wave);
+  // lateral slope of the incident normal velocity: n_s sin mu + q cos mu with q = tan(beta) n_s
+  const double lateral_slope = std::sin(wave_heading) + along_track_slope * std::cos(wave_heading);
   for (int j = 0; j < panels.panelCount(); ++j) {
     const cd e = panel_integrals(j);
     for (int l = 0; l < 3; ++l) out.froude_krylov(l) -= water.density * water.gravity * normals(j, l) * e;
     if (model == DiffractionModel::kExactSectional) {
       const Eigen::Vector2d& n = panels.normals[j];
-      const cd slope(n.y(), -n.x() * std::sin(wave_heading));  // (n_z - i n_y sin mu)
+      const cd slope(n.y(), -n.x() * lateral_slope);  // (n_z - i n_s sin mu - i q cos mu)
       const cd weight = water.density * omega * encounter_frequency * slope * e;
       for (int l = 0; l < 3; ++l) {
         const cd phi = conjugate ? std::conj(data.potentials(j, l)) : data.potentials(j, l);
@@ -123,11 +138,12 @@ SectionExcitation sectionExcitation(const SectionSolver& solver, const SectionFr
       }
     }
   }
-  const std::pair<cd, cd> moments = sectionAreaMoments(panels, k, solver.rollAxis().y(),  // about the height of G
-                                                       wave.alpha, wave.exp_alpha, wave.beta, wave.exp_beta);
+  const AreaIntegrals moments = sectionAreaMoments(panels, k, solver.rollAxis().y(),  // about the height of G
+                                                   wave.alpha, wave.exp_alpha, wave.beta, wave.exp_beta);
   const cd longitudinal = cd(0.0, k * std::cos(wave_heading) * water.density * water.gravity);
-  out.longitudinal_pitch_moment = longitudinal * moments.first;
-  out.longitudinal_yaw_moment = -longitudinal * moments.second;
+  out.longitudinal_pitch_moment = longitudinal * moments.vertical_moment;
+  out.longitudinal_yaw_moment = -longitudinal * moments.lateral_moment;
+  out.along_track_force = longitudinal * moments.area;
   if (model == DiffractionModel::kEquivalentDepth) {
     // Yasukawa's NSM shortcut (THEORY.md 3.2) converted to our axes: heave at the mean draft
     // S/B, sway and roll at half the draft, lateral phase of the section neglected.
@@ -156,18 +172,24 @@ ShipCoefficients integrateStrips(const SectionDatabase& database, const std::vec
   requireEncounterFrequency(omega_e);
   const cd theta = cd(0.0, -input.speed / omega_e);  // U / (i omega_e)
   const double k = deepWaterWavenumber(input.omega, water.gravity);
+  const double slope = alongTrackSlope(database);
   std::vector<Matrix3cd> sectional;
   for (const auto& s : sections) sectional.push_back(atSignedFrequency(s.coefficients, omega_e));
-  ShipCoefficients out = radiationCoefficients(integrateRadiation(database, sectional, omega_e, input.speed), omega_e);
+  const Matrix6cd z = integrateRadiation(database, sectional, omega_e, input.speed) +
+                      leverRadiation(database, sections, omega_e, input.speed, water.density);
+  ShipCoefficients out = radiationCoefficients(z, omega_e);
   const auto& strips = database.strips().strips;
   for (size_t i = 0; i < strips.size(); ++i) {
     const SectionSolver* solver = database.solver(i);
     if (!solver) continue;
     const double x = strips[i].position, weight = strips[i].spacing;
     const SectionExcitation f =
-        sectionExcitation(*solver, sections[i], k, input.wave_heading, input.omega, omega_e, input.diffraction, water);
+        sectionExcitation(*solver, sections[i], k, input.wave_heading, input.omega, omega_e, input.diffraction, water, slope);
     const cd phase = std::exp(cd(0.0, -k * x * std::cos(input.wave_heading)));
-    out.exciting_force += weight * phase * (forceLevers(x, 0.0) * f.froude_krylov + forceLevers(x, theta) * f.diffraction);
+    out.exciting_force += weight * phase * (forceLevers(x, 0.0) * f.froude_krylov + forceLevers(x, theta, slope) * f.diffraction);
+    out.exciting_force(kSurge) += weight * phase * f.along_track_force;  // Gauss: exact, ends included
+    out.exciting_force += weight * phase * leverDiffraction(*solver, sections[i], k, input.wave_heading, input.omega,
+                                                            omega_e, water, slope);
     if (input.longitudinal_froude_krylov) {
       out.exciting_force(kPitch) += weight * phase * f.longitudinal_pitch_moment;
       out.exciting_force(kYaw) += weight * phase * f.longitudinal_yaw_moment;
@@ -180,12 +202,13 @@ Matrix6cd integrateRadiation(const SectionDatabase& database, const std::vector<
                              double encounter_frequency, double speed) {
   requireEncounterFrequency(encounter_frequency);
   const cd theta = cd(0.0, -speed / encounter_frequency);
+  const double slope = alongTrackSlope(database);
   Matrix6cd z_ship = Matrix6cd::Zero();
   const auto& strips = database.strips().strips;
   for (size_t i = 0; i < strips.size(); ++i) {
     if (!database.solver(i)) continue;
     const double x = strips[i].position;
-    z_ship += strips[i].spacing * forceLevers(x, theta) * sectional[i] * motionLevers(x, theta);
+    z_ship += strips[i].spacing * forceLevers(x, theta, slope) * sectional[i] * motionLevers(x, theta, slope);
   }
   return z_ship;
 }

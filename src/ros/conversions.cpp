@@ -35,6 +35,7 @@ void fillRaos(const MotionResult& result, Msg& msg) {
   msg.wave_frequencies = result.wave_frequencies;
   msg.encounter_frequencies = result.encounter_frequencies;
   msg.near_zero_encounter.assign(result.near_zero_encounter.begin(), result.near_zero_encounter.end());
+  msg.outside_validity.assign(result.outside_validity.begin(), result.outside_validity.end());
   for (int mode = 0; mode < 5; ++mode) {
     std::vector<double>& amplitude = *amplitudeFields(msg)[mode];
     std::vector<double>& phase = *phaseFields(msg)[mode];
@@ -89,6 +90,8 @@ void fillCoefficientsResponse(const CoefficientResult& result, ::drift_seakeepin
     msg.wave_frequency = f.wave_frequency;
     msg.encounter_frequency = f.encounter_frequency;
     msg.near_zero_encounter = f.near_zero_encounter;
+    msg.outside_validity = f.outside_validity;
+    msg.validity_reason = f.validity_reason;
     toRowMajor(f.added_mass, msg.added_mass);
     toRowMajor(f.damping, msg.damping);
     for (int j = 0; j < 6; ++j) {

@@ -62,6 +62,7 @@ MotionResult ModelBridge::motions(const ModelRequest& request) {
     out.wave_frequencies.push_back(f.omega);
     out.encounter_frequencies.push_back(f.encounter_frequency);
     out.near_zero_encounter.push_back(f.near_zero_encounter);
+    out.outside_validity.push_back(f.outside_validity);
     out.raos.push_back(f.amplitude);
   }
   return out;
@@ -75,8 +76,8 @@ CoefficientResult ModelBridge::coefficients(const ModelRequest& request) {
   out.mass = set.mass;
   out.restoring = set.restoring;
   for (const HydrodynamicsAtFrequency& f : set.frequencies)
-    out.frequencies.push_back(
-        {f.omega, f.encounter_frequency, f.near_zero_encounter, f.added_mass, f.damping, f.exciting_force});
+    out.frequencies.push_back({f.omega, f.encounter_frequency, f.near_zero_encounter, f.added_mass, f.damping,
+                               f.exciting_force, f.outside_validity, f.validity_reason});
   return out;
 }
 

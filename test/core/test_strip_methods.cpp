@@ -241,8 +241,12 @@ TEST(StripMethods, DriftCouplesAllFiveModes) {
         lateral[mode] = std::max(lateral[mode], std::abs(f.amplitude(mode)) / scale);
       }
     }
-    for (int mode : {kMotionSway, kMotionRoll, kMotionYaw})
+    for (int mode : {kMotionRoll, kMotionYaw})
       EXPECT_GT(lateral[mode], 1e-2 * lateral[kMotionHeave]) << methodName(method) << " mode " << mode;
+    // sway in head seas comes only from the speed couplings: in long waves it tends to sin(mu) = 0
+    // at any drift angle. (Before ASM's along-track pressure force was added, its sway followed the
+    // slicing artefact cos(b) sin(mu - b) ~ b, 1.5 % of heave here; now 0.3 %: issue 8.)
+    EXPECT_GT(lateral[kMotionSway], 1e-3 * lateral[kMotionHeave]) << methodName(method) << " sway";
     const CoefficientSet k = s175().coefficients(method, c, omegas);
     // heave-sway, heave-roll and pitch-yaw couplings appear
     double couplings = 0.0;
@@ -335,7 +339,11 @@ TEST(StripMethods, AsmRollDampingGainsTheLateralSpeedTerm) {
   // sin^2(b) (U/omega_e)^2 B33^0 = (v/omega_e)^2 B33^0 to the ship's roll damping: the damping of
   // the roll potential's lateral-speed part (i v/omega_e) phi3, the same term the drift
   // correction's roll body condition carries at O(tau) in the couplings. The remainder of the
-  // change (asymmetric cuts, O(b^2) geometry) stays below 6 % of it.
+  // change (asymmetric cuts, O(b^2) geometry) stays below 6 % of it. The term is kept only when
+  // asked for (asm_lateral_speed_squared_damping, default off: docs/DRIFT_METHODS.md).
+  SeakeepingOptions keep;
+  keep.asm_lateral_speed_squared_damping = true;
+  SeakeepingModel kept(s175Description(), keep);
   for (double beta_deg : {2.0, 5.0, 10.0}) {
     for (double speed : {4.0, 8.0}) {
       ShipCondition drifting;
@@ -346,7 +354,7 @@ TEST(StripMethods, AsmRollDampingGainsTheLateralSpeedTerm) {
       straight.drift_angle = 0.0;
       straight.wave_heading = 0.5 * kPi;
       for (double omega : {0.3, 0.5}) {
-        const auto a = s175().coefficients(StripMethod::kAlternativeStrip, drifting, {omega}).frequencies[0];
+        const auto a = kept.coefficients(StripMethod::kAlternativeStrip, drifting, {omega}).frequencies[0];
         const auto s = s175().coefficients(StripMethod::kStrip, straight, {omega}).frequencies[0];
         const double v = speed * std::sin(drifting.drift_angle);
         const double expected = std::pow(v / omega, 2) * s.damping(kHeave, kHeave);

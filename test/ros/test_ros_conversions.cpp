@@ -23,6 +23,7 @@ MotionResult twoFrequencyResult() {
   r.wave_frequencies = {0.5, 0.8};
   r.encounter_frequencies = {0.6, -0.1};
   r.near_zero_encounter = {false, true};
+  r.outside_validity = {true, false};
   Vector5c a, b;
   a << cd(0.1, 0.0), cd(0.0, 1.0), cd(-0.02, 0.0), cd(0.003, -0.004), cd(0.0, -0.001);
   b << cd(1.0, 1.0), cd(0.5, 0.0), cd(0.0, 0.0), cd(-1.0, 1e-3), cd(2.0, -2.0);
@@ -65,6 +66,9 @@ TEST(Conversions, MotionsResponseHasAmplitudeAndPhase) {
   ASSERT_EQ(res.near_zero_encounter.size(), 2u);
   EXPECT_FALSE(res.near_zero_encounter[0]);
   EXPECT_TRUE(res.near_zero_encounter[1]);
+  ASSERT_EQ(res.outside_validity.size(), 2u);  // carried per frequency, independently of the above
+  EXPECT_TRUE(res.outside_validity[0]);
+  EXPECT_FALSE(res.outside_validity[1]);
   EXPECT_DOUBLE_EQ(res.sway_amplitude[0], 0.1);
   EXPECT_DOUBLE_EQ(res.sway_phase[0], 0.0);
   EXPECT_DOUBLE_EQ(res.heave_amplitude[0], 1.0);
@@ -144,6 +148,8 @@ TEST(Conversions, CoefficientsResponseIsRowMajorWithComplexForce) {
   f.added_mass(1, 5) = 11.0;
   f.damping(5, 1) = 13.0;
   f.exciting_force(2) = cd(1.5, -2.5);
+  f.outside_validity = true;
+  f.validity_reason = "drift_correction_low_encounter";
   c.frequencies = {f};
   ::drift_seakeeping::ComputeCoefficients::Response res;
   fillCoefficientsResponse(c, res);
@@ -157,6 +163,8 @@ TEST(Conversions, CoefficientsResponseIsRowMajorWithComplexForce) {
   EXPECT_EQ(res.coefficients[0].damping[6 * 5 + 1], 13.0);
   EXPECT_EQ(res.coefficients[0].exciting_force_real[2], 1.5);
   EXPECT_EQ(res.coefficients[0].exciting_force_imag[2], -2.5);
+  EXPECT_TRUE(res.coefficients[0].outside_validity);
+  EXPECT_EQ(res.coefficients[0].validity_reason, "drift_correction_low_encounter");
   EXPECT_EQ(firstNonFinite(res), "");
 }
 

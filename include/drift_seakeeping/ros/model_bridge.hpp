@@ -61,6 +61,7 @@ struct MotionResult {
   std::vector<double> wave_frequencies;       ///< omega [rad/s]
   std::vector<double> encounter_frequencies;  ///< omega_e [rad/s], signed
   std::vector<bool> near_zero_encounter;      ///< |omega_e| below SeakeepingModel::encounterLimit
+  std::vector<bool> outside_validity;         ///< method outside its validity (SeakeepingModel::validityReason)
   /// Complex amplitudes per metre of wave amplitude: sway, heave [m/m], roll, pitch, yaw [rad/m];
   /// phase relative to the wave crest above G, positive = leads.
   std::vector<Vector5c> raos;
@@ -74,6 +75,8 @@ struct CoefficientsAtFrequency {
   Matrix6 added_mass = Matrix6::Zero();  ///< A_jk [kg | kg m | kg m^2], surge row/column zero
   Matrix6 damping = Matrix6::Zero();     ///< B_jk, potential (wave radiation) damping only
   Vector6c exciting_force = Vector6c::Zero();  ///< F_j per metre of wave amplitude [N/m | N m/m]
+  bool outside_validity = false;  ///< method outside its validity (SeakeepingModel::validityReason)
+  std::string validity_reason;    ///< its reason code, or empty
 };
 
 /// Coefficients of a request (core CoefficientSet).

@@ -1,0 +1,93 @@
+// Along-track normal terms of ASM's oblique cuts (see oblique_cuts.hpp).
+#include "drift_seakeeping/oblique_cuts.hpp"
+
+#include <cmath>
+
+namespace drift_seakeeping {
+
+using cd = std::complex<double>;
+
+// the lever modes: (z - z_G) n_s in the pitch normal (+q), s n_s in the yaw normal (-q)
+constexpr int kLeverDof[kLeverModes] = {kPitch, kYaw};
+constexpr double kLeverSign[kLeverModes] = {1.0, -1.0};
+
+Eigen::Matrix<double, Eigen::Dynamic, kLeverModes> leverNormals(const SectionSolver& solver) {
+  const SectionPanels& p = solver.panels();
+  Eigen::Matrix<double, Eigen::Dynamic, kLeverModes> m(p.panelCount(), kLeverModes);
+  for (int j = 0; j < p.panelCount(); ++j) {
+    const Eigen::Vector2d mid = 0.5 * (p.vertices[p.start[j]] + p.vertices[p.end[j]]);
+    m(j, 0) = (mid.y() - solver.rollAxis().y()) * p.normals[j].x();
+    m(j, 1) = mid.x() * p.normals[j].x();
+  }
+  return m;
+}
+
+SectionFrequencyData solveObliqueCutNode(const SectionSolver& solver, double omega, const Water& water) {
+  const SectionSolver::Factorisation f = solver.factorise(deepWaterWavenumber(omega, water.gravity));
+  const SectionHydrodynamics h = solver.solve(f, omega, water);
+  SectionFrequencyData out;
+  out.coefficients = h.complexCoefficients();
+  out.potentials = h.potentials;
+  out.lever_potentials = solver.solveRows(f, f.source * leverNormals(solver).cast<cd>());
+  return out;
+}
+
+Matrix6cd leverRadiation(const SectionDatabase& database, const std::vector<SectionFrequencyData>& sections,
+                         double encounter_frequency, double speed, double density) {
+  Matrix6cd z_track = Matrix6cd::Zero();
+  const double slope = alongTrackSlope(database);
+  if (slope == 0.0) return z_track;
+  const cd theta = cd(0.0, -speed / encounter_frequency);
+  const auto& strips = database.strips().strips;
+  for (size_t i = 0; i < strips.size(); ++i) {
+    const SectionSolver* solver = database.solver(i);
+    if (!solver || sections[i].lever_potentials.size() == 0) continue;
+    const SectionPanels& p = solver->panels();
+    const auto m = leverNormals(*solver);
+    const auto& n = solver->generalisedNormals();
+    const Eigen::MatrixXcd phi_m = atSignedFrequency(Eigen::MatrixXcd(sections[i].lever_potentials), encounter_frequency);
+    const Eigen::MatrixXcd phi = atSignedFrequency(Eigen::MatrixXcd(sections[i].potentials), encounter_frequency);
+    // z_lm = -rho int phi_m n_l ds between the lever modes (c) and the section modes (k)
+    Eigen::MatrixXcd z_ck = Eigen::MatrixXcd::Zero(kLeverModes, 3), z_kc = Eigen::MatrixXcd::Zero(3, kLeverModes),
+                     z_cc = Eigen::MatrixXcd::Zero(kLeverModes, kLeverModes);
+    for (int j = 0; j < p.panelCount(); ++j) {
+      const double ds = density * p.lengths[j];
+      z_ck -= ds * m.row(j).transpose().cast<cd>() * phi.row(j);
+      z_kc -= ds * n.row(j).transpose().cast<cd>() * phi_m.row(j);
+      z_cc -= ds * m.row(j).transpose().cast<cd>() * phi_m.row(j);
+    }
+    const double x = strips[i].position, w = strips[i].spacing;
+    const Eigen::Matrix<cd, 6, 3> force = forceLevers(x, theta, slope);
+    const Eigen::Matrix<cd, 3, 6> motion = motionLevers(x, theta, slope);
+    for (int c = 0; c < kLeverModes; ++c) {
+      const double g = w * kLeverSign[c] * slope;
+      z_track.row(kLeverDof[c]) += g * z_ck.row(c) * motion;
+      z_track.col(kLeverDof[c]) += g * force * z_kc.col(c);
+      for (int d = 0; d < kLeverModes; ++d)
+        z_track(kLeverDof[c], kLeverDof[d]) += g * kLeverSign[d] * slope * z_cc(c, d);
+    }
+  }
+  return z_track;
+}
+
+Vector6cd leverDiffraction(const SectionSolver& solver, const SectionFrequencyData& data, double k, double wave_heading,
+                           double omega, double encounter_frequency, const Water& water, double along_track_slope) {
+  Vector6cd out = Vector6cd::Zero();
+  if (along_track_slope == 0.0 || data.lever_potentials.size() == 0) return out;
+  const SectionPanels& panels = solver.panels();
+  const IncidentWaveAtVertices wave = incidentWaveAtVertices(panels, k, wave_heading);
+  const Eigen::VectorXcd e = incidentWavePanelIntegrals(panels, wave);
+  const double lateral_slope = std::sin(wave_heading) + along_track_slope * std::cos(wave_heading);
+  const double scale = along_track_slope * water.density * omega * encounter_frequency;
+  for (int j = 0; j < panels.panelCount(); ++j) {
+    const Eigen::Vector2d& n = panels.normals[j];
+    const cd weight = scale * cd(n.y(), -n.x() * lateral_slope) * e(j);
+    for (int c = 0; c < kLeverModes; ++c) {
+      const cd phi = encounter_frequency < 0.0 ? std::conj(data.lever_potentials(j, c)) : data.lever_potentials(j, c);
+      out(kLeverDof[c]) += kLeverSign[c] * phi * weight;
+    }
+  }
+  return out;
+}
+
+}  // namespace drift_seakeeping
