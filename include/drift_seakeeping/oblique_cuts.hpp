@@ -37,9 +37,8 @@ Matrix6cd leverRadiation(const SectionDatabase& database, const std::vector<Sect
                          double encounter_frequency, double speed, double density);
 
 /// The lever modes' diffraction moments (pitch, yaw entries) per metre of wave amplitude, without
-/// exp(-i k x cos mu): g_c rho omega omega_e int phi_c (n_z - i n_s sin mu - i q cos mu) e^{kz - iks sin mu} ds.
-Vector6cd leverDiffraction(const SectionSolver& solver, const SectionFrequencyData& data, double wavenumber,
-                           double wave_heading, double omega, double encounter_frequency, const Water& water,
-                           double along_track_slope);
+/// exp(-i k x cos mu): g_c times SectionExcitation::lever_diffraction(c), g = +tan(b) (pitch),
+/// -tan(b) (yaw); zero for an empty vector.
+Vector6cd leverDiffraction(const Eigen::VectorXcd& per_mode, double along_track_slope);
 
 }  // namespace drift_seakeeping

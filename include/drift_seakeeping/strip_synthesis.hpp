@@ -61,6 +61,10 @@ struct SectionExcitation {
   ///   f_xi = i k cos(mu) rho g int_A e^{kz - i k s sin mu} dA.
   /// Strip theory drops it on ordinary strips (surge); an ASM cut needs it for the rotation.
   std::complex<double> along_track_force = 0.0;
+  /// ASM cuts with lever potentials (oblique_cuts.hpp), exact sectional model only: per lever mode
+  /// c, rho omega omega_e int phi_c (n_z - i n_s (sin mu + tan(b) cos mu)) e^{kz - iks sin mu} ds
+  /// [N/m per m]; leverDiffraction() turns them into pitch and yaw moments. Empty otherwise.
+  Eigen::VectorXcd lever_diffraction;
 };
 
 /// The incident wave's depth decay and lateral phase at a section's panel vertices,

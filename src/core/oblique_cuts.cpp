@@ -43,19 +43,14 @@ Matrix6cd leverRadiation(const SectionDatabase& database, const std::vector<Sect
     const SectionSolver* solver = database.solver(i);
     if (!solver || sections[i].lever_potentials.size() == 0) continue;
     const SectionPanels& p = solver->panels();
-    const auto m = leverNormals(*solver);
-    const auto& n = solver->generalisedNormals();
+    const Eigen::Map<const Eigen::VectorXd> lengths(p.lengths.data(), p.panelCount());
+    // z_lm = -rho int phi_m n_l ds between the lever modes (c) and the section modes (k)
+    const Eigen::MatrixXcd m_ds = (-density * (leverNormals(*solver).array().colwise() * lengths.array())).matrix().cast<cd>();
+    const Eigen::MatrixXcd n_ds =
+        (-density * (solver->generalisedNormals().array().colwise() * lengths.array())).matrix().cast<cd>();
     const Eigen::MatrixXcd phi_m = atSignedFrequency(Eigen::MatrixXcd(sections[i].lever_potentials), encounter_frequency);
     const Eigen::MatrixXcd phi = atSignedFrequency(Eigen::MatrixXcd(sections[i].potentials), encounter_frequency);
-    // z_lm = -rho int phi_m n_l ds between the lever modes (c) and the section modes (k)
-    Eigen::MatrixXcd z_ck = Eigen::MatrixXcd::Zero(kLeverModes, 3), z_kc = Eigen::MatrixXcd::Zero(3, kLeverModes),
-                     z_cc = Eigen::MatrixXcd::Zero(kLeverModes, kLeverModes);
-    for (int j = 0; j < p.panelCount(); ++j) {
-      const double ds = density * p.lengths[j];
-      z_ck -= ds * m.row(j).transpose().cast<cd>() * phi.row(j);
-      z_kc -= ds * n.row(j).transpose().cast<cd>() * phi_m.row(j);
-      z_cc -= ds * m.row(j).transpose().cast<cd>() * phi_m.row(j);
-    }
+    const Eigen::MatrixXcd z_ck = m_ds.transpose() * phi, z_kc = n_ds.transpose() * phi_m, z_cc = m_ds.transpose() * phi_m;
     const double x = strips[i].position, w = strips[i].spacing;
     const Eigen::Matrix<cd, 6, 3> force = forceLevers(x, theta, slope);
     const Eigen::Matrix<cd, 3, 6> motion = motionLevers(x, theta, slope);
@@ -70,23 +65,9 @@ Matrix6cd leverRadiation(const SectionDatabase& database, const std::vector<Sect
   return z_track;
 }
 
-Vector6cd leverDiffraction(const SectionSolver& solver, const SectionFrequencyData& data, double k, double wave_heading,
-                           double omega, double encounter_frequency, const Water& water, double along_track_slope) {
+Vector6cd leverDiffraction(const Eigen::VectorXcd& per_mode, double along_track_slope) {
   Vector6cd out = Vector6cd::Zero();
-  if (along_track_slope == 0.0 || data.lever_potentials.size() == 0) return out;
-  const SectionPanels& panels = solver.panels();
-  const IncidentWaveAtVertices wave = incidentWaveAtVertices(panels, k, wave_heading);
-  const Eigen::VectorXcd e = incidentWavePanelIntegrals(panels, wave);
-  const double lateral_slope = std::sin(wave_heading) + along_track_slope * std::cos(wave_heading);
-  const double scale = along_track_slope * water.density * omega * encounter_frequency;
-  for (int j = 0; j < panels.panelCount(); ++j) {
-    const Eigen::Vector2d& n = panels.normals[j];
-    const cd weight = scale * cd(n.y(), -n.x() * lateral_slope) * e(j);
-    for (int c = 0; c < kLeverModes; ++c) {
-      const cd phi = encounter_frequency < 0.0 ? std::conj(data.lever_potentials(j, c)) : data.lever_potentials(j, c);
-      out(kLeverDof[c]) += kLeverSign[c] * phi * weight;
-    }
-  }
+  for (int c = 0; c < per_mode.size(); ++c) out(kLeverDof[c]) += kLeverSign[c] * along_track_slope * per_mode(c);
   return out;
 }
 

@@ -123,6 +123,8 @@ SectionExcitation sectionExcitation(const SectionSolver& solver, const SectionFr
   const bool conjugate = encounter_frequency < 0.0;
   const IncidentWaveAtVertices wave = incidentWaveAtVertices(panels, k, wave_heading);
   const Eigen::VectorXcd panel_integrals = incidentWavePanelIntegrals(panels, wave);
+  const bool levers = model == DiffractionModel::kExactSectional && data.lever_potentials.size() > 0;
+  if (levers) out.lever_diffraction = Eigen::VectorXcd::Zero(data.lever_potentials.cols());
   // lateral slope of the incident normal velocity: n_s sin mu + q cos mu with q = tan(beta) n_s
   const double lateral_slope = std::sin(wave_heading) + along_track_slope * std::cos(wave_heading);
   for (int j = 0; j < panels.panelCount(); ++j) {
@@ -136,6 +138,8 @@ SectionExcitation sectionExcitation(const SectionSolver& solver, const SectionFr
         const cd phi = conjugate ? std::conj(data.potentials(j, l)) : data.potentials(j, l);
         out.diffraction(l) += phi * weight;
       }
+      for (int c = 0; levers && c < out.lever_diffraction.size(); ++c)
+        out.lever_diffraction(c) += (conjugate ? std::conj(data.lever_potentials(j, c)) : data.lever_potentials(j, c)) * weight;
     }
   }
   const AreaIntegrals moments = sectionAreaMoments(panels, k, solver.rollAxis().y(),  // about the height of G
@@ -188,8 +192,7 @@ ShipCoefficients integrateStrips(const SectionDatabase& database, const std::vec
     const cd phase = std::exp(cd(0.0, -k * x * std::cos(input.wave_heading)));
     out.exciting_force += weight * phase * (forceLevers(x, 0.0) * f.froude_krylov + forceLevers(x, theta, slope) * f.diffraction);
     out.exciting_force(kSurge) += weight * phase * f.along_track_force;  // Gauss: exact, ends included
-    out.exciting_force += weight * phase * leverDiffraction(*solver, sections[i], k, input.wave_heading, input.omega,
-                                                            omega_e, water, slope);
+    out.exciting_force += weight * phase * leverDiffraction(f.lever_diffraction, slope);
     if (input.longitudinal_froude_krylov) {
       out.exciting_force(kPitch) += weight * phase * f.longitudinal_pitch_moment;
       out.exciting_force(kYaw) += weight * phase * f.longitudinal_yaw_moment;

@@ -120,7 +120,9 @@ TEST(AsmConsistency, LongWaveLimitsAtAnyDriftAngle) {
         const std::string where = "beta " + std::to_string(beta) + " mu " + std::to_string(mu);
         EXPECT_NEAR(scaled(f, kMotionHeave), 1.0, 0.005) << where;
         EXPECT_NEAR(scaled(f, kMotionSway), s, 0.01) << where;
-        if (co > 0.1) EXPECT_NEAR(scaled(f, kMotionPitch) / co, 1.0, 0.015) << where;
+        if (co > 0.1) {
+          EXPECT_NEAR(scaled(f, kMotionPitch) / co, 1.0, 0.015) << where;
+        }
         // roll: 3 % of k for the dynamic amplification's uncertainty (omega_phi moves with beta
         // by O(beta^2)); 5 % in head seas for the residue above
         EXPECT_NEAR(scaled(f, kMotionRoll), s * amplification, mu == 180.0 ? 0.05 : 0.03) << where;
