@@ -65,3 +65,6 @@ float64 speed_over_ground         # [m/s] sqrt(u^2 + v^2) of the navigation velo
                                   # and the low-pass (0 with the Float64 topics)
 bool low_speed                    # speed below ~low_speed_guard: drift_angle is undefined and held at
                                   # the last valid value (0 before any)
+bool[] outside_validity           # per frequency: the method is outside its documented validity
+                                  # (drift_correction: v/(|omega_e| B) > 0.15, B the largest waterline
+                                  # breadth; asm: |drift_angle| > 10 deg; docs/DRIFT_METHODS.md)

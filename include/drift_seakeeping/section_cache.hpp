@@ -25,9 +25,9 @@ namespace drift_seakeeping {
 
 /// Bump whenever a change of the section solver or of a node solver changes section data
 /// (part of every key; the spot check on loading is the safety net if it is forgotten).
-constexpr std::uint32_t kSectionSolverCodeVersion = 1;
+constexpr std::uint32_t kSectionSolverCodeVersion = 2;
 /// Version of the file layout of docs/CACHE_FORMAT.md.
-constexpr std::uint32_t kSectionCacheFormatVersion = 1;
+constexpr std::uint32_t kSectionCacheFormatVersion = 2;  // 2: lever potentials of oblique cuts
 
 struct SectionCacheOptions {
   /// Directory of the cache files; empty disables the cache (the default of the core library:
@@ -45,6 +45,8 @@ std::string defaultSectionCacheDirectory();
 
 /// Identity of a node solver for the key, e.g. "radiation" or the drift-correction terms.
 std::string radiationNodeSolverTag();
+/// ASM cuts at a non-zero drift angle: radiation plus the two lever modes (oblique_cuts.hpp).
+std::string obliqueCutNodeSolverTag();
 std::string firstOrderNodeSolverTag(const DriftCorrectionTerms& terms);
 
 /// The key of a lattice (bytes, see docs/CACHE_FORMAT.md) and the file name derived from it.

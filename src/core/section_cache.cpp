@@ -107,6 +107,7 @@ void putSectionData(Writer& w, const SectionFrequencyData& d) {
   w.putMatrix(d.first_order_coefficients);
   w.putMatrix(d.first_order_potentials);
   w.putMatrix(d.diffraction_functionals);
+  w.putMatrix(d.lever_potentials);
 }
 
 SectionFrequencyData getSectionData(Reader& r) {
@@ -116,6 +117,7 @@ SectionFrequencyData getSectionData(Reader& r) {
   r.getMatrix(d.first_order_coefficients);
   r.getMatrix(d.first_order_potentials);
   r.getMatrix(d.diffraction_functionals);
+  r.getMatrix(d.lever_potentials);
   return d;
 }
 
@@ -151,6 +153,8 @@ std::string defaultSectionCacheDirectory() {
 }
 
 std::string radiationNodeSolverTag() { return "radiation"; }
+
+std::string obliqueCutNodeSolverTag() { return "oblique_cut"; }
 
 std::string firstOrderNodeSolverTag(const DriftCorrectionTerms& terms) {
   Writer w;
