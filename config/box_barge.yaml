@@ -21,3 +21,12 @@ mass:
 water:
   density: 1025.0
   gravity: 9.81
+points:                      # docs/HULL_FORMAT.md "points": x from the AP, y to port, z above base [m]
+  # Deck at the 10 m depth of the box; a deckhouse top 8 m above it at 0.1 L assumed.
+  - {name: bridge, x: 10.0, y: 0.0, z: 18.0, assumed: true}
+  - {name: bow, x: 100.0, y: 0.0, z: 10.0, assumed: true}        # FP, deck
+  - {name: stern, x: 0.0, y: 0.0, z: 10.0, assumed: true}  # AP, deck
+  - {name: forefoot, x: 90.0, y: 0.0, z: 0.0, assumed: true}  # keel 0.1 L aft of the FP: slamming
+criteria: nordforsk_1987       # NORDFORSK (1987) merchant-ship set (seakeeping_criteria.hpp)
+operability:
+  service_speed: 2.0   # m/s (a towed barge, assumed)

@@ -154,3 +154,12 @@ water:
   density: 1000.0             # kg/m3, fresh water (towing tank)
   gravity: 9.81               # m/s2
   kinematic_viscosity: 1.14e-6  # m2/s, fresh water at 15 C
+points:                      # docs/HULL_FORMAT.md "points": x from the AP, y to port, z above base [m]
+  # The model has no deck: its sections end at the waterline. Deck at 0.25 m above base (freeboard 0.0625 m) and a bridge 0.1 m above it at 0.2 L assumed.
+  - {name: bridge, x: 0.6, y: 0.0, z: 0.35, assumed: true}
+  - {name: bow, x: 3.0, y: 0.0, z: 0.25, assumed: true}        # FP, deck
+  - {name: stern, x: 0.0, y: 0.0, z: 0.25, assumed: true}  # AP, deck
+  - {name: forefoot, x: 2.7, y: 0.0, z: 0.0, assumed: true}  # keel 0.1 L aft of the FP: slamming
+criteria: nordforsk_1987       # NORDFORSK (1987) merchant-ship set (seakeeping_criteria.hpp)
+operability:
+  service_speed: 1.63   # m/s (Fn 0.3, the middle of Journee's test range; assumed)

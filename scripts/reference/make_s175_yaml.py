@@ -92,6 +92,21 @@ hull:
   gravity: 9.81                # m/s2
   kinematic_viscosity: 1.19e-6 # m2/s, sea water at 15 C (roll damping only)
 """)
+    out.write(POINTS)
+
+
+POINTS = """points:                      # docs/HULL_FORMAT.md "points": x from the AP, y to port, z above base [m]
+  # The sources give no deck or superstructure. Depth 15.4 m is the ITTC S-175 moulded depth
+  # (ITTC Seakeeping Committee, S-175 comparative study); bridge height and position assumed for a
+  # container ship of that era (accommodation aft, bridge deck ~ 12 m above the main deck).
+  - {name: bridge, x: 26.25, y: 0.0, z: 27.4, assumed: true}
+  - {name: bow, x: 175.0, y: 0.0, z: 15.4, assumed: true}        # FP, main deck at the ITTC depth
+  - {name: stern, x: 0.0, y: 0.0, z: 15.4, assumed: true}        # AP, main deck
+  - {name: forefoot, x: 157.5, y: 0.0, z: 0.0, assumed: true}    # keel 0.1 Lpp aft of the FP: slamming
+criteria: nordforsk_1987       # NORDFORSK (1987) merchant-ship set (seakeeping_criteria.hpp)
+operability:
+  service_speed: 11.39         # m/s: Fn 0.275, the S-175 design speed of the ITTC comparisons (assumed)
+"""
 
 
 if __name__ == "__main__":

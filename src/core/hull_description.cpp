@@ -439,7 +439,9 @@ HullDescription completeHullDescription(HullGeometry hull, MassProperties mass, 
 HullDescription parseHullDescription(const ConfigNode& root) {
   if (!root.isMap())
     throw ConfigError("configuration: expected a map with the keys hull, mass and water, got " + root.typeName());
-  root.requireOnlyKeys({"hull", "mass", "water"}, "");
+  // points, criteria and operability belong to the operability stage (operability.hpp), read
+  // from the same tree by parseSeakeepingSetup.
+  root.requireOnlyKeys({"hull", "mass", "water", "points", "criteria", "operability"}, "");
   HullGeometry hull = parseHullGeometry(root.at("hull", ""), "hull");
   MassProperties mass = parseMass(root.at("mass", ""), "mass");
   const ConfigNode* water_node = root.find("water");

@@ -23,7 +23,8 @@ const std::vector<std::string> kParameters = {
     "spectral_frequencies", "spectral_directions", "heading_source", "world_frame", "base_frame", "frame_id",
     "tf_rate", "drift_angle_threshold", "heading_threshold", "speed_threshold", "early_publication_time",
     "strip_count", "threads",
-    "diagnostic_period"};  // also read by diagnostic_updater
+    "diagnostic_period",  // also read by diagnostic_updater
+    "points", "criteria", "operability"};  // hull-file keys of the operability stage (operability.hpp)
 
 // Path of the private namespace in the tree: messages name the parameter, parseNodeOptions adds "~".
 const std::string kTopLevel = "";

@@ -1,0 +1,99 @@
+// Operability polar: for one sea state and drift angle, every criterion's ratio over a grid of
+// wave headings relative to the ship x speeds, the worst ratio and the criterion that sets it,
+// the operable cells (worst ratio <= 1) and the operable heading sectors at one speed
+// (docs/OPERABILITY.md section 4).
+//
+// The grid heading is the relative wave heading mu of conventions.hpp (mean direction the waves
+// travel towards, from the ship x axis, CCW: 180 deg head seas, 0 following, 90 waves travelling
+// towards port). The drift angle is held at the given value over the whole grid unless a drift
+// angle per heading is given: in reality wind and wave drift change with heading and speed, so a
+// constant drift is exact only at the present cell (docs/OPERABILITY.md discusses it).
+//
+// Cost: the section lattice of a drift angle is solved once (SeakeepingModel caches it); every
+// cell only re-assembles the strips at its encounter frequencies (docs/PERFORMANCE.md).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "drift_seakeeping/config_node.hpp"
+#include "drift_seakeeping/point_motions.hpp"
+#include "drift_seakeeping/seakeeping_criteria.hpp"
+
+namespace drift_seakeeping {
+
+/// Points, criteria and the service speed of a hull file (top-level keys `points`, `criteria`,
+/// `operability: {service_speed}`; docs/HULL_FORMAT.md).
+struct SeakeepingSetup {
+  std::vector<ResponsePoint> points;
+  std::vector<Criterion> criteria;
+  double service_speed = 0.0;  ///< [m/s] > 0; 0 when the file gives none
+};
+
+/// Reads the optional keys `points`, `criteria` and `operability` of a configuration root (the
+/// same tree parseHullDescription reads). Without `points` the list is empty and the default
+/// criteria fail naming the missing point. Throws ConfigError naming the field.
+SeakeepingSetup parseSeakeepingSetup(const ConfigNode& root, const HullDescription& description);
+
+/// Headings mu [rad] and speeds U [m/s] of the polar.
+struct OperabilityGrid {
+  std::vector<double> headings;
+  std::vector<double> speeds;
+};
+
+/// 0, 10, ..., 350 deg and `speed_count` speeds evenly from 0 to service_speed [m/s] (> 0).
+OperabilityGrid defaultOperabilityGrid(double service_speed, int speed_count = 6);
+
+struct OperabilityRequest {
+  StripMethod method = StripMethod::kAlternativeStrip;
+  SeaSpectrum sea;                        ///< its mean_direction is replaced by each grid heading
+  double drift_angle = 0.0;               ///< beta [rad], held over the grid
+  std::vector<double> drift_per_heading;  ///< optional beta [rad] per grid heading (overrides drift_angle)
+  OperabilityGrid grid;
+  PointSeaOptions sea_options;
+};
+
+/// Throws std::invalid_argument naming the field: empty or non-finite grid.headings, grid.speeds
+/// (also speeds < 0), drift_angle (|beta| >= 90 deg) or a drift_per_heading of the wrong size.
+void validateOperabilityRequest(const OperabilityRequest& request);
+
+struct OperabilityPolar {
+  std::vector<double> headings;              ///< mu [rad]
+  std::vector<double> speeds;                ///< U [m/s]
+  std::vector<std::string> criterion_names;  ///< one per criterion, in the given order
+  std::vector<std::string> criterion_points; ///< their point names ("" for motions at G)
+  /// value/limit per cell and criterion: ratios[(h * speeds + s) * criteria + c].
+  std::vector<double> ratios;
+  std::vector<double> values;                ///< the values themselves (SI), same layout
+  std::vector<double> limits;                ///< one per criterion (SI)
+  std::vector<double> worst_ratio;           ///< per cell h * speeds + s
+  std::vector<int> worst_criterion;          ///< index of the criterion that sets it
+  std::vector<bool> operable;                ///< worst ratio <= 1
+
+  size_t cell(size_t heading, size_t speed) const { return heading * speeds.size() + speed; }
+  double ratio(size_t heading, size_t speed, size_t criterion) const {
+    return ratios[cell(heading, speed) * criterion_names.size() + criterion];
+  }
+};
+
+/// The polar (throws like validateOperabilityRequest; ComputationCancelled when cancelled).
+OperabilityPolar operabilityPolar(SeakeepingModel& model, const std::vector<ResponsePoint>& points,
+                                  const std::vector<Criterion>& criteria, const OperabilityRequest& request,
+                                  const CancellationToken* cancel = nullptr);
+
+/// A run of consecutive operable grid headings, from `first` to `last` counter-clockwise [rad].
+struct HeadingSector {
+  double first = 0.0;
+  double last = 0.0;
+};
+
+/// Operable heading sectors at speed index `speed`. The headings are taken in increasing order
+/// (wrapped to [0, 2 pi)); a sector wraps through 0 when the grid closes the circle with its own
+/// step. All operable: one sector from the smallest to the largest heading.
+std::vector<HeadingSector> operableSectors(const OperabilityPolar& polar, size_t speed);
+
+/// Index of the grid value nearest to `value` (headings: by angular distance).
+size_t nearestHeadingIndex(const std::vector<double>& headings, double heading);
+size_t nearestSpeedIndex(const std::vector<double>& speeds, double speed);
+
+}  // namespace drift_seakeeping
