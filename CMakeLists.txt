@@ -51,6 +51,8 @@ endif()
 file(GLOB CLI_SOURCES CONFIGURE_DEPENDS src/cli/*.cpp)
 add_executable(drift_seakeeping_cli ${CLI_SOURCES})
 target_link_libraries(drift_seakeeping_cli ${PROJECT_NAME}_core ${DS_YAML_LIBRARY})
+# `operability --png` runs scripts/plot_operability.py from the source tree
+target_compile_definitions(drift_seakeeping_cli PRIVATE DS_SCRIPTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scripts")
 
 # Benchmarks: print timings, never asserted in tests.
 file(GLOB BENCH_SOURCES CONFIGURE_DEPENDS bench/*.cpp)
