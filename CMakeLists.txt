@@ -15,8 +15,9 @@ find_package(Eigen3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(Threads REQUIRED)
 
-add_message_files(FILES FrequencyCoefficients.msg SeaState.msg MotionAmplitudes.msg)
-add_service_files(FILES ComputeCoefficients.srv ComputeMotions.srv)
+add_message_files(FILES FrequencyCoefficients.msg SeaState.msg MotionAmplitudes.msg
+  CriterionStatus.msg PointMotions.msg OperabilityMap.msg)
+add_service_files(FILES ComputeCoefficients.srv ComputeMotions.srv ComputeOperability.srv)
 generate_messages(DEPENDENCIES std_msgs)
 
 catkin_package(
@@ -122,6 +123,9 @@ if(CATKIN_ENABLE_TESTING)
     test/ros/test_node_interface.cpp test/ros/core_reference.cpp)
   target_link_libraries(test_node_interface ${PROJECT_NAME}_ros ${DS_YAML_LIBRARY})
   target_compile_definitions(test_node_interface PRIVATE DS_CONFIG_DIR="${DS_CONFIG_DIR}")
+  add_rostest_gtest(test_node_operability test/ros/node_operability.test test/ros/test_node_operability.cpp)
+  target_link_libraries(test_node_operability ${PROJECT_NAME}_ros ${DS_YAML_LIBRARY})
+  target_compile_definitions(test_node_operability PRIVATE DS_CONFIG_DIR="${DS_CONFIG_DIR}")
   add_rostest_gtest(test_node_tf test/ros/node_tf.test test/ros/test_node_tf.cpp)
   target_link_libraries(test_node_tf ${PROJECT_NAME}_ros)
   add_rostest_gtest(test_node_bad_parameters test/ros/node_bad_parameters.test test/ros/test_node_bad_parameters.cpp)

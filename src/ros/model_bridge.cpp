@@ -54,6 +54,8 @@ ModelBridge::ModelBridge(const HullDescription& description, const ModelSettings
 
 ModelBridge::~ModelBridge() = default;
 
+SeakeepingModel& ModelBridge::coreModel() { return impl_->model; }
+
 MotionResult ModelBridge::motions(const ModelRequest& request) {
   const MotionSet set = impl_->model.motions(parseMethod(request.method), conditionOf(request), request.wave_frequencies);
   MotionResult out;

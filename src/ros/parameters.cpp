@@ -10,6 +10,7 @@
 #include <ros/param.h>
 
 #include "drift_seakeeping/conventions.hpp"
+#include "drift_seakeeping/operability.hpp"
 #include "drift_seakeeping/wave_spectrum.hpp"
 
 namespace drift_seakeeping {
@@ -189,6 +190,10 @@ NodeOptions parseUnprefixed(const ConfigNode& params) {
   parseFrames(params, o);
   parseThresholds(params, o);
   parseTimes(params, o);
+  if (params.has("points") || params.has("criteria"))
+    o.operability = std::make_shared<const SeakeepingSetup>(parseSeakeepingSetup(params, o.hull));
+  else
+    o.warnings.push_back("~points: not set, so no point_motions, operability or compute_operability");
   collectUnknown(params, o);
   return o;
 }

@@ -125,6 +125,11 @@ SeakeepingNode::SeakeepingNode(const ros::NodeHandle& nh, const ros::NodeHandle&
   for (const std::string& w : options_.warnings) ROS_WARN("%s", w.c_str());
   for (const std::string& w : options_.hull.warnings) ROS_WARN("hull: %s", w.c_str());
   advertise();
+  if (options_.operability) {
+    ros::NodeHandle service_node(pnh_);
+    service_node.setCallbackQueue(&service_queue_);
+    operability_ = std::make_unique<OperabilityPublisher>(nh_, service_node, model_, options_);
+  }
   subscribe();
   setUpDiagnostics();
   service_spinner_.start();
@@ -139,6 +144,7 @@ SeakeepingNode::~SeakeepingNode() {
   }
   wake_.notify_all();
   worker_.join();
+  operability_.reset();
 }
 
 void SeakeepingNode::advertise() {
@@ -168,6 +174,7 @@ void SeakeepingNode::setUpDiagnostics() {
   updater_.setHardwareID("none");
   updater_.add("model", this, &SeakeepingNode::diagnoseModel);
   updater_.add("predictions", this, &SeakeepingNode::diagnosePredictions);
+  if (operability_) updater_.add("operability", operability_.get(), &OperabilityPublisher::diagnose);
   // The timer sets the period: update() would skip ticks that come a little early against the
   // updater's own schedule.
   diagnostics_timer_ = nh_.createTimer(ros::Duration(options_.diagnostic_period),
@@ -284,6 +291,11 @@ void SeakeepingNode::predict(const InputState& inputs) {
   const PredictionRecord record = computeAndPublish(inputs);
   recordPrediction(record);
   if (!record.ok) return;
+  try {
+    if (operability_) operability_->update(inputs);  // point motions now, the polar on its own thread
+  } catch (const std::exception& e) {
+    ROS_WARN_THROTTLE(1.0, "point_motions (%s) not published: %s", describeInputs(inputs).c_str(), e.what());
+  }
   try {
     publishStripsIfChanged(inputs.drift_angle, inputs.stamp);
   } catch (const std::exception& e) {

@@ -23,6 +23,9 @@
 #include "drift_seakeeping/strip_sections.hpp"
 
 namespace drift_seakeeping {
+
+class SeakeepingModel;  // seakeeping_model.hpp
+
 namespace ros_interface {
 
 using Matrix6 = Eigen::Matrix<double, 6, 6>;
@@ -118,6 +121,9 @@ class ModelBridge {
   /// Height of G above the still waterline [m] (KG - draft).
   double centreOfGravityHeight() const;
   const Hydrostatics& hydrostatics() const;
+  /// The core model itself, for the operability stage (operability_publisher.cpp); thread-safe
+  /// like every call above (the model serialises its computations).
+  SeakeepingModel& coreModel();
 
  private:
   struct Impl;

@@ -7,6 +7,7 @@
 // Parameter table with defaults, ranges and units: docs/ROS_INTERFACE.md.
 #pragma once
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -18,6 +19,9 @@
 #include "drift_seakeeping/ros/model_bridge.hpp"
 
 namespace drift_seakeeping {
+
+struct SeakeepingSetup;  // operability.hpp
+
 namespace ros_interface {
 
 enum class HeadingSource { kTopic, kTf };
@@ -47,6 +51,9 @@ struct NodeOptions {
   double early_publication_time = 0.1;
   /// ~diagnostic_period [s] of /diagnostics; diagnostic_updater reads the same parameter.
   double diagnostic_period = 1.0;
+  /// ~points, ~criteria, ~operability (docs/OPERABILITY.md): null when neither ~points nor
+  /// ~criteria is set (then the node has no point_motions, operability or compute_operability).
+  std::shared_ptr<const SeakeepingSetup> operability;
   /// Non-fatal findings (unknown top-level parameters); the hull's own are in hull.warnings.
   std::vector<std::string> warnings;
 };

@@ -29,6 +29,7 @@
 
 #include "drift_seakeeping/ros/input_tracker.hpp"
 #include "drift_seakeeping/ros/model_bridge.hpp"
+#include "drift_seakeeping/ros/operability_publisher.hpp"
 #include "drift_seakeeping/ros/parameters.hpp"
 
 namespace drift_seakeeping {
@@ -115,6 +116,9 @@ class SeakeepingNode {
   bool strips_published_ = false;     // worker thread only
   double strips_drift_angle_ = 0.0;   // worker thread only [rad]
   std::thread worker_;
+  /// point_motions, operability, ~compute_operability (null without ~points / ~criteria);
+  /// updated by the worker after each prediction, destroyed after the worker stops.
+  std::unique_ptr<OperabilityPublisher> operability_;
 };
 
 }  // namespace ros_interface
