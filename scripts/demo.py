@@ -8,6 +8,10 @@ Starts its own roscore and the node (launch/drift_seakeeping.launch), then
      heave, pitch and roll and the significant amplitudes in the node's sea state),
   3. writes PNG plots (RAOs of every mode for each drift angle, significant amplitudes against the
      drift angle) and the sweep as CSV into --out (default out/demo),
+  4. calls ~compute_operability for the S-175 in a moderate sea (the node's sea state, JONSWAP
+     Hs 3 m, Tp 10 s) with drift 0 and --polar-drift-deg (10 deg), prints the operable heading
+     sectors at the node's speed and writes operability_drift<N>.png and .csv (NORDFORSK 1987
+     criteria; scripts/plot_operability.py, docs/OPERABILITY.md),
 and stops every process it started (by pid). Exits non-zero on any failure.
 
 Run after `source <build>/devel/setup.bash` with `export PATH=/usr/bin:/bin:$PATH`:
@@ -25,10 +29,13 @@ import matplotlib.pyplot as plt  # noqa: E402
 import rospy  # noqa: E402
 from std_msgs.msg import Float64  # noqa: E402
 
+from drift_seakeeping.msg import SeaState  # noqa: E402
 from drift_seakeeping.srv import ComputeMotions, ComputeMotionsRequest  # noqa: E402
+from drift_seakeeping.srv import ComputeOperability, ComputeOperabilityRequest  # noqa: E402
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from latency_benchmark import NODE, PredictionInbox, RosSession, wait_for_subscriber  # noqa: E402
+import plot_operability  # noqa: E402
 
 MODES = ("sway", "heave", "roll", "pitch", "yaw")
 ROTATIONS = ("roll", "pitch", "yaw")
@@ -157,6 +164,60 @@ def plot(results, folder):
     return files
 
 
+def operability_polars(drifts_deg, mu, speed):
+    """~compute_operability in the node's sea state for each drift angle: (drift, response)."""
+    rospy.wait_for_service(NODE + "/compute_operability", timeout=60.0)
+    call = rospy.ServiceProxy(NODE + "/compute_operability", ComputeOperability)
+    sea = rospy.get_param(NODE + "/sea_state")
+    out = []
+    for drift in drifts_deg:
+        request = ComputeOperabilityRequest()
+        request.sea_state = SeaState(significant_wave_height=sea["significant_wave_height"],
+                                     peak_period=sea["peak_period"], mean_direction=sea["mean_direction"],
+                                     spectrum=sea.get("spectrum", "jonswap"), jonswap_gamma=sea.get("jonswap_gamma", 3.3),
+                                     spreading_exponent=sea.get("spreading_exponent", 0.0))
+        request.drift_angle = math.radians(drift)
+        request.method = ""
+        response = call(request)
+        if not response.success:
+            raise RuntimeError("compute_operability: " + response.message)
+        out.append((drift, response.polar))
+    return out
+
+
+def write_polar(polar, drift, mu, speed, folder):
+    """CSV in the layout of drift_seakeeping_cli operability, the PNG, and the sectors at `speed`."""
+    names = list(polar.criterion_names)
+    nh, ns, nc = len(polar.headings), len(polar.speeds), len(names)
+    csv_path = os.path.join(folder, f"operability_drift{drift:g}.csv")
+    with open(csv_path, "w") as f:
+        f.write("heading_deg,speed," + ",".join(n + "_ratio" for n in names) + ",worst_ratio,worst_criterion,operable\n")
+        for h in range(nh):
+            for s in range(ns):
+                cell = h * ns + s
+                ratios = polar.ratios[cell * nc:(cell + 1) * nc]
+                f.write(f"{math.degrees(polar.headings[h]):.6g},{polar.speeds[s]:.6g},"
+                        + ",".join(f"{r:.6g}" for r in ratios)
+                        + f",{polar.worst_ratio[cell]:.6g},{names[polar.worst_criterion[cell]]},{int(polar.operable[cell])}\n")
+    png = os.path.join(folder, f"operability_drift{drift:g}.png")
+    sea = polar.sea_state
+    plot_operability.plot(csv_path, png, math.degrees(mu), speed,
+                          f"S-175, JONSWAP Hs {sea.significant_wave_height:g} m Tp {sea.peak_period:g} s, "
+                          f"drift {drift:g} deg, {polar.method}")
+    s = min(range(ns), key=lambda i: abs(polar.speeds[i] - speed))
+    sectors, start = [], None
+    for h in range(nh + 1):
+        ok = h < nh and polar.operable[h * ns + s]
+        if ok and start is None:
+            start = h
+        if not ok and start is not None:
+            sectors.append((math.degrees(polar.headings[start]), math.degrees(polar.headings[h - 1])))
+            start = None
+    text = ", ".join(f"{a:.0f}-{b:.0f}" for a, b in sectors) or "none"
+    print(f"drift {drift:4.1f} deg: operable wave headings mu [deg] at U = {polar.speeds[s]:.2f} m/s: {text}")
+    return png
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--out", default=os.path.join("out", "demo"), help="folder for the plots and the CSV")
@@ -164,6 +225,7 @@ def main():
                         help="relative wave heading mu [deg]: 180 head seas, 90 waves towards port")
     parser.add_argument("--method", default="asm", choices=("asm", "strip", "drift_correction"))
     parser.add_argument("--max-drift-deg", type=float, default=10.0)
+    parser.add_argument("--polar-drift-deg", type=float, default=10.0, help="drift angle of the second polar")
     args = parser.parse_args()
     os.makedirs(args.out, exist_ok=True)
     mu = math.radians(args.wave_heading_deg)
@@ -174,6 +236,7 @@ def main():
             mean_direction = rospy.get_param(NODE + "/sea_state/mean_direction")
             print_service_table(mu, speed)
             results = sweep(drift_degrees, mu, mean_direction)
+            polars = operability_polars([0.0, args.polar_drift_deg], mu, speed)
             log_dir = session.log_dir
     except (RuntimeError, rospy.ROSException, rospy.ServiceException, KeyError) as e:
         print(f"demo: {e}", file=sys.stderr)
@@ -182,6 +245,8 @@ def main():
     csv_path = os.path.join(args.out, "sweep.csv")
     write_csv(results, csv_path)
     files = plot(results, args.out)
+    print("\nOperability polar (NORDFORSK 1987 criteria, docs/OPERABILITY.md):")
+    files += [write_polar(polar, drift, mu, speed, args.out) for drift, polar in polars]
     print(f"\nwrote {csv_path} and {len(files)} plots in {args.out}/ (ROS logs in {log_dir})")
     return 0
 

@@ -39,15 +39,9 @@ def closed(headings, values):
     return headings, values
 
 
-def main():
-    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("csv")
-    parser.add_argument("png")
-    parser.add_argument("--heading-deg", type=float, default=180.0)
-    parser.add_argument("--speed", type=float, default=None)
-    parser.add_argument("--title", default="operability")
-    args = parser.parse_args()
-    headings, speeds, worst = read_polar(args.csv)
+def plot(csv_path, png_path, heading_deg=180.0, speed=None, title="operability"):
+    """Writes the polar of one CSV to png_path."""
+    headings, speeds, worst = read_polar(csv_path)
     h, w = closed(headings, worst)
     theta, radius = np.meshgrid(np.radians(h), speeds)
     fig, ax = plt.subplots(subplot_kw={"projection": "polar"}, figsize=(6.4, 6.0))
@@ -58,16 +52,28 @@ def main():
     mesh = ax.pcolormesh(theta, radius, w, shading="gouraud", cmap="RdYlGn_r", vmin=0.0, vmax=top)
     if np.nanmin(w) < 1.0 < np.nanmax(w) and len(speeds) > 1:
         ax.contour(theta, radius, w, levels=[1.0], colors="black", linewidths=2.0)
-    speed = speeds[-1] if args.speed is None else args.speed
-    ax.plot([math.radians(args.heading_deg)], [speed], "wx", markersize=14, markeredgewidth=3)
-    ax.plot([math.radians(args.heading_deg)], [speed], "kx", markersize=10, markeredgewidth=1.2)
+    speed = speeds[-1] if speed is None else speed
+    ax.plot([math.radians(heading_deg)], [speed], "wx", markersize=14, markeredgewidth=3)
+    ax.plot([math.radians(heading_deg)], [speed], "kx", markersize=10, markeredgewidth=1.2)
     ax.grid(True, alpha=0.4)
     ax.set_rmax(speeds[-1] if speeds[-1] > 0 else 1.0)
-    ax.set_title(args.title + "\nworst ratio (value / limit); black: limit; x: present mu, U", fontsize=10)
+    ax.set_title(title + "\nworst ratio (value / limit); black: limit; x: present mu, U", fontsize=10)
     ax.set_xlabel("wave heading mu [deg] (180 head seas), radius: speed [m/s]", fontsize=9)
     fig.colorbar(mesh, ax=ax, shrink=0.8, label="worst criterion ratio [-]")
     fig.tight_layout()
-    fig.savefig(args.png, dpi=110)
+    fig.savefig(png_path, dpi=110)
+    plt.close(fig)
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("csv")
+    parser.add_argument("png")
+    parser.add_argument("--heading-deg", type=float, default=180.0)
+    parser.add_argument("--speed", type=float, default=None)
+    parser.add_argument("--title", default="operability")
+    args = parser.parse_args()
+    plot(args.csv, args.png, args.heading_deg, args.speed, args.title)
 
 
 if __name__ == "__main__":

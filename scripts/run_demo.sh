@@ -2,8 +2,8 @@
 # README command 1: installs what is missing (apt-get), builds the package, and runs the main job
 # on the embedded default hull (config/s175.yaml): a ROS master and drift_seakeeping_node are
 # started, ~compute_motions is called and printed, a sweep of drift angles is published and the
-# predicted amplitudes printed, and PNG plots of the RAOs against drift angle are written to
-# out/demo (or the folder given as the first argument). Every process started is stopped by pid.
+# predicted amplitudes printed, and PNG plots of the RAOs against drift angle and the operability
+# polars with and without drift are written to out/demo (or the folder given as the first argument). Every process started is stopped by pid.
 set -euo pipefail
 export PATH=/usr/bin:/bin:/usr/sbin:/sbin:$PATH   # Debian's python3 (pyenv's lacks catkin_pkg, rospy)
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
