@@ -7,6 +7,7 @@
 // and where the warm time goes: the model's motions at the cells' frequencies vs the point
 // transforms, statistics and criteria.
 #include <cstdio>
+#include <ctime>
 #include <memory>
 #include <string>
 
@@ -37,13 +38,22 @@ void benchOperability() {
   request.sea_options.frequency_count = 41;
   auto polar = [&] { operabilityPolar(*model, setup.points, setup.criteria, request); };
   const double first_use = secondsOf(polar);
-  std::vector<double> cold, warm;
+  // Process CPU time as well: on a loaded machine the wall time mostly measures waiting.
+  auto cpuSecondsOf = [](const std::function<void()>& fn, double& wall) {
+    const std::clock_t start = std::clock();
+    wall = secondsOf(fn);
+    return static_cast<double>(std::clock() - start) / CLOCKS_PER_SEC;
+  };
+  std::vector<double> cold, warm, cold_cpu, warm_cpu;
   for (int i = 0; i < 3; ++i) {
     request.drift_angle = (6.0 + i) * kPi / 180.0;
-    cold.push_back(secondsOf(polar));
+    double wall = 0.0;
+    cold_cpu.push_back(cpuSecondsOf(polar, wall));
+    cold.push_back(wall);
     for (int j = 0; j < 2; ++j) {  // new sea states at this drift angle
       request.sea.peak_period = 9.0 + j + 0.1 * i;
-      warm.push_back(secondsOf(polar));
+      warm_cpu.push_back(cpuSecondsOf(polar, wall));
+      warm.push_back(wall);
     }
   }
   // Where the warm time goes: the motion RAOs alone at the same cells and frequencies.
@@ -61,6 +71,8 @@ void benchOperability() {
               setup.service_speed, computed.size(), setup.criteria.size(), model->options().threads);
   std::printf("model set-up %.3f s, first use %.3f s, cold (new drift) median %.3f s, warm (new sea) median %.3f s\n",
               startup, first_use, median(cold), median(warm));
+  std::printf("process CPU time (both threads): cold median %.3f s, warm median %.3f s\n", median(cold_cpu),
+              median(warm_cpu));
   std::printf("warm: motions at G alone %.3f s (%.1f us per cell and frequency); point transforms, statistics and"
               " criteria %.3f s\n",
               motions_only, 1e6 * motions_only / (216.0 * computed.size()), median(warm) - motions_only);
