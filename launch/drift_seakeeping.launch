@@ -1,9 +1,10 @@
 <!-- drift_seakeeping_node with a hull file and the node defaults (docs/ROS_INTERFACE.md).
      roslaunch drift_seakeeping drift_seakeeping.launch hull:=/path/hull.yaml method:=strip
-     Parameters are loaded in order: node_config (defaults), hull (hull, mass, water), then the
+     Parameters are loaded in order: node_config (defaults), hull (hull, mass, water, points,
+     criteria, operability), then the
      arguments below, so a user file given as node_config replaces only what it sets. -->
 <launch>
-  <arg name="hull" default="$(find drift_seakeeping)/config/s175.yaml" doc="hull file (keys hull, mass, water)"/>
+  <arg name="hull" default="$(find drift_seakeeping)/config/s175.yaml" doc="hull file (keys hull, mass, water; optional points, criteria, operability)"/>
   <arg name="node_config" default="$(find drift_seakeeping)/config/node.yaml" doc="node defaults"/>
   <arg name="method" default="asm" doc="asm, strip or drift_correction"/>
   <arg name="heading_source" default="topic" doc="topic (std_msgs/Float64 on heading) or tf"/>

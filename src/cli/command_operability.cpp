@@ -128,7 +128,7 @@ int runOperability(int argc, char** argv) {
   const Arguments args(argc, argv, 2,
                        {"hull", "hs", "tp", "spectrum", "gamma", "spreading", "drift-deg", "method", "frequencies",
                         "directions", "duration", "threads", "headings", "speeds", "speed-count", "heading-deg",
-                        "speed", "png", "output", "help"},
+                        "speed", "png", "output", "drift-table-deg", "help"},
                        {"help"});
   if (args.has("help")) {
     std::cout << "usage: drift_seakeeping_cli operability --hull FILE.yaml --hs H --tp T [options]\n"
@@ -138,6 +138,8 @@ int runOperability(int argc, char** argv) {
                  "  --speeds LIST           speeds [m/s] (default --speed-count values from 0 to the\n"
                  "                          hull's operability.service_speed)\n"
                  "  --speed-count N         number of default speeds (default 6)\n"
+                 "  --drift-table-deg LIST  drift angle [deg] per grid heading (same count as --headings);\n"
+                 "                          default: --drift-deg held over the whole grid\n"
                  "  --heading-deg MU        present wave heading, marked on the plot and used for the\n"
                  "                          sector summary (default 180)\n"
                  "  --speed U               present speed [m/s] (default: the largest grid speed)\n"
@@ -164,6 +166,12 @@ int runOperability(int argc, char** argv) {
   }
   for (double h : args.has("headings") ? args.numberList("headings") : parseNumberList("0:350:10", "--headings"))
     request.grid.headings.push_back(toRadians(h));
+  if (args.has("drift-table-deg")) {
+    for (double beta : args.numberList("drift-table-deg")) request.drift_per_heading.push_back(toRadians(beta));
+    if (request.drift_per_heading.size() != request.grid.headings.size())
+      throw UsageError("--drift-table-deg: " + std::to_string(request.drift_per_heading.size()) + " values for " +
+                       std::to_string(request.grid.headings.size()) + " headings");
+  }
   const OperabilityPolar polar = operabilityPolar(*loaded.model, loaded.setup.points, loaded.setup.criteria, request);
   const std::string csv_path = args.text("output", args.has("png") ? args.text("png") + ".csv" : "");
   if (csv_path.empty()) {

@@ -202,6 +202,26 @@ TEST(Operability, RollLimitsTheCellsWhereTheRollRaoPeaks) {
     EXPECT_FALSE(s.first <= kPi / 2.0 + 1e-9 && kPi / 2.0 <= s.last + 1e-9);
 }
 
+TEST(Operability, DriftTableOfOneValueEqualsTheHeldDrift) {
+  const SeakeepingSetup setup = s175Setup();
+  OperabilityRequest held = smallRequest(10.0);
+  held.grid.speeds = {6.0};
+  held.drift_angle = 4.0 * kPi / 180.0;
+  OperabilityRequest table = held;
+  table.drift_angle = 0.0;
+  table.drift_per_heading.assign(table.grid.headings.size(), 4.0 * kPi / 180.0);
+  table.drift_per_heading[3] = 8.0 * kPi / 180.0;  // one heading drifts more
+  const OperabilityPolar a = operabilityPolar(s175(), setup.points, setup.criteria, held);
+  const OperabilityPolar b = operabilityPolar(s175(), setup.points, setup.criteria, table);
+  for (size_t h = 0; h < a.headings.size(); ++h)
+    for (size_t c = 0; c < a.criterion_names.size(); ++c) {
+      if (h == 3) continue;
+      EXPECT_EQ(a.ratio(h, 0, c), b.ratio(h, 0, c)) << h << " " << c;  // same inputs, same arithmetic
+    }
+  const size_t roll = 3;
+  EXPECT_GT(std::abs(a.ratio(3, 0, roll) - b.ratio(3, 0, roll)), 1e-3 * a.ratio(3, 0, roll));
+}
+
 TEST(Operability, SectorsWrapThroughZero) {
   OperabilityPolar polar;
   for (int h = 0; h < 36; ++h) polar.headings.push_back(h * 10.0 * kPi / 180.0);

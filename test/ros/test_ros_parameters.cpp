@@ -5,6 +5,7 @@
 #include <cmath>
 #include <string>
 
+#include "drift_seakeeping/operability.hpp"
 #include "drift_seakeeping/ros/parameters.hpp"
 #include "drift_seakeeping/yaml_config.hpp"
 #include "test_helpers.hpp"
@@ -272,6 +273,25 @@ TEST(Describe, ListsTheEffectiveValues) {
                                "speed: 5 m/s", "sea_state: Hs 3 m, Tp 10 s", "heading_source: topic",
                                "drift_angle 0.00349066 rad"})
     EXPECT_NE(text.find(expected), std::string::npos) << expected << "\n" << text;
+}
+
+// ~points / ~criteria (operability, docs/ROS_INTERFACE.md): the hull file's keys through the
+// parameter server, errors naming the parameter, and no operability without them.
+TEST(NodeOptions, OperabilityPointsAndCriteria) {
+  const NodeOptions o = parseNodeOptions(launchParameters());
+  ASSERT_TRUE(o.operability);
+  EXPECT_EQ(o.operability->points.size(), 4u);
+  EXPECT_EQ(o.operability->criteria.size(), 6u);
+  EXPECT_EQ(errorWith("points", "[{name: bow, x: 175, y: 0}]").rfind("~points[0].z: missing", 0), 0u);
+  EXPECT_EQ(errorWith("criteria", "[{quantity: rms_vertical_acceleration, point: mast, limit: 0.1}]")
+                .rfind("~criteria[0].point: unknown point 'mast'", 0),
+            0u);
+  EXPECT_EQ(errorWith("criteria", "[{quantity: rms_roll, limit: -1}]").rfind("~criteria[0].limit: must be > 0", 0), 0u);
+  ConfigNode params = launchParameters();
+  ConfigNode without = ConfigNode::map();
+  for (const std::string& key : params.keys())
+    if (key != "points" && key != "criteria" && key != "operability") without.set(key, *params.find(key));
+  EXPECT_FALSE(parseNodeOptions(without).operability);
 }
 
 }  // namespace
