@@ -32,6 +32,7 @@ float64[] rms_acceleration_y      # [m/s^2]
 float64[] rms_acceleration_z      # [m/s^2]
 float64[] rms_relative_motion     # [m]
 float64[] rms_relative_velocity   # [m/s]
+float64[] rms_specific_force_y    # a_y + g roll, what a ship-fixed accelerometer senses [m/s^2]
 float64[] significant_acceleration_z      # 2 sqrt(m0) [m/s^2]
 float64[] zero_crossing_period_acceleration_z  # mean zero up-crossing period (encounter) [s]; 0 if undefined
 float64[] max_acceleration_z      # most probable maximum in `duration` (Rayleigh) [m/s^2]

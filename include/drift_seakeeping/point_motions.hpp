@@ -11,8 +11,10 @@
 // xi = (0, xi2, xi3) (surge is not solved by strip theory, so the x displacement has only the
 // rotational part eta5 r_z - eta6 r_y), eta = (xi4, xi5, xi6). With the time factor
 // exp(+i |omega_e| t) of the motion RAOs: velocity i |omega_e| s, acceleration -omega_e^2 s.
-// Accelerations are kinematic (translational, body axes): the gravity component g eta that a
-// ship-fixed accelerometer would also sense is NOT included.
+// Accelerations are kinematic (translational, body axes). The specific force a ship-fixed
+// accelerometer senses adds the gravity component of the tilted body axes (small angles, gravity
+// (0, 0, -g) in earth axes seen as (g eta5, -g eta4, -g) in body axes): f_x = a_x - g eta5,
+// f_y = a_y + g eta4 (reported separately as specific_force_x/y; f_z = a_z + g, dynamic part a_z).
 //
 // Relative vertical motion: zeta_I(x, y) - s_z, where zeta_I is the UNDISTURBED incident wave at
 // the point's (x, y) (phase -k (r_x cos mu + r_y sin mu) relative to the crest above G). It leaves
@@ -66,6 +68,8 @@ struct PointRao {
   Vector3cd acceleration;                 ///< [m/s^2 per m]
   std::complex<double> relative_motion;   ///< incident wave elevation minus s_z [m/m]
   std::complex<double> relative_velocity; ///< its time derivative [m/s per m]
+  std::complex<double> specific_force_x;  ///< a_x - g eta5 [m/s^2 per m] (accelerometer, dynamic part)
+  std::complex<double> specific_force_y;  ///< a_y + g eta4 [m/s^2 per m]
 };
 
 /// Point RAO from the motions at G of one frequency (m.amplitude, m.encounter_frequency, m.omega),
@@ -78,6 +82,7 @@ enum PointResponse : int {
   kVelocityX, kVelocityY, kVelocityZ,
   kAccelerationX, kAccelerationY, kAccelerationZ,
   kRelativeMotion, kRelativeVelocity,
+  kSpecificForceX, kSpecificForceY,
   kPointResponseCount
 };
 /// "displacement_x", ..., "relative_velocity" (CSV and message labels).

@@ -3,7 +3,9 @@
 //
 // Quantities (the `quantity` key of a `criteria` entry):
 //   rms_vertical_acceleration   RMS of acceleration_z at `point` [m/s^2]
-//   rms_lateral_acceleration    RMS of acceleration_y at `point` [m/s^2] (kinematic, no g sin(roll))
+//   rms_lateral_acceleration    RMS of acceleration_y at `point` [m/s^2] (kinematic); with
+//                               `include_gravity: true` of specific_force_y = a_y + g roll, what a
+//                               ship-fixed accelerometer senses
 //   rms_roll, rms_pitch         RMS of the motion at G [rad]
 //   slamming_probability        probability per relative-motion cycle at `point` that the keel
 //                               emerges (relative motion > local draft) AND re-enters with a
@@ -63,10 +65,11 @@ struct Criterion {
   double threshold_velocity = 0.0;///< slamming only: v_th [m/s] > 0
   double local_draft = 0.0;       ///< slamming only: [m] from the hull at the point's x
   double freeboard = 0.0;         ///< deck wetness only: z_point - draft [m]
+  bool include_gravity = false;   ///< lateral acceleration only: use a_y + g roll
 };
 
 /// Parses the `criteria` entry (null/absent or "nordforsk_1987": the default set; else a list of
-/// {quantity, point?, limit, unit?, threshold_velocity?, name?}). Units: accelerations "m/s^2"
+/// {quantity, point?, limit, unit?, threshold_velocity?, include_gravity?, name?}). Units: accelerations "m/s^2"
 /// (default) or "g"; angles "deg" (default) or "rad"; probabilities "-" only. Throws ConfigError
 /// naming the field (unknown point, missing point, limit not finite or <= 0, unknown quantity).
 std::vector<Criterion> parseCriteria(const ConfigNode* node, const std::string& path,

@@ -92,13 +92,17 @@ PointRao pointRao(const FrequencyMotions& m, const Eigen::Vector3d& r, double wa
   const Complex wave = m.encounter_frequency < 0.0 ? std::polar(1.0, -phase) : std::polar(1.0, phase);
   out.relative_motion = wave - out.displacement.z();
   out.relative_velocity = Complex(0.0, we) * out.relative_motion;
+  // Gravity in body axes after a small rotation eta: (g eta5, -g eta4, -g); f = a - g_body.
+  out.specific_force_x = out.acceleration.x() - gravity * eta(1);
+  out.specific_force_y = out.acceleration.y() + gravity * eta(0);
   return out;
 }
 
 std::string pointResponseName(int response) {
   static const char* names[kPointResponseCount] = {
       "displacement_x", "displacement_y", "displacement_z", "velocity_x",      "velocity_y",       "velocity_z",
-      "acceleration_x", "acceleration_y", "acceleration_z", "relative_motion", "relative_velocity"};
+      "acceleration_x", "acceleration_y", "acceleration_z", "relative_motion", "relative_velocity",
+      "specific_force_x", "specific_force_y"};
   return names[response];
 }
 
@@ -147,6 +151,8 @@ void addFrequency(Moments& moments, const FrequencyMotions& m, const std::vector
     }
     moments.add(base + kRelativeMotion, rao.relative_motion, weight, we);
     moments.add(base + kRelativeVelocity, rao.relative_velocity, weight, we);
+    moments.add(base + kSpecificForceX, rao.specific_force_x, weight, we);
+    moments.add(base + kSpecificForceY, rao.specific_force_y, weight, we);
   }
 }
 

@@ -75,7 +75,7 @@ void attachPoint(Criterion& c, const std::vector<ResponsePoint>& points, const H
 Criterion parseCriterion(const ConfigNode& node, const std::string& path, const std::vector<ResponsePoint>& points,
                          const HullDescription& d) {
   requireMap(node, path);
-  node.requireOnlyKeys({"name", "quantity", "point", "limit", "unit", "threshold_velocity"}, path);
+  node.requireOnlyKeys({"name", "quantity", "point", "limit", "unit", "threshold_velocity", "include_gravity"}, path);
   Criterion c;
   c.quantity = parseQuantity(node.at("quantity", path).asString(childPath(path, "quantity")), childPath(path, "quantity"));
   const ConfigNode* point = node.find("point");
@@ -97,6 +97,11 @@ Criterion parseCriterion(const ConfigNode& node, const std::string& path, const 
   if (node.has("threshold_velocity") && c.quantity != CriterionQuantity::kSlammingProbability)
     throw ConfigError(childPath(path, "threshold_velocity") + ": only for slamming_probability");
   requirePositive(c.threshold_velocity, childPath(path, "threshold_velocity"), " m/s");
+  if (const ConfigNode* gravity = node.find("include_gravity"); gravity && !gravity->isNull()) {
+    if (c.quantity != CriterionQuantity::kRmsLateralAcceleration)
+      throw ConfigError(childPath(path, "include_gravity") + ": only for rms_lateral_acceleration");
+    c.include_gravity = gravity->asBool(childPath(path, "include_gravity"));
+  }
   const ConfigNode* name = node.find("name");
   c.name = name && !name->isNull() ? name->asString(childPath(path, "name"))
                                    : criterionQuantityName(c.quantity) + (c.point.empty() ? "" : "@" + c.point);
@@ -194,7 +199,9 @@ std::vector<CriterionResult> evaluateCriteria(const std::vector<Criterion>& crit
     const std::vector<ResponseStatisticsOne>* p = at_point ? &r.points[c.point_index] : nullptr;
     switch (c.quantity) {
       case CriterionQuantity::kRmsVerticalAcceleration: result.value = (*p)[kAccelerationZ].rms; break;
-      case CriterionQuantity::kRmsLateralAcceleration: result.value = (*p)[kAccelerationY].rms; break;
+      case CriterionQuantity::kRmsLateralAcceleration:
+        result.value = (*p)[c.include_gravity ? kSpecificForceY : kAccelerationY].rms;
+        break;
       case CriterionQuantity::kRmsRoll: result.value = r.modes[kMotionRoll].rms; break;
       case CriterionQuantity::kRmsPitch: result.value = r.modes[kMotionPitch].rms; break;
       case CriterionQuantity::kSlammingProbability:

@@ -107,6 +107,7 @@ void fillPointMotions(::drift_seakeeping::PointMotions& msg, const SeakeepingSet
     msg.rms_acceleration_z.push_back(s[kAccelerationZ].rms);
     msg.rms_relative_motion.push_back(s[kRelativeMotion].rms);
     msg.rms_relative_velocity.push_back(s[kRelativeVelocity].rms);
+    msg.rms_specific_force_y.push_back(s[kSpecificForceY].rms);
     msg.significant_acceleration_z.push_back(s[kAccelerationZ].significant);
     const double tz = s[kAccelerationZ].zero_crossing_period;
     msg.zero_crossing_period_acceleration_z.push_back(std::isfinite(tz) ? tz : 0.0);

@@ -82,9 +82,11 @@ TEST(SeakeepingCriteria, ParsedListWithUnits) {
   const ConfigNode list = parseYamlString(
       "- {quantity: rms_vertical_acceleration, point: bridge, limit: 0.2, unit: g, name: bridge_az}\n"
       "- {quantity: rms_pitch, limit: 0.02, unit: rad}\n"
-      "- {quantity: slamming_probability, point: forefoot, limit: 0.01, threshold_velocity: 4.0}\n");
+      "- {quantity: slamming_probability, point: forefoot, limit: 0.01, threshold_velocity: 4.0}\n"
+      "- {quantity: rms_lateral_acceleration, point: bridge, limit: 0.12, unit: g, include_gravity: true}\n");
   const std::vector<Criterion> c = parseCriteria(&list, "criteria", s175Setup().points, s175().description());
-  ASSERT_EQ(c.size(), 3u);
+  ASSERT_EQ(c.size(), 4u);
+  EXPECT_TRUE(c[3].include_gravity);
   EXPECT_EQ(c[0].name, "bridge_az");
   EXPECT_NEAR(c[0].limit, 0.2 * 9.81, 1e-12);
   EXPECT_EQ(c[1].name, "rms_pitch");
@@ -114,6 +116,9 @@ TEST(SeakeepingCriteria, BadCriteriaNameTheField) {
   EXPECT_NE(errorOf<ConfigError>([&] { parse("- {quantity: heave, limit: 5}"); }).find("criteria[0].quantity: unknown"),
             std::string::npos);
   EXPECT_NE(errorOf<ConfigError>([&] { parse("[]"); }).find("criteria: the list is empty"), std::string::npos);
+  EXPECT_NE(errorOf<ConfigError>([&] { parse("- {quantity: rms_roll, limit: 5, include_gravity: true}"); })
+                .find("criteria[0].include_gravity: only for rms_lateral_acceleration"),
+            std::string::npos);
   // The default set on a hull without points names the first missing point.
   EXPECT_NE(errorOf<ConfigError>([&] { parseCriteria(nullptr, "criteria", {}, s175().description()); })
                 .find("need point 'bow'"),

@@ -81,6 +81,9 @@ TEST(PointMotions, HandComputedCase) {
   // Head seas (mu = pi): wave at x = 10 m ahead of G is exp(+i k 10), k = 0.49/9.81.
   const double k = 0.49 / 9.81;
   expectComplexNear(rao.relative_motion, std::polar(1.0, k * 10.0) - Complex(0.54, -0.1), 1e-15, "relative");
+  // Accelerometer (specific force): a_x - g pitch = -0.032 i - 9.81 (0.01 i); a_y + g roll = 0 + 9.81 (0.02).
+  expectComplexNear(rao.specific_force_x, Complex(0.0, -0.032 - 0.0981), 1e-15, "f_x");
+  expectComplexNear(rao.specific_force_y, Complex(0.1962, 0.0), 1e-15, "f_y");
   // Negative omega_e: the motions are already conjugated (exp(+i |omega_e| t)), so velocity and
   // acceleration use |omega_e| and the incident wave is conjugated too.
   m.encounter_frequency = -0.8;
