@@ -18,9 +18,9 @@
 //
 // Relative vertical motion: zeta_I(x, y) - s_z, where zeta_I is the UNDISTURBED incident wave at
 // the point's (x, y) (phase -k (r_x cos mu + r_y sin mu) relative to the crest above G). It leaves
-// out the diffracted and radiated waves and the steady bow wave / swell-up; near the bow of a
-// full ship these raise the relative motion by typically 10-30 % (Faltinsen 1990, ch. 7), so the
-// slamming and deck-wetness probabilities are on the low side there.
+// out the diffracted and radiated waves and the steady bow wave / swell-up. Near the bow these
+// usually raise the relative motion (by an amount this package does not estimate), so the
+// slamming and deck-wetness probabilities are likely on the low side there.
 #pragma once
 
 #include <Eigen/Core>
