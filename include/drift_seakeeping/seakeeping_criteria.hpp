@@ -20,7 +20,8 @@
 // Default set (no `criteria` key, or `criteria: nordforsk_1987`): the NORDFORSK (1987) general
 // operability limiting criteria for merchant ships, as tabulated by Faltinsen (1990), "Sea Loads on
 // Ships and Offshore Structures", Cambridge University Press, Table 8.1 (reproduced from
-// NORDFORSK 1987, "Assessment of Ship Performance in a Seaway", Nordic Co-operative Project):
+// NORDFORSK 1987, "Assessment of Ship Performance in a Seaway", Nordic Co-operative Project; the
+// values are the textbook table's as recalled, not checked against a copy of either):
 //   RMS vertical acceleration at the FP   0.275 g (Lpp <= 100 m) ... 0.05 g (Lpp >= 330 m)
 //   RMS vertical acceleration at bridge   0.15 g
 //   RMS lateral acceleration at bridge    0.12 g
