@@ -15,8 +15,9 @@ find_package(Eigen3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(Threads REQUIRED)
 
-add_message_files(FILES FrequencyCoefficients.msg SeaState.msg MotionAmplitudes.msg)
-add_service_files(FILES ComputeCoefficients.srv ComputeMotions.srv)
+add_message_files(FILES FrequencyCoefficients.msg SeaState.msg MotionAmplitudes.msg
+  CriterionStatus.msg PointMotions.msg OperabilityMap.msg)
+add_service_files(FILES ComputeCoefficients.srv ComputeMotions.srv ComputeOperability.srv)
 generate_messages(DEPENDENCIES std_msgs)
 generate_dynamic_reconfigure_options(cfg/Seakeeping.cfg)  # runtime changes of the node
 
@@ -59,6 +60,8 @@ target_link_libraries(${PROJECT_NAME}_mesh PUBLIC ${PROJECT_NAME}_core ${DS_YAML
 file(GLOB CLI_SOURCES CONFIGURE_DEPENDS src/cli/*.cpp)
 add_executable(drift_seakeeping_cli ${CLI_SOURCES})
 target_link_libraries(drift_seakeeping_cli ${PROJECT_NAME}_core ${DS_YAML_LIBRARY} ${PROJECT_NAME}_mesh)
+# `operability --png` runs scripts/plot_operability.py from the source tree
+target_compile_definitions(drift_seakeeping_cli PRIVATE DS_SCRIPTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scripts")
 
 # Benchmarks: print timings, never asserted in tests.
 file(GLOB BENCH_SOURCES CONFIGURE_DEPENDS bench/*.cpp)
@@ -137,6 +140,9 @@ if(CATKIN_ENABLE_TESTING)
     test/ros/test_node_interface.cpp test/ros/core_reference.cpp)
   target_link_libraries(test_node_interface ${PROJECT_NAME}_ros ${DS_YAML_LIBRARY})
   target_compile_definitions(test_node_interface PRIVATE DS_CONFIG_DIR="${DS_CONFIG_DIR}")
+  add_rostest_gtest(test_node_operability test/ros/node_operability.test test/ros/test_node_operability.cpp)
+  target_link_libraries(test_node_operability ${PROJECT_NAME}_ros ${DS_YAML_LIBRARY})
+  target_compile_definitions(test_node_operability PRIVATE DS_CONFIG_DIR="${DS_CONFIG_DIR}")
   add_rostest_gtest(test_node_tf test/ros/node_tf.test test/ros/test_node_tf.cpp)
   target_link_libraries(test_node_tf ${PROJECT_NAME}_ros)
   # Odometry / TwistStamped / current inputs; frames from tf2_ros static_transform_publisher

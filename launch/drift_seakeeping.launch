@@ -1,13 +1,14 @@
 <!-- drift_seakeeping_node with a hull file and the node defaults (docs/ROS_INTERFACE.md).
      roslaunch drift_seakeeping drift_seakeeping.launch hull:=/path/hull.yaml method:=strip
-     Parameters are loaded in order: node_config, hull (hull, mass, water), then only those of the
+     Parameters are loaded in order: node_config, hull (hull, mass, water,
+     points, criteria, operability), then only those of the
      arguments below that are given on the command line (their empty defaults mean "as in
      node_config, else the node's default"), so a user node_config is honoured for everything it
      sets and an explicit argument overrides it.
      respawn is off: the node recovers from a master restart itself (it restores its parameters and
      re-registers, docs/ROS_INTERFACE.md "Failures"). -->
 <launch>
-  <arg name="hull" default="$(find drift_seakeeping)/config/s175.yaml" doc="hull file (keys hull, mass, water)"/>
+  <arg name="hull" default="$(find drift_seakeeping)/config/s175.yaml" doc="hull file (keys hull, mass, water; optional points, criteria, operability)"/>
   <arg name="node_config" default="$(find drift_seakeeping)/config/node.yaml" doc="node parameters"/>
   <arg name="method" default="" doc="asm, strip or drift_correction (node_config, else asm)"/>
   <arg name="heading_source" default="" doc="topic (std_msgs/Float64 on heading) or tf (node_config, else topic)"/>

@@ -67,6 +67,11 @@ void ModelBridge::replace(const HullDescription& description, const ModelSetting
   impl_ = std::move(next);
 }
 
+std::shared_ptr<SeakeepingModel> ModelBridge::coreModel() {
+  const std::shared_ptr<Impl> impl = current();
+  return std::shared_ptr<SeakeepingModel>(impl, &impl->model);
+}
+
 MotionResult ModelBridge::motions(const ModelRequest& request, const CancellationToken* cancel) {
   const MotionSet set =
       current()->model.motions(parseMethod(request.method), conditionOf(request), request.wave_frequencies, cancel);

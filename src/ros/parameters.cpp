@@ -11,6 +11,7 @@
 
 #include "drift_seakeeping/conventions.hpp"
 #include "drift_seakeeping/mesh_import.hpp"
+#include "drift_seakeeping/operability.hpp"
 #include "drift_seakeeping/wave_spectrum.hpp"
 
 namespace drift_seakeeping {
@@ -32,7 +33,8 @@ const std::vector<std::string> kParameters = {
     "max_current_age",
     // written by dynamic_reconfigure (cfg/Seakeeping.cfg); the node reads ~sea_state
     "sea_state_significant_wave_height", "sea_state_peak_period", "sea_state_mean_direction", "sea_state_spectrum",
-    "sea_state_jonswap_gamma", "sea_state_spreading_exponent"};
+    "sea_state_jonswap_gamma", "sea_state_spreading_exponent",
+    "points", "criteria", "operability"};  // hull-file keys of the operability stage (operability.hpp)
 
 // Path of the private namespace in the tree: messages name the parameter, parseNodeOptions adds "~".
 const std::string kTopLevel = "";
@@ -236,6 +238,10 @@ NodeOptions parseUnprefixed(const ConfigNode& params) {
   o.max_request_frequencies =
       integerOr(params, "max_request_frequencies", o.max_request_frequencies, 1, kMaxRequestFrequencies);
   parseNavigation(params, o);
+  if (params.has("points") || params.has("criteria"))
+    o.operability = std::make_shared<const SeakeepingSetup>(parseSeakeepingSetup(params, o.hull));
+  else
+    o.warnings.push_back("~points: not set, so no point_motions, operability or compute_operability");
   collectUnknown(params, o);
   return o;
 }

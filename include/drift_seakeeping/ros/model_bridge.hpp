@@ -25,6 +25,9 @@
 #include "drift_seakeeping/strip_sections.hpp"
 
 namespace drift_seakeeping {
+
+class SeakeepingModel;  // seakeeping_model.hpp
+
 namespace ros_interface {
 
 using Matrix6 = Eigen::Matrix<double, 6, 6>;
@@ -131,6 +134,10 @@ class ModelBridge {
   /// Builds a model of `description` and, when that succeeds, uses it from the next call on; throws
   /// std::exception (and keeps the current model) when the hull cannot be meshed.
   void replace(const HullDescription& description, const ModelSettings& settings);
+  /// The core model itself, for the operability stage (operability_publisher.cpp); thread-safe
+  /// like every call above (the model serialises its computations). The pointer keeps the model
+  /// alive across a concurrent replace().
+  std::shared_ptr<SeakeepingModel> coreModel();
 
  private:
   struct Impl;

@@ -7,6 +7,7 @@
 // Parameter table with defaults, ranges and units: docs/ROS_INTERFACE.md.
 #pragma once
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -18,6 +19,9 @@
 #include "drift_seakeeping/ros/model_bridge.hpp"
 
 namespace drift_seakeeping {
+
+struct SeakeepingSetup;  // operability.hpp
+
 namespace ros_interface {
 
 enum class HeadingSource { kTopic, kTf };
@@ -69,6 +73,9 @@ struct NodeOptions {
   double velocity_time_constant = 0.0;   ///< ~velocity_time_constant [s] low-pass of U and beta; 0 off
   double max_input_age = 1.0;            ///< ~max_input_age [s]: older navigation inputs -> diagnostics WARN
   double max_current_age = 60.0;         ///< ~max_current_age [s]: older currents -> diagnostics WARN
+  /// ~points, ~criteria, ~operability (docs/OPERABILITY.md): null when neither ~points nor
+  /// ~criteria is set (then the node has no point_motions, operability or compute_operability).
+  std::shared_ptr<const SeakeepingSetup> operability;
   /// Non-fatal findings (unknown top-level parameters); the hull's own are in hull.warnings.
   std::vector<std::string> warnings;
 };

@@ -41,6 +41,7 @@
 #include "drift_seakeeping/ros/model_bridge.hpp"
 #include "drift_seakeeping/ros/node_health.hpp"
 #include "drift_seakeeping/ros/navigation_input.hpp"
+#include "drift_seakeeping/ros/operability_publisher.hpp"
 #include "drift_seakeeping/ros/parameters.hpp"
 
 namespace drift_seakeeping {
@@ -186,6 +187,9 @@ class SeakeepingNode {
   NavigationInfo navigation_;     // of the latest accepted sample
   NavigationEstimate estimate_;   // of the latest accepted sample
   bool has_navigation_ = false;   // a sample has been accepted
+  /// point_motions, operability, ~compute_operability (null without ~points / ~criteria);
+  /// updated by the worker after each prediction, destroyed after the worker stops.
+  std::unique_ptr<OperabilityPublisher> operability_;
 };
 
 }  // namespace ros_interface
