@@ -9,8 +9,11 @@
 //                                                 side of the track, from the track axis through
 //                                                 the reference point),
 //     z  up from the still waterline (fluid z < 0),
-// which at beta = 0 are exactly the section axes (y, z). The planes are the centres of
-// strip_count equal intervals spanning the wetted hull's [min, max] of xi' (midpoint rule).
+// which at beta = 0 are exactly the section axes (y, z). The planes are the centres of the strips
+// (midpoint rule) spanning the wetted hull's [min, max] of xi': equal strips, except that at a
+// drift angle the xi' extremes of a significant flat end face (transom, barge bow) are strip
+// boundaries too, with each interval between boundaries split into equal strips
+// (docs/SECTIONS.md section 2).
 #pragma once
 
 #include <vector>
@@ -26,7 +29,8 @@ constexpr int kDefaultStripCount = 30;
 struct StripSection {
   /// xi' [m]: along the track from the reference point (= x - x_ref at beta = 0).
   double position = 0.0;
-  /// Strip width along the track [m] (the midpoint-rule weight).
+  /// Strip width along the track [m] (the midpoint-rule weight; not the same for all strips
+  /// when the strips resolve an end face, see buildStrips).
   double spacing = 0.0;
   /// s [m] where the plane crosses the centre plane y = 0: exactly -position * tan(beta)
   /// (x - x_ref = position / cos(beta) there).
@@ -54,9 +58,13 @@ struct StripSet {
   double integratedWaterplaneArea() const;
 };
 
-/// Cuts the hull at `strip_count` uniformly spaced planes perpendicular to the track at drift angle
-/// beta [rad], |beta| < pi/2; positions are measured from x_ref [m from the AP] (usually the LCG).
-/// beta = 0 gives the ordinary transverse strips. Throws std::invalid_argument on bad arguments.
+/// Cuts the hull at `strip_count` planes perpendicular to the track at drift angle beta [rad],
+/// |beta| < pi/2; positions are measured from x_ref [m from the AP] (usually the LCG). The strips
+/// tile [min, max] of xi'. They are equal, except where an end face is large enough that its
+/// oblique ramp (B_face |sin beta| long) matters (face area x ramp / 2 > 1e-4 A_max L'): then
+/// the ramp's ends are strip boundaries, and each interval between boundaries gets equal strips
+/// in proportion to its length (at least one). beta = 0 gives the ordinary, uniform transverse
+/// strips. Throws std::invalid_argument on bad arguments.
 StripSet buildStrips(const Hull& hull, double drift_angle, int strip_count, double reference_x);
 
 /// One cut at xi' = position [m] (from x_ref) at drift angle beta [rad]; spacing is left 0.

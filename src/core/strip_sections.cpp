@@ -213,24 +213,91 @@ std::vector<int> cuttableTriangles(const HullMesh& mesh) {
   return list;
 }
 
-// For each of the planes lo + (k + 1/2) spacing, the triangles whose xi' range may contain it
+// For each plane (positions sorted increasing), the triangles whose xi' range may contain it
 // (one pass over the triangles; each triangle usually spans no more than one plane).
-std::vector<std::vector<int>> trianglesPerPlane(const HullMesh& mesh, const std::vector<double>& along, double lo,
-                                                double spacing, int count) {
-  std::vector<std::vector<int>> buckets(count);
+std::vector<std::vector<int>> trianglesPerPlane(const HullMesh& mesh, const std::vector<double>& along,
+                                                const std::vector<double>& positions, double slack) {
+  std::vector<std::vector<int>> buckets(positions.size());
   for (size_t t = 0; t < mesh.triangles.size(); ++t) {
     if (mesh.kinds[t] == HullFaceKind::kLid) continue;
     const auto& v = mesh.triangles[t];
     const double d_min = std::min({along[v[0]], along[v[1]], along[v[2]]});
     const double d_max = std::max({along[v[0]], along[v[1]], along[v[2]]});
-    // planes with d_min < plane <= d_max, widened by 1e-6 of a spacing against round-off (the cut
-    // itself classifies the vertices exactly)
-    const double slack = 1e-6;
-    const int first = std::max(0, static_cast<int>(std::ceil((d_min - lo) / spacing - 0.5 - slack)));
-    const int last = std::min(count - 1, static_cast<int>(std::floor((d_max - lo) / spacing - 0.5 + slack)));
-    for (int k = first; k <= last; ++k) buckets[k].push_back(static_cast<int>(t));
+    // planes with d_min < plane <= d_max, widened by `slack` against round-off (the cut itself
+    // classifies the vertices exactly, so an extra triangle only costs time)
+    const auto first = std::lower_bound(positions.begin(), positions.end(), d_min - slack);
+    const auto last = std::upper_bound(first, positions.end(), d_max + slack);
+    for (auto it = first; it != last; ++it) buckets[static_cast<size_t>(it - positions.begin())].push_back(static_cast<int>(t));
   }
   return buckets;
+}
+
+// Along-track breakpoints of the sectional-area curve: the hull's xi' extremes and the xi'
+// extremes of each end face (transom, bow or bulb face). Between a face's extremes a plane at
+// beta != 0 crosses the face and the sectional area ramps up over about B_face |sin beta|; at the
+// extremes its slope jumps, and a midpoint strip straddling the ramp takes its midpoint value for
+// the whole strip (an error up to face area x ramp width / 2). A face gets its breakpoints only
+// where that error bound exceeds kSignificantRamp of A_max L' (A_max the largest section area, L'
+// the xi' range: an upper bound of the volume), so small faces (the S-175's transom and bulb face)
+// and beta -> 0 keep the uniform strips. Breakpoints closer than kBreakpointMerge of the nominal
+// spacing to a neighbour are merged.
+constexpr double kSignificantRamp = 1e-4;
+constexpr double kBreakpointMerge = 1e-3;
+
+struct EndFace {
+  double lo = 1e300, hi = -1e300;  // xi' extent [m]
+  double area = 0.0;               // [m^2]
+  void add(double value) {
+    lo = std::min(lo, value);
+    hi = std::max(hi, value);
+  }
+};
+
+std::vector<double> alongTrackBreakpoints(const Hull& hull, const std::vector<double>& along, double lo, double hi,
+                                          int strip_count) {
+  const HullMesh& mesh = hull.mesh();
+  const double x_mid = 0.5 * (hull.xAft() + hull.xFore());  // each end face lies in its end station's plane
+  EndFace aft, fore;
+  for (size_t t = 0; t < mesh.triangles.size(); ++t) {
+    if (mesh.kinds[t] != HullFaceKind::kEnd) continue;
+    const auto& v = mesh.triangles[t];
+    EndFace& face = mesh.vertices[v[0]].x() < x_mid ? aft : fore;
+    for (int k : v) face.add(along[k]);
+    const Eigen::Vector3d &a = mesh.vertices[v[0]], &b = mesh.vertices[v[1]], &c = mesh.vertices[v[2]];
+    face.area += 0.5 * std::abs((b.y() - a.y()) * (c.z() - a.z()) - (b.z() - a.z()) * (c.y() - a.y()));
+  }
+  std::vector<double> candidates;
+  const double significant = kSignificantRamp * hull.maxSectionArea() * (hi - lo);
+  for (const EndFace& face : {aft, fore})
+    if (face.lo <= face.hi && 0.5 * face.area * (face.hi - face.lo) > significant)
+      candidates.insert(candidates.end(), {face.lo, face.hi});
+  std::sort(candidates.begin(), candidates.end());
+  const double merge = kBreakpointMerge * (hi - lo) / strip_count;
+  std::vector<double> points = {lo};
+  for (double c : candidates)
+    if (c > points.back() + merge && c < hi - merge) points.push_back(c);
+  points.push_back(hi);
+  return points;
+}
+
+// Strips per interval between breakpoints: in proportion to the interval's length, at least one
+// each, the remainder to the longest interval. Empty when there are more intervals than strips.
+std::vector<int> stripsPerInterval(const std::vector<double>& breakpoints, int strip_count) {
+  const size_t intervals = breakpoints.size() - 1;
+  if (static_cast<int>(intervals) > strip_count) return {};
+  const double total = breakpoints.back() - breakpoints.front();
+  std::vector<int> count(intervals);
+  size_t longest = 0;
+  int assigned = 0;
+  for (size_t j = 0; j < intervals; ++j) {
+    const double length = breakpoints[j + 1] - breakpoints[j];
+    count[j] = std::max(1, static_cast<int>(std::lround(strip_count * length / total)));
+    assigned += count[j];
+    if (length > breakpoints[longest + 1] - breakpoints[longest]) longest = j;
+  }
+  count[longest] += strip_count - assigned;
+  if (count[longest] < 1) return {};
+  return count;
 }
 
 void checkArguments(double drift_angle, double reference_x) {
@@ -271,18 +338,31 @@ StripSet buildStrips(const Hull& hull, double drift_angle, int strip_count, doub
     throw std::invalid_argument("strip sections: the strip count must be >= 1, got " + std::to_string(strip_count));
   const PlaneCoordinates coordinates(hull.mesh(), drift_angle, reference_x);
   const auto range = std::minmax_element(coordinates.along.begin(), coordinates.along.end());
-  const double lo = *range.first, spacing = (*range.second - lo) / strip_count;
-  const std::vector<std::vector<int>> buckets =
-      trianglesPerPlane(hull.mesh(), coordinates.along, lo, spacing, strip_count);
+  const double lo = *range.first, hi = *range.second;
+  std::vector<double> breakpoints = alongTrackBreakpoints(hull, coordinates.along, lo, hi, strip_count);
+  std::vector<int> counts = stripsPerInterval(breakpoints, strip_count);
+  if (counts.empty()) {  // fewer strips than intervals: uniform strips over the whole range
+    breakpoints = {lo, hi};
+    counts = {strip_count};
+  }
+  // midpoint rule on each interval: planes at the centres of equal sub-intervals
+  std::vector<double> positions, spacings;
+  for (size_t j = 0; j < counts.size(); ++j) {
+    const double spacing = (breakpoints[j + 1] - breakpoints[j]) / counts[j];
+    for (int k = 0; k < counts[j]; ++k) {
+      positions.push_back(breakpoints[j] + (k + 0.5) * spacing);
+      spacings.push_back(spacing);
+    }
+  }
+  const double slack = 1e-6 * *std::min_element(spacings.begin(), spacings.end());
+  const std::vector<std::vector<int>> buckets = trianglesPerPlane(hull.mesh(), coordinates.along, positions, slack);
   PlaneCutter cutter(hull, coordinates);
   StripSet set;
   set.drift_angle = drift_angle;
   set.reference_x = reference_x;
   set.strips.reserve(strip_count);
-  for (int k = 0; k < strip_count; ++k) {
-    const double position = lo + (k + 0.5) * spacing;
-    set.strips.push_back(makeStrip(position, spacing, drift_angle, cutter.cut(position, buckets[k])));
-  }
+  for (size_t k = 0; k < positions.size(); ++k)
+    set.strips.push_back(makeStrip(positions[k], spacings[k], drift_angle, cutter.cut(positions[k], buckets[k])));
   return set;
 }
 

@@ -81,19 +81,14 @@ double boxChord(double L, double B, double beta, double x_ref, double position) 
 
 // Sum of section areas x spacing = displaced volume and sum of waterline breadths x spacing =
 // waterplane area (THEORY.md 3.5), to 0.5 % at 30 strips, for every hull and drift angle. The
-// midpoint rule over the whole xi' range converges as O(spacing^2) wherever the sectional-area
-// curve is smooth; the mesh volume and waterplane area are the references (the same surface).
-//
-// The box barge is the exception that shows the limit: with square ends its sectional-area curve
-// ramps up over B sin(beta) (1.7 m at 5 deg) at each end, and where a strip (3.4 m at 30 strips)
-// is wider than that ramp the midpoint rule overestimates by about 1.5 % at 5 deg (and by
-// chance hardly at all at 10 deg, where the ramp equals the spacing). It is checked with 120
-// strips (0.85 m), which resolve the ramps; docs/SECTIONS.md recommends spacings below
-// B sin(beta) for transom hulls.
+// midpoint rule on each interval between the along-track breakpoints (hull ends and end-face
+// extremes) converges as O(spacing^2) wherever the sectional-area curve is smooth; the mesh volume
+// and waterplane area are the references (the same surface). The square-ended box barge, whose
+// end ramps the breakpoints resolve, is checked more tightly below.
 TEST(StripSections, IntegralsEqualVolumeAndWaterplaneArea) {
   for (const std::string& file : kHullFiles) {
     const LoadedHull h(file);
-    const int strips = file == "box_barge.yaml" ? 120 : ds::kDefaultStripCount;
+    const int strips = ds::kDefaultStripCount;
     for (double drift_deg : kDriftDegrees) {
       const ds::StripSet set = ds::buildStrips(h.hull, degrees(drift_deg), strips, h.description.mass.lcg);
       const double volume_error = set.integratedVolume() / h.hydrostatics.volume - 1.0;
@@ -231,7 +226,9 @@ TEST(StripSections, BoxBargeCutsAreExact) {
     const double beta = degrees(drift_deg), xr = 50.0;
     const ds::StripSet set = ds::buildStrips(h.hull, beta, 120, xr);
     // xi' spans the rectangle's corners: L cos b + B sin b
-    EXPECT_NEAR(set.strips[0].spacing * 120, L * std::cos(beta) + B * std::abs(std::sin(beta)), 1e-9 * L);
+    double span = 0.0;
+    for (const ds::StripSection& strip : set.strips) span += strip.spacing;
+    EXPECT_NEAR(span, L * std::cos(beta) + B * std::abs(std::sin(beta)), 1e-9 * L);
     for (const ds::StripSection& strip : set.strips) {
       const double chord = boxChord(L, B, beta, xr, strip.position);
       EXPECT_NEAR(strip.waterline_breadth, chord, 1e-9 * L) << "beta " << drift_deg << " at " << strip.position;
@@ -326,4 +323,88 @@ TEST(StripSections, EmptyAndNegligibleCutsAndBadArguments) {
   EXPECT_THROW(ds::buildStrips(h.hull, 0.0, 0, 0.0), std::invalid_argument);
   EXPECT_THROW(ds::buildStrips(h.hull, 0.5 * ds::kPi, 10, 0.0), std::invalid_argument);
   EXPECT_THROW(ds::buildStrips(h.hull, std::nan(""), 10, 0.0), std::invalid_argument);
+}
+
+namespace {
+
+// A hull with a broad, deep transom (half-breadth 8 m, immersed 3 m of the 5 m draft), a
+// parallel middle body with a 2 m bilge and a fine bow ending in a zero-width stem; shape
+// between stations from the hull surface (PCHIP along x).
+ds::HullGeometry transomGeometry() {
+  ds::HullGeometry hull;
+  hull.name = "transom test hull";
+  hull.length_between_perpendiculars = 100.0;
+  hull.draft = 5.0;
+  hull.sections = {{0.0, {0.0, 7.0, 8.0, 8.0}, {2.0, 2.5, 4.0, 8.0}},
+                   {20.0, {0.0, 8.0, 10.0, 10.0}, {0.0, 0.3, 2.0, 8.0}},
+                   {50.0, {0.0, 8.0, 10.0, 10.0}, {0.0, 0.0, 2.0, 8.0}},
+                   {80.0, {0.0, 4.0, 7.0, 8.0}, {0.0, 1.0, 4.0, 8.0}},
+                   {100.0, {0.0, 0.0}, {0.0, 8.0}}};
+  return hull;
+}
+
+// Waterplane area by the trapezoid rule of 2 b_wl(x) over the mesh stations: exact for the mesh
+// (its waterline is straight between stations) and independent of the mesh lid and of the cuts.
+double trapezoidWaterplaneArea(const ds::Hull& hull) {
+  const auto& x = hull.meshStations();
+  double area = 0.0;
+  for (size_t k = 0; k + 1 < x.size(); ++k)
+    area += (x[k + 1] - x[k]) * (hull.waterlineHalfBreadth(x[k]) + hull.waterlineHalfBreadth(x[k + 1]));
+  return area;
+}
+
+}  // namespace
+
+// Flat ends at a drift angle (issue 8 item 4): the strip boundaries are put at the xi' extremes of
+// each end face, where the sectional-area curve has a kink (it ramps up over B_end |sin beta|), so
+// the midpoint rule is second-order on every interval. With 30 strips volume and waterplane area
+// are then within 0.1 % for |beta| <= 10 deg: the box barge against its exact L B T and L B (its
+// sectional area is linear on the ramps and constant between them, so the only error is
+// round-off), the transom hull against the mesh's divergence-theorem volume and the trapezoid
+// waterplane integral above. Before, a 3.4 m strip straddling the 1.7 m ramp of the box at 5 deg
+// took its midpoint value for the whole strip: +1.5 %.
+TEST(StripSections, FlatEndsIntegrateExactlyAtDriftAngles) {
+  const LoadedHull box("box_barge.yaml");
+  const ds::Hull transom(transomGeometry());
+  const double transom_volume = transom.mesh().volumeMoments().volume;
+  const double transom_area = trapezoidWaterplaneArea(transom);
+  ASSERT_GT(transom_volume, 0.5 * 100 * 20 * 5);
+  for (double drift_deg : {-10.0, -7.0, -5.0, -2.0, -0.5, 0.0, 0.5, 1.0, 2.0, 3.0, 5.0, 7.5, 10.0}) {
+    const double beta = degrees(drift_deg);
+    const ds::StripSet b = ds::buildStrips(box.hull, beta, ds::kDefaultStripCount, 50.0);
+    ASSERT_EQ(b.strips.size(), static_cast<size_t>(ds::kDefaultStripCount));
+    const double box_volume_error = b.integratedVolume() / (100.0 * 20.0 * 5.0) - 1.0;
+    const double box_area_error = b.integratedWaterplaneArea() / (100.0 * 20.0) - 1.0;
+    EXPECT_LT(std::abs(box_volume_error), 1e-3) << "box, beta " << drift_deg;
+    EXPECT_LT(std::abs(box_area_error), 1e-3) << "box, beta " << drift_deg;
+    const ds::StripSet t = ds::buildStrips(transom, beta, ds::kDefaultStripCount, 50.0);
+    const double transom_volume_error = t.integratedVolume() / transom_volume - 1.0;
+    const double transom_area_error = t.integratedWaterplaneArea() / transom_area - 1.0;
+    EXPECT_LT(std::abs(transom_volume_error), 1e-3) << "transom hull, beta " << drift_deg;
+    EXPECT_LT(std::abs(transom_area_error), 1e-3) << "transom hull, beta " << drift_deg;
+    std::printf("beta %+5.1f deg: box volume %+.4f %% area %+.4f %%, transom hull volume %+.4f %% area %+.4f %%\n",
+                drift_deg, 100 * box_volume_error, 100 * box_area_error, 100 * transom_volume_error,
+                100 * transom_area_error);
+    // the strips tile [min, max] of xi' without gaps, every weight positive
+    double edge = t.strips.front().position - 0.5 * t.strips.front().spacing;
+    for (const ds::StripSection& strip : t.strips) {
+      EXPECT_GT(strip.spacing, 0.0);
+      EXPECT_NEAR(strip.position - 0.5 * strip.spacing, edge, 1e-9 * 100);
+      edge = strip.position + 0.5 * strip.spacing;
+    }
+  }
+  // at beta = 0 the end ramps vanish and the strips are the uniform ones
+  const ds::StripSet zero = ds::buildStrips(transom, 0.0, 30, 50.0);
+  for (const ds::StripSection& strip : zero.strips) EXPECT_DOUBLE_EQ(strip.spacing, 100.0 / 30);
+  // at 5 deg the box's first strip is exactly the transom ramp B sin(beta) (one strip: 1.74 m
+  // against the nominal 3.4 m), its section cut through the transom's centre
+  const ds::StripSet five = ds::buildStrips(box.hull, degrees(5.0), 30, 50.0);
+  EXPECT_NEAR(five.strips.front().spacing, 20.0 * std::sin(degrees(5.0)), 1e-9);
+  EXPECT_NEAR(five.strips.back().spacing, 20.0 * std::sin(degrees(5.0)), 1e-9);
+  EXPECT_NEAR(five.strips.front().waterline_breadth, 10.0 / std::cos(degrees(5.0)), 1e-9);
+  // the S-175's transom (0.5 m deep) and bulb face are too small to matter (their ramps change
+  // the midpoint sums by < 1e-4): its strips stay uniform at any drift angle
+  const ds::StripSet s175_set = ds::buildStrips(s175().hull, degrees(10.0), 30, s175().description.mass.lcg);
+  for (const ds::StripSection& strip : s175_set.strips)
+    EXPECT_DOUBLE_EQ(strip.spacing, s175_set.strips.front().spacing);
 }
