@@ -69,8 +69,9 @@ struct PanelOptions {
   /// 0.6 makes the end panels about a third of the middle ones.
   double waterline_clustering = 0.6;
   /// Turning angle [deg] above which an input point is kept as a corner vertex (chines, bilge
-  /// corners); smooth runs between corners are resampled along a monotone cubic through the
-  /// points.
+  /// corners). Between corners, straight input segments (collinear points, or a segment more than
+  /// 4 times longer than its neighbours) are kept straight and the other stretches are resampled
+  /// along a monotone cubic through their points (docs/SECTION_SOLVER.md).
   double corner_angle_deg = 25.0;
   /// Interior waterline ("lid") points per surface-piercing piece where the interior relation is
   /// imposed to remove irregular frequencies (THEORY.md 2.4); 0 switches the remedy off.

@@ -151,29 +151,87 @@ double inverseClusteredArcLength(double sigma, double clustering) {
   return 0.5 * (lo + hi);
 }
 
-// A smooth run of input points between two fixed (corner or end) points, parametrised by its
-// chord length, interpolated by monotone cubics in y and z.
-class SmoothRun {
+// Straight input segments (issue 8 item 5): segment i runs from point i to point i + 1.
+//  * collinear points: when point i lies within kCollinearTolerance of the chord length from the
+//    chord of its neighbours, both its segments are straight (a side given by many points);
+//  * an isolated long segment: longer than kLongSegmentRatio times each of its neighbours in the
+//    same run between fixed points (a side given by its two end points next to a densely sampled
+//    bilge); a smooth curve sampled with any reasonable grading (cosine spacing: neighbouring
+//    ratios up to 3) is not affected.
+// A straight segment is reproduced as the straight line it is; a monotone cubic through it and
+// the dense points next to it would bend it (its end slope is dominated by the short neighbour).
+constexpr double kCollinearTolerance = 1e-4;
+constexpr double kLongSegmentRatio = 4.0;
+
+std::vector<bool> straightSegments(const std::vector<Vector2d>& pts, const std::vector<bool>& fixed_point) {
+  const size_t segments = pts.size() - 1;
+  std::vector<double> length(segments);
+  for (size_t i = 0; i < segments; ++i) length[i] = (pts[i + 1] - pts[i]).norm();
+  std::vector<bool> straight(segments, false);
+  for (size_t i = 1; i < segments; ++i) {
+    if (fixed_point[i]) continue;
+    const Vector2d chord = pts[i + 1] - pts[i - 1];
+    const double offset = std::abs(cross(chord, pts[i] - pts[i - 1]));  // distance x chord length
+    const bool ordered = (pts[i] - pts[i - 1]).dot(chord) > 0.0 && (pts[i + 1] - pts[i]).dot(chord) > 0.0;
+    if (ordered && offset <= kCollinearTolerance * chord.squaredNorm()) straight[i - 1] = straight[i] = true;
+  }
+  for (size_t i = 0; i < segments; ++i) {
+    const bool has_before = i > 0 && !fixed_point[i], has_after = i + 1 < segments && !fixed_point[i + 1];
+    if (!has_before && !has_after) continue;  // a run of one segment is straight anyway
+    const bool longer_than_before = !has_before || length[i] > kLongSegmentRatio * length[i - 1];
+    const bool longer_than_after = !has_after || length[i] > kLongSegmentRatio * length[i + 1];
+    if (longer_than_before && longer_than_after) straight[i] = true;
+  }
+  return straight;
+}
+
+// A run of input points between two fixed (corner or end) points, parametrised by its chord
+// length: straight segments as straight lines, each stretch of curved segments by monotone cubics
+// in y and z through its own points.
+class ContourRun {
  public:
-  SmoothRun(const std::vector<Vector2d>& points, const std::vector<double>& arc, size_t first, size_t last)
-      : start_(arc[first]), finish_(arc[last]) {
-    std::vector<double> s, y, z;
-    for (size_t i = first; i <= last; ++i) {
-      s.push_back(arc[i]);
-      y.push_back(points[i].x());
-      z.push_back(points[i].y());
+  ContourRun(const std::vector<Vector2d>& points, const std::vector<double>& arc, const std::vector<bool>& straight,
+             size_t first, size_t last)
+      : points_(points), arc_(arc), straight_(straight), first_(first), last_(last) {
+    for (size_t i = first; i < last;) {
+      size_t j = i;
+      while (j < last && straight[j] == straight[i]) ++j;
+      if (!straight[i]) {
+        std::vector<double> s, y, z;
+        for (size_t k = i; k <= j; ++k) {
+          s.push_back(arc[k]);
+          y.push_back(points[k].x());
+          z.push_back(points[k].y());
+        }
+        curves_.push_back({i, MonotoneCubic(s, y), MonotoneCubic(s, std::move(z))});
+      }
+      i = j;
     }
-    y_ = MonotoneCubic(s, y);
-    z_ = MonotoneCubic(s, std::move(z));
   }
   Vector2d at(double arc_length) const {
-    const double s = std::clamp(arc_length, start_, finish_);
-    return {y_(s), z_(s)};
+    const double s = std::clamp(arc_length, arc_[first_], arc_[last_]);
+    const auto upper = std::upper_bound(arc_.begin() + static_cast<long>(first_), arc_.begin() + static_cast<long>(last_), s);
+    const size_t segment = std::max(first_, static_cast<size_t>(upper - arc_.begin()) - 1);
+    if (straight_[segment]) {
+      const double t = (s - arc_[segment]) / (arc_[segment + 1] - arc_[segment]);
+      return (1.0 - t) * points_[segment] + t * points_[segment + 1];
+    }
+    const Curve* curve = &curves_.front();
+    for (const Curve& c : curves_)
+      if (c.first <= segment) curve = &c;
+    return {curve->y(s), curve->z(s)};
   }
 
  private:
-  double start_, finish_;
-  MonotoneCubic y_, z_;
+  struct Curve {
+    size_t first;
+    MonotoneCubic y, z;
+  };
+  const std::vector<Vector2d>& points_;
+  const std::vector<double>& arc_;
+  const std::vector<bool>& straight_;
+  size_t first_, last_;
+  std::vector<Curve> curves_;
 };
 
 // Drops corners that lie within 0.75 of a panel of a neighbouring fixed point (end or sharper
@@ -238,6 +296,9 @@ std::vector<Vector2d> resamplePiece(const ContourPiece& piece, int panels, const
   for (size_t i = 1; i < pts.size(); ++i) arc[i] = arc[i - 1] + (pts[i] - pts[i - 1]).norm();
   const double total = arc.back();
   const double clustering = piece.closed ? 0.0 : std::clamp(options.waterline_clustering, 0.0, 1.0);
+  std::vector<bool> fixed_point(pts.size(), false);
+  for (size_t f : fixed) fixed_point[f] = true;
+  const std::vector<bool> straight = straightSegments(pts, fixed_point);
   fixed = spacedCorners(fixed, pts, arc, clustering, panels);
   const int runs = static_cast<int>(fixed.size()) - 1;
   panels = std::max(panels, runs);
@@ -257,7 +318,7 @@ std::vector<Vector2d> resamplePiece(const ContourPiece& piece, int panels, const
   const double run_clustering = closed_without_corners ? 0.0 : std::clamp(options.waterline_clustering, 0.0, 1.0);
   std::vector<Vector2d> vertices;
   for (int r = 0; r < runs; ++r) {
-    const SmoothRun run(pts, arc, fixed[r], fixed[r + 1]);
+    const ContourRun run(pts, arc, straight, fixed[r], fixed[r + 1]);
     const int count = index[r + 1] - index[r];
     for (int i = 0; i < count; ++i) {
       const double sigma = clusteredArcLength(static_cast<double>(i) / count, run_clustering);

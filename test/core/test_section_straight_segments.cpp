@@ -1,0 +1,130 @@
+// Straight segments stay straight (issue 8 item 5): a heeled rectangle with small bilge radii,
+// its sides given by two points or by many, gives the same panels and coefficients; the sparse
+// input converges to the exact-polyline solution; the default discretisation meets 0.5 %.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+#include "drift_seakeeping/conventions.hpp"
+#include "drift_seakeeping/section_geometry.hpp"
+#include "drift_seakeeping/section_solver.hpp"
+
+namespace ds = drift_seakeeping;
+using Eigen::Vector2d;
+
+namespace {
+
+const ds::Water kWater{1025.0, 9.81};
+
+// Rectangle B = 20 m with 1 m bilge radii, 10 m below and 5 m above the waterline upright, heeled
+// by 10 deg (starboard side down) about the waterline centre and cut at z = 0. The sides and the
+// bottom are sampled every `straight_step` metres (<= 0: only their end points), the quarter-circle
+// bilges every `bilge_step` metres of arc. Points run from the starboard waterline under the body
+// to the port waterline.
+std::vector<Vector2d> heeledRectangle(double straight_step, double bilge_step) {
+  const double half = 10.0, depth = 10.0, radius = 1.0, heel = 10.0 * ds::kPi / 180.0;
+  const double c = std::cos(heel), s = std::sin(heel);
+  auto heeled = [&](const Vector2d& p) { return Vector2d(p.x() * c - p.y() * s, p.x() * s + p.y() * c); };
+  // the upright side y = -+half crosses the heeled waterline at z = -+half tan(heel)... solved below
+  auto side_top = [&](double y) { return Vector2d(y, -y * s / c); };  // heeled z = y s + z c = 0
+  std::vector<Vector2d> upright;
+  auto line = [&](const Vector2d& a, const Vector2d& b, bool include_end) {
+    const double length = (b - a).norm();
+    const int n = straight_step > 0.0 ? std::max(1, static_cast<int>(std::ceil(length / straight_step))) : 1;
+    for (int k = 0; k < n + (include_end ? 1 : 0); ++k) upright.push_back(a + (b - a) * (static_cast<double>(k) / n));
+  };
+  auto arc = [&](const Vector2d& centre, double from, double to) {
+    const int n = std::max(2, static_cast<int>(std::ceil(radius * std::abs(to - from) / bilge_step)));
+    for (int k = 0; k < n; ++k) {
+      const double a = from + (to - from) * k / n;
+      upright.push_back(centre + radius * Vector2d(std::cos(a), std::sin(a)));
+    }
+  };
+  line(side_top(-half), {-half, -depth + radius}, false);
+  arc({-half + radius, -depth + radius}, ds::kPi, 1.5 * ds::kPi);
+  line({-half + radius, -depth}, {half - radius, -depth}, false);
+  arc({half - radius, -depth + radius}, 1.5 * ds::kPi, 2.0 * ds::kPi);
+  line({half, -depth + radius}, side_top(half), true);
+  std::vector<Vector2d> points;
+  for (const Vector2d& p : upright) points.push_back(heeled(p));
+  points.front().y() = 0.0;
+  points.back().y() = 0.0;
+  return points;
+}
+
+ds::SectionContour contour(double straight_step, double bilge_step) {
+  return ds::validatedContour(ds::SectionContour::singlePiece(heeledRectangle(straight_step, bilge_step)));
+}
+
+ds::SectionSolverOptions withPanels(int panels) {
+  ds::SectionSolverOptions options;
+  options.panels.panels = panels;
+  return options;
+}
+
+}  // namespace
+
+// The heeled sides are exact straight lines: the polyline's first point, the bilge start and the
+// panel vertices between them lie on one line, whether the side was given by 2 points or by one
+// every 5 cm (or every 1.3 m); the panels, and so the coefficients, agree to round-off.
+TEST(StraightSegments, PanelsDoNotDependOnThePointDensityAlongStraightSides) {
+  const ds::SectionContour sparse = contour(0.0, 0.025);
+  const ds::SectionPanels reference = ds::makePanels(sparse, {});
+  for (double step : {0.05, 1.3}) {
+    const ds::SectionPanels dense = ds::makePanels(contour(step, 0.025), {});
+    ASSERT_EQ(dense.vertices.size(), reference.vertices.size()) << "step " << step;
+    for (size_t i = 0; i < dense.vertices.size(); ++i)
+      EXPECT_LT((dense.vertices[i] - reference.vertices[i]).norm(), 1e-9) << "step " << step << " vertex " << i;
+  }
+  // every panel vertex on the starboard side lies on the side's line (distance below 1e-12 m)
+  const Vector2d w = sparse.pieces[0].points[0], a = sparse.pieces[0].points[1];
+  const Vector2d direction = (a - w).normalized();
+  int on_side = 0;
+  for (const Vector2d& v : reference.vertices) {
+    const double along = (v - w).dot(direction);
+    const Vector2d foot = w + along * direction;
+    // vertices of the starboard side (the bottom and the port side lie metres away)
+    if (along < 0.0 || along > (a - w).norm() || (v - foot).norm() > 0.5) continue;
+    EXPECT_LT((v - foot).norm(), 1e-12) << "vertex " << v.transpose();
+    ++on_side;
+  }
+  EXPECT_GE(on_side, 5);
+  const ds::SectionSolver s_sparse(sparse), s_dense(contour(0.05, 0.025));
+  const ds::SectionHydrodynamics h_sparse = s_sparse.solve(1.0, kWater), h_dense = s_dense.solve(1.0, kWater);
+  for (int j = 0; j < 3; ++j)
+    for (int l = 0; l < 3; ++l)
+      EXPECT_NEAR(std::abs(h_sparse.added_mass(l, j) - h_dense.added_mass(l, j)), 0.0,
+                  1e-8 * std::abs(h_dense.added_mass(j, j)) + 1e-8 * std::abs(h_dense.added_mass(l, l)));
+}
+
+// Long straight sides and small bilge radii against the exact polyline: the reference is the same
+// section given with a point every 5 cm along the sides and the bottom and every 2.5 cm along the
+// bilges (the shape itself, to 3e-4 m of sagitta), solved with 192 and 384 panels and
+// Richardson-extrapolated (the constant-panel error falls as h^2: the 192 -> 384 -> 768 steps of a44
+// at omega = 1.72 are 3070 and 798 kg m, ratio 3.8). The sparse input (sides and bottom by their two
+// end points) must converge to it at the same rate: within 0.6 % at 96 panels, 0.2 % at 192 and
+// 0.05 % at 384, for a22, a33, a44, b22, b33, b44 at omega = 0.5, 1.0, 1.72 rad/s (lambda 250, 62
+// and 21 m). Before straight segments were kept straight, the sparse input converged to a bent
+// shape instead: a22 0.8 %, a33 3.3 % and a44 2.0 % low at 384 panels (omega = 1.72).
+TEST(StraightSegments, SparseSidesConvergeToTheExactPolyline) {
+  const std::vector<double> omegas = {0.5, 1.0, 1.72};
+  const ds::SectionSolver fine(contour(0.05, 0.025), withPanels(384)), medium(contour(0.05, 0.025), withPanels(192));
+  const std::vector<std::pair<int, double>> steps = {{96, 6e-3}, {192, 2e-3}, {384, 5e-4}};
+  for (double omega : omegas) {
+    const ds::SectionHydrodynamics f = fine.solve(omega, kWater), m = medium.solve(omega, kWater);
+    const Eigen::Matrix3d a_ref = f.added_mass + (f.added_mass - m.added_mass) / 3.0;
+    const Eigen::Matrix3d b_ref = f.damping + (f.damping - m.damping) / 3.0;
+    for (const auto& [panels, tolerance] : steps) {
+      const ds::SectionSolver sparse(contour(0.0, 0.025), withPanels(panels));
+      const ds::SectionHydrodynamics h = sparse.solve(omega, kWater);
+      for (int j = 0; j < 3; ++j) {
+        EXPECT_NEAR(h.added_mass(j, j), a_ref(j, j), tolerance * std::abs(a_ref(j, j)))
+            << "a" << j + 2 << j + 2 << " omega " << omega << " panels " << panels;
+        EXPECT_NEAR(h.damping(j, j), b_ref(j, j), tolerance * std::abs(b_ref(j, j)))
+            << "b" << j + 2 << j + 2 << " omega " << omega << " panels " << panels;
+      }
+    }
+  }
+}
