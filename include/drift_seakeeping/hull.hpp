@@ -11,10 +11,11 @@
 //     the same number of girth points: the union of all sections' point fractions (merged where
 //     closer than 1 % of the girth), each moved onto the section's own point when one lies that
 //     close (so every input polygon is reproduced at its station), filled uniformly so that no
-//     step exceeds 1/40 of the girth;
+//     step exceeds 1/40 of the girth; when all sections have the same number of corners (hard
+//     chines), the fractions are re-mapped so that corresponding corners share one fraction;
 //  3. along x, each girth row (half-breadth and height of the m-th girth point) is interpolated
-//     by a monotone cubic (PCHIP), evaluated at four stations per input interval (the heights are
-//     kept non-decreasing along the girth);
+//     by a monotone cubic (PCHIP), straight where the data are collinear (SurfaceRow), evaluated
+//     at four stations per input interval (the heights are kept non-decreasing along the girth);
 //  4. the mesh joins consecutive stations by triangles on both sides, closes the ends with flat
 //     faces where the end sections have area (transom, bow or bulb faces) and the top with the
 //     waterplane ("lid"). The port vertex is the exact mirror image of the starboard vertex.
@@ -65,6 +66,22 @@ struct HullMesh {
 /// above the draft or does not reach it.
 std::vector<Eigen::Vector2d> wettedHalfSection(const HullSection& section, double draft);
 
+/// One row of the hull surface along x (the half-breadth or the height of one girth point at
+/// the input stations): the monotone cubic (PCHIP) through the data, except on intervals whose
+/// data are collinear with a neighbouring interval's (a planar side, a knuckle line in plan
+/// view), which are kept straight (PCHIP would bend an interval between a sloping and a constant
+/// one). On constant stretches the two agree. Constant beyond the ends.
+class SurfaceRow {
+ public:
+  SurfaceRow(std::vector<double> x, std::vector<double> y);
+  double operator()(double x) const;
+
+ private:
+  MonotoneCubic cubic_;
+  std::vector<double> x_, y_;
+  std::vector<bool> straight_;  // per interval [x_i, x_i+1]
+};
+
 class Hull {
  public:
   /// Validates the geometry (ConfigError, see validateHullGeometry) and builds the surface.
@@ -107,8 +124,8 @@ class Hull {
   HullGeometry geometry_;
   std::vector<int> dry_sections_;
   std::vector<double> girth_;               // common girth fractions u
-  std::vector<MonotoneCubic> row_breadth_;  // half-breadth along x, one per girth fraction
-  std::vector<MonotoneCubic> row_height_;   // height above base along x, one per girth fraction
+  std::vector<SurfaceRow> row_breadth_;  // half-breadth along x, one per girth fraction
+  std::vector<SurfaceRow> row_height_;   // height above base along x, one per girth fraction
   std::vector<double> stations_;            // mesh stations [m from the AP]
   HullMesh mesh_;
   double max_section_area_ = 0.0;

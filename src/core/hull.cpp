@@ -30,25 +30,99 @@ std::vector<double> girthFractionsOf(const std::vector<Vector2d>& points) {
 
 // One input half-section as a function of the girth fraction u: the polygon through the given
 // points (the offsets are taken as a polygon, as in VERES and the data's trapezoid integration).
+// The girth fraction can be re-mapped piecewise linearly so that the section's corners fall on
+// common fractions shared by all sections (matchCorners): the chord-length fraction u between
+// corners becomes the common fraction v.
 class GirthCurve {
  public:
-  explicit GirthCurve(std::vector<Vector2d> points) : points_(std::move(points)), u_(girthFractionsOf(points_)) {}
+  explicit GirthCurve(std::vector<Vector2d> points)
+      : points_(std::move(points)), u_(girthFractionsOf(points_)), knot_u_{0.0, 1.0}, knot_v_{0.0, 1.0} {}
 
   /// Girth fractions of the interior points.
-  std::vector<double> vertexFractions() const { return std::vector<double>(u_.begin() + 1, u_.end() - 1); }
+  std::vector<double> vertexFractions() const {
+    std::vector<double> v;
+    for (size_t k = 1; k + 1 < u_.size(); ++k) v.push_back(interpolateLinear(knot_u_, knot_v_, u_[k]));
+    return v;
+  }
 
-  Vector2d at(double u) const {
-    if (u <= 0.0) return points_.front();
-    if (u >= 1.0) return points_.back();
-    const size_t k = static_cast<size_t>(std::upper_bound(u_.begin(), u_.end(), u) - u_.begin()) - 1;
+  Vector2d at(double v) const {
+    if (v <= 0.0) return points_.front();
+    if (v >= 1.0) return points_.back();
+    const double u = interpolateLinear(knot_v_, knot_u_, v);
+    const size_t k = std::min(u_.size() - 2, static_cast<size_t>(std::upper_bound(u_.begin(), u_.end(), u) - u_.begin()) - 1);
     const double t = (u - u_[k]) / (u_[k + 1] - u_[k]);
     return points_[k] + t * (points_[k + 1] - points_[k]);
   }
 
+  /// Interior points where the polygon turns by more than kCornerAngleDeg (chines, a box bilge),
+  /// as their chord-length girth fractions.
+  std::vector<double> cornerFractions() const {
+    std::vector<double> corners;
+    const double corner_cos = std::cos(kCornerAngleDeg * kPi / 180.0);
+    for (size_t k = 1; k + 1 < points_.size(); ++k) {
+      const Vector2d before = (points_[k] - points_[k - 1]).normalized(), after = (points_[k + 1] - points_[k]).normalized();
+      if (before.dot(after) < corner_cos) corners.push_back(u_[k]);
+    }
+    return corners;
+  }
+
+  /// Maps the section's corners (cornerFractions()) onto the common fractions `common`.
+  void mapCorners(const std::vector<double>& common) {
+    const std::vector<double> own = cornerFractions();
+    knot_u_ = {0.0};
+    knot_v_ = {0.0};
+    for (size_t k = 0; k < own.size(); ++k) {
+      knot_u_.push_back(own[k]);
+      knot_v_.push_back(common[k]);
+    }
+    knot_u_.push_back(1.0);
+    knot_v_.push_back(1.0);
+  }
+
+  /// Turning angle [deg] above which a polygon point is a corner (as for the section panels).
+  static constexpr double kCornerAngleDeg = 25.0;
+
  private:
   std::vector<Vector2d> points_;
   std::vector<double> u_;
+  std::vector<double> knot_u_, knot_v_;  // piecewise-linear map u <-> v through the corners
 };
+
+// Hard chines and knuckles between stations: when every wet section has the same number of
+// corners, the k-th corner of every section is put at the same girth fraction (the mean of the
+// sections' own fractions), so one girth row runs along each chine and the surface between
+// stations keeps it sharp. (With chord-length fractions a chine at u = 0.30 at one station and
+// 0.35 at the next is joined to a point on the other's bottom: the chine is chamfered.) Sections
+// with differing corner counts (most smooth hulls given by sparse offsets) keep chord length.
+void matchCorners(std::vector<GirthCurve>& sections) {
+  const size_t count = sections.front().cornerFractions().size();
+  if (count == 0) return;
+  for (const GirthCurve& section : sections)
+    if (section.cornerFractions().size() != count) return;
+  std::vector<double> common(count, 0.0);
+  for (const GirthCurve& section : sections) {
+    const std::vector<double> own = section.cornerFractions();
+    for (size_t k = 0; k < count; ++k) common[k] += own[k] / static_cast<double>(sections.size());
+  }
+  for (GirthCurve& section : sections) section.mapCorners(common);
+}
+
+// Straight intervals of a surface row: interval i when its data are collinear with those of a
+// neighbouring interval (the middle point within kCollinearTolerance of the chord length from
+// the chord in the (x, value) plane; both in metres).
+constexpr double kCollinearTolerance = 1e-6;
+
+std::vector<bool> straightIntervals(const std::vector<double>& x, const std::vector<double>& y) {
+  const size_t n = x.size();
+  std::vector<bool> straight(n - 1, false);
+  for (size_t i = 1; i + 1 < n; ++i) {
+    const double t = (x[i] - x[i - 1]) / (x[i + 1] - x[i - 1]);
+    const double chord_value = y[i - 1] + t * (y[i + 1] - y[i - 1]);
+    const double chord = std::hypot(x[i + 1] - x[i - 1], y[i + 1] - y[i - 1]);
+    if (std::abs(y[i] - chord_value) <= kCollinearTolerance * chord) straight[i - 1] = straight[i] = true;
+  }
+  return straight;
+}
 
 // Girth parametrisation shared by all sections: anchor fractions (0, the input points of all
 // sections, merged where closer than kGirthMergeFraction, and 1) and the number of uniform steps
@@ -265,6 +339,18 @@ void addEndFace(MeshBuilder& builder, double x, const std::vector<Vector2d>& hal
 
 }  // namespace
 
+SurfaceRow::SurfaceRow(std::vector<double> x, std::vector<double> y)
+    : cubic_(x, y), x_(std::move(x)), y_(std::move(y)), straight_(straightIntervals(x_, y_)) {}
+
+double SurfaceRow::operator()(double x) const {
+  if (x <= x_.front()) return y_.front();
+  if (x >= x_.back()) return y_.back();
+  const size_t i = static_cast<size_t>(std::upper_bound(x_.begin(), x_.end(), x) - x_.begin()) - 1;
+  if (!straight_[i]) return cubic_(x);
+  const double t = (x - x_[i]) / (x_[i + 1] - x_[i]);
+  return y_[i] + t * (y_[i + 1] - y_[i]);
+}
+
 std::vector<Vector2d> wettedHalfSection(const HullSection& section, double draft) {
   std::vector<Vector2d> points;
   for (size_t k = 0; k < section.y.size(); ++k) {
@@ -322,6 +408,7 @@ Hull::Hull(const HullGeometry& geometry) : geometry_(geometry) {
     wet_x.push_back(geometry_.sections[i].x);
     wet_sections.emplace_back(half);
   }
+  matchCorners(wet_sections);
   const GirthGrid grid = commonGirthGrid(wet_sections);
   girth_ = grid.nominal();
   std::vector<std::vector<double>> fractions;
