@@ -107,7 +107,7 @@ TEST(StraightSegments, PanelsDoNotDependOnThePointDensityAlongStraightSides) {
 // end points) must converge to it at the same rate: within 0.6 % at 96 panels, 0.2 % at 192 and
 // 0.05 % at 384, for a22, a33, a44, b22, b33, b44 at omega = 0.5, 1.0, 1.72 rad/s (lambda 250, 62
 // and 21 m). Before straight segments were kept straight, the sparse input converged to a bent
-// shape instead: a22 0.8 %, a33 3.3 % and a44 2.0 % low at 384 panels (omega = 1.72).
+// shape instead: a22 0.8 %, a24 3.3 % and a44 2.0 % low at 384 panels (omega = 1.72).
 TEST(StraightSegments, SparseSidesConvergeToTheExactPolyline) {
   const std::vector<double> omegas = {0.5, 1.0, 1.72};
   const ds::SectionSolver fine(contour(0.05, 0.025), withPanels(384)), medium(contour(0.05, 0.025), withPanels(192));
