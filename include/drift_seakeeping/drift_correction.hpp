@@ -1,8 +1,8 @@
 // First-order lateral-drift terms of Adnan & Yasukawa's strip method for a drifting ship
-// (THEORY.md 4, reconstructed there: [R]). Axes and signs of conventions.hpp (y to port, z up);
+// (FORMULATION.md §4, reconstructed there: [R]). Axes and signs of conventions.hpp (y to port, z up);
 // the lateral velocity v = U sin(beta) is positive towards port and the lateral speed parameter
 //     tau = v omega_e / g
-// (THEORY.md writes tau = V0 omega_e0 / g; the O(1) problem here is solved at the exact
+// (the original formulation note writes tau = V0 omega_e0 / g; the O(1) problem here is solved at the exact
 // omega_e, so tau uses the same frequency: the two differ at O(tau^2)).
 //
 // In a section the relative stream -v along y stays in the free-surface condition,
@@ -42,7 +42,7 @@ struct FreeSurfaceQuadratureOptions {
   double extent = 4.0;       ///< numerically integrated length per side [wave lengths, >= breadths]
 };
 
-/// Switches of the O(tau) contributions (THEORY.md 4.1-4.3).
+/// Switches of the O(tau) contributions (FORMULATION.md §4.1-4.3).
 struct DriftCorrectionTerms {
   bool free_surface_cross_flow = true;  ///< phi1 from the inhomogeneous free-surface condition
   bool roll_body_condition = true;      ///< m4 = -v n_z: roll potential gains (i tau/K) phi3

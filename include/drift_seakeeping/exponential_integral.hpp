@@ -1,4 +1,4 @@
-// Complex exponential integral for the deep-water free-surface Green function (THEORY.md 2.2).
+// Complex exponential integral for the deep-water free-surface Green function (FORMULATION.md §2.2).
 //
 // The wave part of the Green function is written with
 //     f(Z) = exp(-Z) E1(-Z),   Z = K (Y + i|X|),   Re Z >= 0, Im Z >= 0,
@@ -12,7 +12,7 @@
 //   |Z| <= 4        power series E1(u) = -gamma - ln u - sum (-u)^n/(n n!), u = -Z;
 //   4 < |Z| <= 40   Taylor expansion about the nearest node of a 0.5-spaced grid, with the
 //                   coefficients generated from f' = -f - 1/Z (only f is tabulated, computed
-//                   once with the THEORY.md 2.2 branches: series, continued fraction for
+//                   once with the FORMULATION.md §2.2 branches: series, continued fraction for
 //                   |Im u| > 5, asymptotic series);
 //   |Z| > 40        asymptotic series sum (-1)^n n!/u^(n+1), stopped at the smallest term
 //                   (the Stokes term pi e^u is below 1e-17).

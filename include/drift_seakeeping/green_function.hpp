@@ -1,5 +1,5 @@
 // Deep-water pulsating-source Green function in a section plane and its panel integrals
-// (THEORY.md 2.2-2.3), in the section axes of conventions.hpp: y horizontal, z up, fluid z < 0.
+// (FORMULATION.md §2.2-2.3), in the section axes of conventions.hpp: y horizontal, z up, fluid z < 0.
 //
 // For a field point P = (y, z) and a source point Q = (eta, zeta), both in z <= 0,
 //   G(P;Q) = ln r - ln r1 - 2 Re f(Z) + 2 pi i exp(-Z),

@@ -53,7 +53,7 @@ struct BilgeKeels {
 
 enum class RollDampingModel { kFractionOfCritical, kIkeda, kNone };
 
-/// How the viscous roll damping is modelled (THEORY.md section 5).
+/// How the viscous roll damping is modelled (FORMULATION.md §5).
 struct RollDampingSpec {
   RollDampingModel model = RollDampingModel::kFractionOfCritical;
   double fraction_of_critical = 0.05;         ///< kappa [-] for kFractionOfCritical

@@ -1,4 +1,4 @@
-// Frequency-domain equations of motion (THEORY.md 3.4), surge ignored:
+// Frequency-domain equations of motion (FORMULATION.md §3.4), surge ignored:
 //   sum_k [ -omega_e^2 (M_jk + A_jk) + i omega_e (B_jk + Bv_jk) + C_jk ] xi_k = F_j,  j, k = sway..yaw,
 // in ship axes about G (REP 103: heave up, roll starboard down, pitch bow down, yaw bow to port),
 // complex amplitudes per metre of wave amplitude with time factor exp(+i omega_e t).

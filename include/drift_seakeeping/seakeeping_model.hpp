@@ -51,7 +51,7 @@ struct SeakeepingOptions {
   /// Lattice spacing of the section database [rad/s]: < 0 automatic (0.15 sqrt(g/B)), 0 exact.
   double frequency_step = -1.0;
   /// ASM: rotate the track-axis coefficients and forces to ship axes (T Z T^T, T F) and solve
-  /// with ship-axis mass and restoring (THEORY.md 3.5, default). false is the "no rotation"
+  /// with ship-axis mass and restoring (FORMULATION.md §3.5, default). false is the "no rotation"
   /// variant for comparison: the track-axis coefficients are used as if the track axes were the
   /// ship axes (docs/DRIFT_METHODS.md explains why rotating is the default).
   bool asm_rotate_to_ship_axes = true;

@@ -74,7 +74,7 @@ struct PanelOptions {
   /// along a monotone cubic through their points (docs/SECTION_SOLVER.md).
   double corner_angle_deg = 25.0;
   /// Interior waterline ("lid") points per surface-piercing piece where the interior relation is
-  /// imposed to remove irregular frequencies (THEORY.md 2.4); 0 switches the remedy off.
+  /// imposed to remove irregular frequencies (FORMULATION.md §2.4); 0 switches the remedy off.
   int lid_points_per_piece = 5;
 };
 

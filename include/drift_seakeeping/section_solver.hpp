@@ -1,4 +1,4 @@
-// 2D boundary-element solver for one section in deep water (THEORY.md 2.3-2.6).
+// 2D boundary-element solver for one section in deep water (FORMULATION.md §2.3-2.6).
 //
 // Problem: radiation in sway (2), heave (3) and roll (4, about a given axis point), fully coupled
 // for unsymmetrical sections, at wave number K = omega^2/g. Method: Green's second identity with

@@ -1,5 +1,5 @@
 // Strip sections of a hull: ordinary transverse strips (drift angle 0) and the drift-angle cuts
-// of the Alternative Strip Method (THEORY.md 3.5, docs/SECTIONS.md).
+// of the Alternative Strip Method (FORMULATION.md §3.5, docs/SECTIONS.md).
 //
 // The hull mesh (hull.hpp) is cut by the vertical planes
 //     xi' = (x - x_ref) cos(beta) + y sin(beta) = const,

@@ -1,4 +1,4 @@
-// Strip synthesis (THEORY.md 3.1-3.2): sectional coefficients and exciting forces integrated
+// Strip synthesis (FORMULATION.md §3.1-3.2): sectional coefficients and exciting forces integrated
 // along the strips into 6x6 ship coefficients (surge row and column zero).
 //
 // Axes: those of the strip set (ship axes for ordinary strips, track axes for ASM cuts), origin
@@ -22,7 +22,7 @@
 //     f_FK_l = -rho g int_C n_l exp(k z - i k s sin mu) ds,
 //     f_D_l  =  rho omega omega_e int_C phi_l (n_z - i n_y (sin mu + tan(beta) cos mu)) exp(k z - i k s sin mu) ds,
 // the exact sectional integral with the radiation potentials phi_l at |omega_e| (STF's
-// approximation; THEORY.md 2.6). For omega_e < 0 the sectional quantities are the complex
+// approximation; FORMULATION.md §2.6). For omega_e < 0 the sectional quantities are the complex
 // conjugates of those at |omega_e| (PDStrip section 11); the drift correction's first-order data
 // follow their own rule (drift_correction.hpp).
 #pragma once
@@ -40,7 +40,7 @@ using Matrix6cd = Eigen::Matrix<std::complex<double>, 6, 6>;
 /// How the diffraction part of the sectional exciting force is computed.
 enum class DiffractionModel {
   kExactSectional,   ///< the integral above (default; needed for unsymmetrical sections)
-  kEquivalentDepth,  ///< Yasukawa's NSM shortcut (symmetric sections), THEORY.md 3.2
+  kEquivalentDepth,  ///< Yasukawa's NSM shortcut (symmetric sections), FORMULATION.md §3.2
 };
 
 /// Sectional exciting force per metre of wave amplitude, without the factor exp(-i k x cos mu).

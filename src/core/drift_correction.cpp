@@ -84,7 +84,7 @@ FreeSurfaceQuadrature freeSurfaceQuadrature(const SectionPanels& panels, double 
 
 // exp(-Z) for Z = K (-y + i |eta - x|) between a point (x, y) and a free-surface point (eta, 0),
 // as a product of per-point factors: exp(K y) exp(-+ i K x) and exp(+- i K eta), the sign that
-// of eta - x (no exponential or sine per pair; THEORY.md 2.2 writes exp(-Z) the same way).
+// of eta - x (no exponential or sine per pair; FORMULATION.md §2.2 writes exp(-Z) the same way).
 struct SeparableExponential {
   double decay;        // exp(K y)
   cd exp_i_k_x;        // exp(i K x)

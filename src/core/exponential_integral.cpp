@@ -143,7 +143,7 @@ cd adaptivePowerSeries(cd z) {
   return expMinus(z) * (-kEulerGamma - logFirstQuadrant(z) + cd(0.0, kPi) - sum);
 }
 
-// The branch selection of THEORY.md 2.2 (accurate, slower); fills the Taylor table below.
+// The branch selection of FORMULATION.md §2.2 (accurate, slower); fills the Taylor table below.
 cd accurateF(cd z) {
   const cd u = -z;
   const double radius = std::abs(u);

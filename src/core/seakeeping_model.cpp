@@ -19,7 +19,7 @@ namespace {
 
 using cd = std::complex<double>;
 
-// blockdiag(R, R): track-axis components -> ship-axis components (THEORY.md 3.5)
+// blockdiag(R, R): track-axis components -> ship-axis components (FORMULATION.md §3.5)
 Matrix6d trackToShip(double drift_angle) {
   const double c = std::cos(drift_angle), s = std::sin(drift_angle);
   Eigen::Matrix3d r;
@@ -427,7 +427,7 @@ FrequencyMotions SeakeepingModel::motionsAt(StripMethod method, const ShipCondit
   auto solve = [&](double roll_viscous) { return solveMotions(stiffness(roll_viscous), withoutSurge(force)); };
   m.roll_viscous_damping = impl_->roll_damping->iterate(linear_roll, condition.speed, omega_e, solve, m.amplitude);
   if (method == StripMethod::kDriftCorrection) {
-    // set 2 (THEORY.md 4.3): the same stiffness, right-hand side F1 - (-w^2 A1 + i w B1) xi0
+    // set 2 (FORMULATION.md §4.3): the same stiffness, right-hand side F1 - (-w^2 A1 + i w B1) xi0
     Matrix6d a1 = n.first_order.added_mass, b1 = n.first_order.damping;
     dropSurge(a1);
     dropSurge(b1);

@@ -134,7 +134,7 @@ SectionSolver::Factorisation SectionSolver::factorise(double wavenumber) const {
   f.wavenumber = wavenumber;
   f.dipole = influenceMatrices(wavenumber, f.source);
   // Least squares over the collocation and the interior (lid) equations, by the normal equations
-  // with the conjugate transpose (THEORY.md 2.3). The lid rows keep D^H D well conditioned at
+  // with the conjugate transpose (FORMULATION.md §2.3). The lid rows keep D^H D well conditioned at
   // the irregular frequencies; the normal equations are 3x faster than Householder QR here.
   f.normal_equations.compute(f.dipole.adjoint() * f.dipole);
   if (f.normal_equations.info() != Eigen::Success)

@@ -149,7 +149,7 @@ SectionExcitation sectionExcitation(const SectionSolver& solver, const SectionFr
   out.longitudinal_yaw_moment = -longitudinal * moments.lateral_moment;
   out.along_track_force = longitudinal * moments.area;
   if (model == DiffractionModel::kEquivalentDepth) {
-    // Yasukawa's NSM shortcut (THEORY.md 3.2) converted to our axes: heave at the mean draft
+    // Yasukawa's NSM shortcut (FORMULATION.md §3.2) converted to our axes: heave at the mean draft
     // S/B, sway and roll at half the draft, lateral phase of the section neglected.
     const Matrix3cd z = atSignedFrequency(data.coefficients, encounter_frequency);
     const double breadth = panels.waterline_breadth;

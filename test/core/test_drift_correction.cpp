@@ -5,7 +5,7 @@
 //  * the O(tau) cross-flow coefficients from the body solution (BEM with the inhomogeneous
 //    free-surface forcing) equal the reciprocal free-surface form 2 i rho int phi0_l dphi0_j/deta
 //    (Green's identity between phi1_j and phi0_l: no phi1 needed);
-//  * parity (THEORY.md 4.2): for a symmetric section the O(tau) terms only couple heave with sway
+//  * parity (FORMULATION.md §4.2): for a symmetric section the O(tau) terms only couple heave with sway
 //    and roll; the diagonal terms vanish;
 //  * the roll body-condition term is exactly (i/K) times the heave column.
 #include <gtest/gtest.h>

@@ -31,7 +31,7 @@ TEST(ExponentialIntegral, MatchesMpmathOverThirdQuadrant) {
     }
   }
   // Tolerance 1e-13: double rounding of ~40 series terms or continued-fraction levels gives a few
-  // 1e-15; the issue asks for "near machine precision" and THEORY.md reports 1.2e-14.
+  // 1e-15; the issue asks for "near machine precision" and the prototype of the original formulation note reached 1.2e-14.
   EXPECT_LT(worst, 1e-13) << "worst at u = " << worst_u;
   std::printf("max relative error of exp(u)E1(u): %.2e at u = (%g, %g)\n", worst, worst_u.real(),
               worst_u.imag());
@@ -47,7 +47,7 @@ TEST(ExponentialIntegral, FPlusLogIsRegularAtTheOrigin) {
 }
 
 TEST(ExponentialIntegral, SatisfiesItsDifferentialEquation) {
-  // df/dZ = -f - 1/Z (THEORY.md 2.2), checked by a central difference in the interior of the
+  // df/dZ = -f - 1/Z (FORMULATION.md §2.2), checked by a central difference in the interior of the
   // quadrant on each branch; the difference step error is ~h^2 |f'''| < 1e-9.
   const double h = 1e-5;
   for (cd z : {cd(0.3, 0.2), cd(3.0, 1.0), cd(2.0, 7.0), cd(20.0, 3.0), cd(45.0, 10.0)}) {

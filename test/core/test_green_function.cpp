@@ -1,5 +1,5 @@
 // Checks of the free-surface Green function against independent evaluations:
-//  * its definition as a principal-value wave-number integral (THEORY.md 2.2), by quadrature;
+//  * its definition as a principal-value wave-number integral (FORMULATION.md §2.2), by quadrature;
 //  * the linear free-surface condition G_z = K G on z = 0, reciprocity G(P;Q) = G(Q;P), and the
 //    outgoing far field 2 pi i exp(K(z+zeta)) exp(-iK|X|);
 //  * the closed-form panel integrals against brute-force Gauss quadrature of the point values,

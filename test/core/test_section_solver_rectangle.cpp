@@ -1,10 +1,10 @@
 // Rectangle B/T = 2 (half-beam b = 1, draft T = 1), rho = g = 1, roll about the waterline centre.
 //  * Irregular frequencies: the interior Dirichlet-sloshing problem has its first symmetric
-//    eigenvalue at K b = (pi/2) coth(pi/2) = 1.7127 (exact, THEORY.md 2.4). Without the lid the
+//    eigenvalue at K b = (pi/2) coth(pi/2) = 1.7127 (exact, FORMULATION.md §2.4). Without the lid the
 //    plain boundary integral equation is singular there and the heave damping spikes (it even
 //    turns negative); with the lid points the coefficients stay smooth and agree with the plain
 //    method away from the band.
-//  * Values against THEORY.md 6.2 (independent prototype, 64 panels; sharp corners: ~0.5 %).
+//  * Values against FORMULATION.md §6.2 (independent prototype, 64 panels; sharp corners: ~0.5 %).
 //  * Infinite-frequency heave added mass 1.513 rho pi b^2/2 (the phi = 0 image is a square,
 //    classical value 1.51 rho pi (a/2)^2 halved).
 #include <gtest/gtest.h>
@@ -70,7 +70,7 @@ TEST(RectangleSection, PlainMethodSpikesAtIrregularFrequencyLidDoesNot) {
 }
 
 TEST(RectangleSection, MatchesTheoryTableAndSquareLimit) {
-  // THEORY.md 6.2: Kb, m22, n22/w, m33, n33/w, m44, n44/w, m24, n24/w (raw, rho = b = 1, z down,
+  // FORMULATION.md §6.2: Kb, m22, n22/w, m33, n33/w, m44, n44/w, m24, n24/w (raw, rho = b = 1, z down,
   // y starboard; in our axes m24 and n24 flip sign)
   const double table[4][9] = {{0.25, 3.337, 1.381, 1.780, 1.579, 0.5846, 0.1039, -1.051, -0.378},
                               {0.50, 1.797, 2.685, 1.615, 0.781, 0.4700, 0.2235, -0.631, -0.774},

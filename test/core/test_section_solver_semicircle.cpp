@@ -139,7 +139,7 @@ TEST(SemicircleSection, MatchesVugtsTheoryCurves) {
 
 TEST(SemicircleSection, InfiniteFrequencyLimits) {
   const SectionHydrodynamics h = defaultSolver().solveInfiniteFrequency(unitWater());
-  // exact: C33 = 1, C22 = 4/pi^2 (THEORY.md 6.1); 48 constant panels: ~1e-3
+  // exact: C33 = 1, C22 = 4/pi^2 (FORMULATION.md §6.1); 48 constant panels: ~1e-3
   EXPECT_NEAR(h.added_mass(kSectionHeave, kSectionHeave) / kHalfDiskArea, 1.0, 0.002);
   EXPECT_NEAR(h.added_mass(kSectionSway, kSectionSway) / kHalfDiskArea, 4.0 / (kPi * kPi), 0.002);
   // and the finite-frequency solution approaches them: at xi = 400 within 1 % (heave)
@@ -170,7 +170,7 @@ TEST(SemicircleSection, EnergyHaskindAndDiffractionAgree) {
       // quantity (constant potential per panel in both); their difference falls from 3e-3 at 40
       // panels to 7e-4 at 80 at xi = 3.25 (second order in K h), so 4e-3 bounds the default count.
       EXPECT_NEAR(h.damping_from_kochin(m, m), h.damping(m, m), 4e-3 * h.damping(m, m) + 1e-6) << "xi " << xi;
-      // symmetric body: |f| = rho g A / K (THEORY.md 6.1)
+      // symmetric body: |f| = rho g A / K (FORMULATION.md §6.1)
       const double amplitude_ratio = h.wavenumber * std::abs(h.kochin_plus(m));
       EXPECT_NEAR(std::abs(h.exciting_force_towards_plus_y(m)), amplitude_ratio / h.wavenumber, 1e-10);
     }

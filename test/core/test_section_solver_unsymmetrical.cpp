@@ -1,4 +1,4 @@
-// Unsymmetrical sections (THEORY.md 6.3): two quarter-ellipses with a common draft T = 1, one
+// Unsymmetrical sections (FORMULATION.md §6.3): two quarter-ellipses with a common draft T = 1, one
 // half-beam 1 and the other 0.8 ("small" asymmetry) or 0.5 ("large"), roll about the origin on
 // the waterline, rho = g = 1. Checks, each against an independent relation or computation:
 //  * symmetry of the added-mass and damping matrices (reciprocity), to the discretisation error;
@@ -6,7 +6,7 @@
 //  * Haskind exciting forces equal to the direct diffraction solution, for both wave directions;
 //  * the mirrored section gives the mirrored coefficients: 23- and 34-couplings flip sign, 24 keeps
 //    it; forces towards +y of the mirror are the mirrored forces towards -y of the original;
-//  * the regression values of THEORY.md 6.3 (an independent Python BEM prototype, 64 panels),
+//  * the regression values of FORMULATION.md §6.3 (an independent Python BEM prototype, 64 panels),
 //    converted from its axes (y starboard, z down) to ours (y port, z up): sway and heave change
 //    sign, roll does not, so A23 keeps its sign and A24, A34 flip.
 #include <gtest/gtest.h>
@@ -30,7 +30,7 @@ SectionContour mirrored(const SectionContour& c) {
   return out;
 }
 
-// THEORY.md 6.3 rows: b_P, K, A22 A23 A24 A33 A34 A44, B22/w B23/w B24/w B33/w B34/w B44/w (its axes)
+// FORMULATION.md §6.3 rows: b_P, K, A22 A23 A24 A33 A34 A44, B22/w B23/w B24/w B33/w B34/w B44/w (its axes)
 struct Row {
   double narrow, K, a[6], b[6];
 };
@@ -69,7 +69,7 @@ TEST(UnsymmetricalSection, MatchesTheoryRegressionValuesInOurAxes) {
 }
 
 TEST(UnsymmetricalSection, DirectionalExcitingForcesMatchTheory) {
-  // THEORY.md 6.3, b_P = 0.5, K = 1: waves hitting the narrow (port) side first, i.e. travelling
+  // FORMULATION.md §6.3, b_P = 0.5, K = 1: waves hitting the narrow (port) side first, i.e. travelling
   // towards our -y, give |f2| 1.151, |f3| 0.529, |f4| 0.345; the other direction 1.105, 0.690, 0.036.
   const SectionSolver solver(quarterEllipses(1.0, 0.5));
   const SectionHydrodynamics h = solver.solve(1.0, unitWater());
@@ -124,8 +124,8 @@ TEST(UnsymmetricalSection, MirrorImageGivesMirroredCoefficients) {
 }
 
 TEST(UnsymmetricalSection, RollAxisTransferMatchesTheoryFormula) {
-  // THEORY.md 2.5: moving the roll axis to depth z_G on the centre line (there z down):
-  // z24^G = z24 + zG z22 etc. In our axes (z up, sway to port) the axis at height h has
+  // FORMULATION.md §2.5: moving the roll axis on the centre line. In z-down axes with G at depth
+  // z_G it reads z24^G = z24 + zG z22 etc.; in our axes (z up, sway to port) the axis at height h has
   // n4^h = n4 + h n_y, hence z24^h = z24 + h z22, z44^h = z44 + h (z24 + z42) + h^2 z22,
   // z34^h = z34 + h z32 (the same physical relation: both sway and the axis offset change sign).
   const SectionContour contour = quarterEllipses(1.0, 0.5);

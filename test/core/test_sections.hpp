@@ -27,7 +27,7 @@ inline drift_seakeeping::SectionContour semicircle(int points) {
 }
 
 /// Two quarter-ellipses of draft 1: half-beam `starboard` on the -y side, `port` on the +y side
-/// (THEORY.md 6.3's unsymmetrical sections), `points` points per quarter.
+/// (FORMULATION.md §6.3's unsymmetrical sections), `points` points per quarter.
 inline drift_seakeeping::SectionContour quarterEllipses(double starboard, double port, int points = 100) {
   const double quarter = 0.5 * drift_seakeeping::kPi;
   std::vector<Eigen::Vector2d> pts;

@@ -12,7 +12,7 @@
 //    omega_e = 0 are flagged;
 //  * the section lattice reproduces exact (un-interpolated) section solves to 0.1 % of the peak;
 //  * ASM's rotation to ship axes cancels the large sway-induced track-axis roll inertia
-//    (THEORY.md 3.5); the "no rotation" variant keeps it and its roll resonance moves down.
+//    (FORMULATION.md §3.5); the "no rotation" variant keeps it and its roll resonance moves down.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -298,7 +298,7 @@ TEST(StripMethods, LatticeInterpolationMatchesExactSectionSolves) {
 }
 
 TEST(StripMethods, AsmRotationCancelsTheTrackAxisRollInertia) {
-  // THEORY.md 3.5: about the track axis the end strips lie up to (L/2) tan(beta) off the axis, so
+  // FORMULATION.md §3.5: about the track axis the end strips lie up to (L/2) tan(beta) off the axis, so
   // the track-axis A44' gains a large sway-induced part; rotated back to ship axes it cancels
   // against sin^2 b A55' and -2 sin b cos b A45', leaving the ship's roll inertia nearly unchanged.
   const double beta = degrees(5.0);

@@ -80,7 +80,7 @@ double boxChord(double L, double B, double beta, double x_ref, double position) 
 }  // namespace
 
 // Sum of section areas x spacing = displaced volume and sum of waterline breadths x spacing =
-// waterplane area (THEORY.md 3.5), to 0.5 % at 30 strips, for every hull and drift angle. The
+// waterplane area (FORMULATION.md §3.5), to 0.5 % at 30 strips, for every hull and drift angle. The
 // midpoint rule on each interval between the along-track breakpoints (hull ends and end-face
 // extremes) converges as O(spacing^2) wherever the sectional-area curve is smooth; the mesh volume
 // and waterplane area are the references (the same surface). The square-ended box barge, whose
