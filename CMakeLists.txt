@@ -127,4 +127,12 @@ if(CATKIN_ENABLE_TESTING)
   target_include_directories(test_node_bad_parameters PRIVATE ${catkin_INCLUDE_DIRS})
   target_compile_definitions(test_node_bad_parameters PRIVATE DS_NODE_BINARY="$<TARGET_FILE:drift_seakeeping_node>")
   add_dependencies(test_node_bad_parameters drift_seakeeping_node)
+  # Fuzzing (docs/RELIABILITY.md): scripts/run_fuzz.sh build (run_tests.sh does it) makes
+  # build-fuzz/; each fuzz target then runs DS_FUZZ_SECONDS under ASan/UBSan. A crash, leak, hang
+  # or UB report fails the test. The core gtests under ASan/UBSan: scripts/run_sanitizers.sh.
+  set(DS_FUZZ_SECONDS 30 CACHE STRING "seconds per fuzz target in ctest")
+  foreach(fuzz_target fuzz_hull_yaml fuzz_contour_csv fuzz_section_geometry fuzz_request_validation)
+    add_test(NAME ${fuzz_target} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/run_fuzz.sh fuzz ${fuzz_target} ${DS_FUZZ_SECONDS})
+    set_tests_properties(${fuzz_target} PROPERTIES TIMEOUT 300)
+  endforeach()
 endif()

@@ -32,6 +32,8 @@
 
   <test_depend>rostest</test_depend>
   <test_depend>gtest</test_depend>
+  <!-- clang-14 + libclang-rt-14-dev (libFuzzer, ASan, UBSan) for scripts/run_fuzz.sh -->
+  <test_depend>clang</test_depend>
   <exec_depend>rosservice</exec_depend>
   <exec_depend>rostopic</exec_depend>
   <exec_depend>python3-matplotlib</exec_depend>

@@ -13,6 +13,7 @@ PACKAGES=(
   python3-rostest librostest-dev python3-rosservice python3-rostopic python3-roslaunch
   libeigen3-dev libyaml-cpp-dev
   googletest libgtest-dev
+  clang-14 libclang-rt-14-dev        # libFuzzer, ASan, UBSan: scripts/run_fuzz.sh (docs/RELIABILITY.md)
   python3-matplotlib python3-numpy   # plots written by scripts/plot_*.py
 )
 

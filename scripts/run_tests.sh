@@ -7,5 +7,8 @@ export PATH=/usr/bin:/bin:/usr/sbin:/sbin:$PATH   # Debian's python3 (pyenv's la
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 "$ROOT/scripts/install_dependencies.sh"
 "$ROOT/scripts/build.sh" --tests
+# fuzz targets and the core gtests under ASan/UBSan (build-fuzz/); ctest runs them as the tests
+# fuzz_* and sanitizer_core_gtests (docs/RELIABILITY.md)
+"$ROOT/scripts/run_fuzz.sh" build
 cd "${DRIFT_SEAKEEPING_BUILD_DIR:-$ROOT/build}"
 ctest --output-on-failure --timeout 600

@@ -98,6 +98,13 @@ void validateWater(const Water& water);
 /// parseHullDescription. Throws ConfigError.
 HullDescription completeHullDescription(HullGeometry hull, MassProperties mass, Water water);
 
+struct Hydrostatics;  // hydrostatics.hpp
+/// Refuses a hull that cannot float upright (path "hull" / "mass.kg"): zero displaced volume
+/// (e.g. every half-breadth 0), zero waterplane area (no roll or heave restoring) or GM_T = 0
+/// (|GM_T| < 1e-3 B: neutral in roll, no natural roll frequency). A negative GM_T is only a
+/// warning (statically unstable, consistency warnings). Throws ConfigError.
+void validateFloating(const Hydrostatics& hydrostatics);
+
 /// The YAML/parameter spelling of a roll-damping model ("ikeda", "fraction_of_critical", "none").
 std::string rollDampingModelName(RollDampingModel model);
 

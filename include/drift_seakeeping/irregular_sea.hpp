@@ -25,7 +25,11 @@ double shortWaveCutoff(const SeakeepingModel& model);
 /// the condition's wave_heading is ignored. `frequency_count` uniform frequencies over 99.9 % of
 /// the spectrum's energy and `direction_count` directions when the sea is short-crested. Wave
 /// components above `maximum_frequency` [rad/s] count as producing no motion: < 0 uses
-/// shortWaveCutoff(), 0 computes every component. Each frequency is an ordinary RAO: with the
+/// shortWaveCutoff(), 0 computes every component. So do components met at an encounter frequency
+/// above the highest the sections resolve (SeakeepingModel::maxEncounterFrequency(), waves
+/// shorter than 3.5 panels in the encounter frame): at speed in head seas these are the short waves
+/// of the spectral tail. The frequencies go to motions() in batches of at most
+/// limits.max_frequencies. Each frequency is an ordinary RAO: with the
 /// ikeda roll-damping model its damping is linearised at |xi4(omega)| times the hull's
 /// linearization_wave_amplitude, not at the roll of this sea state (docs/SPECTRA.md section 5).
 IrregularSeaResponse irregularSeaResponse(SeakeepingModel& model, StripMethod method, const ShipCondition& condition,

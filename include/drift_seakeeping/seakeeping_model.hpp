@@ -29,6 +29,7 @@
 #include "drift_seakeeping/hull_description.hpp"
 #include "drift_seakeeping/hydrostatics.hpp"
 #include "drift_seakeeping/motion_solver.hpp"
+#include "drift_seakeeping/request_limits.hpp"
 #include "drift_seakeeping/section_database.hpp"
 #include "drift_seakeeping/strip_sections.hpp"
 #include "drift_seakeeping/strip_synthesis.hpp"
@@ -61,8 +62,16 @@ struct SeakeepingOptions {
   DriftCorrectionTerms drift_terms;
   /// Worker threads for section solves.
   int threads = 2;
-  /// ASM strip sets kept in memory (one per recent drift angle).
+  /// ASM strip sets kept in memory (one per recent drift angle), 1..kMaxCachedDriftAngles.
   int cached_drift_angles = 4;
+  /// Bytes of solved lattice nodes one section database keeps (the model has one for strip, one
+  /// for drift_correction and one per cached ASM drift angle); least recently used nodes beyond
+  /// it are evicted and re-solved when needed again. 32 MiB hold about 600 nodes of the S-175 at
+  /// 24 panels (55 rad/s of encounter frequency range, drift_correction data included).
+  std::size_t section_cache_bytes = 32u << 20;
+  /// Request limits (Froude number, drift angle, resolved encounter frequency, frequencies per
+  /// request): request_limits.hpp, docs/RELIABILITY.md.
+  RequestLimits limits;
 
   static SectionSolverOptions defaultStripSectionOptions();
 };
@@ -129,8 +138,17 @@ class SeakeepingModel {
   MotionSet motions(StripMethod method, const ShipCondition& condition, const std::vector<double>& omegas,
                     const CancellationToken* cancel = nullptr);
 
-  /// Checks a request; throws std::invalid_argument whose message names the bad field.
-  static void validateRequest(const ShipCondition& condition, const std::vector<double>& omegas);
+  /// Checks a request without the hull (finite values, |beta| < pi/2, strictly increasing
+  /// frequencies, at most limits.max_frequencies of them); throws std::invalid_argument whose
+  /// message names the bad field.
+  static void validateRequest(const ShipCondition& condition, const std::vector<double>& omegas,
+                              const RequestLimits& limits = {});
+  /// Every limit of a request to this model (request_limits.hpp): validateRequest with the
+  /// model's limits, the Froude number, the drift angle of the method and the highest encounter
+  /// frequency the sections resolve. coefficients() and motions() call it first.
+  void checkRequest(StripMethod method, const ShipCondition& condition, const std::vector<double>& omegas) const;
+  /// Highest |omega_e| [rad/s] this model's sections resolve (maxEncounterFrequency()).
+  double maxEncounterFrequency() const;
   /// The parts of validateRequest: a speed U [m/s], a drift angle beta [rad], a whole condition.
   static void validateSpeed(double speed);
   static void validateDriftAngle(double drift_angle);

@@ -6,7 +6,8 @@
 // lattice nodes with four-point (cubic) Lagrange weights. Nodes are solved on first use, in
 // parallel over (strip, node), and kept, so a change of heading or speed, which moves the
 // encounter frequencies, only interpolates. Results depend only on the lattice, never on the
-// order of requests. Below 2 steps (no full stencil) and with step = 0 the sections are solved
+// order of requests. The solved nodes are kept up to a size in bytes; beyond it the least recently
+// used nodes are evicted (and solved again if needed: results do not change). Below 2 steps (no full stencil) and with step = 0 the sections are solved
 // exactly at the requested frequency.
 #pragma once
 
@@ -15,8 +16,10 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <set>
 #include <vector>
 
+#include "drift_seakeeping/cancellation.hpp"
 #include "drift_seakeeping/conventions.hpp"
 #include "drift_seakeeping/section_solver.hpp"
 #include "drift_seakeeping/strip_sections.hpp"
@@ -59,24 +62,41 @@ SectionFrequencyData solveRadiationNode(const SectionSolver& solver, double omeg
 class SectionDatabase {
  public:
   /// `frequency_step` [rad/s] is the lattice spacing (0: always solve exactly); `threads` the
-  /// number of worker threads for solving nodes.
+  /// number of worker threads for solving nodes; `cache_bytes` the size of the kept nodes.
   SectionDatabase(const StripSet& strips, const SectionSolverOptions& options, const Water& water,
-                  double frequency_step, int threads, SectionNodeSolver node_solver = solveRadiationNode);
+                  double frequency_step, int threads, SectionNodeSolver node_solver = solveRadiationNode,
+                  std::size_t cache_bytes = kDefaultCacheBytes);
 
-  /// Makes sure every lattice node needed for these |omega_e| values is solved.
-  void prepare(const std::vector<double>& abs_encounter_frequencies);
+  static constexpr std::size_t kDefaultCacheBytes = 32u << 20;
+  /// Highest lattice node number |omega_e| / step may reach (far inside int); at() and
+  /// prepare() refuse higher frequencies instead of overflowing the node index.
+  static constexpr double kMaxLatticeIndex = 1e8;
+
+  /// Makes sure every lattice node needed for these |omega_e| values is solved. `cancel` is
+  /// polled before every (node, strip) solve; a cancelled call stores no partial node.
+  void prepare(const std::vector<double>& abs_encounter_frequencies, const CancellationToken* cancel = nullptr);
   /// Data of every strip at |omega_e| > 0 (empty strips: zero coefficients, no potentials).
   std::vector<SectionFrequencyData> at(double abs_encounter_frequency);
 
   const StripSet& strips() const { return strips_; }
   /// The solver of strip i, or nullptr for a strip without wetted area.
   const SectionSolver* solver(size_t i) const { return solvers_[i].get(); }
+  /// Solved lattice nodes kept, and their size [bytes] (estimate of the heap data).
+  std::size_t cachedNodes() const;
+  std::size_t cachedBytes() const;
 
  private:
   bool interpolated(double omega) const { return step_ > 0.0 && omega >= 2.0 * step_; }
   int stencilStart(double omega) const;
   std::vector<SectionFrequencyData> solveAll(double omega) const;
-  const std::vector<SectionFrequencyData>& node(int index);
+  using NodeData = std::shared_ptr<const std::vector<SectionFrequencyData>>;
+  NodeData node(int index);
+  struct CachedNode {
+    NodeData data;
+    std::size_t bytes = 0;
+    unsigned long long last_use = 0;
+  };
+  void evictBeyondBudget(const std::set<int>& keep);
 
   StripSet strips_;
   Water water_;
@@ -84,7 +104,10 @@ class SectionDatabase {
   int threads_;
   SectionNodeSolver node_solver_;
   std::vector<std::unique_ptr<const SectionSolver>> solvers_;
-  std::map<int, std::vector<SectionFrequencyData>> nodes_;
+  std::size_t cache_bytes_;
+  std::map<int, CachedNode> nodes_;
+  std::size_t stored_bytes_ = 0;
+  unsigned long long use_counter_ = 0;
   mutable std::mutex mutex_;
 };
 

@@ -87,8 +87,9 @@ std::vector<double> parseNumberList(const std::string& text, const std::string& 
     const double start = parseNumber(parts[0], what), stop = parseNumber(parts[1], what),
                  step = parseNumber(parts[2], what);
     if (step <= 0.0 || stop < start) throw UsageError(what + ": range needs step > 0 and stop >= start");
-    const long count = std::lround(std::floor((stop - start) / step + 0.5 + 1e-9)) + 1;
-    if (count > 100000) throw UsageError(what + ": range has more than 100000 values");
+    const double intervals = std::floor((stop - start) / step + 0.5 + 1e-9);  // may be inf
+    if (!(intervals < 100000.0)) throw UsageError(what + ": range has more than 100000 values");
+    const long count = static_cast<long>(intervals) + 1;
     for (long i = 0; i < count; ++i) out.push_back(start + i * step);
     return out;
   }

@@ -62,6 +62,11 @@ std::unique_ptr<SeakeepingModel> modelFrom(const Arguments& args) {
   if (options.strip_count < 4) throw UsageError("--strips must be at least 4");
   if (options.section.panels.panels < 8) throw UsageError("--panels must be at least 8");
   if (options.threads < 1) throw UsageError("--threads must be at least 1");
+  try {  // the core's limits (request_limits.hpp), named as the model options
+    checkModelOptions(options.strip_count, options.section.panels.panels, options.threads, options.cached_drift_angles);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(std::string("--strips/--panels/--threads: ") + e.what());
+  }
   return std::make_unique<SeakeepingModel>(loadHullArgument(args), options);
 }
 
@@ -109,7 +114,13 @@ std::optional<Prepared> prepare(int argc, char** argv, const std::string& comman
     return std::nullopt;
   }
   Request request = requestFrom(args);
-  return Prepared{std::move(request), modelFrom(args)};
+  Prepared prepared{std::move(request), modelFrom(args)};
+  try {  // the limits that need the hull: Froude number, drift angle of the method, omega_e
+    prepared.model->checkRequest(prepared.request.method, prepared.request.condition, prepared.request.omegas);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(e.what());
+  }
+  return prepared;
 }
 
 int runMotions(int argc, char** argv) {

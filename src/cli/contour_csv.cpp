@@ -1,6 +1,7 @@
 // Section contour CSV reading and writing (format in contour_csv.hpp).
 #include "contour_csv.hpp"
 
+#include <cmath>
 #include <fstream>
 #include <iomanip>
 #include <map>
@@ -13,6 +14,8 @@
 namespace drift_seakeeping {
 namespace cli {
 namespace {
+
+constexpr long kMaxPieceId = 1000000;
 
 std::vector<std::string> splitCells(const std::string& line) {
   std::vector<std::string> cells;
@@ -31,6 +34,10 @@ std::vector<std::string> splitCells(const std::string& line) {
 SectionContour readContourCsv(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw UsageError("cannot open contour file '" + path + "'");
+  return parseContourCsv(in, path);
+}
+
+SectionContour parseContourCsv(std::istream& in, const std::string& path) {
   std::string line;
   std::vector<std::string> header;
   std::map<long, ContourPiece> pieces;
@@ -54,6 +61,12 @@ SectionContour readContourCsv(const std::string& path) {
     std::vector<double> values;
     for (const auto& cell : cells) values.push_back(parseNumber(cell, where));
     const size_t n = values.size();
+    // the piece id must be a small integer (a cast of 1e300 to long would be undefined)
+    if (n == 4 && !(values[0] == std::floor(values[0]) && std::abs(values[0]) <= kMaxPieceId))
+      throw UsageError(where + ": piece must be an integer id with |piece| <= " + std::to_string(kMaxPieceId) +
+                       ", got " + cells[0]);
+    if (n == 4 && !(values[1] == 0.0 || values[1] == 1.0))
+      throw UsageError(where + ": closed must be 0 or 1, got " + cells[1]);
     const long id = n == 2 ? 0 : static_cast<long>(values[0]);
     ContourPiece& piece = pieces[id];
     if (n == 4) piece.closed = values[1] != 0.0;

@@ -6,6 +6,7 @@
 // submerged loop). Points in metres, section axes (y to port, z up, z <= 0 in the water).
 #pragma once
 
+#include <istream>
 #include <ostream>
 #include <string>
 
@@ -16,6 +17,9 @@ namespace cli {
 
 /// Reads a contour file; throws std::runtime_error naming the file and line on bad content.
 SectionContour readContourCsv(const std::string& path);
+
+/// The same from a stream; `path` names the source in messages (throws UsageError).
+SectionContour parseContourCsv(std::istream& in, const std::string& path);
 
 /// Writes a contour in the format above (`y,z` when it is a single open piece).
 void writeContourCsv(std::ostream& out, const SectionContour& contour);

@@ -32,14 +32,25 @@ void addGaussSegment(FreeSurfaceQuadrature& q, double a, double b) {
   }
 }
 
+// Bounds of one graded run, which bound the quadrature (and the cost and memory of a cross-flow
+// solve) by construction, whatever the wave length or the options: at most kMaxUniformSegments
+// segments of the largest size (the largest size is raised to length / kMaxUniformSegments when
+// half a wave length is shorter) and no segment below length / kMaxSegmentsPerRun. Inside the
+// request limits (request_limits.hpp) an S-175 run has at most ~35 uniform segments, so the
+// bounds only coarsen waves shorter than the sections resolve anyway.
+constexpr double kMaxUniformSegments = 256.0;
+constexpr double kMaxSegmentsPerRun = 8192.0;
+
 // Segments from `start` over `length` in direction `sign`, graded from `first` by `growth` up to
-// `largest`.
+// `largest`, within the bounds above.
 void addGradedRun(FreeSurfaceQuadrature& q, double start, double length, double sign, double first, double growth,
                   double largest) {
   if (!(length > 0.0) || !(first > 0.0) || !(largest > 0.0)) return;
+  largest = std::max(largest, length / kMaxUniformSegments);
+  const double shortest = length / kMaxSegmentsPerRun;
   double covered = 0.0, h = first;
   while (covered < length - 1e-12 * length) {
-    const double step = std::min({h, largest, length - covered});
+    const double step = std::min(std::max(std::min(h, largest), shortest), length - covered);
     const double a = start + sign * covered, b = start + sign * (covered + step);
     addGaussSegment(q, std::min(a, b), std::max(a, b));
     covered += step;

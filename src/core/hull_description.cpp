@@ -381,9 +381,16 @@ void validateHullGeometry(const HullGeometry& hull) {
   requirePositive(hull.draft, "hull.draft", " m");
   if (hull.sections.size() < 2)
     throw ConfigError("hull.sections: at least two sections are needed, got " + std::to_string(hull.sections.size()));
+  // lengths beyond 1e5 m overflow the section wave functions (see section_geometry.cpp)
+  if (hull.length_between_perpendiculars > 1e5 || hull.draft > 1e5)
+    throw ConfigError("hull: length_between_perpendiculars and draft must be at most 1e5 m");
   for (size_t i = 0; i < hull.sections.size(); ++i) {
     const std::string path = indexPath("hull.sections", i);
     validateSectionPoints(hull.sections[i], path);
+    for (size_t k = 0; k < hull.sections[i].y.size(); ++k)
+      if (std::abs(hull.sections[i].x) > 1e5 || std::abs(hull.sections[i].y[k]) > 1e5 ||
+          std::abs(hull.sections[i].z[k]) > 1e5)
+        throw ConfigError(indexPath(path + ".y", k) + ": the point (x, y, z) is more than 1e5 m from the origin");
     if (i > 0 && !(hull.sections[i].x > hull.sections[i - 1].x))
       throw ConfigError(path + ".x: stations must be in increasing order of x (" + numberText(hull.sections[i].x) +
                         " m is not greater than the previous " + numberText(hull.sections[i - 1].x) + " m)");
@@ -421,12 +428,26 @@ void validateMassProperties(const MassProperties& mass, const HullGeometry& hull
   validateRollDamping(mass.roll_damping, hull, "mass.roll_damping");
 }
 
+void validateFloating(const Hydrostatics& hs) {
+  if (!(hs.volume > 0.0))
+    throw ConfigError("hull: the displaced volume is " + numberText(hs.volume) +
+                      " m^3 (every half-breadth below the draft is 0?): the hull does not float");
+  if (!(hs.waterplane_area > 0.0))
+    throw ConfigError("hull: the waterplane area at the draft is " + numberText(hs.waterplane_area) +
+                      " m^2: a hull without waterplane has no heave or roll restoring");
+  // |GM_T| below 1e-3 B: roll restoring within rounding of zero (no natural roll frequency)
+  if (!(std::abs(hs.gm_transverse) >= 1e-3 * hs.max_waterline_breadth))
+    throw ConfigError("mass.kg: the transverse metacentric height GM_T = " + numberText(hs.gm_transverse) +
+                      " m is zero (KM_T = " + numberText(hs.km_transverse) + " m): the hull has no roll restoring");
+}
+
 HullDescription completeHullDescription(HullGeometry hull, MassProperties mass, Water water) {
   validateHullGeometry(hull);
   validateWater(water);
   validateMassProperties(mass, hull);
   const Hull model(hull);
   const Hydrostatics hydrostatics = computeHydrostatics(model, mass, water);
+  validateFloating(hydrostatics);
   if (!mass.displacement_given) mass.displacement_mass = hydrostatics.displacement_mass;
   HullDescription description;
   description.warnings = consistencyWarnings(model, hydrostatics, mass, water);

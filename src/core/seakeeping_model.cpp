@@ -100,7 +100,7 @@ struct SeakeepingModel::Impl {
 
   std::unique_ptr<SectionDatabase> makeDatabase(const StripSet& strips, SectionNodeSolver solver) const {
     return std::make_unique<SectionDatabase>(strips, model.options_.section, model.description_.water, frequency_step,
-                                             model.options_.threads, std::move(solver));
+                                             model.options_.threads, std::move(solver), model.options_.section_cache_bytes);
   }
 
   SectionDatabase& database(StripMethod method, double drift_angle) {
@@ -128,11 +128,12 @@ struct SeakeepingModel::Impl {
   }
 
   // The method's section database with every lattice node these frequencies need solved.
-  SectionDatabase& prepared(StripMethod method, const ShipCondition& condition, const std::vector<double>& omegas) {
+  SectionDatabase& prepared(StripMethod method, const ShipCondition& condition, const std::vector<double>& omegas,
+                            const CancellationToken* cancel) {
     SectionDatabase& db = database(method, condition.drift_angle);
     std::vector<double> section_frequencies;
     for (double omega : omegas) section_frequencies.push_back(sectionFrequency(model.encounterFrequency(method, condition, omega)));
-    db.prepare(section_frequencies);
+    db.prepare(section_frequencies, cancel);
     return db;
   }
 
@@ -183,13 +184,13 @@ struct SeakeepingModel::Impl {
 // ---------------------------------------------------------------------------------------------
 SeakeepingModel::SeakeepingModel(const HullDescription& description, const SeakeepingOptions& options)
     : impl_(std::make_unique<Impl>(*this)), description_(description), options_(options) {
-  if (options_.strip_count < 4) throw std::invalid_argument("strip_count must be at least 4");
+  checkModelOptions(options_.strip_count, options_.section.panels.panels, options_.threads, options_.cached_drift_angles);
   // the reciprocal first-order diffraction uses the cross-flow potentials phi1 (DRIFT_METHODS.md)
   if (options_.drift_terms.first_order_diffraction && !options_.drift_terms.free_surface_cross_flow)
     throw std::invalid_argument("drift_terms.first_order_diffraction needs drift_terms.free_surface_cross_flow");
-  if (options_.threads < 1) options_.threads = 1;
   hull_ = std::make_unique<Hull>(description_.hull);
   hydrostatics_ = computeHydrostatics(*hull_, description_.mass, description_.water);
+  validateFloating(hydrostatics_);
   options_.section.roll_axis = Eigen::Vector2d(0.0, centreOfGravityHeight());
   impl_->frequency_step = options_.frequency_step >= 0.0
                               ? options_.frequency_step
@@ -233,13 +234,33 @@ void SeakeepingModel::validateCondition(const ShipCondition& c) {
     throw std::invalid_argument("wave_heading must be a finite angle in rad, got " + std::to_string(c.wave_heading));
 }
 
-void SeakeepingModel::validateRequest(const ShipCondition& c, const std::vector<double>& omegas) {
+void SeakeepingModel::validateRequest(const ShipCondition& c, const std::vector<double>& omegas,
+                                      const RequestLimits& limits) {
   validateCondition(c);
-  if (omegas.empty()) throw std::invalid_argument("wave_frequencies must not be empty");
-  for (size_t i = 0; i < omegas.size(); ++i)
-    if (!std::isfinite(omegas[i]) || omegas[i] <= 0.0)
-      throw std::invalid_argument("wave_frequencies[" + std::to_string(i) + "] must be a finite number > 0 rad/s, got " +
-                                  std::to_string(omegas[i]));
+  checkWaveFrequencies(omegas, limits);
+}
+
+double SeakeepingModel::maxEncounterFrequency() const {
+  return drift_seakeeping::maxEncounterFrequency(hydrostatics_.max_waterline_breadth, description_.hull.draft,
+                                                 options_.section.panels.panels, description_.water.gravity,
+                                                 options_.limits);
+}
+
+void SeakeepingModel::checkRequest(StripMethod method, const ShipCondition& c, const std::vector<double>& omegas) const {
+  validateRequest(c, omegas, options_.limits);
+  checkSpeed(c.speed, description_.hull.length_between_perpendiculars, description_.water.gravity, options_.limits);
+  checkDriftAngle(method, c.drift_angle, options_.limits);
+  const double highest = maxEncounterFrequency();
+  for (size_t i = 0; i < omegas.size(); ++i) {
+    const double omega_e = encounterFrequency(method, c, omegas[i]);
+    if (!(std::abs(omega_e) <= highest))
+      throw std::invalid_argument(
+          "wave_frequencies[" + std::to_string(i) + "] = " + std::to_string(omegas[i]) + " rad/s meets the ship at |omega_e| = " +
+          std::to_string(std::abs(omega_e)) + " rad/s, above the " + std::to_string(highest) +
+          " rad/s the sections resolve (" + std::to_string(options_.limits.min_panels_per_wave_length) +
+          " panels per encounter wave length at " + std::to_string(options_.section.panels.panels) +
+          " panels; lower the speed or the frequency, or use more panels)");
+  }
 }
 
 StripSet SeakeepingModel::strips(StripMethod method, double drift_angle) {
@@ -254,11 +275,11 @@ Matrix6d SeakeepingModel::rotationFor(StripMethod method, double drift_angle) co
 
 CoefficientSet SeakeepingModel::coefficients(StripMethod method, const ShipCondition& condition,
                                              const std::vector<double>& omegas, const CancellationToken* cancel) {
-  validateRequest(condition, omegas);
+  checkRequest(method, condition, omegas);
   throwIfCancelled(cancel);
   std::lock_guard<std::mutex> lock(impl_->mutex);
   const MethodFrame frame = frameOf(method, condition);
-  SectionDatabase& db = impl_->prepared(method, condition, omegas);
+  SectionDatabase& db = impl_->prepared(method, condition, omegas, cancel);
   CoefficientSet out;
   out.method = method;
   out.condition = condition;
@@ -333,10 +354,10 @@ FrequencyMotions SeakeepingModel::motionsAt(StripMethod method, const ShipCondit
 
 MotionSet SeakeepingModel::motions(StripMethod method, const ShipCondition& condition,
                                    const std::vector<double>& omegas, const CancellationToken* cancel) {
-  validateRequest(condition, omegas);
+  checkRequest(method, condition, omegas);
   throwIfCancelled(cancel);
   std::lock_guard<std::mutex> lock(impl_->mutex);
-  SectionDatabase& db = impl_->prepared(method, condition, omegas);
+  SectionDatabase& db = impl_->prepared(method, condition, omegas, cancel);
   // the fraction-of-critical model's constant viscous roll damping, from the method's own
   // coefficients at the natural roll frequency
   const MethodFrame frame = frameOf(method, condition);

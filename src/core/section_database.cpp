@@ -43,8 +43,14 @@ SectionFrequencyData solveRadiationNode(const SectionSolver& solver, double omeg
 }
 
 SectionDatabase::SectionDatabase(const StripSet& strips, const SectionSolverOptions& options, const Water& water,
-                                 double frequency_step, int threads, SectionNodeSolver node_solver)
-    : strips_(strips), water_(water), step_(frequency_step), threads_(threads), node_solver_(std::move(node_solver)) {
+                                 double frequency_step, int threads, SectionNodeSolver node_solver,
+                                 std::size_t cache_bytes)
+    : strips_(strips),
+      water_(water),
+      step_(frequency_step),
+      threads_(threads),
+      node_solver_(std::move(node_solver)),
+      cache_bytes_(cache_bytes) {
   if (!(step_ >= 0.0) || !std::isfinite(step_)) throw std::invalid_argument("section frequency step must be >= 0");
   solvers_.resize(strips_.strips.size());
   // building a solver (panels, Rankine influence matrices) is itself worth doing in parallel
@@ -54,7 +60,48 @@ SectionDatabase::SectionDatabase(const StripSet& strips, const SectionSolverOpti
   });
 }
 
-int SectionDatabase::stencilStart(double omega) const { return static_cast<int>(std::floor(omega / step_)) - 1; }
+int SectionDatabase::stencilStart(double omega) const {
+  const double index = std::floor(omega / step_);
+  if (!(index <= kMaxLatticeIndex))  // also NaN; the int conversion below would be undefined
+    throw std::invalid_argument("section frequency " + std::to_string(omega) + " rad/s is beyond the lattice (" +
+                                std::to_string(kMaxLatticeIndex) + " steps of " + std::to_string(step_) + " rad/s)");
+  return static_cast<int>(index) - 1;
+}
+
+namespace {
+// Heap bytes of one node (all strips): the matrices dominate.
+std::size_t nodeBytes(const std::vector<SectionFrequencyData>& node) {
+  std::size_t bytes = sizeof(SectionFrequencyData) * node.size();
+  for (const auto& d : node)
+    bytes += sizeof(std::complex<double>) *
+             (d.potentials.size() + d.first_order_potentials.size() + d.diffraction_functionals.size());
+  return bytes;
+}
+}  // namespace
+
+std::size_t SectionDatabase::cachedNodes() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return nodes_.size();
+}
+
+std::size_t SectionDatabase::cachedBytes() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return stored_bytes_;
+}
+
+// Drops least recently used nodes (not in `keep`) until the kept ones fit the budget. Callers of
+// at() hold shared pointers, so an evicted node stays valid for them. Call with mutex_ held.
+void SectionDatabase::evictBeyondBudget(const std::set<int>& keep) {
+  while (stored_bytes_ > cache_bytes_) {
+    auto oldest = nodes_.end();
+    for (auto it = nodes_.begin(); it != nodes_.end(); ++it)
+      if (!keep.count(it->first) && (oldest == nodes_.end() || it->second.last_use < oldest->second.last_use))
+        oldest = it;
+    if (oldest == nodes_.end()) return;  // the request's own nodes exceed the budget: keep them
+    stored_bytes_ -= oldest->second.bytes;
+    nodes_.erase(oldest);
+  }
+}
 
 std::vector<SectionFrequencyData> SectionDatabase::solveAll(double omega) const {
   // serial: at() runs inside the callers' parallel loop over wave frequencies
@@ -64,7 +111,8 @@ std::vector<SectionFrequencyData> SectionDatabase::solveAll(double omega) const 
   return out;
 }
 
-void SectionDatabase::prepare(const std::vector<double>& abs_encounter_frequencies) {
+void SectionDatabase::prepare(const std::vector<double>& abs_encounter_frequencies, const CancellationToken* cancel) {
+  throwIfCancelled(cancel);
   if (step_ <= 0.0) return;
   std::set<int> wanted;
   for (double omega : abs_encounter_frequencies) {
@@ -75,30 +123,47 @@ void SectionDatabase::prepare(const std::vector<double>& abs_encounter_frequenci
   std::vector<int> missing;
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    for (int n : wanted)
-      if (!nodes_.count(n)) missing.push_back(n);
+    for (int n : wanted) {
+      const auto it = nodes_.find(n);
+      if (it == nodes_.end()) {
+        missing.push_back(n);
+      } else {
+        it->second.last_use = ++use_counter_;
+      }
+    }
   }
   if (missing.empty()) return;
   // one work item per (node, strip): balances well on two cores
   const int strips = static_cast<int>(solvers_.size());
   std::vector<std::vector<SectionFrequencyData>> solved(missing.size(), std::vector<SectionFrequencyData>(strips));
   parallelFor(static_cast<int>(missing.size()) * strips, threads_, [&](int item) {
+    throwIfCancelled(cancel);
     const int m = item / strips, i = item % strips;
     if (solvers_[i]) solved[m][i] = node_solver_(*solvers_[i], missing[m] * step_, water_);
   });
   std::lock_guard<std::mutex> lock(mutex_);
-  for (size_t m = 0; m < missing.size(); ++m) nodes_.emplace(missing[m], std::move(solved[m]));
+  for (size_t m = 0; m < missing.size(); ++m) {
+    CachedNode entry;
+    entry.bytes = nodeBytes(solved[m]);
+    entry.data = std::make_shared<const std::vector<SectionFrequencyData>>(std::move(solved[m]));
+    entry.last_use = ++use_counter_;
+    if (nodes_.emplace(missing[m], std::move(entry)).second) stored_bytes_ += nodes_.at(missing[m]).bytes;
+  }
+  evictBeyondBudget(wanted);
 }
 
-const std::vector<SectionFrequencyData>& SectionDatabase::node(int index) {
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    const auto it = nodes_.find(index);
-    if (it != nodes_.end()) return it->second;
+SectionDatabase::NodeData SectionDatabase::node(int index) {
+  for (;;) {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      const auto it = nodes_.find(index);
+      if (it != nodes_.end()) {
+        it->second.last_use = ++use_counter_;
+        return it->second.data;
+      }
+    }
+    prepare({(index + 1.5) * step_});  // keeps the node it solves (it is in `wanted`)
   }
-  prepare({(index + 1.5) * step_});
-  std::lock_guard<std::mutex> lock(mutex_);
-  return nodes_.at(index);
 }
 
 std::vector<SectionFrequencyData> SectionDatabase::at(double omega) {
@@ -109,9 +174,9 @@ std::vector<SectionFrequencyData> SectionDatabase::at(double omega) {
   const std::array<double, 4> weights = cubicWeights(omega / step_ - (first + 1));
   std::vector<SectionFrequencyData> out(solvers_.size());
   for (int k = 0; k < 4; ++k) {
-    const std::vector<SectionFrequencyData>& data = node(first + k);
+    const NodeData data = node(first + k);
     const double node_wavenumber = deepWaterWavenumber((first + k) * step_, water_.gravity);
-    for (size_t i = 0; i < out.size(); ++i) accumulate(out[i], data[i], weights[k], node_wavenumber);
+    for (size_t i = 0; i < out.size(); ++i) accumulate(out[i], (*data)[i], weights[k], node_wavenumber);
   }
   // the first-order parts were interpolated as K times themselves
   const double wavenumber = deepWaterWavenumber(omega, water_.gravity);

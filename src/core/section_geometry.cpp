@@ -28,6 +28,27 @@ double cross(const Vector2d& a, const Vector2d& b) { return a.x() * b.y() - a.y(
 // Area enclosed by a piece (open pieces are closed along the waterline).
 double pieceArea(const ContourPiece& piece) { return std::abs(polygonSignedArea(piece.points)); }
 
+// A piece thinner than kMinimumFullness of its girth squared (area / girth^2; a circle has
+// 1/(4 pi), a 1:1000 slab 2.5e-4) is a plate: its panels face each other at no distance and
+// the boundary-integral system is singular (found by fuzz_section_geometry: a collinear closed
+// triangle 1e-9 m thick was accepted and the solver threw "singular").
+constexpr double kMinimumFullness = 1e-7;
+constexpr double kMaxSectionCoordinate = 1e5;  // [m]
+
+double loopLength(const std::vector<Vector2d>& pts) {
+  double length = 0.0;
+  for (size_t i = 0; i < pts.size(); ++i) length += (pts[(i + 1) % pts.size()] - pts[i]).norm();
+  return length;
+}
+
+void requireFullness(const std::vector<Vector2d>& pts, const std::string& name) {
+  const double girth = loopLength(pts);
+  const double area = std::abs(polygonSignedArea(pts));
+  if (!(area > kMinimumFullness * girth * girth))
+    throw GeometryError(name + " encloses (almost) no area: " + std::to_string(area) + " m^2 for a girth of " +
+                        std::to_string(girth) + " m (a plate, not a section)");
+}
+
 // True when segments [a, b] and [c, d] intersect (touching counts), with tolerance tol.
 bool segmentsIntersect(const Vector2d& a, const Vector2d& b, const Vector2d& c, const Vector2d& d, double tol) {
   if (std::max(a.x(), b.x()) < std::min(c.x(), d.x()) - tol || std::max(c.x(), d.x()) < std::min(a.x(), b.x()) - tol ||
@@ -94,9 +115,15 @@ ContourPiece validatedPiece(const ContourPiece& input, size_t index, size_t coun
   const std::string name = pieceName(index, count);
   if (input.points.size() < 3)
     throw GeometryError(name + " has " + std::to_string(input.points.size()) + " points; at least 3 are needed");
-  for (size_t i = 0; i < input.points.size(); ++i)
+  for (size_t i = 0; i < input.points.size(); ++i) {
     if (!std::isfinite(input.points[i].x()) || !std::isfinite(input.points[i].y()))
       throw GeometryError("point " + std::to_string(i) + " of the " + name + " is not a finite number");
+    // beyond 1e5 m K y overflows the wave functions (found by fuzz_section_geometry: a 1e100 m
+    // section gave NaN coefficients); no floating structure is 100 km across
+    if (input.points[i].cwiseAbs().maxCoeff() > kMaxSectionCoordinate)
+      throw GeometryError("point " + std::to_string(i) + " of the " + name + " " + describe(input.points[i]) +
+                          " is more than 1e5 m from the origin");
+  }
   ContourPiece piece;
   piece.closed = input.closed;
   for (const Vector2d& p : input.points)
@@ -338,6 +365,8 @@ SectionContour validatedContour(const SectionContour& contour) {
     if (intervals[i].first <= intervals[i - 1].second + tol)
       throw GeometryError("surface-piercing contour pieces overlap at the waterline near y = " +
                           std::to_string(intervals[i].first));
+  for (size_t i = 0; i < out.pieces.size(); ++i)  // after the self-intersections (a bow tie has no area)
+    requireFullness(out.pieces[i].points, (out.pieces[i].closed ? "closed " : "") + pieceName(i, out.pieces.size()));
   return out;
 }
 

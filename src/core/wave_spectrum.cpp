@@ -18,6 +18,7 @@
 #include <string>
 
 #include "drift_seakeeping/conventions.hpp"
+#include "drift_seakeeping/request_limits.hpp"
 
 namespace drift_seakeeping {
 
@@ -36,6 +37,11 @@ void validate(const SeaSpectrum& sea) {
     throw std::invalid_argument("wave spectrum: gamma must be in [1, 7]");
   if (!(sea.spreading_exponent >= 0.0) || !std::isfinite(sea.spreading_exponent))
     throw std::invalid_argument("wave spectrum: spreading_exponent must be finite and >= 0");
+  try {  // the physical limits shared with the CLI and the node (request_limits.hpp)
+    checkSeaState(sea.significant_wave_height, sea.peak_period, sea.spreading_exponent, "");
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(std::string("wave spectrum: ") + e.what());
+  }
 }
 
 /// Composite 8-point Gauss-Legendre quadrature of fn over [a, b] with `intervals` panels.

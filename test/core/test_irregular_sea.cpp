@@ -19,9 +19,20 @@ using namespace drift_seakeeping;
 
 namespace {
 
+// The dense reference below integrates 2001 RAOs up to 3 rad/s at 7 m/s, meeting waves shorter
+// than the sections resolve (request_limits.hpp). These tests check the spectral quadrature
+// against that integral with the same model on both sides, so its limits are relaxed (2001
+// frequencies, 0.25 panels per encounter wave length) to keep both sides computing every component.
+SeakeepingOptions denseReferenceOptions() {
+  SeakeepingOptions options;
+  options.limits.max_frequencies = 2001;
+  options.limits.min_panels_per_wave_length = 0.25;
+  return options;
+}
+
 SeakeepingModel& s175() {
-  static std::unique_ptr<SeakeepingModel> model =
-      std::make_unique<SeakeepingModel>(loadHullDescription(std::string(DS_CONFIG_DIR) + "/s175.yaml"));
+  static std::unique_ptr<SeakeepingModel> model = std::make_unique<SeakeepingModel>(
+      loadHullDescription(std::string(DS_CONFIG_DIR) + "/s175.yaml"), denseReferenceOptions());
   return *model;
 }
 

@@ -34,9 +34,19 @@ namespace {
 constexpr double kKnot = 0.514444;  // m/s
 constexpr double kLength = 175.0;
 
+// The VERES tables run to omega = pi rad/s (20 kn head seas: omega_e = 13.5 rad/s, an encounter
+// wave of 0.2 panels), far beyond the default resolution limit of 3.5 panels per wave length
+// (request_limits.hpp). The comparisons use only the long waves (lambda/L >= 0.5,
+// omega <= 1.6), so the limit is relaxed here to compute the tables' frequencies as before.
+SeakeepingOptions veresTableOptions() {
+  SeakeepingOptions options;
+  options.limits.min_panels_per_wave_length = 0.1;
+  return options;
+}
+
 SeakeepingModel& s175() {
-  static std::unique_ptr<SeakeepingModel> model =
-      std::make_unique<SeakeepingModel>(loadHullDescription(std::string(DS_CONFIG_DIR) + "/s175.yaml"));
+  static std::unique_ptr<SeakeepingModel> model = std::make_unique<SeakeepingModel>(
+      loadHullDescription(std::string(DS_CONFIG_DIR) + "/s175.yaml"), veresTableOptions());
   return *model;
 }
 

@@ -1,0 +1,71 @@
+# Fuzz targets and sanitizer test build (docs/RELIABILITY.md). A separate CMake project, built
+# with clang by scripts/run_fuzz.sh into build-fuzz/ (not part of the catkin build):
+#   fuzz_hull_yaml          YAML text -> ConfigNode -> parseHullDescription (hull file parser)
+#   fuzz_contour_csv        contour CSV text -> parseContourCsv -> validatedContour -> makePanels
+#   fuzz_section_geometry   binary points -> validatedContour -> makePanels -> SectionSolver
+#   fuzz_request_validation YAML text -> node parameters (parseNodeOptions) and binary requests
+#                           -> SeakeepingModel::checkRequest, checkSeaState
+# Every target runs under ASan + UBSan with -fno-sanitize-recover=undefined, so a crash, a leak
+# or any UB report ends the run with a non-zero status.
+# With -DDS_SANITIZE_TESTS=ON it also builds the core gtests (test/core) under ASan/UBSan.
+cmake_minimum_required(VERSION 3.10)
+project(drift_seakeeping_fuzz CXX)
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+# -O1 with line tables: the usual fuzzing build (fast to compile, readable stacks); no NDEBUG,
+# so Eigen's index and size assertions are active as well.
+set(CMAKE_BUILD_TYPE Fuzz)
+set(CMAKE_CXX_FLAGS_FUZZ "-O1 -gline-tables-only")
+option(DS_FUZZ "build the libFuzzer targets" ON)
+option(DS_SANITIZE_TESTS "build the core gtests under ASan/UBSan" OFF)
+
+get_filename_component(ROOT ${CMAKE_CURRENT_SOURCE_DIR}/.. ABSOLUTE)
+find_package(Eigen3 REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(Threads REQUIRED)
+
+set(SANITIZERS -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+add_compile_options(${SANITIZERS})
+add_link_options(-fsanitize=address,undefined)
+if(DS_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+
+file(GLOB CORE_SOURCES ${ROOT}/src/core/*.cpp)
+add_library(ds_core STATIC ${CORE_SOURCES} ${ROOT}/src/yaml/yaml_config.cpp)
+target_include_directories(ds_core PUBLIC ${ROOT}/include ${EIGEN3_INCLUDE_DIR})
+target_link_libraries(ds_core PUBLIC ${YAML_CPP_LIBRARIES} Threads::Threads)
+
+if(DS_FUZZ)
+  add_library(ds_cli STATIC ${ROOT}/src/cli/contour_csv.cpp ${ROOT}/src/cli/cli_args.cpp)
+  target_include_directories(ds_cli PUBLIC ${ROOT}/src/cli)
+  target_link_libraries(ds_cli PUBLIC ds_core)
+  # the node's parameter conversion (src/ros/parameters.cpp): ROS headers, roscpp only linked
+  add_library(ds_ros_parameters STATIC ${ROOT}/src/ros/parameters.cpp ${ROOT}/src/ros/model_bridge.cpp)
+  target_include_directories(ds_ros_parameters PUBLIC /usr/include/xmlrpcpp)
+  target_link_libraries(ds_ros_parameters PUBLIC ds_core roscpp xmlrpcpp rosconsole cpp_common rostime)
+
+  foreach(target fuzz_hull_yaml fuzz_contour_csv fuzz_section_geometry fuzz_request_validation)
+    add_executable(${target} ${target}.cpp)
+    target_link_options(${target} PRIVATE -fsanitize=fuzzer)
+    target_compile_definitions(${target} PRIVATE DS_CONFIG_DIR="${ROOT}/config")
+  endforeach()
+  target_link_libraries(fuzz_hull_yaml ds_core)
+  target_link_libraries(fuzz_contour_csv ds_cli)
+  target_link_libraries(fuzz_section_geometry ds_core)
+  target_link_libraries(fuzz_request_validation ds_ros_parameters)
+endif()
+
+if(DS_SANITIZE_TESTS)
+  find_package(GTest REQUIRED)
+  enable_testing()
+  file(GLOB CORE_TESTS ${ROOT}/test/core/test_*.cpp)
+  foreach(test_file ${CORE_TESTS})
+    get_filename_component(name ${test_file} NAME_WE)
+    add_executable(${name} ${test_file})
+    target_include_directories(${name} PRIVATE ${ROOT}/test)
+    target_link_libraries(${name} ds_core GTest::GTest GTest::Main)
+    target_compile_definitions(${name} PRIVATE DS_TEST_DATA_DIR="${ROOT}/test/data" DS_CONFIG_DIR="${ROOT}/config")
+    add_test(NAME ${name} COMMAND ${name})
+  endforeach()
+endif()

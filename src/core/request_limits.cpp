@@ -1,0 +1,99 @@
+// The limits of every request the core accepts (see request_limits.hpp).
+#include "drift_seakeeping/request_limits.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+#include "drift_seakeeping/seakeeping_model.hpp"
+
+namespace drift_seakeeping {
+namespace {
+
+std::string text(double value) {
+  std::ostringstream out;
+  out.precision(6);
+  out << value;
+  return out.str();
+}
+
+std::string indexed(const std::string& field, std::size_t i) { return field + "[" + std::to_string(i) + "]"; }
+
+void requireRange(double value, double low, double high, const std::string& field, const std::string& unit) {
+  if (!std::isfinite(value) || !(value >= low) || !(value <= high))
+    throw std::invalid_argument(field + ": must be a finite number in [" + text(low) + ", " + text(high) + "] " + unit +
+                                ", got " + text(value));
+}
+
+void requireInteger(int value, int low, int high, const std::string& field) {
+  if (value < low || value > high)
+    throw std::invalid_argument(field + ": must be an integer in [" + std::to_string(low) + ", " + std::to_string(high) +
+                                "], got " + std::to_string(value));
+}
+
+}  // namespace
+
+void checkSpeed(double speed, double length, double gravity, const RequestLimits& limits, const std::string& field) {
+  if (!std::isfinite(speed) || speed < 0.0)
+    throw std::invalid_argument(field + " must be a finite number >= 0 m/s, got " + text(speed));
+  const double max_speed = limits.max_froude_number * std::sqrt(gravity * length);
+  if (speed > max_speed)
+    throw std::invalid_argument(field + " must be at most " + text(max_speed) + " m/s (Froude number " +
+                                text(limits.max_froude_number) + " for L = " + text(length) + " m), got " + text(speed) +
+                                " m/s");
+}
+
+void checkDriftAngle(StripMethod method, double drift_angle, const RequestLimits& limits, const std::string& field) {
+  if (!std::isfinite(drift_angle) || std::abs(drift_angle) >= 0.5 * kPi)
+    throw std::invalid_argument(field + " must be a finite angle with |beta| < pi/2 rad, got " + text(drift_angle));
+  if (method != StripMethod::kStrip && std::abs(drift_angle) > limits.max_drift_angle)
+    throw std::invalid_argument(field + " must satisfy |beta| <= " + text(limits.max_drift_angle) + " rad (" +
+                                text(limits.max_drift_angle * 180.0 / kPi) + " deg) for method " + methodName(method) +
+                                ", got " + text(drift_angle) + " rad");
+}
+
+void checkWaveFrequencies(const std::vector<double>& omegas, const RequestLimits& limits, const std::string& field) {
+  if (omegas.empty()) throw std::invalid_argument(field + " must not be empty");
+  if (omegas.size() > limits.max_frequencies)
+    throw std::invalid_argument(field + " has " + std::to_string(omegas.size()) + " values, at most " +
+                                std::to_string(limits.max_frequencies) + " are allowed per request");
+  for (std::size_t i = 0; i < omegas.size(); ++i)
+    if (!std::isfinite(omegas[i]) || omegas[i] <= 0.0)
+      throw std::invalid_argument(indexed(field, i) + " must be a finite number > 0 rad/s, got " + text(omegas[i]));
+  std::vector<std::size_t> order(omegas.size());  // duplicates: neighbours in sorted order
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return omegas[a] < omegas[b] || (omegas[a] == omegas[b] && a < b);
+  });
+  for (std::size_t k = 1; k < order.size(); ++k)
+    if (omegas[order[k]] == omegas[order[k - 1]])
+      throw std::invalid_argument(indexed(field, order[k]) + " = " + text(omegas[order[k]]) + " rad/s repeats " +
+                                  indexed(field, order[k - 1]) + " (each frequency at most once)");
+}
+
+double maxEncounterFrequency(double waterline_breadth, double draft, int panels, double gravity,
+                             const RequestLimits& limits) {
+  const double panel_length = (waterline_breadth + 2.0 * draft) / panels;
+  const double wavenumber = 2.0 * kPi / (limits.min_panels_per_wave_length * panel_length);  // K = 2 pi / lambda
+  return std::sqrt(gravity * wavenumber);  // deep water: omega_e^2 = g K
+}
+
+void checkSeaState(double significant_wave_height, double peak_period, double spreading_exponent,
+                   const std::string& path) {
+  const std::string prefix = path.empty() ? "" : path + ".";
+  if (!(significant_wave_height > 0.0) || !(significant_wave_height <= kMaxSignificantWaveHeight))
+    throw std::invalid_argument(prefix + "significant_wave_height: must be a finite number in (0, " +
+                                text(kMaxSignificantWaveHeight) + "] m, got " + text(significant_wave_height));
+  requireRange(peak_period, kMinPeakPeriod, kMaxPeakPeriod, prefix + "peak_period", "s");
+  requireRange(spreading_exponent, 0.0, kMaxSpreadingExponent, prefix + "spreading_exponent", "(0 = long-crested)");
+}
+
+void checkModelOptions(int strip_count, int panels, int threads, int cached_drift_angles) {
+  requireInteger(strip_count, kMinStripCount, kMaxStripCount, "strip_count");
+  requireInteger(panels, kMinPanels, kMaxPanels, "panels");
+  requireInteger(threads, 1, kMaxThreads, "threads");
+  requireInteger(cached_drift_angles, 1, kMaxCachedDriftAngles, "cached_drift_angles");
+}
+
+}  // namespace drift_seakeeping

@@ -1,0 +1,199 @@
+// The request limits of the core (request_limits.hpp, docs/RELIABILITY.md): every physically
+// meaningless or unresolvable input is refused with a message naming the field, in the one
+// check the CLI, the services and the topics share; degenerate hulls are refused at start-up.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "drift_seakeeping/hydrostatics.hpp"
+#include "drift_seakeeping/request_limits.hpp"
+#include "drift_seakeeping/seakeeping_model.hpp"
+#include "drift_seakeeping/wave_spectrum.hpp"
+#include "drift_seakeeping/yaml_config.hpp"
+#include "test_helpers.hpp"
+
+namespace drift_seakeeping {
+namespace {
+
+using drift_seakeeping_test::errorOf;
+
+const HullDescription& s175() {
+  static const HullDescription d = loadHullDescription(std::string(DS_CONFIG_DIR) + "/s175.yaml");
+  return d;
+}
+
+SeakeepingModel& model() {
+  static SeakeepingModel m(s175());
+  return m;
+}
+
+ShipCondition headSeas(double speed, double drift = 0.0) {
+  ShipCondition c;
+  c.speed = speed;
+  c.drift_angle = drift;
+  c.wave_heading = kPi;
+  return c;
+}
+
+std::string refusal(StripMethod method, const ShipCondition& c, const std::vector<double>& omegas) {
+  return errorOf([&] { model().checkRequest(method, c, omegas); });
+}
+
+TEST(RequestLimits, SpeedAboveTheFroudeLimitIsRefusedNamingSpeed) {
+  // speed 1e300 used to overflow the lattice index (SectionDatabase::stencilStart) and fail with
+  // a message about the wave frequency; it is refused at the boundary now
+  for (double speed : {1e300, 1e6}) {
+    const std::string error = refusal(StripMethod::kDriftCorrection, headSeas(speed), {0.5});
+    EXPECT_EQ(error.rfind("speed must be at most", 0), 0u) << error;
+  }
+  // Fn = 1 exactly: U = sqrt(g L) (the limit itself is accepted at a low frequency)
+  const double limit = std::sqrt(Water().gravity * 175.0);
+  EXPECT_EQ(refusal(StripMethod::kStrip, headSeas(limit * (1.0 - 1e-12)), {0.05}), "");
+  EXPECT_NE(refusal(StripMethod::kStrip, headSeas(limit * (1.0 + 1e-9)), {0.05}), "");
+  EXPECT_NE(refusal(StripMethod::kStrip, headSeas(-1.0), {0.5}).find("speed"), std::string::npos);
+}
+
+TEST(RequestLimits, DriftAngleLimitDependsOnTheMethod) {
+  const double nearly_beam = 89.99 * kPi / 180.0;
+  for (StripMethod m : {StripMethod::kAlternativeStrip, StripMethod::kDriftCorrection}) {
+    const std::string error = refusal(m, headSeas(5.0, nearly_beam), {0.5});
+    EXPECT_EQ(error.rfind("drift_angle must satisfy |beta| <= ", 0), 0u) << error;
+    EXPECT_EQ(refusal(m, headSeas(5.0, 30.0 * kPi / 180.0), {0.5}), "");
+    EXPECT_NE(refusal(m, headSeas(5.0, -30.01 * kPi / 180.0), {0.5}), "");
+  }
+  // strip ignores the drift angle: only |beta| < pi/2
+  EXPECT_EQ(refusal(StripMethod::kStrip, headSeas(5.0, nearly_beam), {0.5}), "");
+  EXPECT_NE(refusal(StripMethod::kStrip, headSeas(5.0, 0.5 * kPi), {0.5}), "");
+}
+
+TEST(RequestLimits, FrequenciesAreUniqueAndCounted) {
+  const ShipCondition c = headSeas(5.0);
+  // any order is accepted (results come in request order); a repeated frequency is refused
+  EXPECT_EQ(refusal(StripMethod::kStrip, c, {0.5, 0.4}), "");
+  std::string error = refusal(StripMethod::kStrip, c, {0.5, 0.3, 0.5});
+  EXPECT_EQ(error, "wave_frequencies[2] = 0.5 rad/s repeats wave_frequencies[0] (each frequency at most once)");
+  EXPECT_NE(refusal(StripMethod::kStrip, c, {}).find("must not be empty"), std::string::npos);
+  std::vector<double> many;
+  for (int i = 0; i < 1001; ++i) many.push_back(0.05 + 1e-4 * i);
+  error = refusal(StripMethod::kStrip, c, many);
+  EXPECT_EQ(error, "wave_frequencies has 1001 values, at most 1000 are allowed per request");
+  // the cap is an option of the model
+  SeakeepingOptions options;
+  options.limits.max_frequencies = 2000;
+  const SeakeepingModel relaxed(s175(), options);
+  EXPECT_EQ(errorOf([&] { relaxed.checkRequest(StripMethod::kStrip, c, many); }), "");
+}
+
+TEST(RequestLimits, EncounterFrequenciesBeyondThePanelResolutionAreRefused) {
+  // limit: lambda_e = 2 pi g / omega_e^2 >= 3.5 panels of (B + 2T) / 24, B = 25.4 m, T = 9.5 m
+  const double panel = (model().hydrostatics().max_waterline_breadth + 2.0 * 9.5) / 24.0;
+  const double expected = std::sqrt(Water().gravity * 2.0 * kPi / (3.5 * panel));
+  EXPECT_NEAR(model().maxEncounterFrequency(), expected, 1e-12 * expected);
+  // at 8 m/s in head seas omega = 3 rad/s meets the ship at omega_e = 10.3 rad/s (the request that
+  // took 4 s per frequency in drift_correction): refused, naming the frequency and omega_e
+  const std::string error = refusal(StripMethod::kDriftCorrection, headSeas(8.0), {0.5, 3.0});
+  EXPECT_EQ(error.rfind("wave_frequencies[1] = 3.000000 rad/s meets the ship at |omega_e| = 10.3", 0), 0u) << error;
+  // just inside and just outside: omega_e = omega + omega^2 U / g = limit
+  const double u = 8.0, limit = model().maxEncounterFrequency();
+  const double omega_top = (-1.0 + std::sqrt(1.0 + 4.0 * u / Water().gravity * limit)) / (2.0 * u / Water().gravity);
+  EXPECT_EQ(refusal(StripMethod::kStrip, headSeas(u), {omega_top * (1.0 - 1e-9)}), "");
+  EXPECT_NE(refusal(StripMethod::kStrip, headSeas(u), {omega_top * (1.0 + 1e-9)}), "");
+  // twice the panels resolve sqrt(2) times the frequency
+  SeakeepingOptions fine;
+  fine.section.panels.panels = 48;
+  EXPECT_NEAR(SeakeepingModel(s175(), fine).maxEncounterFrequency(), std::sqrt(2.0) * limit, 1e-12 * limit);
+}
+
+TEST(RequestLimits, SeaStateLimitsNameTheField) {
+  EXPECT_EQ(errorOf([] { checkSeaState(2.0, 8.0, 0.0, "sea_state"); }), "");
+  std::string error = errorOf([] { checkSeaState(1e308, 8.0, 0.0, "sea_state"); });
+  EXPECT_EQ(error.rfind("sea_state.significant_wave_height: ", 0), 0u) << error;
+  error = errorOf([] { checkSeaState(2.0, 1e-6, 0.0, "sea_state"); });
+  EXPECT_EQ(error.rfind("sea_state.peak_period: ", 0), 0u) << error;
+  error = errorOf([] { checkSeaState(2.0, 8.0, 1e300, "sea_state"); });
+  EXPECT_EQ(error.rfind("sea_state.spreading_exponent: ", 0), 0u) << error;
+  EXPECT_NE(errorOf([] { checkSeaState(0.0, 8.0, 0.0, "sea"); }), "");
+  EXPECT_NE(errorOf([] { checkSeaState(std::nan(""), 8.0, 0.0, "sea"); }), "");
+  // the core's spectra use the same limits
+  SeaSpectrum sea{1e308, 8.0, 0.0};
+  EXPECT_NE(errorOf([&] { spectralDensity(sea, 0.5); }).find("significant_wave_height"), std::string::npos);
+}
+
+TEST(RequestLimits, ModelOptionsAreErrorsNotClamped) {
+  SeakeepingOptions options;
+  options.threads = 0;  // used to be clamped to 1 silently
+  EXPECT_EQ(errorOf([&] { SeakeepingModel(s175(), options); }), "threads: must be an integer in [1, 64], got 0");
+  options = SeakeepingOptions();
+  options.section.panels.panels = 100000;  // dense panels^2 matrices per strip
+  EXPECT_EQ(errorOf([&] { SeakeepingModel(s175(), options); }).rfind("panels: ", 0), 0u);
+  options = SeakeepingOptions();
+  options.strip_count = 3;
+  EXPECT_EQ(errorOf([&] { SeakeepingModel(s175(), options); }).rfind("strip_count: ", 0), 0u);
+}
+
+TEST(RequestLimits, SectionLatticeRefusesFrequenciesBeyondItsIndexRange) {
+  // the lattice index is an int: |omega_e| / step beyond 1e8 is refused instead of overflowing
+  SectionSolverOptions options;
+  options.panels.panels = 12;
+  const StripSet strips = model().strips(StripMethod::kStrip, 0.0);
+  SectionDatabase db(strips, options, Water(), 0.1, 1);
+  const std::string error = errorOf([&] { db.at(1e300); });
+  EXPECT_EQ(error.rfind("section frequency", 0), 0u) << error;
+  EXPECT_NE(errorOf([&] { db.prepare({1e300}); }), "");
+}
+
+// A box hull (half-breadth b, draft T) whose KG can be set: KB = T/2, BM = B^2/(12 T).
+HullDescription box(double half_breadth, double kg) {
+  HullGeometry hull;
+  hull.length_between_perpendiculars = 50.0;
+  hull.draft = 2.0;
+  for (double x : {0.0, 25.0, 50.0}) hull.sections.push_back({x, {half_breadth, half_breadth}, {0.0, 4.0}});
+  MassProperties mass;
+  mass.lcg = 25.0;
+  mass.kg = kg;
+  mass.radius_roll = 4.0;
+  mass.radius_pitch = 12.0;
+  mass.radius_yaw = 12.0;
+  return completeHullDescription(hull, mass, Water());
+}
+
+TEST(RequestLimits, DegenerateHullsAreRefusedAtStartUp) {
+  // all half-breadths 0: zero volume (used to start and report "model valid")
+  std::string error = errorOf([] { box(0.0, 1.0); });
+  EXPECT_EQ(error.rfind("hull: the displaced volume is 0", 0), 0u) << error;
+  // GM_T = KB + BM - KG = 1 + 16/(12 * 2) - KG = 0 at KG = 5/3 m
+  const double km = 1.0 + 4.0 * 4.0 / (12.0 * 2.0);
+  error = errorOf([&] { box(2.0, km); });
+  EXPECT_EQ(error.rfind("mass.kg: the transverse metacentric height GM_T = ", 0), 0u) << error;
+  // negative GM: a warning (statically unstable), the model is built
+  const HullDescription unstable = box(2.0, km + 0.5);
+  bool warned = false;
+  for (const auto& w : unstable.warnings) warned = warned || w.find("unstable in roll") != std::string::npos;
+  EXPECT_TRUE(warned);
+  EXPECT_NO_THROW(SeakeepingModel{unstable});
+  // a stable box is accepted without warnings about GM
+  EXPECT_NO_THROW(box(2.0, 1.0));
+}
+
+TEST(RequestLimits, HullWithoutWaterplaneIsRefused) {
+  // a diamond section closing to zero breadth exactly at the draft has volume but no waterplane
+  HullGeometry hull;
+  hull.length_between_perpendiculars = 50.0;
+  hull.draft = 2.0;
+  for (double x : {0.0, 25.0, 50.0}) hull.sections.push_back({x, {0.0, 2.0, 0.0}, {0.0, 1.0, 2.0}});
+  MassProperties mass;
+  mass.lcg = 25.0;
+  mass.kg = 0.5;
+  mass.radius_roll = 1.0;
+  mass.radius_pitch = 12.0;
+  mass.radius_yaw = 12.0;
+  const std::string error = errorOf([&] { completeHullDescription(hull, mass, Water()); });
+  EXPECT_NE(error, "");
+  EXPECT_TRUE(error.find("waterplane") != std::string::npos || error.find("returns to 0") != std::string::npos)
+      << error;
+}
+
+}  // namespace
+}  // namespace drift_seakeeping
