@@ -35,7 +35,9 @@ namespace drift_seakeeping {
 /// local near field, decays like eta^-2, so the truncation error falls like extent^-2: with the
 /// defaults it is 5e-4 of the largest first-order coefficient at K B/2 = 0.3, 3e-3 at 2 and about
 /// 1.5e-2 for K B/2 >= 4 (test_drift_correction); S-175 RAOs move by less than 1.6e-4 of their
-/// peaks against a quadrature of 8 wave lengths graded from 0.002 breadths by 1.3.
+/// peaks against a quadrature of 8 wave lengths graded from 0.002 breadths by 1.3. The size is
+/// bounded by construction whatever K or the options: at most 256 segments of the largest size
+/// and no segment shorter than 1/8192 of a run (drift_correction.cpp, docs/RELIABILITY.md).
 struct FreeSurfaceQuadratureOptions {
   double first_step = 0.03;  ///< first segment [section breadths]
   double growth = 2.0;       ///< ratio of neighbouring segments [-]

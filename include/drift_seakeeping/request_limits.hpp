@@ -57,7 +57,7 @@ constexpr double kMaxSpreadingExponent = 1000.0;
 // Limits of the model options (SeakeepingOptions): they bound the memory of the section
 // solvers (dense panels x panels matrices per strip) and of the strip loops.
 constexpr int kMinStripCount = 4;
-constexpr int kMaxStripCount = 200;
+constexpr int kMaxStripCount = 400;  // the node's documented ~strip_count range
 constexpr int kMinPanels = 8;
 constexpr int kMaxPanels = 200;
 constexpr int kMaxThreads = 64;

@@ -197,3 +197,30 @@ TEST(RequestLimits, HullWithoutWaterplaneIsRefused) {
 
 }  // namespace
 }  // namespace drift_seakeeping
+
+namespace drift_seakeeping {
+namespace {
+
+// The two inputs fuzz_section_geometry found (docs/RELIABILITY.md, fuzz/corpus seeds
+// collinear_closed_triangle and huge_coordinates): both used to pass validatedContour, then the
+// solver threw "singular" or returned NaN coefficients.
+TEST(RequestLimits, FuzzFoundSectionsAreRefusedByTheGeometryCheck) {
+  SectionContour sliver;
+  sliver.pieces.push_back({{{-2.0, 0.0}, {2.0, -1.0}, {2.0, 0.0}}, false});
+  sliver.pieces.push_back({{{0.0, -3.0}, {1.0, -4.000000002852175}, {-1.0, -2.0000000000000853}}, true});
+  std::string error = errorOf<GeometryError>([&] { validatedContour(sliver); });
+  EXPECT_EQ(error.rfind("closed contour piece 1 encloses (almost) no area", 0), 0u) << error;
+  const SectionContour huge = SectionContour::singlePiece({{-2.0, 0.0}, {2.0, -2.0}, {-4.5e100, -4.5e100}, {-4.5e100, 0.0}});
+  error = errorOf<GeometryError>([&] { validatedContour(huge); });
+  EXPECT_NE(error.find("is more than 1e5 m from the origin"), std::string::npos) << error;
+  // the hull file refuses the same sizes
+  HullGeometry hull;
+  hull.length_between_perpendiculars = 50.0;
+  hull.draft = 2.0;
+  for (double x : {0.0, 50.0}) hull.sections.push_back({x, {2.0, 2e100}, {0.0, 4.0}});
+  error = errorOf([&] { validateHullGeometry(hull); });
+  EXPECT_NE(error.find("more than 1e5 m from the origin"), std::string::npos) << error;
+}
+
+}  // namespace
+}  // namespace drift_seakeeping
