@@ -66,8 +66,9 @@ struct SeakeepingOptions {
   int cached_drift_angles = 4;
   /// Bytes of solved lattice nodes one section database keeps (the model has one for strip, one
   /// for drift_correction and one per cached ASM drift angle); least recently used nodes beyond
-  /// it are evicted and re-solved when needed again. 32 MiB hold about 600 nodes of the S-175 at
-  /// 24 panels (55 rad/s of encounter frequency range, drift_correction data included).
+  /// it are evicted and re-solved when needed again. 32 MiB hold about 740 nodes of the S-175 at
+  /// 24 panels (45 kB each: 69 rad/s of encounter frequency) or 240 with the drift-correction
+  /// data (137 kB each: 22 rad/s).
   std::size_t section_cache_bytes = 32u << 20;
   /// Request limits (Froude number, drift angle, resolved encounter frequency, frequencies per
   /// request): request_limits.hpp, docs/RELIABILITY.md.
