@@ -163,4 +163,12 @@ if(CATKIN_ENABLE_TESTING)
             $<TARGET_FILE:drift_seakeeping_node> ${DS_CONFIG_DIR})
   add_rostest_gtest(test_node_launch_config test/ros/node_launch_config.test test/ros/test_node_launch_config.cpp)
   target_link_libraries(test_node_launch_config ${PROJECT_NAME}_ros)
+  # Fuzzing (docs/RELIABILITY.md): scripts/run_fuzz.sh build (run_tests.sh does it) makes
+  # build-fuzz/; each fuzz target then runs DS_FUZZ_SECONDS under ASan/UBSan. A crash, leak, hang
+  # or UB report fails the test. The core gtests under ASan/UBSan: scripts/run_sanitizers.sh.
+  set(DS_FUZZ_SECONDS 30 CACHE STRING "seconds per fuzz target in ctest")
+  foreach(fuzz_target fuzz_hull_yaml fuzz_contour_csv fuzz_section_geometry fuzz_request_validation)
+    add_test(NAME ${fuzz_target} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/run_fuzz.sh fuzz ${fuzz_target} ${DS_FUZZ_SECONDS})
+    set_tests_properties(${fuzz_target} PROPERTIES TIMEOUT 300)
+  endforeach()
 endif()

@@ -74,6 +74,11 @@ std::unique_ptr<SeakeepingModel> modelFrom(const Arguments& args) {
   if (options.strip_count < 4) throw UsageError("--strips must be at least 4");
   if (options.section.panels.panels < 8) throw UsageError("--panels must be at least 8");
   if (options.threads < 1) throw UsageError("--threads must be at least 1");
+  try {  // the core's limits (request_limits.hpp), named as the model options
+    checkModelOptions(options.strip_count, options.section.panels.panels, options.threads, options.cached_drift_angles);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(std::string("--strips/--panels/--threads: ") + e.what());
+  }
   if (args.has("cache-dir") && args.has("no-cache")) throw UsageError("--cache-dir and --no-cache exclude each other");
   if (!args.has("no-cache")) options.cache.directory = args.text("cache-dir", defaultSectionCacheDirectory());
   return std::make_unique<SeakeepingModel>(loadHullArgument(args), options);
@@ -149,8 +154,8 @@ std::optional<Prepared> prepare(int argc, char** argv, const std::string& comman
     for (double& omega : request.omegas)
       omega = std::sqrt(2.0 * kPi * model->description().water.gravity / (omega * length));
   }
-  try {
-    for (const ShipCondition& c : request.conditions) SeakeepingModel::validateRequest(c, request.omegas);
+  try {  // the limits that need the hull: Froude number, drift angle of the method, omega_e
+    for (const ShipCondition& c : request.conditions) model->checkRequest(request.method, c, request.omegas);
   } catch (const std::invalid_argument& e) {
     throw UsageError(e.what());
   }
