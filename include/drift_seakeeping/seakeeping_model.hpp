@@ -178,6 +178,11 @@ class SeakeepingModel {
   void checkRequest(StripMethod method, const ShipCondition& condition, const std::vector<double>& omegas) const;
   /// Highest |omega_e| [rad/s] this model's sections resolve (maxEncounterFrequency()).
   double maxEncounterFrequency() const;
+  /// The frequencies of `omegas` [rad/s] whose encounter frequency under the method and condition
+  /// the sections resolve (|omega_e| <= maxEncounterFrequency()), in their order. The node's topic
+  /// predictions use it: a fixed frequency list must not fail as a whole when the speed grows.
+  std::vector<double> resolvedFrequencies(StripMethod method, const ShipCondition& condition,
+                                          const std::vector<double>& omegas) const;
   /// The parts of validateRequest: a speed U [m/s], a drift angle beta [rad], a whole condition.
   static void validateSpeed(double speed);
   static void validateDriftAngle(double drift_angle);

@@ -178,12 +178,24 @@ PointSeaResponse pointSeaResponse(SeakeepingModel& model, StripMethod method, co
       computed.push_back(q.frequencies[i]);
       index.push_back(static_cast<long>(i));
     }
+  const double highest_encounter = model.maxEncounterFrequency();
   for (size_t d = 0; d < q.directions.size() && !computed.empty(); ++d) {
     ShipCondition c = condition;
     c.wave_heading = q.directions[d];
-    const MotionSet motions = model.motions(method, c, computed, cancel);
+    // components met at an encounter frequency the sections do not resolve (request_limits.hpp)
+    // are short waves that count as producing no motion, as in irregularSeaResponse
+    std::vector<double> resolved;
+    std::vector<long> resolved_index;
     for (size_t i = 0; i < computed.size(); ++i)
-      addFrequency(moments, motions.frequencies[i], offsets, c.wave_heading, g, q.weights(static_cast<long>(d), index[i]));
+      if (std::abs(model.encounterFrequency(method, c, computed[i])) <= highest_encounter) {
+        resolved.push_back(computed[i]);
+        resolved_index.push_back(index[i]);
+      }
+    if (resolved.empty()) continue;
+    const MotionSet motions = model.motions(method, c, resolved, cancel);
+    for (size_t i = 0; i < resolved.size(); ++i)
+      addFrequency(moments, motions.frequencies[i], offsets, c.wave_heading, g,
+                   q.weights(static_cast<long>(d), resolved_index[i]));
   }
   PointSeaResponse out;
   for (long mode = 0; mode < 5; ++mode)

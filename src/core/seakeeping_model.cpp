@@ -357,6 +357,15 @@ double SeakeepingModel::maxEncounterFrequency() const {
                                                  options_.limits);
 }
 
+std::vector<double> SeakeepingModel::resolvedFrequencies(StripMethod method, const ShipCondition& condition,
+                                                         const std::vector<double>& omegas) const {
+  const double highest = maxEncounterFrequency();
+  std::vector<double> out;
+  for (double omega : omegas)
+    if (std::abs(encounterFrequency(method, condition, omega)) <= highest) out.push_back(omega);
+  return out;
+}
+
 void SeakeepingModel::checkRequest(StripMethod method, const ShipCondition& c, const std::vector<double>& omegas) const {
   validateRequest(c, omegas, options_.limits);
   checkSpeed(c.speed, description_.hull.length_between_perpendiculars, description_.water.gravity, options_.limits);

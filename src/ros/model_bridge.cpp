@@ -35,6 +35,9 @@ SeakeepingOptions modelOptions(const ModelSettings& settings) {
   options.threads = settings.threads;
   options.cache.directory = settings.section_cache_directory;
   options.cache.asm_sets = false;  // one file per drift angle: not for a continuously changing estimate
+  // the node caps frequencies per request itself (~max_request_frequencies, runtime-changeable up
+  // to 100000, parameters.cpp); the core's own cap must not be the lower one
+  options.limits.max_frequencies = 100000;
   return options;
 }
 
@@ -65,6 +68,11 @@ void ModelBridge::replace(const HullDescription& description, const ModelSetting
   auto next = std::make_shared<Impl>(description, settings);  // throws before anything changes
   std::lock_guard<std::mutex> lock(mutex_);
   impl_ = std::move(next);
+}
+
+std::vector<double> ModelBridge::resolvedFrequencies(const ModelRequest& request) const {
+  return current()->model.resolvedFrequencies(parseMethod(request.method), conditionOf(request),
+                                              request.wave_frequencies);
 }
 
 std::shared_ptr<SeakeepingModel> ModelBridge::coreModel() {

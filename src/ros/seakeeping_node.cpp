@@ -706,10 +706,20 @@ void SeakeepingNode::predict(const InputState& inputs) {
 SeakeepingNode::PredictionRecord SeakeepingNode::computeAndPublish(const InputState& inputs) {
   const Clock::time_point start = Clock::now();
   const auto s = settings();
-  const ModelRequest request = requestFor(inputs, *s);
+  ModelRequest request = requestFor(inputs, *s);
   PredictionRecord record;
   record.trigger = inputs.trigger;
   try {
+    // frequencies whose encounter waves are shorter than the sections resolve are left out of
+    // this prediction (its wave_frequencies say which were computed), not the whole prediction
+    const size_t configured = request.wave_frequencies.size();
+    request.wave_frequencies = model_.resolvedFrequencies(request);
+    if (request.wave_frequencies.size() < configured)
+      ROS_WARN_THROTTLE(10.0, "prediction (%s): %zu of the %zu ~wave_frequencies left out, their encounter "
+                        "frequency is above what the sections resolve (docs/RELIABILITY.md)",
+                        describeInputs(inputs).c_str(), configured - request.wave_frequencies.size(), configured);
+    if (request.wave_frequencies.empty())
+      throw std::invalid_argument("wave_frequencies: none is resolved at this speed and heading");
     const MotionResult raos = model_.motions(request, &cancel_);
     record.rao_time = secondsSince(start);
     if (record.rao_time > s->early_publication_time) {  // cold: new sections were solved

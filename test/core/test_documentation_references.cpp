@@ -92,7 +92,8 @@ bool testExists(const std::string& name) {
 // Words that look like test names but are other identifiers (ROS package.xml tags, CMake
 // variables, gtest macros' arguments, fixtures' helpers).
 bool isOtherIdentifier(const std::string& name) {
-  static const std::set<std::string> others = {"test_depend", "test_data", "test_sections", "test_helpers"};
+  static const std::set<std::string> others = {"test_depend", "test_data", "test_sections", "test_helpers",
+                                               "test_file"};  // a CMake loop variable (fuzz/)
   return others.count(name) > 0;
 }
 

@@ -135,7 +135,12 @@ TEST(PointMotions, SeaStatisticsMatchDenseIntegrationOfTheResponseSpectrum) {
   for (int i = 0; i <= 2000; ++i) omegas.push_back(0.05 + 4.45 * i / 2000.0);
   ShipCondition c = condition;
   c.wave_heading = sea.mean_direction;
-  const MotionSet raos = s175().motions(StripMethod::kAlternativeStrip, c, omegas);
+  // components met above the resolved encounter frequency produce no motion in both integrals
+  // (request_limits.hpp: the sections do not resolve those waves; they carry < 0.1 % of m0 here)
+  const std::vector<double> resolved = s175().resolvedFrequencies(StripMethod::kAlternativeStrip, c, omegas);
+  for (size_t i = 0; i < resolved.size(); ++i) ASSERT_EQ(resolved[i], omegas[i]);  // omega_e grows with omega
+  ASSERT_GT(resolved.size(), 500u);
+  const MotionSet raos = s175().motions(StripMethod::kAlternativeStrip, c, resolved);
   const size_t bow = findPoint(points, "bow", "test"), bridge = findPoint(points, "bridge", "test");
   for (auto [p, quantity] : {std::pair<size_t, int>{bow, kAccelerationZ}, {bow, kRelativeMotion},
                              {bridge, kAccelerationY}, {bridge, kVelocityZ}}) {
@@ -153,6 +158,7 @@ TEST(PointMotions, SeaStatisticsMatchDenseIntegrationOfTheResponseSpectrum) {
     for (size_t i = 0; i + 1 < omegas.size(); ++i) {
       const double dw = omegas[i + 1] - omegas[i];
       for (size_t j : {i, i + 1}) {
+        if (j >= raos.frequencies.size()) continue;  // resolved is the leading part of omegas here
         const double power = std::norm(value(raos.frequencies[j])) * spectralDensity(sea, omegas[j]) * 0.5 * dw;
         m0 += power;
         m2 += power * std::pow(raos.frequencies[j].encounter_frequency, 2);

@@ -1,7 +1,8 @@
 // Discretisation convergence of the ship model: the defaults (30 strips, 24 panels per section)
 // against a 60-strip, 40-panel solution of the S-175 (config/s175.yaml), for the strip method and
-// the ASM at 5 deg drift, at 8 m/s in bow-quartering (150 deg) and beam (90 deg) seas, 0.2-1.4
-// rad/s (lambda/L 0.18-8.8). The reference is the same formulation, so the difference is the
+// the ASM at 5 deg drift, at 8 m/s in bow-quartering (150 deg) and beam (90 deg) seas, 0.2-1.1
+// rad/s (lambda/L 0.29-8.8; the 12-panel comparison model resolves encounter frequencies up to
+// 2.18 rad/s only, request_limits.hpp). The reference is the same formulation, so the difference is the
 // discretisation error of the defaults. Tolerances, of each mode's peak over the sweep: 1 % for
 // sway, heave and pitch; 3 % for roll and yaw. Measured (docs/PERFORMANCE.md): roll 2.3 % of its
 // resonance peak in bow-quartering seas and yaw 2.0 % of its small beam-sea peak, both set by the
@@ -26,7 +27,7 @@ namespace {
 
 std::vector<double> sweep() {
   std::vector<double> omegas;
-  for (double w = 0.2; w <= 1.4 + 1e-9; w += 0.05) omegas.push_back(w);
+  for (double w = 0.2; w <= 1.1 + 1e-9; w += 0.05) omegas.push_back(w);
   return omegas;
 }
 

@@ -69,7 +69,9 @@ ComputeMotions motionsRequest(size_t frequencies) {
   srv.request.speed = 5.0;
   srv.request.drift_angle = 0.05;
   srv.request.wave_heading = 3.0;
-  for (size_t i = 0; i < frequencies; ++i) srv.request.wave_frequencies.push_back(0.3 + 1.2 * (i % 41) / 40.0);
+  // distinct frequencies (the core refuses repeated ones) in 0.3-1.5 rad/s
+  for (size_t i = 0; i < frequencies; ++i)
+    srv.request.wave_frequencies.push_back(frequencies > 1 ? 0.3 + 1.2 * double(i) / double(frequencies - 1) : 0.3);
   return srv;
 }
 

@@ -117,6 +117,9 @@ class ModelBridge {
   /// wave_heading, wave_frequencies[i]: parseMethod and SeakeepingModel::validateRequest).
   /// A cancelled `cancel` ends the call with ComputationCancelled (cancellation.hpp).
   MotionResult motions(const ModelRequest& request, const CancellationToken* cancel = nullptr);
+  /// The request's frequencies whose encounter waves the sections resolve
+  /// (SeakeepingModel::resolvedFrequencies): a topic prediction keeps those.
+  std::vector<double> resolvedFrequencies(const ModelRequest& request) const;
   /// Added mass, damping, restoring and exciting force; throws like motions().
   CoefficientResult coefficients(const ModelRequest& request, const CancellationToken* cancel = nullptr);
   /// Significant single amplitudes 2 sqrt(m0) of sway, heave [m], roll, pitch, yaw [rad] in `sea`
