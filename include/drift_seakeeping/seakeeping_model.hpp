@@ -36,6 +36,9 @@
 
 namespace drift_seakeeping {
 
+/// Corner angle [deg] of the strips' panels (PanelOptions::corner_angle_deg for hull cuts).
+constexpr double kHullCutCornerAngleDeg = 60.0;
+
 enum class StripMethod { kStrip, kAlternativeStrip, kDriftCorrection };
 
 /// "strip", "asm", "drift_correction".

@@ -76,6 +76,12 @@ struct PanelOptions {
   /// Interior waterline ("lid") points per surface-piercing piece where the interior relation is
   /// imposed to remove irregular frequencies (THEORY.md 2.4); 0 switches the remedy off.
   int lid_points_per_piece = 5;
+  /// Resample along the input polygon itself (every segment kept straight, no straight-segment
+  /// detection, no cubic through the points). For contours that are plane cuts of a faceted hull
+  /// mesh, where the polygon is the exact geometry of the mesh and its segment lengths and turning
+  /// angles change with the cut's position and drift angle: following it keeps the panels, and
+  /// with them the coefficients, continuous in both (docs/SECTION_SOLVER.md, "Hull cuts").
+  bool follow_polyline = false;
 };
 
 /// The solver's panels of one section.

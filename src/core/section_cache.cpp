@@ -179,6 +179,7 @@ std::string sectionCacheKey(const StripSet& strips, const SectionSolverOptions& 
   w.put(options.panels.waterline_clustering);
   w.put(options.panels.corner_angle_deg);
   w.put<std::int32_t>(options.panels.lid_points_per_piece);
+  w.put<std::uint8_t>(options.panels.follow_polyline ? 1 : 0);
   w.put(options.roll_axis.x());
   w.put(options.roll_axis.y());
   w.put(strips.drift_angle);

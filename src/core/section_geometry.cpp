@@ -263,16 +263,55 @@ std::vector<size_t> spacedCorners(const std::vector<size_t>& fixed, const std::v
   return kept;
 }
 
+// The turning angle at a point is measured between the chords to the points at arc distance
+// kCornerWindow x (piece length) behind and ahead of it, not between its two segments: a cut of a
+// triangulated hull has segments of any length down to zero where the plane passes a mesh vertex,
+// and the direction of such a sliver is set by round-off and the triangle's tilt, so a threshold
+// on it toggles corners (and the panel distribution with them) on and off as the drift angle
+// changes. Over the window a smooth hull turns by window / radius (0.04 m / 2 m = 1 deg at the
+// S-175's bilge), far below the corner angle, while a real corner still turns by its full angle.
+// Where both segments are longer than the window the chords are the segments themselves.
+constexpr double kCornerWindow = 1e-3;
+
+double pieceLength(const ContourPiece& piece) {
+  double length = 0.0;
+  const size_t n = piece.points.size();
+  for (size_t i = 0; i + 1 < n; ++i) length += (piece.points[i + 1] - piece.points[i]).norm();
+  if (piece.closed && n > 1) length += (piece.points.front() - piece.points.back()).norm();
+  return length;
+}
+
+// The point at arc distance `distance` from point i along the polygon, backwards (direction -1)
+// or forwards (+1); an open piece stops at its ends.
+Vector2d pointAlong(const std::vector<Vector2d>& pts, bool closed, size_t i, double distance, int direction) {
+  const size_t n = pts.size();
+  size_t current = i;
+  for (size_t steps = 0; steps < n; ++steps) {
+    const bool at_end = direction < 0 ? current == 0 : current + 1 == n;
+    if (at_end && !closed) return pts[current];
+    const size_t next = direction < 0 ? (current + n - 1) % n : (current + 1) % n;
+    const double segment = (pts[next] - pts[current]).norm();
+    if (segment >= distance && segment > 0.0) return pts[current] + (distance / segment) * (pts[next] - pts[current]);
+    distance -= segment;
+    current = next;
+  }
+  return pts[current];
+}
+
 // Vertices of one piece resampled into `panels` panels (closed pieces: the first vertex is not
 // repeated at the end).
 std::vector<Vector2d> resamplePiece(const ContourPiece& piece, int panels, const PanelOptions& options) {
   std::vector<Vector2d> pts = piece.points;
   const double corner_cos = std::cos(options.corner_angle_deg * kPi / 180.0);
+  const double window = kCornerWindow * pieceLength(piece);
   auto is_corner = [&](size_t i) {
     const size_t n = pts.size();
     const Vector2d before = (pts[i] - pts[(i + n - 1) % n]).normalized();
     const Vector2d after = (pts[(i + 1) % n] - pts[i]).normalized();
-    return before.dot(after) < corner_cos;
+    if (before.dot(after) >= corner_cos) return false;
+    const Vector2d chord_before = (pts[i] - pointAlong(pts, piece.closed, i, window, -1)).normalized();
+    const Vector2d chord_after = (pointAlong(pts, piece.closed, i, window, +1) - pts[i]).normalized();
+    return chord_before.dot(chord_after) < corner_cos;
   };
   std::vector<size_t> fixed;
   bool closed_without_corners = false;
@@ -298,7 +337,9 @@ std::vector<Vector2d> resamplePiece(const ContourPiece& piece, int panels, const
   const double clustering = piece.closed ? 0.0 : std::clamp(options.waterline_clustering, 0.0, 1.0);
   std::vector<bool> fixed_point(pts.size(), false);
   for (size_t f : fixed) fixed_point[f] = true;
-  const std::vector<bool> straight = straightSegments(pts, fixed_point);
+  // A cut of a faceted hull mesh is followed exactly (PanelOptions::follow_polyline).
+  const std::vector<bool> straight =
+      options.follow_polyline ? std::vector<bool>(pts.size() - 1, true) : straightSegments(pts, fixed_point);
   fixed = spacedCorners(fixed, pts, arc, clustering, panels);
   const int runs = static_cast<int>(fixed.size()) - 1;
   panels = std::max(panels, runs);
