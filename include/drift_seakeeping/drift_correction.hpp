@@ -47,6 +47,18 @@ struct DriftCorrectionTerms {
   bool free_surface_cross_flow = true;  ///< phi1 from the inhomogeneous free-surface condition
   bool roll_body_condition = true;      ///< m4 = -v n_z: roll potential gains (i tau/K) phi3
   bool convective_pressure = true;      ///< -rho v int n_l d(phi)/dy ds on the section
+  /// The convective and stream pressures in their lateral-Tuck form (docs/DRIFT_METHODS.md,
+  /// "The lateral Tuck theorem"): -rho v int n_l dphi/dy ds -> -rho int m_l phi ds with the uniform
+  /// lateral stream's m4 = -v n_z, i.e. only the roll row, -(i/K) z_3j (radiation) and
+  /// (v/(i omega_e)) f_D3 (diffraction). The direct integration (false) also keeps the pressure of
+  /// the stream through the hull (bilge and side-wall terms) without the body condition that would
+  /// balance it, and violates Timman-Newman.
+  bool lateral_tuck_form = true;
+  /// With lateral_tuck_form: also the theorem's waterline line terms -rho v [n_l t_y phi] (zero on
+  /// wall-sided sections). Off by default: with the uniform stream they are part of its flux
+  /// through a flared waterline, which the model's free surface does not balance, and they break
+  /// Timman-Newman (DRIFT_METHODS.md).
+  bool lateral_tuck_line_terms = false;
   bool first_order_diffraction = true;  ///< O(tau) diffraction by reversed-stream reciprocity
   bool diffraction_stream_pressure = true;  ///< -rho v int n_l d(phi_D)/dy ds of the diffraction potential
   FreeSurfaceQuadratureOptions quadrature;  ///< of the cross-flow forcing
@@ -87,8 +99,18 @@ CrossFlowSolution solveCrossFlow(const SectionSolver& solver, const SectionSolve
                                  const FreeSurfaceQuadratureOptions& quadrature = {});
 
 /// Convective-pressure coefficients per unit tau: -(i rho/K) int_C n_l d(phi_j)/dy ds.
+/// (Direct integration; DriftCorrectionTerms::lateral_tuck_form replaces it by
+/// lateralTuckCoefficients.)
 Matrix3cd convectivePressureCoefficients(const SectionSolver& solver, const SectionHydrodynamics& zeroth,
                                          const Water& water);
+
+/// The convective pressure per unit tau in its lateral-Tuck form (docs/DRIFT_METHODS.md): the
+/// roll row -(i/K) z_3j of the zeroth-order complex coefficients z (z_lj = -rho int phi_j n_l ds;
+/// the transpose partner of the roll body condition's column (i/K) z_l3) plus the waterline line
+/// terms -(i rho/K) [n_l t_y phi_j] (zero on wall-sided sections).
+/// `line_terms`: DriftCorrectionTerms::lateral_tuck_line_terms.
+Matrix3cd lateralTuckCoefficients(const SectionSolver& solver, const SectionHydrodynamics& zeroth, const Water& water,
+                                  bool line_terms);
 
 /// Section database node with the zeroth-order data and the O(tau) terms selected by `terms`.
 SectionFrequencyData solveFirstOrderNode(const SectionSolver& solver, double omega, const Water& water,
@@ -120,6 +142,11 @@ Eigen::MatrixXcd diffractionFunctionals(const SectionSolver& solver, const Secti
 struct FirstOrderDiffraction {
   Vector3cd reciprocal = Vector3cd::Zero();       ///< carries the speed lever (x + theta)
   Vector3cd stream_pressure = Vector3cd::Zero();  ///< lever x only
+  /// the stream pressure in its lateral-Tuck form, per unit tau: on roll +(rho g/omega_e) int n_3
+  /// phi_D0 ds = -(rho g/omega_e) int phi0_3 dphi_I/dn ds (zero-speed reciprocity); lever x only
+  Vector3cd stream_pressure_tuck = Vector3cd::Zero();
+  /// its waterline line terms -(rho g/omega_e) [n_l t_y phi_D0] (DriftCorrectionTerms::lateral_tuck_line_terms)
+  Vector3cd stream_pressure_tuck_line = Vector3cd::Zero();
 };
 FirstOrderDiffraction firstOrderDiffraction(const SectionSolver& solver, const SectionFrequencyData& data, double k,
                                             double wave_heading, double omega, double encounter_frequency,

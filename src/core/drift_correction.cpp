@@ -316,6 +316,23 @@ cd atWaterline(const SectionPanels& p, const WaterlineEnd& end, const Eigen::Vec
   return sum;
 }
 
+// The waterline line terms of the lateral Tuck theorem, [n_l t_y phi_j] over the contour in panel
+// order (f(last) - f(first) = -sum over the ends of sign * f), with n_l and t_y of the end panel
+// and phi_j extrapolated to the waterline; zero on wall-sided sections (t_y = 0 there).
+Matrix3cd waterlineLineTerms(const SectionSolver& solver, const Eigen::MatrixXcd& potentials) {
+  const SectionPanels& p = solver.panels();
+  const auto& normals = solver.generalisedNormals();
+  std::vector<int> previous, next;
+  panelNeighbours(p, previous, next);
+  Matrix3cd out = Matrix3cd::Zero();
+  for (const WaterlineEnd& e : waterlineEnds(p, previous, next))
+    for (int j = 0; j < 3; ++j) {
+      const cd value = atWaterline(p, e, potentials.col(j));
+      for (int l = 0; l < 3; ++l) out(l, j) -= e.sign * normals(e.panel, l) * p.tangents[e.panel].x() * value;
+    }
+  return out;
+}
+
 // The real matrix F of diffractionFunctionals(): rows 0-2 the weights of sum_j n_l t_y
 // contourSlope_j L_j, then one row per waterline end.
 Eigen::MatrixXd functionalWeights(const SectionSolver& solver) {
@@ -448,6 +465,17 @@ Matrix3cd convectivePressureCoefficients(const SectionSolver& solver, const Sect
   return cd(0.0, -water.density / zeroth.wavenumber) * out;
 }
 
+Matrix3cd lateralTuckCoefficients(const SectionSolver& solver, const SectionHydrodynamics& zeroth, const Water& water,
+                                  bool line_terms) {
+  // int n_l dphi_j/dy ds -> -delta_l4 int n_3 phi_j ds + [n_l t_y phi_j] (DRIFT_METHODS.md), per
+  // unit tau times -(i rho/K): the roll row -(i/K) z_3j and the waterline line terms
+  const Matrix3cd z = zeroth.complexCoefficients();
+  Matrix3cd out = Matrix3cd::Zero();
+  out.row(kSectionRoll) = cd(0.0, -1.0 / zeroth.wavenumber) * z.row(kSectionHeave);
+  if (!line_terms) return out;
+  return out + cd(0.0, -water.density / zeroth.wavenumber) * waterlineLineTerms(solver, zeroth.potentials);
+}
+
 Eigen::MatrixXcd diffractionFunctionals(const SectionSolver& solver, const SectionSolver::Factorisation& factorisation) {
   // F M with M = solveRows(f, source): phi = M dphi/dn
   return functionalWeights(solver).cast<cd>() * solver.solveRows(factorisation, factorisation.source);
@@ -469,7 +497,9 @@ SectionFrequencyData solveFirstOrderNode(const SectionSolver& solver, double ome
   }
   if (terms.roll_body_condition)  // phi4 -> phi4 + (i tau/K) phi3
     out.first_order_coefficients.col(kSectionRoll) += cd(0.0, 1.0 / zeroth.wavenumber) * out.coefficients.col(kSectionHeave);
-  if (terms.convective_pressure) out.first_order_coefficients += convectivePressureCoefficients(solver, zeroth, water);
+  if (terms.convective_pressure)
+    out.first_order_coefficients += terms.lateral_tuck_form ? lateralTuckCoefficients(solver, zeroth, water, terms.lateral_tuck_line_terms)
+                                                            : convectivePressureCoefficients(solver, zeroth, water);
   return out;
 }
 
@@ -512,6 +542,17 @@ FirstOrderDiffraction firstOrderDiffraction(const SectionSolver& solver, const S
   for (int j = 0; j < n; ++j)
     for (int l = 0; l < 3; ++l) normal_part(l) -= normals(j, l) * p.normals[j].x() * incident_normal(j) * p.lengths[j];
   out.stream_pressure = -water.density * water.gravity / omega_e * (values.head<3>() + normal_part);
+  // lateral-Tuck form: int n_l dphi_D0/dy ds -> -delta_l4 int n_3 phi_D0 ds + [n_l t_y phi_D0], with
+  // int n_3 phi_D0 ds = -int phi0_3 dphi_I/dn ds (Green's identity between phi_D0 and phi0_3 at the
+  // same K) and phi_D0 at the waterline ends from the functionals
+  cd heave_haskind = 0.0;
+  for (int j = 0; j < n; ++j) heave_haskind -= phi0(j, kSectionHeave) * incident_normal(j) * p.lengths[j];
+  Vector3cd line = Vector3cd::Zero();
+  for (size_t e = 0; e < ends.size(); ++e)
+    for (int l = 0; l < 3; ++l)
+      line(l) -= ends[e].sign * normals(ends[e].panel, l) * p.tangents[ends[e].panel].x() * values(3 + e);
+  out.stream_pressure_tuck_line = -water.density * water.gravity / omega_e * line;
+  out.stream_pressure_tuck(kSectionRoll) += water.density * water.gravity / omega_e * heave_haskind;
   out.reciprocal = cd(0.0, omega_e * water.density) * (body - cd(0.0, 2.0) * waterline);
   return out;
 }
@@ -537,7 +578,12 @@ ShipCoefficients firstOrderCoefficients(const SectionDatabase& database, const s
         firstOrderDiffraction(*solver, sections[i], k, input.wave_heading, input.omega, omega_e, water);
     const double x = strips[i].position;
     const Vector3cd reciprocal = terms.first_order_diffraction ? f.reciprocal : Vector3cd::Zero();
-    const Vector3cd stream = terms.diffraction_stream_pressure ? f.stream_pressure : Vector3cd::Zero();
+    Vector3cd stream = Vector3cd::Zero();  // direct, or its lateral-Tuck form (DriftCorrectionTerms)
+    if (terms.diffraction_stream_pressure && !terms.lateral_tuck_form) stream = f.stream_pressure;
+    if (terms.diffraction_stream_pressure && terms.lateral_tuck_form) {
+      stream = f.stream_pressure_tuck;
+      if (terms.lateral_tuck_line_terms) stream += f.stream_pressure_tuck_line;
+    }
     out.exciting_force += strips[i].spacing * std::exp(cd(0.0, -k * x * std::cos(input.wave_heading))) *
                           (forceLevers(x, theta) * reciprocal + forceLevers(x, 0.0) * stream);
   }

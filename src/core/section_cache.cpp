@@ -164,6 +164,8 @@ std::string firstOrderNodeSolverTag(const DriftCorrectionTerms& terms) {
   w.put(terms.quadrature.first_step);
   w.put(terms.quadrature.growth);
   w.put(terms.quadrature.extent);
+  w.put<std::uint8_t>(terms.lateral_tuck_form ? 1 : 0);
+  w.put<std::uint8_t>(terms.lateral_tuck_line_terms ? 1 : 0);
   return "first_order:" + w.bytes();
 }
 
