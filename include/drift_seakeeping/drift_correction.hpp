@@ -18,8 +18,11 @@
 //   free-surface cross flow   z1_lj = -rho int_C phi1_j n_l ds (and phi1 enters the STF
 //                             diffraction force as the O(tau) part of the force potentials);
 //   roll body condition       m4 = -v n_z, so phi4 -> phi4 + (i tau / K) phi3: z1_l4 += (i/K) z_l3;
-//   convective pressure       p gains +rho v d(Phi)/dy: z1_lj += -(i rho / K) int_C n_l d(phi_j)/dy ds,
-//                             d/dy = t_y d/ds + n_y d/dn on the contour.
+//   convective pressure       p gains +rho v d(Phi)/dy; by default in its lateral-Tuck form
+//                             (int n_l dphi/dy ds -> -delta_l4 int n_3 phi ds, docs/DRIFT_METHODS.md):
+//                             z1_4j += -(i/K) z_3j, the transpose partner of the roll body condition;
+//                             directly z1_lj += -(i rho / K) int_C n_l d(phi_j)/dy ds,
+//                             d/dy = t_y d/ds + n_y d/dn on the contour (violates Timman-Newman).
 // First-order diffraction: see firstOrderDiffraction(). Not modelled: O(tau^2) terms.
 #pragma once
 

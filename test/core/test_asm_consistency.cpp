@@ -218,8 +218,8 @@ TEST(AsmConsistency, SpeedCouplingsSatisfyTimmanNewman) {
   // reciprocity) the relation reads A34(U) + A43(U) = A34(0) + A43(0), likewise for B. Beam seas
   // relative to the track keep omega_e = omega at every speed. Issue 8's case, beta = 2 deg, 8 m/s:
   // ASM A34 = 2.704e7, A43 = -2.719e7 (zero speed -7.5e4 both), B34 = -8.67e6, B43 = 8.67e6.
-  // (The drift correction has the same A34, B34 but A43 = 3.7e5, B43 = 1.0e6: its force-side O(v)
-  // terms miss the reciprocal of the roll body condition, DRIFT_METHODS.md; not tested here.)
+  // (The drift correction's direct convective pressure gave A43 = 3.7e5, B43 = 1.0e6; its
+  // lateral-Tuck form, now the default, is tested in test_drift_timman_newman.)
   ShipCondition moving;
   moving.speed = 8.0;
   moving.drift_angle = degrees(2.0);

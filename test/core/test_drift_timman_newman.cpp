@@ -85,7 +85,7 @@ TEST(DriftTimmanNewman, LateralTuckFormIsReciprocalAndTheDirectFormIsNot) {
   // coupling). The direct convective pressure keeps the stream's flux through the hull (bilge
   // and side-wall terms, which nearly cancel the Tuck term on a wall-sided midbody) and violates
   // the relation by about the coupling itself (A34 + A43 = 2.7e7 with A34 = 2.7e7); the line terms
-  // of the theorem (flared waterlines) break it by 8-10 % of the coupling (measured; printed).
+  // of the theorem (flared waterlines) break it by 5-14 % of the coupling (measured; printed).
   SeakeepingModel tuck(s175Description(), pressureAndBodyOnly(true));
   SeakeepingModel direct(s175Description(), pressureAndBodyOnly(false));
   SeakeepingModel with_lines(s175Description(), pressureAndBodyOnly(true, true));
