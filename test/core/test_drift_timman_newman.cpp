@@ -8,6 +8,7 @@
 // the relation (test_asm_consistency, SpeedCouplingsSatisfyTimmanNewman).
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -216,4 +217,61 @@ TEST(DriftTimmanNewman, RollExcitationAgreesWithAsm) {
               std::abs(d.exciting_force(kHeave)));
   EXPECT_NEAR(std::abs(d.exciting_force(kRoll)), std::abs(a.exciting_force(kRoll)), 0.05 * std::abs(a.exciting_force(kRoll)));
   EXPECT_GT(std::abs(d.exciting_force(kRoll)), 2.0 * std::abs(s.exciting_force(kRoll)));  // the drift term is the larger part
+}
+
+TEST(DriftTimmanNewman, LeverPairsSatisfyTimmanNewman) {
+  // The pairs with a pitch or yaw lever carry the O(v) section terms through STF's levers
+  // (x + theta on the force side, x - theta on the motion side, theta = -i u/omega_e), so their
+  // O(v) part is v (P0 + u P1 + u^2 P2) and Timman-Newman (u, v -> -u, -v) asks P0 and P2 to be
+  // antisymmetric, P1 symmetric. The O(v) part is the odd part in beta at fixed u, (X(b) - X(-b))/2;
+  // three forward speeds u at the same v give P0, P1, P2 (exact: X is a quadratic in u). Pressure
+  // and body terms only (the cross flow adds its waterline flux, see above): they couple heave
+  // and roll in each section, so heave-roll and, through the heave's pitch lever, roll-pitch are
+  // the non-zero pairs (measured at omega = 0.5: A45 P0 = -+1.197e8, u P1 = -2.25e8 both; the
+  // others vanish exactly). Tolerance 1e-6 of the largest |P| entry of each pair (round-off of the
+  // differences; measured below 1e-14).
+  SeakeepingModel model(s175Description(), pressureAndBodyOnly(true));
+  const double v = 8.0 * std::sin(degrees(2.0)), omega = 0.5;
+  const double speeds[3] = {2.0, 5.0, 8.0};
+  std::array<Matrix6d, 3> odd_a, odd_b;
+  for (int i = 0; i < 3; ++i) {
+    for (double sign : {1.0, -1.0}) {
+      ShipCondition c;
+      c.drift_angle = std::atan2(sign * v, speeds[i]);
+      c.speed = std::hypot(v, speeds[i]);
+      c.wave_heading = 0.5 * kPi + c.drift_angle;
+      const auto f = model.coefficients(StripMethod::kDriftCorrection, c, {omega}).frequencies[0];
+      if (sign > 0) {
+        odd_a[i] = 0.5 * f.added_mass;
+        odd_b[i] = 0.5 * f.damping;
+      } else {
+        odd_a[i] -= 0.5 * f.added_mass;
+        odd_b[i] -= 0.5 * f.damping;
+      }
+    }
+  }
+  // quadratic in u through the three speeds: coefficients of 1, u, u^2 (Lagrange)
+  auto coefficients = [&](const std::array<Matrix6d, 3>& x) {
+    const double a = speeds[0], b = speeds[1], c = speeds[2];
+    const Matrix6d l0 = x[0] / ((a - b) * (a - c)), l1 = x[1] / ((b - a) * (b - c)), l2 = x[2] / ((c - a) * (c - b));
+    std::array<Matrix6d, 3> p;
+    p[0] = l0 * b * c + l1 * a * c + l2 * a * b;
+    p[1] = -(l0 * (b + c) + l1 * (a + c) + l2 * (a + b));
+    p[2] = l0 + l1 + l2;
+    return p;
+  };
+  for (const auto& x : {odd_a, odd_b}) {
+    const std::array<Matrix6d, 3> p = coefficients(x);
+    for (const auto& [j, k] : {std::pair<int, int>{kHeave, kYaw}, {kSway, kPitch}, {kRoll, kPitch}, {kPitch, kYaw},
+                               {kHeave, kRoll}, {kSway, kYaw}}) {
+      const double scale = std::max({std::abs(p[0](j, k)), std::abs(p[0](k, j)), speeds[2] * std::abs(p[1](j, k)),
+                                     speeds[2] * speeds[2] * std::abs(p[2](j, k)), 1e-300});
+      std::printf("(%d,%d): P0 %.3e %.3e  u P1 %.3e %.3e  u^2 P2 %.3e %.3e\n", j + 1, k + 1, p[0](j, k), p[0](k, j),
+                  speeds[2] * p[1](j, k), speeds[2] * p[1](k, j), speeds[2] * speeds[2] * p[2](j, k),
+                  speeds[2] * speeds[2] * p[2](k, j));
+      EXPECT_LT(std::abs(p[0](j, k) + p[0](k, j)), 1e-6 * scale) << j << k;
+      EXPECT_LT(speeds[2] * std::abs(p[1](j, k) - p[1](k, j)), 1e-6 * scale) << j << k;
+      EXPECT_LT(speeds[2] * speeds[2] * std::abs(p[2](j, k) + p[2](k, j)), 1e-6 * scale) << j << k;
+    }
+  }
 }
