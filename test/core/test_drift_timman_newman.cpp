@@ -200,8 +200,9 @@ TEST(DriftTimmanNewman, RollExcitationAgreesWithAsm) {
   // drift correction's lateral-Tuck stream pressure is the same term, +rho v int n_3 phi_D ds
   // (v/(i omega_e) times the sectional heave diffraction force). Measured |F4|: ASM 1.622e7,
   // drift correction 1.641e7 (1.623e7 without the cross flow), 4.03e6 without drift; before the
-  // Tuck form 3.7e6 (the direct stream pressure's bilge terms cancelled the Tuck term). Tolerance
-  // 5 % (the O(beta^2) differences of the methods at 10 deg, which move F3 by 1 %).
+  // Tuck form 3.7e6 (the direct stream pressure's bilge terms cancelled the Tuck term). As complex
+  // numbers |F4(dc) - F4(asm)| = 3.1 % of |F4(asm)| (0.8 % at mu = 100). Tolerance 6 % (the
+  // O(beta^2) differences of the methods at 10 deg and the cross flow's O(tau) diffraction).
   ShipCondition c;
   c.speed = 15.0 * 1852.0 / 3600.0;
   c.drift_angle = degrees(10.0);
@@ -215,7 +216,7 @@ TEST(DriftTimmanNewman, RollExcitationAgreesWithAsm) {
   std::printf("|F4| asm %.4g dc %.4g no drift %.4g; |F3| asm %.4g dc %.4g\n", std::abs(a.exciting_force(kRoll)),
               std::abs(d.exciting_force(kRoll)), std::abs(s.exciting_force(kRoll)), std::abs(a.exciting_force(kHeave)),
               std::abs(d.exciting_force(kHeave)));
-  EXPECT_NEAR(std::abs(d.exciting_force(kRoll)), std::abs(a.exciting_force(kRoll)), 0.05 * std::abs(a.exciting_force(kRoll)));
+  EXPECT_LT(std::abs(d.exciting_force(kRoll) - a.exciting_force(kRoll)), 0.06 * std::abs(a.exciting_force(kRoll)));
   EXPECT_GT(std::abs(d.exciting_force(kRoll)), 2.0 * std::abs(s.exciting_force(kRoll)));  // the drift term is the larger part
 }
 
