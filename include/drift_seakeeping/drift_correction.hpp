@@ -109,9 +109,9 @@ Matrix3cd convectivePressureCoefficients(const SectionSolver& solver, const Sect
 
 /// The convective pressure per unit tau in its lateral-Tuck form (docs/DRIFT_METHODS.md): the
 /// roll row -(i/K) z_3j of the zeroth-order complex coefficients z (z_lj = -rho int phi_j n_l ds;
-/// the transpose partner of the roll body condition's column (i/K) z_l3) plus the waterline line
-/// terms -(i rho/K) [n_l t_y phi_j] (zero on wall-sided sections).
-/// `line_terms`: DriftCorrectionTerms::lateral_tuck_line_terms.
+/// the transpose partner of the roll body condition's column (i/K) z_l3), and with `line_terms`
+/// (DriftCorrectionTerms::lateral_tuck_line_terms) the waterline line terms
+/// -(i rho/K) [n_l t_y phi_j] (zero on wall-sided sections).
 Matrix3cd lateralTuckCoefficients(const SectionSolver& solver, const SectionHydrodynamics& zeroth, const Water& water,
                                   bool line_terms);
 
