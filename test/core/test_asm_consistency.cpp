@@ -12,20 +12,14 @@
 
 #include "drift_seakeeping/seakeeping_model.hpp"
 #include "drift_seakeeping/yaml_config.hpp"
+#include "test_models.hpp"
 
 using namespace drift_seakeeping;
 
 namespace {
 
-const HullDescription& s175Description() {
-  static const HullDescription d = loadHullDescription(std::string(DS_CONFIG_DIR) + "/s175.yaml");
-  return d;
-}
-
-SeakeepingModel& s175() {
-  static std::unique_ptr<SeakeepingModel> model = std::make_unique<SeakeepingModel>(s175Description());
-  return *model;
-}
+using drift_seakeeping_test::s175;
+using drift_seakeeping_test::s175Description;
 
 double degrees(double d) { return d * kPi / 180.0; }
 
