@@ -37,13 +37,17 @@ target_include_directories(ds_core PUBLIC ${ROOT}/include ${EIGEN3_INCLUDE_DIR})
 target_link_libraries(ds_core PUBLIC ${YAML_CPP_LIBRARIES} Threads::Threads)
 
 if(DS_FUZZ)
+  # mesh hulls (hull: {mesh: ...}) through assimp, as the CLI and the node read them
+  find_package(assimp REQUIRED)
+  add_library(ds_mesh STATIC ${ROOT}/src/mesh/mesh_import.cpp)
+  target_link_libraries(ds_mesh PUBLIC ds_core assimp::assimp)
   add_library(ds_cli STATIC ${ROOT}/src/cli/contour_csv.cpp ${ROOT}/src/cli/cli_args.cpp)
   target_include_directories(ds_cli PUBLIC ${ROOT}/src/cli)
-  target_link_libraries(ds_cli PUBLIC ds_core)
+  target_link_libraries(ds_cli PUBLIC ds_core ds_mesh)
   # the node's parameter conversion (src/ros/parameters.cpp): ROS headers, roscpp only linked
   add_library(ds_ros_parameters STATIC ${ROOT}/src/ros/parameters.cpp ${ROOT}/src/ros/model_bridge.cpp)
   target_include_directories(ds_ros_parameters PUBLIC /usr/include/xmlrpcpp)
-  target_link_libraries(ds_ros_parameters PUBLIC ds_core roscpp xmlrpcpp rosconsole cpp_common rostime)
+  target_link_libraries(ds_ros_parameters PUBLIC ds_core ds_mesh roscpp xmlrpcpp rosconsole cpp_common rostime)
 
   foreach(target fuzz_hull_yaml fuzz_contour_csv fuzz_section_geometry fuzz_request_validation)
     add_executable(${target} ${target}.cpp)
