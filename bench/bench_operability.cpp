@@ -64,7 +64,9 @@ void benchOperability() {
   const double motions_only = secondsOf([&] {
     for (double heading : request.grid.headings)
       for (double speed : request.grid.speeds)
-        model->motions(request.method, ShipCondition{speed, request.drift_angle, heading}, computed);
+        model->motions(request.method, ShipCondition{speed, request.drift_angle, heading},
+                       model->resolvedFrequencies(request.method, ShipCondition{speed, request.drift_angle, heading},
+                                                  computed));  // as pointSeaResponse: resolved components
   });
   std::printf("S-175 operability polar 36 x 6 (U 0-%.2f m/s), drift 5-8 deg, asm, 41 frequencies (%zu below the"
               " Lpp/8 cut-off), %zu criteria, %d threads\n",
