@@ -129,7 +129,7 @@ TEST(DocumentationReferences, QuotedFiguresExist) {
 }
 
 TEST(DocumentationReferences, NoCitationOfTheExternalTheoryNote) {
-  // The original note lives outside the repository (../shared); its content is docs/FORMULATION.md.
+  // The original note is not part of the repository; its content is docs/FORMULATION.md.
   for (const Quote& q : findQuotes(quotingFiles(), std::regex("(?:^|[^A-Za-z_])(THEORY\\.md)"), 1))
     ADD_FAILURE() << where(q) << ": cite docs/FORMULATION.md instead";
 }
