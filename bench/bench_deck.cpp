@@ -106,13 +106,13 @@ struct TemporaryCache {
 };
 
 void benchSectionCache() {
-  std::vector<double> omegas;
-  for (int i = 0; i < 40; ++i) omegas.push_back(0.2 + 1.4 * i / 39.0);
+  std::vector<double> omegas;  // 0.2-1.45 rad/s: resolved at U = 8 m/s, 150 deg (bench_strip_methods.cpp)
+  for (int i = 0; i < 40; ++i) omegas.push_back(0.2 + 1.25 * i / 39.0);
   ShipCondition c;
   c.speed = 8.0;
   c.wave_heading = 150.0 * kPi / 180.0;
   c.drift_angle = 2.0 * kPi / 180.0;
-  std::printf("S-175, 40 frequencies, first use of a new model (construction + first motions call), %d threads;\n"
+  std::printf("S-175, 40 frequencies 0.2-1.45 rad/s, first use of a new model (construction + first motions call), %d threads;\n"
               "median of 3 (each in a new temporary cache directory)\n",
               SeakeepingOptions().threads);
   std::printf("%-18s %22s %22s\n", "method", "no file: wall/cpu ms", "cached: wall/cpu ms");

@@ -15,9 +15,11 @@ namespace drift_seakeeping {
 namespace bench {
 namespace {
 
+// 0.2-1.45 rad/s: at U = 8 m/s and heading 150 deg (+-7 deg of drift) the highest meets the ship at
+// omega_e = 3.0 rad/s, inside the 3.09 rad/s the 24-panel sections resolve (request_limits.hpp).
 std::vector<double> fortyFrequencies() {
   std::vector<double> omegas;
-  for (int i = 0; i < 40; ++i) omegas.push_back(0.2 + 1.4 * i / 39.0);
+  for (int i = 0; i < 40; ++i) omegas.push_back(0.2 + 1.25 * i / 39.0);
   return omegas;
 }
 
@@ -26,7 +28,7 @@ double millisecondsOf(const std::function<void()>& fn) { return 1e3 * secondsOf(
 void benchStripMethods() {
   const HullDescription hull = loadHullDescription(std::string(DS_CONFIG_DIR) + "/s175.yaml");
   const std::vector<double> omegas = fortyFrequencies();
-  std::printf("S-175, 40 frequencies 0.2-1.6 rad/s, U = 8 m/s, %d threads\n", SeakeepingOptions().threads);
+  std::printf("S-175, 40 frequencies 0.2-1.45 rad/s, U = 8 m/s, %d threads\n", SeakeepingOptions().threads);
   std::printf("%-18s %11s %13s %10s %14s %12s\n", "method", "model ms", "first use ms", "cold ms", "warm ms (med)",
               "per freq us");
   for (StripMethod method : {StripMethod::kStrip, StripMethod::kAlternativeStrip, StripMethod::kDriftCorrection}) {
