@@ -110,10 +110,18 @@ SeparableExponential separableExponential(const Vector2d& point, double K) {
   return {std::exp(K * point.y()), std::polar(1.0, K * point.x()), point.x()};
 }
 
+// ln Z for Z != 0 in the closed first quadrant (every Z of the free-surface terms), as
+// ln |Z|^2 / 2 + i arg Z: the same principal value as std::log without its hypot and branch
+// handling, which took an eighth of a cross-flow solve.
+inline cd logFirstQuadrant(cd z) { return {0.5 * std::log(std::norm(z)), std::atan2(z.imag(), z.real())}; }
+
+// 1/Z without the library's scaled complex division (|Z| is far from under- or overflow here).
+inline cd reciprocal(cd z) { return std::conj(z) / std::norm(z); }
+
 // f(Z) and exp(-Z) without f + ln Z: ln Z is only needed by the power series, used for |Z| <= 4
 // (exponential_integral.hpp); computed for |Z|^2 <= 17 to stay clear of that bound.
 WaveFunctionTerms waveTermsWithoutLog(cd z, cd exp_minus_z) {
-  return waveFunctionTermsGiven(z, std::norm(z) <= 17.0 ? std::log(z) : cd(0.0), exp_minus_z);
+  return waveFunctionTermsGiven(z, std::norm(z) <= 17.0 ? logFirstQuadrant(z) : cd(0.0), exp_minus_z);
 }
 
 // phi0 and d(phi0)/dy at a free-surface point P for potentials `phi` with normal velocities `q`
@@ -142,9 +150,9 @@ VertexWaveTerms vertexWaveTerms(const SectionPanels& p, double K,
   out.side.resize(vertices);
   for (size_t v = 0; v < vertices; ++v) {
     const cd z(-K * p.vertices[v].y(), K * std::abs(eta - p.vertices[v].x()));
-    out.terms[v] = waveFunctionTermsGiven(z, std::log(z), vertex_exponentials[v].at(eta, exp_i_k_eta));
+    out.terms[v] = waveFunctionTermsGiven(z, logFirstQuadrant(z), vertex_exponentials[v].at(eta, exp_i_k_eta));
     out.value[v] = -2.0 * out.terms[v].f.real() + cd(0.0, 2.0 * kPi) * out.terms[v].exp_minus_z;
-    out.df[v] = -out.terms[v].f - 1.0 / z;
+    out.df[v] = -out.terms[v].f - reciprocal(z);
     out.side[v] = eta - p.vertices[v].x() < 0.0 ? -1.0 : 1.0;
   }
   return out;
@@ -422,19 +430,17 @@ Eigen::MatrixXcd crossFlowPotentials(const SectionSolver& solver, const SectionS
     if (mirror.symmetric() && mirror.row[r] != r)
       for (int k = 0; k < points; ++k) green(mirror.row[r], mirror.point[k]) = green(r, k);
   }
-  Eigen::MatrixXcd rhs = Eigen::MatrixXcd::Zero(rows, problems);
+  // the quadrature as one product: sum_k G(P_r; eta_k) w_k dphi0/deta(eta_k)
+  Eigen::MatrixXcd weighted_slopes(points, problems);
+  for (int k = 0; k < points; ++k) weighted_slopes.row(k) = q.weight[k] * dphi[k].transpose();
+  Eigen::MatrixXcd rhs = green * weighted_slopes;
   for (int r = 0; r < rows; ++r) {
     const Vector2d point = solver.fieldPoint(r);
-    Eigen::VectorXcd sum = Eigen::VectorXcd::Zero(problems);
-    for (int k = 0; k < points; ++k) {
-      const cd g = q.weight[k] * green(r, k);
-      for (int c = 0; c < problems; ++c) sum(c) += g * dphi[k](c);
-    }
     const cd tail_plus = kPi * std::exp(cd(K * point.y(), K * point.x() - 2.0 * K * q.outer_plus));
     const cd tail_minus = -kPi * std::exp(cd(K * point.y(), -K * point.x() + 2.0 * K * q.outer_minus));
-    sum += tail_plus * kochin_plus + tail_minus * kochin_minus;
-    rhs.row(r) = cd(0.0, -2.0) * sum.transpose();
+    rhs.row(r) += (tail_plus * kochin_plus + tail_minus * kochin_minus).transpose();
   }
+  rhs *= cd(0.0, -2.0);
   if (free_surface_product) {  // int_FS phi0_l dphi0_j/deta deta with its Abel tails, for the reciprocal check
     Eigen::MatrixXcd& product = *free_surface_product;
     product = Eigen::MatrixXcd::Zero(problems, problems);
