@@ -13,10 +13,52 @@ namespace {
 using cd = std::complex<double>;
 using Eigen::Vector2d;
 
-constexpr double kGaussNodes[6] = {-0.9324695142031521, -0.6612093864662645, -0.2386191860831969,
-                                   0.2386191860831969,  0.6612093864662645,  0.9324695142031521};
-constexpr double kGaussWeights[6] = {0.1713244923791704, 0.3607615730481386, 0.4679139345726910,
-                                     0.4679139345726910, 0.3607615730481386, 0.1713244923791704};
+// Gauss-Legendre rule of n points on [-1, 1]: nodes by Newton's method on the Legendre
+// recurrence (Abramowitz and Stegun 25.4.29: w_i = 2 / ((1 - x_i^2) P_n'(x_i)^2)).
+struct GaussRule {
+  std::vector<double> nodes, weights;
+};
+
+GaussRule gaussLegendre(int n) {
+  GaussRule rule;
+  rule.nodes.resize(n);
+  rule.weights.resize(n);
+  for (int i = 0; i < n; ++i) {
+    double x = -std::cos(kPi * (i + 0.75) / (n + 0.5)), derivative = 1.0;  // ascending start values
+    for (int iteration = 0; iteration < 100; ++iteration) {
+      double p0 = 1.0, p1 = x;
+      for (int k = 2; k <= n; ++k) {
+        const double p2 = ((2.0 * k - 1.0) * x * p1 - (k - 1.0) * p0) / k;
+        p0 = p1;
+        p1 = p2;
+      }
+      derivative = n * (x * p1 - p0) / (x * x - 1.0);
+      const double dx = p1 / derivative;
+      x -= dx;
+      if (std::abs(dx) < 1e-16) break;
+    }
+    rule.nodes[i] = x;
+    rule.weights[i] = 2.0 / ((1.0 - x * x) * derivative * derivative);
+  }
+  return rule;
+}
+
+// The integrand G(P; eta) dphi0/deta oscillates like exp(-2iK eta), a full period per half wave
+// length. By the Gauss remainder (Abramowitz and Stegun 25.4.30) for exp(2iK eta) over a segment
+// of length L, i.e. exp(i KL t) on [-1, 1], 6 points resolve half a wave length (KL = pi) to
+// 1.4e-6 and 12 points 1.5 wave lengths (KL = 3 pi) to 7e-8 of the segment length: the graded
+// segments near the body use the first, the long uniform ones further out the second, 8 instead of
+// 12 points per wave length.
+const GaussRule& shortSegmentRule() {
+  static const GaussRule rule = gaussLegendre(6);
+  return rule;
+}
+const GaussRule& longSegmentRule() {
+  static const GaussRule rule = gaussLegendre(12);
+  return rule;
+}
+constexpr double kShortSegment = 0.5;  // [wave lengths]: longest segment of the 6-point rule
+constexpr double kLongSegment = 1.5;   // [wave lengths]: longest segment of the 12-point rule
 
 // Quadrature of the free surface outside the body: Gauss points and weights, and the two outer
 // ends beyond which the far-field forms are integrated in closed form.
@@ -25,34 +67,35 @@ struct FreeSurfaceQuadrature {
   double outer_minus = 0.0, outer_plus = 0.0;
 };
 
-void addGaussSegment(FreeSurfaceQuadrature& q, double a, double b) {
-  for (int i = 0; i < 6; ++i) {
-    q.eta.push_back(0.5 * (a + b) + 0.5 * (b - a) * kGaussNodes[i]);
-    q.weight.push_back(0.5 * (b - a) * kGaussWeights[i]);
+void addGaussSegment(FreeSurfaceQuadrature& q, double a, double b, const GaussRule& rule) {
+  for (size_t i = 0; i < rule.nodes.size(); ++i) {
+    q.eta.push_back(0.5 * (a + b) + 0.5 * (b - a) * rule.nodes[i]);
+    q.weight.push_back(0.5 * (b - a) * rule.weights[i]);
   }
 }
 
 // Bounds of one graded run, which bound the quadrature (and the cost and memory of a cross-flow
 // solve) by construction, whatever the wave length or the options: at most kMaxUniformSegments
 // segments of the largest size (the largest size is raised to length / kMaxUniformSegments when
-// half a wave length is shorter) and no segment below length / kMaxSegmentsPerRun. Inside the
-// request limits (request_limits.hpp) an S-175 run has at most ~35 uniform segments, so the
+// kLongSegment wave lengths are shorter) and no segment below length / kMaxSegmentsPerRun. Inside
+// the request limits (request_limits.hpp) an S-175 run has at most ~12 uniform segments, so the
 // bounds only coarsen waves shorter than the sections resolve anyway.
 constexpr double kMaxUniformSegments = 256.0;
 constexpr double kMaxSegmentsPerRun = 8192.0;
 
 // Segments from `start` over `length` in direction `sign`, graded from `first` by `growth` up to
-// `largest`, within the bounds above.
+// kLongSegment wave lengths, within the bounds above; each with the rule its length needs.
 void addGradedRun(FreeSurfaceQuadrature& q, double start, double length, double sign, double first, double growth,
-                  double largest) {
-  if (!(length > 0.0) || !(first > 0.0) || !(largest > 0.0)) return;
-  largest = std::max(largest, length / kMaxUniformSegments);
+                  double wave_length) {
+  if (!(length > 0.0) || !(first > 0.0) || !(wave_length > 0.0)) return;
+  const double largest = std::max(kLongSegment * wave_length, length / kMaxUniformSegments);
   const double shortest = length / kMaxSegmentsPerRun;
   double covered = 0.0, h = first;
   while (covered < length - 1e-12 * length) {
     const double step = std::min(std::max(std::min(h, largest), shortest), length - covered);
     const double a = start + sign * covered, b = start + sign * (covered + step);
-    addGaussSegment(q, std::min(a, b), std::max(a, b));
+    addGaussSegment(q, std::min(a, b), std::max(a, b),
+                    step <= kShortSegment * wave_length ? shortSegmentRule() : longSegmentRule());
     covered += step;
     h *= growth;
   }
@@ -76,17 +119,17 @@ FreeSurfaceQuadrature freeSurfaceQuadrature(const SectionPanels& panels, double 
   if (ends.empty()) ends = {0.5 * (lo + hi), 0.5 * (lo + hi)};
   const double breadth = std::max(ends.back() - ends.front(), hi - lo);
   const double wave_length = 2.0 * kPi / wavenumber;
-  // 6 Gauss points per half wave length resolve the exp(-2iK eta) oscillation to ~1e-7; the local
-  // near fields decay like 1/eta^2 (FreeSurfaceQuadratureOptions)
-  const double first = options.first_step * breadth, largest = 0.5 * wave_length, growth = options.growth;
+  // Gauss rules by segment length (shortSegmentRule, longSegmentRule); the local near fields
+  // decay like 1/eta^2 (FreeSurfaceQuadratureOptions)
+  const double first = options.first_step * breadth, growth = options.growth;
   const double extent = std::max(options.extent * wave_length, options.extent * breadth);
   FreeSurfaceQuadrature q;
-  addGradedRun(q, ends.front(), extent, -1.0, first, growth, largest);
-  addGradedRun(q, ends.back(), extent, +1.0, first, growth, largest);
+  addGradedRun(q, ends.front(), extent, -1.0, first, growth, wave_length);
+  addGradedRun(q, ends.back(), extent, +1.0, first, growth, wave_length);
   for (size_t i = 1; i + 1 < ends.size(); i += 2) {  // water between pieces: graded from both sides
     const double half = 0.5 * (ends[i + 1] - ends[i]);
-    addGradedRun(q, ends[i], half, +1.0, first, growth, largest);
-    addGradedRun(q, ends[i + 1], half, -1.0, first, growth, largest);
+    addGradedRun(q, ends[i], half, +1.0, first, growth, wave_length);
+    addGradedRun(q, ends[i + 1], half, -1.0, first, growth, wave_length);
   }
   q.outer_minus = ends.front() - extent;
   q.outer_plus = ends.back() + extent;
