@@ -142,8 +142,9 @@ TEST(PointMotions, SeaStatisticsMatchDenseIntegrationOfTheResponseSpectrum) {
   ASSERT_GT(resolved.size(), 500u);
   const MotionSet raos = s175().motions(StripMethod::kAlternativeStrip, c, resolved);
   const size_t bow = findPoint(points, "bow", "test"), bridge = findPoint(points, "bridge", "test");
-  for (auto [p, quantity] : {std::pair<size_t, int>{bow, kAccelerationZ}, {bow, kRelativeMotion},
-                             {bridge, kAccelerationY}, {bridge, kVelocityZ}}) {
+  for (auto [p, which] : {std::pair<size_t, int>{bow, kAccelerationZ}, {bow, kRelativeMotion},
+                          {bridge, kAccelerationY}, {bridge, kVelocityZ}}) {
+    const int quantity = which;  // a structured binding cannot be captured by the lambda in C++17
     const Eigen::Vector3d r = offsetFromCentreOfGravity(points[p], s175().description().mass);
     auto value = [&](const FrequencyMotions& m) {
       const PointRao rao = pointRao(m, r, c.wave_heading, 9.81);
