@@ -26,7 +26,9 @@ ROTATIONS = {"roll", "pitch", "yaw"}
 
 
 def run_cli(cli, command, **options):
-    args = [cli, command, "--hull", os.path.join(ROOT, "config", "s175.yaml")]
+    # --resolved-only: at speed in head seas the short waves meet the ship above the encounter
+    # frequency the sections resolve; those frequencies are left out of the curves
+    args = [cli, command, "--hull", os.path.join(ROOT, "config", "s175.yaml"), "--resolved-only"]
     for key, value in options.items():
         args += ["--" + key.replace("_", "-"), str(value)]
     text = subprocess.run(args, check=True, capture_output=True, text=True).stdout

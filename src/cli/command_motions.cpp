@@ -29,6 +29,8 @@ std::string optionsHelp() {
          "  --method M              asm (default), strip or drift_correction\n"
          "  --omega LIST            wave frequencies [rad/s]: a,b,c or start:stop:step (default 0.2:1.6:0.02)\n"
          "  --wavelength-lpp LIST   wave lengths lambda/Lpp instead of --omega (deep water)\n"
+         "  --resolved-only         leave out, per case, the frequencies whose encounter frequency the\n"
+         "                          sections cannot resolve (named on stderr) instead of refusing them\n"
          "  --strips N              number of strips (default " + std::to_string(defaults.strip_count) + ")\n"
          "  --panels N              panels per section (default " + std::to_string(defaults.section.panels.panels) + ")\n"
          "  --frequency-step W      section lattice spacing [rad/s] (default 0.15 sqrt(g/B));\n"
@@ -45,13 +47,14 @@ std::string optionsHelp() {
 
 const std::set<std::string> kKnown = {"hull", "speed", "heading-deg", "drift-deg", "method", "omega", "strips",
                                       "panels", "frequency-step", "no-rotation", "lateral-speed-squared", "diffraction",
-                                      "threads", "help", "wavelength-lpp", "cache-dir", "no-cache"};
+                                      "threads", "help", "wavelength-lpp", "cache-dir", "no-cache", "resolved-only"};
 
 // One call: a deck of conditions (every speed x heading x drift angle) at the same frequencies.
 struct Request {
   StripMethod method;
   std::vector<ShipCondition> conditions;
   std::vector<double> omegas;
+  bool resolved_only = false;  // --resolved-only: drop unresolved frequencies per case
 };
 
 double toRadians(double degrees) { return degrees * kPi / 180.0; }
@@ -134,6 +137,20 @@ void warnNearZero(const ShipCondition& c, const std::vector<double>& flagged_ome
   std::cerr << " rad/s\n";
 }
 
+// The frequencies of one case: all of them, or with --resolved-only those the sections resolve
+// (the others named on stderr).
+std::vector<double> frequenciesOf(const Request& request, const SeakeepingModel& model, const ShipCondition& c) {
+  if (!request.resolved_only) return request.omegas;
+  const std::vector<double> resolved = model.resolvedFrequencies(request.method, c, request.omegas);
+  if (resolved.size() < request.omegas.size()) {
+    std::cerr << "note: speed " << c.speed << " m/s, heading " << toDegrees(c.wave_heading) << " deg, drift "
+              << toDegrees(c.drift_angle) << " deg: " << request.omegas.size() - resolved.size()
+              << " frequencies left out, |omega_e| above the " << model.maxEncounterFrequency()
+              << " rad/s the sections resolve\n";
+  }
+  return resolved;
+}
+
 // The request and model of `motions` / `coefficients`, or nothing after --help.
 struct Prepared {
   Request request;
@@ -141,13 +158,14 @@ struct Prepared {
 };
 
 std::optional<Prepared> prepare(int argc, char** argv, const std::string& command, const char* output_help) {
-  const Arguments args(argc, argv, 2, kKnown, {"no-rotation", "lateral-speed-squared", "no-cache", "help"});
+  const Arguments args(argc, argv, 2, kKnown, {"no-rotation", "lateral-speed-squared", "no-cache", "help", "resolved-only"});
   if (args.has("help")) {
     std::cout << "usage: drift_seakeeping_cli " << command << " --hull FILE.yaml [options]\n"
               << optionsHelp() << output_help;
     return std::nullopt;
   }
   Request request = requestFrom(args);
+  request.resolved_only = args.has("resolved-only");
   std::unique_ptr<SeakeepingModel> model = modelFrom(args);
   if (args.has("wavelength-lpp")) {  // deep water: omega = sqrt(2 pi g / lambda)
     const double length = model->description().hull.length_between_perpendiculars;
@@ -155,7 +173,10 @@ std::optional<Prepared> prepare(int argc, char** argv, const std::string& comman
       omega = std::sqrt(2.0 * kPi * model->description().water.gravity / (omega * length));
   }
   try {  // the limits that need the hull: Froude number, drift angle of the method, omega_e
-    for (const ShipCondition& c : request.conditions) model->checkRequest(request.method, c, request.omegas);
+    for (const ShipCondition& c : request.conditions)
+      model->checkRequest(request.method, c,
+                          request.resolved_only ? model->resolvedFrequencies(request.method, c, request.omegas)
+                                                : request.omegas);
   } catch (const std::invalid_argument& e) {
     throw UsageError(e.what());
   }
@@ -176,7 +197,7 @@ int runMotions(int argc, char** argv) {
       "speed,heading_deg,drift_deg,omega,omega_e,wavelength_over_lpp,sway_amp,sway_phase_deg,heave_amp,heave_phase_deg,"
       "roll_amp,roll_phase_deg,pitch_amp,pitch_phase_deg,yaw_amp,yaw_phase_deg,outside_validity,validity_reason\n");
   for (const ShipCondition& condition : request.conditions) {
-    const MotionSet motions = model->motions(request.method, condition, request.omegas);
+    const MotionSet motions = model->motions(request.method, condition, frequenciesOf(request, *model, condition));
     std::vector<double> flagged;
     for (const FrequencyMotions& m : motions.frequencies) {
       const double wavelength = 2.0 * kPi * g / (m.omega * m.omega);
@@ -208,7 +229,7 @@ int runCoefficients(int argc, char** argv) {
   header += ",outside_validity,validity_reason";
   std::printf("%s\n", header.c_str());
   for (const ShipCondition& condition : request.conditions) {
-    const CoefficientSet set = model->coefficients(request.method, condition, request.omegas);
+    const CoefficientSet set = model->coefficients(request.method, condition, frequenciesOf(request, *model, condition));
     std::vector<double> flagged;
     for (const HydrodynamicsAtFrequency& f : set.frequencies) {
       printCondition(condition);
