@@ -30,8 +30,23 @@
 namespace drift_seakeeping {
 namespace {
 
-constexpr double kCpuBudget = 5.0;            // [s] of CPU, see above (target 4 s = 2 s x 2 threads)
-constexpr double kMemoryBudget = 500.0;       // [MB]
+// Under AddressSanitizer (scripts/run_sanitizers.sh builds this test with -O1 and ASan + UBSan)
+// the same requests take about 5-7 times the CPU and ASan's shadow memory and quarantine add
+// some 100-450 MB to the resident set (measured: 8.1 s, 487 MB for the worst case), so there the
+// budgets only catch a runaway (unbounded) request, not the targets.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kInstrumented = true;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+constexpr bool kInstrumented = true;
+#else
+constexpr bool kInstrumented = false;
+#endif
+#else
+constexpr bool kInstrumented = false;
+#endif
+constexpr double kCpuBudget = kInstrumented ? 40.0 : 5.0;  // [s] of CPU, see above (target 4 s = 2 s x 2 threads)
+constexpr double kMemoryBudget = kInstrumented ? 2000.0 : 500.0;  // [MB]
 constexpr int kFrequencies = 40;
 
 struct Case {
