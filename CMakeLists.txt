@@ -165,10 +165,16 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_node_launch_config ${PROJECT_NAME}_ros)
   # Fuzzing (docs/RELIABILITY.md): scripts/run_fuzz.sh build (run_tests.sh does it) makes
   # build-fuzz/; each fuzz target then runs DS_FUZZ_SECONDS under ASan/UBSan. A crash, leak, hang
-  # or UB report fails the test. The core gtests under ASan/UBSan: scripts/run_sanitizers.sh.
+  # or UB report fails the test. The same build holds every core gtest under ASan/UBSan: each runs
+  # again as asan_<name> (a memory error, leak or UB report aborts it).
   set(DS_FUZZ_SECONDS 30 CACHE STRING "seconds per fuzz target in ctest")
   foreach(fuzz_target fuzz_hull_yaml fuzz_contour_csv fuzz_section_geometry fuzz_request_validation)
     add_test(NAME ${fuzz_target} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/run_fuzz.sh fuzz ${fuzz_target} ${DS_FUZZ_SECONDS})
     set_tests_properties(${fuzz_target} PROPERTIES TIMEOUT 300)
+  endforeach()
+  foreach(core_test_file ${CORE_TESTS})
+    get_filename_component(core_test ${core_test_file} NAME_WE)
+    add_test(NAME asan_${core_test} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/run_fuzz.sh gtest ${core_test})
+    set_tests_properties(asan_${core_test} PROPERTIES TIMEOUT 600)
   endforeach()
 endif()

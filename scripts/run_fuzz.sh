@@ -4,9 +4,11 @@
 # leak, an UB report, a hang or a failing gtest gives a non-zero exit status.
 #   run_fuzz.sh build                    configure and build the fuzz targets in build-fuzz/
 #   run_fuzz.sh fuzz TARGET [SECONDS]    run one fuzz target (default 30 s) from its seed corpus
+#   run_fuzz.sh gtest NAME               run one core gtest (test/core/NAME.cpp) built under ASan + UBSan
 #   run_fuzz.sh all [SECONDS]            build, then every target
-# scripts/run_tests.sh builds it and ctest runs the fuzz_* tests. The core gtests under
-# ASan/UBSan are scripts/run_sanitizers.sh (same project, build-sanitize/; too slow for CI here).
+# scripts/run_tests.sh builds it and ctest runs the fuzz_* tests and every core gtest a second time
+# under ASan + UBSan as asan_test_* (the same build-fuzz/, DS_SANITIZE_TESTS=ON). The core gtests
+# alone under ASan/UBSan, without the fuzz targets: scripts/run_sanitizers.sh (build-sanitize/).
 set -euo pipefail
 export PATH=/usr/bin:/bin:/usr/sbin:/sbin:$PATH
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -23,7 +25,7 @@ build() {
     launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
   fi
   mkdir -p "$BUILD"
-  CXX=clang++-14 cmake -S "$ROOT/fuzz" -B "$BUILD" -DDS_FUZZ=ON -DDS_SANITIZE_TESTS=OFF \
+  CXX=clang++-14 cmake -S "$ROOT/fuzz" -B "$BUILD" -DDS_FUZZ=ON -DDS_SANITIZE_TESTS=ON \
     "${launcher[@]}" > "$BUILD/configure.log" 2>&1 || { cat "$BUILD/configure.log"; exit 1; }
   cmake --build "$BUILD" -- -j"$JOBS"
 }
@@ -40,9 +42,10 @@ fuzz() {
 case "${1:-all}" in
   build) build ;;
   fuzz) fuzz "${2:?target}" "${3:-30}" ;;
+  gtest) cd "$BUILD" && exec "$BUILD/${2:?test name}" ;;
   all)
     build
     for t in "${TARGETS[@]}"; do fuzz "$t" "${2:-30}"; done
     ;;
-  *) echo "usage: $0 build | fuzz TARGET [SECONDS] | all [SECONDS]" >&2; exit 2 ;;
+  *) echo "usage: $0 build | fuzz TARGET [SECONDS] | gtest NAME | all [SECONDS]" >&2; exit 2 ;;
 esac

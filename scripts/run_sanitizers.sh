@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # The core gtests (test/core) built with clang under ASan + UBSan (-fno-sanitize-recover=undefined)
 # into build-sanitize/ and run with ctest; any memory error, leak, UB report or failing test gives a
-# non-zero exit status. Not part of run_tests.sh: on the 2-core development machine the
-# instrumented build alone takes longer than the rest of CI (docs/RELIABILITY.md).
+# non-zero exit status. scripts/run_tests.sh runs the same gtests under ASan + UBSan from the fuzz
+# build (build-fuzz/, ctest's asan_test_*); this script builds them alone, without the fuzz
+# targets and their coverage instrumentation (docs/RELIABILITY.md).
 set -euo pipefail
 export PATH=/usr/bin:/bin:/usr/sbin:/sbin:$PATH
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"

@@ -7,8 +7,8 @@ export PATH=/usr/bin:/bin:/usr/sbin:/sbin:$PATH   # Debian's python3 (pyenv's la
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 "$ROOT/scripts/install_dependencies.sh"
 "$ROOT/scripts/build.sh" --tests
-# the libFuzzer targets under ASan/UBSan (build-fuzz/); ctest runs each for a bounded time as the
-# tests fuzz_* (docs/RELIABILITY.md). The core gtests under ASan/UBSan: scripts/run_sanitizers.sh.
+# the libFuzzer targets and the core gtests under ASan/UBSan (build-fuzz/); ctest runs each fuzz
+# target for a bounded time as fuzz_* and each instrumented gtest as asan_test_* (docs/RELIABILITY.md).
 "$ROOT/scripts/run_fuzz.sh" build
 cd "${DRIFT_SEAKEEPING_BUILD_DIR:-$ROOT/build}"
 ctest --output-on-failure --timeout 600
