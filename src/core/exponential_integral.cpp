@@ -156,19 +156,33 @@ cd accurateF(cd z) {
 // [0, 40] x [0, 40], used for 4 < |Z| <= 40 where the series and continued fraction need up to
 // ~100 terms. From f' = -f - 1/Z the Taylor coefficients a_n = f^(n)(Z0)/n! obey
 //   a_{n+1} = -(a_n + (-1)^n Z0^-(n+1)) / (n + 1),
-// so only f(Z0) is stored. With |Z - Z0| <= h/sqrt(2) and |Z0| > 3.6 the terms fall at least as
-// fast as 0.1^n: 16 terms give full double precision (checked against mpmath in the tests).
+// so only f(Z0) needs the accurate evaluation. With |Z - Z0| <= h/sqrt(2) and |Z0| > 3.6 the terms
+// fall at least as fast as 0.1^n: 16 terms give full double precision (checked against mpmath in
+// the tests), 11 beyond |Z0| = 10. The coefficients a_0..a_16 of every node are computed once
+// (1.8 MB) and the polynomial in Z - Z0 is evaluated by Horner's rule: a third of the arithmetic
+// of running the recurrence in every evaluation.
 class TaylorTable {
  public:
   static constexpr double kStep = 0.5;
   static constexpr int kNodes = 81;  // 0 .. 40 in steps of 0.5
   static constexpr double kSmallRadius = 4.0;
+  static constexpr int kTerms = 16;  // highest power kept (|Z0|^2 <= 100; 11 beyond)
 
-  TaylorTable() : node_(kNodes * kNodes) {
+  TaylorTable() : coefficients_(static_cast<size_t>(kNodes) * kNodes * (kTerms + 1), cd(0.0)) {
     for (int i = 0; i < kNodes; ++i)
       for (int j = 0; j < kNodes; ++j) {
         const cd z0(i * kStep, j * kStep);
-        node_[i * kNodes + j] = std::abs(z0) > kSmallRadius - kStep ? accurateF(z0) : cd(0.0);
+        if (!(std::abs(z0) > kSmallRadius - kStep)) continue;  // inside: the power series is used
+        cd* a = &coefficients_[index(i, j)];
+        a[0] = accurateF(z0);
+        const cd inverse = 1.0 / z0;
+        cd power = inverse;  // Z0^-(n+1)
+        double sign = 1.0;   // (-1)^n
+        for (int n = 0; n < kTerms; ++n) {
+          a[n + 1] = -(a[n] + sign * power) * kReciprocal.value[n + 1];
+          power *= inverse;
+          sign = -sign;
+        }
       }
   }
 
@@ -177,34 +191,20 @@ class TaylorTable {
     const int j = static_cast<int>(z.imag() / kStep + 0.5);
     const double z0r = i * kStep, z0i = j * kStep;
     const double dr = z.real() - z0r, di = z.imag() - z0i;
-    const double inv = 1.0 / (z0r * z0r + z0i * z0i);
-    const double wr = z0r * inv, wi = -z0i * inv;  // 1/Z0
-    const int terms = (z0r * z0r + z0i * z0i) > 100.0 ? 11 : 16;
-    const cd a0 = node_[i * kNodes + j];
-    double ar = a0.real(), ai = a0.imag();
-    double pr = wr, pi = wi;    // Z0^-(n+1)
-    double dnr = 1.0, dni = 0.0;  // (Z - Z0)^n
-    double sr = ar, si = ai;
-    double sign = 1.0;
-    for (int n = 0; n < terms; ++n) {
-      const double inv_n1 = kReciprocal.value[n + 1];
-      ar = -(ar + sign * pr) * inv_n1;
-      ai = -(ai + sign * pi) * inv_n1;
-      sign = -sign;
-      const double npr = pr * wr - pi * wi;
-      pi = pr * wi + pi * wr;
-      pr = npr;
-      const double ndr = dnr * dr - dni * di;
-      dni = dnr * di + dni * dr;
-      dnr = ndr;
-      sr += ar * dnr - ai * dni;
-      si += ar * dni + ai * dnr;
+    const int terms = (z0r * z0r + z0i * z0i) > 100.0 ? 11 : kTerms;
+    const cd* a = &coefficients_[index(i, j)];
+    double sr = a[terms].real(), si = a[terms].imag();
+    for (int n = terms - 1; n >= 0; --n) {  // s = s (Z - Z0) + a_n
+      const double t = sr * dr - si * di + a[n].real();
+      si = sr * di + si * dr + a[n].imag();
+      sr = t;
     }
     return {sr, si};
   }
 
  private:
-  std::vector<cd> node_;
+  static size_t index(int i, int j) { return (static_cast<size_t>(i) * kNodes + j) * (kTerms + 1); }
+  std::vector<cd> coefficients_;
 };
 
 const TaylorTable& taylorTable() {
