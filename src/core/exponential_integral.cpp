@@ -14,7 +14,6 @@ using cd = std::complex<double>;
 
 constexpr double kAsymptoticRadius = 40.0;      // |u| beyond which the asymptotic series is used
 constexpr double kContinuedFractionImag = 5.0;  // |Im u| beyond which the continued fraction is used
-constexpr double kRelativeTolerance = 1e-17;
 constexpr int kMaxTerms = 400;
 
 // 1/n for n = 0..kMaxTerms (index 0 unused): divisions are the slowest part of the series loops.
@@ -36,22 +35,34 @@ inline cd expMinus(cd z) {
 // ln Z for Z in the closed first quadrant (principal branch, no ambiguity there).
 inline cd logFirstQuadrant(cd z) { return {std::log(std::abs(z)), std::atan2(z.imag(), z.real())}; }
 
-// Asymptotic series of g(u) = e^u E1(u) ~ sum_n (-1)^n n! / u^(n+1), u = -Z, stopped at the
-// smallest term (valid for |u| > 40 with relative error < 1e-16).
+// Asymptotic series of g(u) = e^u E1(u) ~ sum_n (-1)^n n! / u^(n+1), u = -Z, for |u| > 40, summed
+// by Horner's rule in 1/u to a fixed degree N chosen from |u|: the smallest N with N!/|u|^N below
+// 1e-17 (the relative size of the first term left out), or the smallest term of the divergent
+// series where that is not reached (|u| < 45: N = 39, 7e-17).
 cd asymptoticSeries(cd u) {
-  const cd inv_u = 1.0 / u;
-  cd term = inv_u;
-  cd sum = term;
-  double previous = std::norm(term);
-  for (int n = 1; n < kMaxTerms; ++n) {
-    term *= -static_cast<double>(n) * inv_u;
-    const double magnitude = std::norm(term);
-    if (magnitude > previous) break;  // divergent tail: stop at the smallest term
-    sum += term;
-    if (magnitude < kRelativeTolerance * kRelativeTolerance * std::norm(sum)) break;
-    previous = magnitude;
+  static const struct Coefficients {
+    double c[40];  // (-1)^n n!
+    Coefficients() {
+      double factorial = 1.0;
+      for (int n = 0; n < 40; ++n) {
+        if (n > 0) factorial *= n;
+        c[n] = n % 2 == 0 ? factorial : -factorial;
+      }
+    }
+  } coefficients;
+  const double radius = std::abs(u);
+  const int degree = radius < 45.0 ? 39 : radius < 50.0 ? 30 : radius < 60.0 ? 25 : radius < 70.0 ? 20
+                   : radius < 80.0 ? 18 : radius < 100.0 ? 16 : radius < 130.0 ? 14 : radius < 170.0 ? 13
+                   : radius < 250.0 ? 12 : radius < 400.0 ? 10 : radius < 1000.0 ? 9 : 7;
+  const double scale = 1.0 / (radius * radius);
+  const double wr = u.real() * scale, wi = -u.imag() * scale;  // 1/u
+  double sr = coefficients.c[degree], si = 0.0;
+  for (int n = degree - 1; n >= 0; --n) {  // s = s / u + c_n
+    const double t = sr * wr - si * wi + coefficients.c[n];
+    si = sr * wi + si * wr;
+    sr = t;
   }
-  return sum;
+  return {sr * wr - si * wi, sr * wi + si * wr};  // sum_n c_n / u^(n+1)
 }
 
 // Continued fraction g(u) = 1/(u+1- 1/(u+3- 4/(u+5- ...))) by the modified Lentz method
