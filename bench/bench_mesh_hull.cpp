@@ -17,6 +17,7 @@
 
 namespace drift_seakeeping {
 namespace bench {
+using namespace drift_seakeeping::core;
 namespace {
 
 // Wigley hull y = +-B/2 (1 - (2x/L)^2)(1 - (z/T)^2) below the waterline, vertical sides up to the

@@ -18,6 +18,7 @@
 
 namespace drift_seakeeping {
 namespace bench {
+using namespace drift_seakeeping::core;
 namespace {
 
 void benchOperability() {

@@ -14,6 +14,7 @@
 
 namespace drift_seakeeping {
 namespace bench {
+using namespace drift_seakeeping::core;
 namespace {
 
 // A ship-like section: S-175 midship proportions (B = 25.4 m, T = 9.5 m, bilge radius 2.5 m).

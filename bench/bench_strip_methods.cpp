@@ -13,6 +13,7 @@
 
 namespace drift_seakeeping {
 namespace bench {
+using namespace drift_seakeeping::core;
 namespace {
 
 std::vector<double> fortyFrequencies() {

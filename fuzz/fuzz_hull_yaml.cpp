@@ -13,8 +13,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   if (size > 64 * 1024) return 0;  // hull files are a few kB; larger inputs only slow the search
   const std::string text(reinterpret_cast<const char*>(data), size);
   try {
-    const drift_seakeeping::ConfigNode root = drift_seakeeping::parseYamlString(text);
-    const drift_seakeeping::HullDescription hull = drift_seakeeping::parseHullDescription(root);
+    const drift_seakeeping::core::ConfigNode root = drift_seakeeping::core::parseYamlString(text);
+    const drift_seakeeping::core::HullDescription hull = drift_seakeeping::core::parseHullDescription(root);
     (void)hull;
   } catch (const std::invalid_argument&) {  // ConfigError: a refused input
   }

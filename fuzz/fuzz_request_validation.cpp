@@ -18,7 +18,7 @@
 #include "drift_seakeeping/seakeeping_model.hpp"
 #include "drift_seakeeping/yaml_config.hpp"
 
-namespace ds = drift_seakeeping;
+namespace ds = drift_seakeeping::core;
 
 namespace {
 
@@ -72,7 +72,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   }
   try {
     const ds::ConfigNode parameters = ds::parseYamlString(std::string(reinterpret_cast<const char*>(data), size));
-    const ds::ros_interface::NodeOptions options = ds::ros_interface::parseNodeOptions(parameters);
+    const drift_seakeeping::ros_interface::NodeOptions options =
+        drift_seakeeping::ros_interface::parseNodeOptions(parameters);
     (void)options;
   } catch (const std::invalid_argument&) {  // ConfigError
   }

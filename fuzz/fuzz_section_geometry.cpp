@@ -13,7 +13,7 @@
 #include "drift_seakeeping/section_geometry.hpp"
 #include "drift_seakeeping/section_solver.hpp"
 
-namespace ds = drift_seakeeping;
+namespace ds = drift_seakeeping::core;
 
 namespace {
 

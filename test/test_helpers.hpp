@@ -25,7 +25,7 @@ std::string errorOf(const std::function<void()>& fn) {
 /// Expects two hull descriptions (e.g. from two front ends or two spellings) to be equal: name,
 /// Lpp, draft, every section, mass, KG, roll radius, roll-damping model, bilge-keel stations and
 /// water density.
-inline void expectSameHull(const drift_seakeeping::HullDescription& a, const drift_seakeeping::HullDescription& b) {
+inline void expectSameHull(const drift_seakeeping::core::HullDescription& a, const drift_seakeeping::core::HullDescription& b) {
   EXPECT_EQ(a.hull.name, b.hull.name);
   EXPECT_EQ(a.hull.length_between_perpendiculars, b.hull.length_between_perpendiculars);
   EXPECT_EQ(a.hull.draft, b.hull.draft);

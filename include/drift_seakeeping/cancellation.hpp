@@ -10,7 +10,7 @@
 #include <atomic>
 #include <stdexcept>
 
-namespace drift_seakeeping {
+namespace drift_seakeeping::core {
 
 class CancellationToken {
  public:
@@ -35,4 +35,4 @@ inline void throwIfCancelled(const CancellationToken* token) {
   if (token && token->cancelled()) throw ComputationCancelled();
 }
 
-}  // namespace drift_seakeeping
+}  // namespace drift_seakeeping::core

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-namespace drift_seakeeping {
+namespace drift_seakeeping::core {
 
 /// Invalid configuration; the message starts with the path of the offending field, e.g.
 /// "hull.sections[3].z: values must not decrease (z[4] = 2.0 < z[3] = 3.0)".
@@ -96,4 +96,4 @@ void requirePositive(double value, const std::string& path, const std::string& u
 /// Throws ConfigError "<path>: must be >= 0<unit>, got <value>" unless value is finite and >= 0.
 void requireNonNegative(double value, const std::string& path, const std::string& unit);
 
-}  // namespace drift_seakeeping
+}  // namespace drift_seakeeping::core

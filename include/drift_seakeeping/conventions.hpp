@@ -51,7 +51,7 @@
 
 #include <cmath>
 
-namespace drift_seakeeping {
+namespace drift_seakeeping::core {
 
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kEulerGamma = 0.57721566490153286061;
@@ -90,4 +90,4 @@ inline double relativeWaveHeading(double ship_yaw_enu, double wave_direction_tow
   return wrapAngle(wave_direction_towards_enu - ship_yaw_enu);
 }
 
-}  // namespace drift_seakeeping
+}  // namespace drift_seakeeping::core

@@ -29,7 +29,7 @@
 #include "drift_seakeeping/section_database.hpp"
 #include "drift_seakeeping/strip_synthesis.hpp"
 
-namespace drift_seakeeping {
+namespace drift_seakeeping::core {
 
 /// Quadrature of the free-surface forcing integral outside the body: 6-point Gauss segments
 /// graded from `first_step` breadths at the waterline by `growth` up to half a wave length (which
@@ -165,4 +165,4 @@ ShipCoefficients firstOrderCoefficients(const SectionDatabase& database, const s
                                         const StripSynthesisInput& input, const DriftCorrectionTerms& terms,
                                         const Water& water);
 
-}  // namespace drift_seakeeping
+}  // namespace drift_seakeeping::core

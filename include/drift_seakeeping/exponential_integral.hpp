@@ -20,7 +20,7 @@
 
 #include <complex>
 
-namespace drift_seakeeping {
+namespace drift_seakeeping::core {
 
 /// f(Z), ln Z and exp(-Z) at one point, computed together because the panel integrals of the
 /// Green function need all three.
@@ -43,4 +43,4 @@ WaveFunctionTerms waveFunctionTermsGiven(std::complex<double> z, std::complex<do
 /// the limit from Im u < 0). This is the function validated against mpmath.
 std::complex<double> scaledExponentialIntegralThirdQuadrant(std::complex<double> u);
 
-}  // namespace drift_seakeeping
+}  // namespace drift_seakeeping::core

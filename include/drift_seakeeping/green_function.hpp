@@ -27,7 +27,7 @@
 
 #include "drift_seakeeping/exponential_integral.hpp"
 
-namespace drift_seakeeping {
+namespace drift_seakeeping::core {
 
 /// Value and normal derivative (with respect to the source point, along the panel normal) of a
 /// kernel integrated over one panel.
@@ -69,4 +69,4 @@ std::complex<double> greenFunction(const Eigen::Vector2d& p, const Eigen::Vector
 std::complex<double> greenFunctionNormalDerivative(const Eigen::Vector2d& p, const Eigen::Vector2d& q,
                                                    const Eigen::Vector2d& n, double wavenumber);
 
-}  // namespace drift_seakeeping
+}  // namespace drift_seakeeping::core

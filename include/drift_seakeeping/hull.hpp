@@ -29,7 +29,7 @@
 #include "drift_seakeeping/hull_description.hpp"
 #include "drift_seakeeping/interpolation.hpp"
 
-namespace drift_seakeeping {
+namespace drift_seakeeping::core {
 
 /// What a mesh triangle belongs to.
 enum class HullFaceKind : unsigned char {
@@ -132,4 +132,4 @@ class Hull {
   double length_scale_ = 0.0;
 };
 
-}  // namespace drift_seakeeping
+}  // namespace drift_seakeeping::core

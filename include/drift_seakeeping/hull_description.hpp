@@ -18,7 +18,7 @@
 #include "drift_seakeeping/config_node.hpp"
 #include "drift_seakeeping/conventions.hpp"
 
-namespace drift_seakeeping {
+namespace drift_seakeeping::core {
 
 struct HullMesh;  // hull.hpp
 
@@ -114,4 +114,4 @@ void validateFloating(const Hydrostatics& hydrostatics);
 /// The YAML/parameter spelling of a roll-damping model ("ikeda", "fraction_of_critical", "none").
 std::string rollDampingModelName(RollDampingModel model);
 
-}  // namespace drift_seakeeping
+}  // namespace drift_seakeeping::core

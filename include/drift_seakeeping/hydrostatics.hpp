@@ -29,7 +29,7 @@
 #include "drift_seakeeping/hull.hpp"
 #include "drift_seakeeping/hull_description.hpp"
 
-namespace drift_seakeeping {
+namespace drift_seakeeping::core {
 
 struct Hydrostatics {
   double volume = 0.0;                           ///< displaced volume V [m^3]
@@ -62,4 +62,4 @@ struct Hydrostatics {
 /// radii of gyration) in water `water`.
 Hydrostatics computeHydrostatics(const Hull& hull, const MassProperties& mass, const Water& water);
 
-}  // namespace drift_seakeeping
+}  // namespace drift_seakeeping::core

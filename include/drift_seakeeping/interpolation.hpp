@@ -4,7 +4,7 @@
 #include <cstddef>
 #include <vector>
 
-namespace drift_seakeeping {
+namespace drift_seakeeping::core {
 
 /// Monotone piecewise-cubic Hermite interpolant (Fritsch & Carlson 1980, PCHIP): C1, passes
 /// through the data, creates no new extrema (monotone data stay monotone, values stay within the
@@ -29,4 +29,4 @@ class MonotoneCubic {
 /// Piecewise-linear interpolation of (x, y) at xq (x strictly increasing), clamped at the ends.
 double interpolateLinear(const std::vector<double>& x, const std::vector<double>& y, double xq);
 
-}  // namespace drift_seakeeping
+}  // namespace drift_seakeeping::core

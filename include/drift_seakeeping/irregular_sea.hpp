@@ -7,7 +7,7 @@
 #include "drift_seakeeping/seakeeping_model.hpp"
 #include "drift_seakeeping/wave_spectrum.hpp"
 
-namespace drift_seakeeping {
+namespace drift_seakeeping::core {
 
 struct IrregularSeaResponse {
   /// m0, significant single amplitude 2 sqrt(m0) and mean zero-crossing period (encounter) of
@@ -36,4 +36,4 @@ IrregularSeaResponse irregularSeaResponse(SeakeepingModel& model, StripMethod me
                                           const SeaSpectrum& sea, int frequency_count = 120, int direction_count = 15,
                                           double maximum_frequency = -1.0);
 
-}  // namespace drift_seakeeping
+}  // namespace drift_seakeeping::core

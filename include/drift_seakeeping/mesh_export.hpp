@@ -11,7 +11,7 @@
 
 #include "drift_seakeeping/hull.hpp"
 
-namespace drift_seakeeping {
+namespace drift_seakeeping::core {
 
 /// ASCII STL ("solid <name>" ... "endsolid <name>"), coordinates with 9 significant digits.
 void writeStlAscii(std::ostream& out, const HullMesh& mesh, const std::string& name);
@@ -20,4 +20,4 @@ void writeStlAscii(std::ostream& out, const HullMesh& mesh, const std::string& n
 /// three vertices) and a zero uint16 attribute. Float32 rounds coordinates to ~6e-8 relative.
 void writeStlBinary(std::ostream& out, const HullMesh& mesh, const std::string& name);
 
-}  // namespace drift_seakeeping
+}  // namespace drift_seakeeping::core

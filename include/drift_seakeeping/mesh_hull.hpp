@@ -24,7 +24,7 @@
 #include "drift_seakeeping/hull.hpp"
 #include "drift_seakeeping/hull_description.hpp"
 
-namespace drift_seakeeping {
+namespace drift_seakeeping::core {
 
 /// Triangles with shared (welded) vertices, in any axes and units.
 struct TriangleMesh {
@@ -74,4 +74,4 @@ void checkMeshDisplacement(double volume, const MassProperties& mass, const Wate
 /// frame (z = 0 waterline) as Hull::mesh() expects.
 HullGeometry meshHullGeometry(const HullMesh& displaced, const std::string& name, double lpp, int station_count = 41);
 
-}  // namespace drift_seakeeping
+}  // namespace drift_seakeeping::core

@@ -19,7 +19,7 @@
 #include "drift_seakeeping/hull_description.hpp"
 #include "drift_seakeeping/mesh_hull.hpp"
 
-namespace drift_seakeeping {
+namespace drift_seakeeping::core {
 
 /// Reads a triangle mesh with assimp (triangulated, identical vertices joined). ConfigError
 /// naming `path` when the file cannot be read or holds no triangles.
@@ -33,4 +33,4 @@ HullDescription parseHullDescriptionWithMesh(const ConfigNode& root, const std::
 /// prefixed with the file name.
 HullDescription loadHullFile(const std::string& path);
 
-}  // namespace drift_seakeeping
+}  // namespace drift_seakeeping::core

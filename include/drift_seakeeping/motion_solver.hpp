@@ -11,7 +11,7 @@
 
 #include "drift_seakeeping/strip_synthesis.hpp"
 
-namespace drift_seakeeping {
+namespace drift_seakeeping::core {
 
 using Vector5cd = Eigen::Matrix<std::complex<double>, 5, 1>;
 using Matrix5cd = Eigen::Matrix<std::complex<double>, 5, 5>;
@@ -29,4 +29,4 @@ Vector5cd withoutSurge(const Vector6cd& six);
 /// Solves the equations of motion with partial-pivoting LU.
 Vector5cd solveMotions(const Matrix5cd& stiffness, const Vector5cd& force);
 
-}  // namespace drift_seakeeping
+}  // namespace drift_seakeeping::core

@@ -18,7 +18,7 @@
 #include "drift_seakeeping/section_database.hpp"
 #include "drift_seakeeping/strip_synthesis.hpp"
 
-namespace drift_seakeeping {
+namespace drift_seakeeping::core {
 
 /// The lever modes of the along-track normal: 0 = (z - z_G) n_s (pitch normal, + q), 1 = s n_s
 /// (yaw normal, - q) at the panel mid-points [m], z_G = the solver's roll-axis height.
@@ -41,4 +41,4 @@ Matrix6cd leverRadiation(const SectionDatabase& database, const std::vector<Sect
 /// -tan(b) (yaw); zero for an empty vector.
 Vector6cd leverDiffraction(const Eigen::VectorXcd& per_mode, double along_track_slope);
 
-}  // namespace drift_seakeeping
+}  // namespace drift_seakeeping::core

@@ -20,7 +20,7 @@
 #include "drift_seakeeping/point_motions.hpp"
 #include "drift_seakeeping/seakeeping_criteria.hpp"
 
-namespace drift_seakeeping {
+namespace drift_seakeeping::core {
 
 /// Points, criteria and the service speed of a hull file (top-level keys `points`, `criteria`,
 /// `operability: {service_speed}`; docs/HULL_FORMAT.md).
@@ -96,4 +96,4 @@ std::vector<HeadingSector> operableSectors(const OperabilityPolar& polar, size_t
 size_t nearestHeadingIndex(const std::vector<double>& headings, double heading);
 size_t nearestSpeedIndex(const std::vector<double>& speeds, double speed);
 
-}  // namespace drift_seakeeping
+}  // namespace drift_seakeeping::core

@@ -9,7 +9,7 @@
 #include <thread>
 #include <vector>
 
-namespace drift_seakeeping {
+namespace drift_seakeeping::core {
 
 /// Runs work(i) for i in [0, count) on up to `threads` threads (items are taken dynamically, so
 /// uneven item costs balance out). The first exception thrown by an item is rethrown; after it no
@@ -43,4 +43,4 @@ inline void parallelFor(int count, int threads, const std::function<void(int)>& 
   if (failure) std::rethrow_exception(failure);
 }
 
-}  // namespace drift_seakeeping
+}  // namespace drift_seakeeping::core

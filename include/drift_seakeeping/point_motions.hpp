@@ -33,7 +33,7 @@
 #include "drift_seakeeping/seakeeping_model.hpp"
 #include "drift_seakeeping/wave_spectrum.hpp"
 
-namespace drift_seakeeping {
+namespace drift_seakeeping::core {
 
 using Vector3cd = Eigen::Matrix<std::complex<double>, 3, 1>;
 
@@ -127,4 +127,4 @@ PointSeaResponse pointSeaResponse(SeakeepingModel& model, StripMethod method, co
                                   const SeaSpectrum& sea, const std::vector<ResponsePoint>& points,
                                   const PointSeaOptions& options = {}, const CancellationToken* cancel = nullptr);
 
-}  // namespace drift_seakeeping
+}  // namespace drift_seakeeping::core

@@ -11,7 +11,7 @@
 
 #include "drift_seakeeping/strip_synthesis.hpp"
 
-namespace drift_seakeeping {
+namespace drift_seakeeping::core {
 
 /// H = [[I, -[r]x], [0, I]] for r = G - P [m].
 Matrix6d rigidBodyMotionTransfer(const Eigen::Vector3d& g_minus_p);
@@ -19,4 +19,4 @@ Matrix6d rigidBodyMotionTransfer(const Eigen::Vector3d& g_minus_p);
 /// A 6x6 coefficient matrix about G expressed about P: H^T M H.
 Matrix6d coefficientsAboutPoint(const Matrix6d& about_g, const Eigen::Vector3d& g_minus_p);
 
-}  // namespace drift_seakeeping
+}  // namespace drift_seakeeping::core

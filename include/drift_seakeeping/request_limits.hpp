@@ -14,7 +14,7 @@
 
 #include "drift_seakeeping/conventions.hpp"
 
-namespace drift_seakeeping {
+namespace drift_seakeeping::core {
 
 enum class StripMethod;  // seakeeping_model.hpp
 
@@ -85,4 +85,4 @@ void checkSeaState(double significant_wave_height, double peak_period, double sp
 /// The integer options of a model: strip_count, panels, threads, cached_drift_angles.
 void checkModelOptions(int strip_count, int panels, int threads, int cached_drift_angles);
 
-}  // namespace drift_seakeeping
+}  // namespace drift_seakeeping::core

@@ -18,7 +18,7 @@
 
 #include "drift_seakeeping/conventions.hpp"
 
-namespace drift_seakeeping {
+namespace drift_seakeeping::core {
 
 /// One transverse strip of the hull at zero drift.
 struct RollDampingSection {
@@ -172,4 +172,4 @@ double bilgeKeelHullPressureDampingPerLength(double breadth, double draft, doubl
 /// Ikeda's eddy speed factor (0.04 K)^2 / (1 + (0.04 K)^2), K = omega L / U; 1 at U = 0.
 double eddySpeedFactor(double omega, double length, double speed);
 
-}  // namespace drift_seakeeping
+}  // namespace drift_seakeeping::core

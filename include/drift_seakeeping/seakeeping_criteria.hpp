@@ -40,7 +40,7 @@
 #include "drift_seakeeping/hull_description.hpp"
 #include "drift_seakeeping/point_motions.hpp"
 
-namespace drift_seakeeping {
+namespace drift_seakeeping::core {
 
 enum class CriterionQuantity {
   kRmsVerticalAcceleration,
@@ -98,4 +98,4 @@ struct CriterionResult {
 /// Evaluates each criterion on a sea response (pointSeaResponse with the same point list).
 std::vector<CriterionResult> evaluateCriteria(const std::vector<Criterion>& criteria, const PointSeaResponse& response);
 
-}  // namespace drift_seakeeping
+}  // namespace drift_seakeeping::core

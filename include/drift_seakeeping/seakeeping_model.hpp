@@ -35,7 +35,7 @@
 #include "drift_seakeeping/strip_sections.hpp"
 #include "drift_seakeeping/strip_synthesis.hpp"
 
-namespace drift_seakeeping {
+namespace drift_seakeeping::core {
 
 /// Corner angle [deg] of the strips' panels (PanelOptions::corner_angle_deg for hull cuts).
 constexpr double kHullCutCornerAngleDeg = 60.0;
@@ -223,4 +223,4 @@ class SeakeepingModel {
   Hydrostatics hydrostatics_;
 };
 
-}  // namespace drift_seakeeping
+}  // namespace drift_seakeeping::core

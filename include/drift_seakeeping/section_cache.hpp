@@ -21,7 +21,7 @@
 #include "drift_seakeeping/drift_correction.hpp"
 #include "drift_seakeeping/section_database.hpp"
 
-namespace drift_seakeeping {
+namespace drift_seakeeping::core {
 
 /// Bump whenever a change of the section solver or of a node solver changes section data
 /// (part of every key; the spot check on loading is the safety net if it is forgotten).
@@ -80,4 +80,4 @@ std::string encodeSectionLattice(const std::string& key, const std::map<int, std
 std::map<int, std::vector<SectionFrequencyData>> decodeSectionLattice(const std::string& bytes, const std::string& key,
                                                                       size_t strip_count);
 
-}  // namespace drift_seakeeping
+}  // namespace drift_seakeeping::core

@@ -24,7 +24,7 @@
 #include "drift_seakeeping/section_solver.hpp"
 #include "drift_seakeeping/strip_sections.hpp"
 
-namespace drift_seakeeping {
+namespace drift_seakeeping::core {
 
 /// What is known of one strip at one |omega_e| (per unit length, section axes).
 struct SectionFrequencyData {
@@ -126,4 +126,4 @@ class SectionDatabase {
   mutable std::mutex mutex_;
 };
 
-}  // namespace drift_seakeeping
+}  // namespace drift_seakeeping::core

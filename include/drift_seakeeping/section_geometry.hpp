@@ -17,7 +17,7 @@
 
 #include <Eigen/Core>
 
-namespace drift_seakeeping {
+namespace drift_seakeeping::core {
 
 /// Invalid section geometry; the message names the problem (and the piece / point).
 class GeometryError : public std::invalid_argument {
@@ -103,4 +103,4 @@ struct SectionPanels {
 /// Resamples a validated contour into panels (waterline clustering, corners kept).
 SectionPanels makePanels(const SectionContour& validated_contour, const PanelOptions& options);
 
-}  // namespace drift_seakeeping
+}  // namespace drift_seakeeping::core

@@ -29,7 +29,7 @@
 #include "drift_seakeeping/conventions.hpp"
 #include "drift_seakeeping/section_geometry.hpp"
 
-namespace drift_seakeeping {
+namespace drift_seakeeping::core {
 
 /// Index of a 2D radiation mode in 3-vectors and 3x3 matrices.
 enum SectionMode : int { kSectionSway = 0, kSectionHeave = 1, kSectionRoll = 2 };
@@ -138,4 +138,4 @@ std::complex<double> panelExponentialIntegral(double length, std::complex<double
 std::complex<double> panelExponentialIntegral(double length, std::complex<double> alpha_a, std::complex<double> alpha_b,
                                               std::complex<double> exp_a, std::complex<double> exp_b);
 
-}  // namespace drift_seakeeping
+}  // namespace drift_seakeeping::core

@@ -36,7 +36,7 @@
 
 #include "drift_seakeeping/seakeeping_model.hpp"
 
-namespace drift_seakeeping {
+namespace drift_seakeeping::core {
 
 struct SimulatorConstants {
   std::string hull_name;
@@ -72,4 +72,4 @@ void writeUuvHydroModel(std::ostream& out, const SimulatorConstants& c);
 /// Plain table: mode, frequency, where it was taken, A, B.
 void writeConstantsTable(std::ostream& out, const SimulatorConstants& c);
 
-}  // namespace drift_seakeeping
+}  // namespace drift_seakeeping::core

@@ -21,7 +21,7 @@
 #include "drift_seakeeping/hull.hpp"
 #include "drift_seakeeping/section_geometry.hpp"
 
-namespace drift_seakeeping {
+namespace drift_seakeeping::core {
 
 constexpr int kDefaultStripCount = 30;
 
@@ -71,4 +71,4 @@ StripSet buildStrips(const Hull& hull, double drift_angle, int strip_count, doub
 /// A plane outside the hull gives an empty strip.
 StripSection cutHull(const Hull& hull, double drift_angle, double reference_x, double position);
 
-}  // namespace drift_seakeeping
+}  // namespace drift_seakeeping::core

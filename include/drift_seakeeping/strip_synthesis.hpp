@@ -31,7 +31,7 @@
 
 #include "drift_seakeeping/section_database.hpp"
 
-namespace drift_seakeeping {
+namespace drift_seakeeping::core {
 
 using Matrix6d = Eigen::Matrix<double, 6, 6>;
 using Vector6cd = Eigen::Matrix<std::complex<double>, 6, 1>;
@@ -123,4 +123,4 @@ Matrix6cd integrateRadiation(const SectionDatabase& database, const std::vector<
 /// A = Re Z and B = -omega_e Im Z of a complex coefficient matrix Z = A - i B / omega_e.
 ShipCoefficients radiationCoefficients(const Matrix6cd& z, double encounter_frequency);
 
-}  // namespace drift_seakeeping
+}  // namespace drift_seakeeping::core

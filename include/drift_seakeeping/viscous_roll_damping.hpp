@@ -21,7 +21,7 @@
 #include "drift_seakeeping/roll_damping.hpp"
 #include "drift_seakeeping/strip_sections.hpp"
 
-namespace drift_seakeeping {
+namespace drift_seakeeping::core {
 
 /// What the fraction-of-critical model needs from the current method: the radiation
 /// coefficients in ship axes about G at an encounter frequency.
@@ -57,4 +57,4 @@ class ViscousRollDamping {
   IkedaInput base_;
 };
 
-}  // namespace drift_seakeeping
+}  // namespace drift_seakeeping::core

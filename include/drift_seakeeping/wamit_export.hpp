@@ -38,7 +38,7 @@
 #include "drift_seakeeping/hull.hpp"
 #include "drift_seakeeping/seakeeping_model.hpp"
 
-namespace drift_seakeeping {
+namespace drift_seakeeping::core {
 
 /// What the first column of .3 and .4 means.
 enum class WamitPeriods { kWave, kEncounter };
@@ -113,4 +113,4 @@ std::vector<std::string> writeWamitFileSet(const std::string& directory, const s
 /// The period [s] of the first column of .3/.4 for one frequency of `data`.
 double wamitExcitationPeriod(const WamitExport& data, double omega, double encounter_frequency);
 
-}  // namespace drift_seakeeping
+}  // namespace drift_seakeeping::core

@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-namespace drift_seakeeping {
+namespace drift_seakeeping::core {
 
 /// Spectral shape. kPiersonMoskowitz is the ITTC two-parameter (Bretschneider) form.
 enum class SpectrumType { kJonswap, kPiersonMoskowitz };
@@ -80,4 +80,4 @@ ResponseStatistics responseStatistics(const SpectralQuadrature& quadrature, cons
 std::vector<double> encounterSpectrum(const SeaSpectrum& sea, double speed, double drift_angle,
                                       const std::vector<double>& encounter_frequencies, double gravity);
 
-}  // namespace drift_seakeeping
+}  // namespace drift_seakeeping::core

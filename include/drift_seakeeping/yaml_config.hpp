@@ -12,7 +12,7 @@
 #include "drift_seakeeping/config_node.hpp"
 #include "drift_seakeeping/hull_description.hpp"
 
-namespace drift_seakeeping {
+namespace drift_seakeeping::core {
 
 /// Reads a YAML file; throws ConfigError naming the file (and line for syntax errors).
 ConfigNode loadYamlFile(const std::string& path);
@@ -23,4 +23,4 @@ ConfigNode parseYamlString(const std::string& text);
 /// loadYamlFile + parseHullDescription; errors are prefixed with the file name.
 HullDescription loadHullDescription(const std::string& path);
 
-}  // namespace drift_seakeeping
+}  // namespace drift_seakeeping::core

@@ -10,6 +10,7 @@
 
 namespace drift_seakeeping {
 namespace cli {
+using namespace drift_seakeeping::core;
 
 Arguments::Arguments(int argc, char** argv, int first, const std::set<std::string>& known,
                      const std::set<std::string>& flags) {

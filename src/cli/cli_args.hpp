@@ -11,6 +11,7 @@
 
 namespace drift_seakeeping {
 namespace cli {
+using namespace drift_seakeeping::core;
 
 /// Bad command-line input; the message names the option.
 class UsageError : public std::runtime_error {

@@ -9,6 +9,7 @@
 
 namespace drift_seakeeping {
 namespace cli {
+using namespace drift_seakeeping::core;
 
 std::map<std::string, CommandInfo>& commandRegistry() {
   static std::map<std::string, CommandInfo> registry;

@@ -20,6 +20,7 @@
 
 namespace drift_seakeeping {
 namespace cli {
+using namespace drift_seakeeping::core;
 namespace {
 
 const char* kHelp =

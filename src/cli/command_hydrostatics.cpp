@@ -11,6 +11,7 @@
 
 namespace drift_seakeeping {
 namespace cli {
+using namespace drift_seakeeping::core;
 
 namespace {
 

@@ -14,6 +14,7 @@
 
 namespace drift_seakeeping {
 namespace cli {
+using namespace drift_seakeeping::core;
 namespace {
 
 std::string optionsHelp() {

@@ -20,6 +20,7 @@
 
 namespace drift_seakeeping {
 namespace cli {
+using namespace drift_seakeeping::core;
 namespace {
 
 double toRadians(double degrees) { return degrees * kPi / 180.0; }

@@ -10,6 +10,7 @@
 
 namespace drift_seakeeping {
 namespace cli {
+using namespace drift_seakeeping::core;
 
 namespace {
 

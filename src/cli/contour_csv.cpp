@@ -13,6 +13,7 @@
 
 namespace drift_seakeeping {
 namespace cli {
+using namespace drift_seakeeping::core;
 namespace {
 
 constexpr long kMaxPieceId = 1000000;

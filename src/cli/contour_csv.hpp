@@ -14,6 +14,7 @@
 
 namespace drift_seakeeping {
 namespace cli {
+using namespace drift_seakeeping::core;
 
 /// Reads a contour file; throws std::runtime_error naming the file and line on bad content.
 SectionContour readContourCsv(const std::string& path);

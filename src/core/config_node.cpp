@@ -5,7 +5,7 @@
 #include <cmath>
 #include <cstdio>
 
-namespace drift_seakeeping {
+namespace drift_seakeeping::core {
 
 ConfigNode ConfigNode::boolean(bool value) {
   ConfigNode n;
@@ -162,4 +162,4 @@ void requireNonNegative(double value, const std::string& path, const std::string
     throw ConfigError(path + ": must be >= 0" + unit + ", got " + numberText(value));
 }
 
-}  // namespace drift_seakeeping
+}  // namespace drift_seakeeping::core

@@ -7,7 +7,7 @@
 
 #include "drift_seakeeping/green_function.hpp"
 
-namespace drift_seakeeping {
+namespace drift_seakeeping::core {
 namespace {
 
 using cd = std::complex<double>;
@@ -601,4 +601,4 @@ ShipCoefficients firstOrderCoefficients(const SectionDatabase& database, const s
   return out;
 }
 
-}  // namespace drift_seakeeping
+}  // namespace drift_seakeeping::core

@@ -7,7 +7,7 @@
 
 #include "drift_seakeeping/conventions.hpp"
 
-namespace drift_seakeeping {
+namespace drift_seakeeping::core {
 namespace {
 
 using cd = std::complex<double>;
@@ -233,4 +233,4 @@ std::complex<double> scaledExponentialIntegralThirdQuadrant(std::complex<double>
   return waveFunctionTerms(-u).f;
 }
 
-}  // namespace drift_seakeeping
+}  // namespace drift_seakeeping::core

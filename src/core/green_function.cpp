@@ -5,7 +5,7 @@
 
 #include "drift_seakeeping/conventions.hpp"
 
-namespace drift_seakeeping {
+namespace drift_seakeeping::core {
 namespace {
 
 using cd = std::complex<double>;
@@ -113,4 +113,4 @@ std::complex<double> greenFunctionNormalDerivative(const Vector2d& p, const Vect
   return rankine - 2.0 * (df_dz * dz_dn).real() - cd(0.0, 2.0 * kPi) * terms.exp_minus_z * dz_dn;
 }
 
-}  // namespace drift_seakeeping
+}  // namespace drift_seakeeping::core

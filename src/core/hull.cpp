@@ -8,7 +8,7 @@
 #include "drift_seakeeping/conventions.hpp"
 #include "drift_seakeeping/section_geometry.hpp"
 
-namespace drift_seakeeping {
+namespace drift_seakeeping::core {
 namespace {
 
 using Eigen::Vector2d;
@@ -484,4 +484,4 @@ void Hull::buildMesh(const std::vector<std::vector<Vector2d>>& halves) {
   mesh_ = builder.take();
 }
 
-}  // namespace drift_seakeeping
+}  // namespace drift_seakeeping::core

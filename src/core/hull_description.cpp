@@ -7,7 +7,7 @@
 #include "drift_seakeeping/hull.hpp"
 #include "drift_seakeeping/hydrostatics.hpp"
 
-namespace drift_seakeeping {
+namespace drift_seakeeping::core {
 namespace {
 
 // Relative tolerances of the consistency warnings (mass and LCG against the hull).
@@ -470,4 +470,4 @@ HullDescription parseHullDescription(const ConfigNode& root) {
   return completeHullDescription(std::move(hull), mass, water);
 }
 
-}  // namespace drift_seakeeping
+}  // namespace drift_seakeeping::core

@@ -7,7 +7,7 @@
 
 #include "drift_seakeeping/strip_sections.hpp"
 
-namespace drift_seakeeping {
+namespace drift_seakeeping::core {
 namespace {
 
 using Eigen::Vector3d;
@@ -117,4 +117,4 @@ Hydrostatics computeHydrostatics(const Hull& hull, const MassProperties& mass, c
   return h;
 }
 
-}  // namespace drift_seakeeping
+}  // namespace drift_seakeeping::core

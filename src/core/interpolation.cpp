@@ -5,7 +5,7 @@
 #include <cmath>
 #include <stdexcept>
 
-namespace drift_seakeeping {
+namespace drift_seakeeping::core {
 
 MonotoneCubic::MonotoneCubic(std::vector<double> x, std::vector<double> y) : x_(std::move(x)), y_(std::move(y)) {
   const size_t n = x_.size();
@@ -80,4 +80,4 @@ double interpolateLinear(const std::vector<double>& x, const std::vector<double>
   return y[i] + t * (y[i + 1] - y[i]);
 }
 
-}  // namespace drift_seakeeping
+}  // namespace drift_seakeeping::core

@@ -4,7 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace drift_seakeeping {
+namespace drift_seakeeping::core {
 
 double shortWaveCutoff(const SeakeepingModel& model) {
   const double wavelength = model.description().hull.length_between_perpendiculars / 8.0;
@@ -49,4 +49,4 @@ IrregularSeaResponse irregularSeaResponse(SeakeepingModel& model, StripMethod me
   return out;
 }
 
-}  // namespace drift_seakeeping
+}  // namespace drift_seakeeping::core

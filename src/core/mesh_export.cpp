@@ -7,7 +7,7 @@
 #include <cstring>
 #include <ostream>
 
-namespace drift_seakeeping {
+namespace drift_seakeeping::core {
 namespace {
 
 Eigen::Vector3d outwardNormal(const HullMesh& mesh, const std::array<int, 3>& t) {
@@ -62,4 +62,4 @@ void writeStlBinary(std::ostream& out, const HullMesh& mesh, const std::string& 
   }
 }
 
-}  // namespace drift_seakeeping
+}  // namespace drift_seakeeping::core

@@ -10,7 +10,7 @@
 #include <memory>
 #include <unordered_map>
 
-namespace drift_seakeeping {
+namespace drift_seakeeping::core {
 namespace {
 
 using Eigen::Vector3d;
@@ -381,4 +381,4 @@ HullGeometry meshHullGeometry(const HullMesh& displaced, const std::string& name
   return geometry;
 }
 
-}  // namespace drift_seakeeping
+}  // namespace drift_seakeeping::core

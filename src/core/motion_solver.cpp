@@ -1,7 +1,7 @@
 // Equations of motion (see motion_solver.hpp).
 #include "drift_seakeeping/motion_solver.hpp"
 
-namespace drift_seakeeping {
+namespace drift_seakeeping::core {
 
 Matrix5cd dynamicStiffness(const Matrix6d& mass, const Matrix6d& added_mass, const Matrix6d& damping,
                            const Matrix6d& restoring, double omega_e) {
@@ -16,4 +16,4 @@ Vector5cd solveMotions(const Matrix5cd& stiffness, const Vector5cd& force) {
   return stiffness.partialPivLu().solve(force);
 }
 
-}  // namespace drift_seakeeping
+}  // namespace drift_seakeeping::core

@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-namespace drift_seakeeping {
+namespace drift_seakeeping::core {
 
 using cd = std::complex<double>;
 
@@ -71,4 +71,4 @@ Vector6cd leverDiffraction(const Eigen::VectorXcd& per_mode, double along_track_
   return out;
 }
 
-}  // namespace drift_seakeeping
+}  // namespace drift_seakeeping::core

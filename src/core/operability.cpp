@@ -5,7 +5,7 @@
 #include <cmath>
 #include <numeric>
 
-namespace drift_seakeeping {
+namespace drift_seakeeping::core {
 
 SeakeepingSetup parseSeakeepingSetup(const ConfigNode& root, const HullDescription& description) {
   SeakeepingSetup setup;
@@ -144,4 +144,4 @@ size_t nearestSpeedIndex(const std::vector<double>& speeds, double speed) {
   return best;
 }
 
-}  // namespace drift_seakeeping
+}  // namespace drift_seakeeping::core

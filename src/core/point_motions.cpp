@@ -8,7 +8,7 @@
 
 #include "drift_seakeeping/irregular_sea.hpp"
 
-namespace drift_seakeeping {
+namespace drift_seakeeping::core {
 
 namespace {
 
@@ -209,4 +209,4 @@ PointSeaResponse pointSeaResponse(SeakeepingModel& model, StripMethod method, co
   return out;
 }
 
-}  // namespace drift_seakeeping
+}  // namespace drift_seakeeping::core

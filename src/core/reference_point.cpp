@@ -1,7 +1,7 @@
 // Rigid-body transfer of coefficients between reference points (see reference_point.hpp).
 #include "drift_seakeeping/reference_point.hpp"
 
-namespace drift_seakeeping {
+namespace drift_seakeeping::core {
 
 Matrix6d rigidBodyMotionTransfer(const Eigen::Vector3d& r) {
   Eigen::Matrix3d cross;  // [r]x, so that [r]x v = r x v
@@ -16,4 +16,4 @@ Matrix6d coefficientsAboutPoint(const Matrix6d& about_g, const Eigen::Vector3d& 
   return h.transpose() * about_g * h;
 }
 
-}  // namespace drift_seakeeping
+}  // namespace drift_seakeeping::core

@@ -8,7 +8,7 @@
 
 #include "drift_seakeeping/seakeeping_model.hpp"
 
-namespace drift_seakeeping {
+namespace drift_seakeeping::core {
 namespace {
 
 std::string text(double value) {
@@ -96,4 +96,4 @@ void checkModelOptions(int strip_count, int panels, int threads, int cached_drif
   requireInteger(cached_drift_angles, 1, kMaxCachedDriftAngles, "cached_drift_angles");
 }
 
-}  // namespace drift_seakeeping
+}  // namespace drift_seakeeping::core

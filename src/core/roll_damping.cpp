@@ -20,7 +20,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace drift_seakeeping {
+namespace drift_seakeeping::core {
 
 namespace {
 
@@ -445,4 +445,4 @@ double eddySpeedFactor(double omega, double length, double speed) {
   return k * k / (1.0 + k * k);
 }
 
-}  // namespace drift_seakeeping
+}  // namespace drift_seakeeping::core

@@ -4,7 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace drift_seakeeping {
+namespace drift_seakeeping::core {
 
 namespace {
 
@@ -218,4 +218,4 @@ std::vector<CriterionResult> evaluateCriteria(const std::vector<Criterion>& crit
   return out;
 }
 
-}  // namespace drift_seakeeping
+}  // namespace drift_seakeeping::core

@@ -14,7 +14,7 @@
 #include "drift_seakeeping/parallel.hpp"
 #include "drift_seakeeping/viscous_roll_damping.hpp"
 
-namespace drift_seakeeping {
+namespace drift_seakeeping::core {
 namespace {
 
 using cd = std::complex<double>;
@@ -330,7 +330,7 @@ std::string SeakeepingModel::validityReason(StripMethod method, const ShipCondit
 
 double SeakeepingModel::encounterFrequency(StripMethod method, const ShipCondition& c, double omega) const {
   const double drift = method == StripMethod::kStrip ? 0.0 : c.drift_angle;
-  return drift_seakeeping::encounterFrequency(omega, c.speed, drift, c.wave_heading, description_.water.gravity);
+  return drift_seakeeping::core::encounterFrequency(omega, c.speed, drift, c.wave_heading, description_.water.gravity);
 }
 
 void SeakeepingModel::validateSpeed(double speed) {
@@ -358,7 +358,7 @@ void SeakeepingModel::validateRequest(const ShipCondition& c, const std::vector<
 }
 
 double SeakeepingModel::maxEncounterFrequency() const {
-  return drift_seakeeping::maxEncounterFrequency(hydrostatics_.max_waterline_breadth, description_.hull.draft,
+  return drift_seakeeping::core::maxEncounterFrequency(hydrostatics_.max_waterline_breadth, description_.hull.draft,
                                                  options_.section.panels.panels, description_.water.gravity,
                                                  options_.limits);
 }
@@ -510,4 +510,4 @@ MotionSet SeakeepingModel::motions(StripMethod method, const ShipCondition& cond
   return out;
 }
 
-}  // namespace drift_seakeeping
+}  // namespace drift_seakeeping::core

@@ -16,7 +16,7 @@
 
 #include <sys/stat.h>
 
-namespace drift_seakeeping {
+namespace drift_seakeeping::core {
 namespace {
 
 using cd = std::complex<double>;
@@ -313,4 +313,4 @@ bool SectionCacheFile::store(const std::map<int, std::vector<SectionFrequencyDat
   return true;
 }
 
-}  // namespace drift_seakeeping
+}  // namespace drift_seakeeping::core

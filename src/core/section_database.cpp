@@ -9,7 +9,7 @@
 
 #include "drift_seakeeping/parallel.hpp"
 
-namespace drift_seakeeping {
+namespace drift_seakeeping::core {
 namespace {
 
 // Four-point Lagrange weights for nodes at -1, 0, 1, 2 and 0 <= t < 1.
@@ -226,4 +226,4 @@ std::vector<SectionFrequencyData> SectionDatabase::at(double omega) {
   return out;
 }
 
-}  // namespace drift_seakeeping
+}  // namespace drift_seakeeping::core

@@ -8,7 +8,7 @@
 #include "drift_seakeeping/conventions.hpp"
 #include "drift_seakeeping/interpolation.hpp"
 
-namespace drift_seakeeping {
+namespace drift_seakeeping::core {
 namespace {
 
 using Eigen::Vector2d;
@@ -517,4 +517,4 @@ SectionPanels makePanels(const SectionContour& contour, const PanelOptions& opti
   return out;
 }
 
-}  // namespace drift_seakeeping
+}  // namespace drift_seakeeping::core

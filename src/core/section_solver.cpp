@@ -11,7 +11,7 @@
 
 #include "drift_seakeeping/green_function.hpp"
 
-namespace drift_seakeeping {
+namespace drift_seakeeping::core {
 namespace {
 
 using cd = std::complex<double>;
@@ -255,4 +255,4 @@ SectionDiffraction SectionSolver::solveDiffraction(double omega, const Water& wa
   return out;
 }
 
-}  // namespace drift_seakeeping
+}  // namespace drift_seakeeping::core

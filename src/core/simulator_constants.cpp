@@ -6,7 +6,7 @@
 #include <ostream>
 #include <stdexcept>
 
-namespace drift_seakeeping {
+namespace drift_seakeeping::core {
 namespace {
 
 constexpr const char* kModeNames[6] = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
@@ -160,4 +160,4 @@ void writeConstantsTable(std::ostream& out, const SimulatorConstants& c) {
   out << buffer;
 }
 
-}  // namespace drift_seakeeping
+}  // namespace drift_seakeeping::core

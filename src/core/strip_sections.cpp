@@ -7,7 +7,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace drift_seakeeping {
+namespace drift_seakeeping::core {
 namespace {
 
 using Eigen::Vector2d;
@@ -374,4 +374,4 @@ StripSection cutHull(const Hull& hull, double drift_angle, double reference_x, d
   return makeStrip(position, 0.0, drift_angle, cutter.cut(position, cuttableTriangles(hull.mesh())));
 }
 
-}  // namespace drift_seakeeping
+}  // namespace drift_seakeeping::core

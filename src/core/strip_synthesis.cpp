@@ -6,7 +6,7 @@
 
 #include "drift_seakeeping/oblique_cuts.hpp"
 
-namespace drift_seakeeping {
+namespace drift_seakeeping::core {
 namespace {
 
 using cd = std::complex<double>;
@@ -223,4 +223,4 @@ ShipCoefficients radiationCoefficients(const Matrix6cd& z, double encounter_freq
   return out;
 }
 
-}  // namespace drift_seakeeping
+}  // namespace drift_seakeeping::core

@@ -6,7 +6,7 @@
 
 #include "drift_seakeeping/interpolation.hpp"
 
-namespace drift_seakeeping {
+namespace drift_seakeeping::core {
 namespace {
 
 // Bilge-keel width and root distance from the roll axis at a strip, interpolated linearly along
@@ -111,4 +111,4 @@ double ViscousRollDamping::iterate(double linear_damping, double speed, double e
   return solution.damping;
 }
 
-}  // namespace drift_seakeeping
+}  // namespace drift_seakeeping::core

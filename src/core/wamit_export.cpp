@@ -14,7 +14,7 @@
 #include <set>
 #include <stdexcept>
 
-namespace drift_seakeeping {
+namespace drift_seakeeping::core {
 namespace {
 
 constexpr int kFirstWrittenDof = kSway;  // strip theory has no surge (IMODE(1) = 0)
@@ -302,4 +302,4 @@ std::vector<std::string> writeWamitFileSet(const std::string& directory, const s
   return paths;
 }
 
-}  // namespace drift_seakeeping
+}  // namespace drift_seakeeping::core

@@ -20,7 +20,7 @@
 #include "drift_seakeeping/conventions.hpp"
 #include "drift_seakeeping/request_limits.hpp"
 
-namespace drift_seakeeping {
+namespace drift_seakeeping::core {
 
 namespace {
 
@@ -264,4 +264,4 @@ std::vector<double> encounterSpectrum(const SeaSpectrum& sea, double speed, doub
   return out;
 }
 
-}  // namespace drift_seakeeping
+}  // namespace drift_seakeeping::core

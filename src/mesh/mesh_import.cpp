@@ -14,7 +14,7 @@
 
 #include "drift_seakeeping/yaml_config.hpp"
 
-namespace drift_seakeeping {
+namespace drift_seakeeping::core {
 namespace {
 
 // Bit pattern of a position: vertices at exactly the same place become one (assimp's
@@ -154,4 +154,4 @@ HullDescription loadHullFile(const std::string& path) {
   }
 }
 
-}  // namespace drift_seakeeping
+}  // namespace drift_seakeeping::core

@@ -12,6 +12,7 @@
 
 namespace drift_seakeeping {
 namespace ros_interface {
+using namespace drift_seakeeping::core;
 namespace {
 
 constexpr const char* kModeNames[5] = {"sway", "heave", "roll", "pitch", "yaw"};

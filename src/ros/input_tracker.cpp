@@ -7,6 +7,7 @@
 
 namespace drift_seakeeping {
 namespace ros_interface {
+using namespace drift_seakeeping::core;
 
 InputTracker::InputTracker(const InputState& initial, const InputThresholds& thresholds)
     : thresholds_(thresholds), latest_(initial), reference_(initial) {}

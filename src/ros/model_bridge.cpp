@@ -10,6 +10,7 @@
 
 namespace drift_seakeeping {
 namespace ros_interface {
+using namespace drift_seakeeping::core;
 namespace {
 
 ShipCondition conditionOf(const ModelRequest& request) {

@@ -9,6 +9,7 @@
 
 namespace drift_seakeeping {
 namespace ros_interface {
+using namespace drift_seakeeping::core;
 namespace {
 
 // Tolerance on |q| of message quaternions: float rounding of a unit quaternion stays within

@@ -12,6 +12,7 @@
 
 namespace drift_seakeeping {
 namespace ros_interface {
+using namespace drift_seakeeping::core;
 namespace {
 
 using Msg = ::drift_seakeeping::OperabilityMap;

@@ -16,6 +16,7 @@
 
 namespace drift_seakeeping {
 namespace ros_interface {
+using namespace drift_seakeeping::core;
 namespace {
 
 using Clock = std::chrono::steady_clock;

@@ -8,7 +8,7 @@
 #include <fstream>
 #include <sstream>
 
-namespace drift_seakeeping {
+namespace drift_seakeeping::core {
 namespace {
 
 bool parseInteger(const std::string& text, long& value) {
@@ -108,4 +108,4 @@ HullDescription loadHullDescription(const std::string& path) {
   }
 }
 
-}  // namespace drift_seakeeping
+}  // namespace drift_seakeeping::core

@@ -27,7 +27,7 @@
 #include "drift_seakeeping/seakeeping_model.hpp"
 #include "drift_seakeeping/yaml_config.hpp"
 
-namespace drift_seakeeping {
+namespace drift_seakeeping::core {
 namespace {
 
 constexpr double kCpuBudget = 5.0;            // [s] of CPU, see above (target 4 s = 2 s x 2 threads)
@@ -125,4 +125,4 @@ TEST(BoundedCost, EveryAcceptedS175RequestStaysWithinTimeAndMemory) {
 }
 
 }  // namespace
-}  // namespace drift_seakeeping
+}  // namespace drift_seakeeping::core

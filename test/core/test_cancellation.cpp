@@ -16,7 +16,7 @@
 #include "drift_seakeeping/seakeeping_model.hpp"
 #include "drift_seakeeping/yaml_config.hpp"
 
-namespace drift_seakeeping {
+namespace drift_seakeeping::core {
 namespace {
 
 const HullDescription& s175() {
@@ -155,4 +155,4 @@ TEST(SectionCache, NodesBeyondTheBudgetAreEvictedAndResolvedIdentically) {
 }
 
 }  // namespace
-}  // namespace drift_seakeeping
+}  // namespace drift_seakeeping::core

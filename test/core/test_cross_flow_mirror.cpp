@@ -10,7 +10,7 @@
 #include "drift_seakeeping/drift_correction.hpp"
 #include "test_sections.hpp"
 
-using namespace drift_seakeeping;
+using namespace drift_seakeeping::core;
 using drift_seakeeping_test::quarterEllipses;
 using drift_seakeeping_test::unitWater;
 

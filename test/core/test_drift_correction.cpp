@@ -15,13 +15,13 @@
 #include "drift_seakeeping/drift_correction.hpp"
 #include "test_sections.hpp"
 
-using namespace drift_seakeeping;
+using namespace drift_seakeeping::core;
 using cd = std::complex<double>;
 using drift_seakeeping_test::quarterEllipses;
 using drift_seakeeping_test::unitWater;
 
 namespace {
-drift_seakeeping::SectionContour semicircle() { return drift_seakeeping_test::semicircle(100); }
+drift_seakeeping::core::SectionContour semicircle() { return drift_seakeeping_test::semicircle(100); }
 }  // namespace
 
 TEST(DriftCorrection, FreeSurfacePotentialMatchesFarFieldAndFiniteDifferences) {

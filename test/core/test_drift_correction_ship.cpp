@@ -14,7 +14,7 @@
 #include "drift_seakeeping/seakeeping_model.hpp"
 #include "drift_seakeeping/yaml_config.hpp"
 
-using namespace drift_seakeeping;
+using namespace drift_seakeeping::core;
 
 namespace {
 

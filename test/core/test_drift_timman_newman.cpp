@@ -18,7 +18,7 @@
 #include "drift_seakeeping/yaml_config.hpp"
 #include "test_sections.hpp"
 
-using namespace drift_seakeeping;
+using namespace drift_seakeeping::core;
 
 namespace {
 

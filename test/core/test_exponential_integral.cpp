@@ -11,8 +11,8 @@
 #include "drift_seakeeping/exponential_integral.hpp"
 #include "test_data.hpp"
 
-using drift_seakeeping::scaledExponentialIntegralThirdQuadrant;
-using drift_seakeeping::waveFunctionTerms;
+using drift_seakeeping::core::scaledExponentialIntegralThirdQuadrant;
+using drift_seakeeping::core::waveFunctionTerms;
 using cd = std::complex<double>;
 
 TEST(ExponentialIntegral, MatchesMpmathOverThirdQuadrant) {
@@ -40,10 +40,10 @@ TEST(ExponentialIntegral, MatchesMpmathOverThirdQuadrant) {
 TEST(ExponentialIntegral, FPlusLogIsRegularAtTheOrigin) {
   // f(Z) + ln Z -> -gamma + i pi as Z -> 0 (power series with S = 0).
   const auto t = waveFunctionTerms(cd(1e-12, 1e-12));
-  EXPECT_NEAR(t.f_plus_log.real(), -drift_seakeeping::kEulerGamma, 1e-10);
-  EXPECT_NEAR(t.f_plus_log.imag(), drift_seakeeping::kPi, 1e-10);
+  EXPECT_NEAR(t.f_plus_log.real(), -drift_seakeeping::core::kEulerGamma, 1e-10);
+  EXPECT_NEAR(t.f_plus_log.imag(), drift_seakeeping::core::kPi, 1e-10);
   const auto t0 = waveFunctionTerms(cd(0.0, 0.0));
-  EXPECT_NEAR(t0.f_plus_log.real(), -drift_seakeeping::kEulerGamma, 1e-15);
+  EXPECT_NEAR(t0.f_plus_log.real(), -drift_seakeeping::core::kEulerGamma, 1e-15);
 }
 
 TEST(ExponentialIntegral, SatisfiesItsDifferentialEquation) {
@@ -63,7 +63,7 @@ TEST(ExponentialIntegral, ContinuousOntoThePositiveRealAxis) {
   for (double x : {0.01, 1.0, 7.0, 30.0, 60.0}) {
     const auto on_axis = waveFunctionTerms(cd(x, 0.0));
     const auto above = waveFunctionTerms(cd(x, 1e-9));
-    EXPECT_NEAR(on_axis.f.imag(), drift_seakeeping::kPi * std::exp(-x), 1e-13 * (1 + std::exp(-x)));
+    EXPECT_NEAR(on_axis.f.imag(), drift_seakeeping::core::kPi * std::exp(-x), 1e-13 * (1 + std::exp(-x)));
     EXPECT_LT(std::abs(on_axis.f - above.f), 1e-7 * std::abs(on_axis.f));
   }
 }

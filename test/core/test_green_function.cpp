@@ -13,7 +13,7 @@
 #include "drift_seakeeping/conventions.hpp"
 #include "drift_seakeeping/green_function.hpp"
 
-using namespace drift_seakeeping;
+using namespace drift_seakeeping::core;
 using cd = std::complex<double>;
 using Eigen::Vector2d;
 

@@ -14,7 +14,7 @@
 #include "test_data.hpp"
 #include "test_helpers.hpp"
 
-namespace ds = drift_seakeeping;
+namespace ds = drift_seakeeping::core;
 
 namespace {
 

@@ -10,7 +10,7 @@
 #include "drift_seakeeping/hydrostatics.hpp"
 #include "drift_seakeeping/strip_sections.hpp"
 
-namespace ds = drift_seakeeping;
+namespace ds = drift_seakeeping::core;
 using Eigen::Vector2d;
 
 namespace {

@@ -11,7 +11,7 @@
 #include "drift_seakeeping/hydrostatics.hpp"
 #include "drift_seakeeping/yaml_config.hpp"
 
-namespace ds = drift_seakeeping;
+namespace ds = drift_seakeeping::core;
 
 namespace {
 

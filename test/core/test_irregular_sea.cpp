@@ -15,7 +15,7 @@
 #include "drift_seakeeping/irregular_sea.hpp"
 #include "drift_seakeeping/yaml_config.hpp"
 
-using namespace drift_seakeeping;
+using namespace drift_seakeeping::core;
 
 namespace {
 

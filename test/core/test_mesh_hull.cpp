@@ -11,7 +11,7 @@
 #include "drift_seakeeping/strip_sections.hpp"
 #include "test_helpers.hpp"
 
-using namespace drift_seakeeping;
+using namespace drift_seakeeping::core;
 using Eigen::Vector3d;
 
 namespace {

@@ -10,15 +10,15 @@
 
 namespace drift_seakeeping_test {
 
-inline const drift_seakeeping::HullDescription& s175Description() {
-  static const drift_seakeeping::HullDescription d =
-      drift_seakeeping::loadHullDescription(std::string(DS_CONFIG_DIR) + "/s175.yaml");
+inline const drift_seakeeping::core::HullDescription& s175Description() {
+  static const drift_seakeeping::core::HullDescription d =
+      drift_seakeeping::core::loadHullDescription(std::string(DS_CONFIG_DIR) + "/s175.yaml");
   return d;
 }
 
-inline drift_seakeeping::SeakeepingModel& s175() {
-  static std::unique_ptr<drift_seakeeping::SeakeepingModel> model =
-      std::make_unique<drift_seakeeping::SeakeepingModel>(s175Description());
+inline drift_seakeeping::core::SeakeepingModel& s175() {
+  static std::unique_ptr<drift_seakeeping::core::SeakeepingModel> model =
+      std::make_unique<drift_seakeeping::core::SeakeepingModel>(s175Description());
   return *model;
 }
 

@@ -24,7 +24,7 @@
 #include "drift_seakeeping/yaml_config.hpp"
 #include "test_data.hpp"
 
-using namespace drift_seakeeping;
+using namespace drift_seakeeping::core;
 using drift_seakeeping_test::dataPath;
 using drift_seakeeping_test::readCsv;
 

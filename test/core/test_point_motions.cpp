@@ -14,7 +14,7 @@
 #include "drift_seakeeping/yaml_config.hpp"
 #include "test_helpers.hpp"
 
-using namespace drift_seakeeping;
+using namespace drift_seakeeping::core;
 using Complex = std::complex<double>;
 
 namespace {

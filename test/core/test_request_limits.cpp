@@ -14,7 +14,7 @@
 #include "drift_seakeeping/yaml_config.hpp"
 #include "test_helpers.hpp"
 
-namespace drift_seakeeping {
+namespace drift_seakeeping::core {
 namespace {
 
 using drift_seakeeping_test::errorOf;
@@ -196,9 +196,9 @@ TEST(RequestLimits, HullWithoutWaterplaneIsRefused) {
 }
 
 }  // namespace
-}  // namespace drift_seakeeping
+}  // namespace drift_seakeeping::core
 
-namespace drift_seakeeping {
+namespace drift_seakeeping::core {
 namespace {
 
 // The two inputs fuzz_section_geometry found (docs/RELIABILITY.md, fuzz/corpus seeds
@@ -223,4 +223,4 @@ TEST(RequestLimits, FuzzFoundSectionsAreRefusedByTheGeometryCheck) {
 }
 
 }  // namespace
-}  // namespace drift_seakeeping
+}  // namespace drift_seakeeping::core

@@ -22,7 +22,7 @@
 #include "drift_seakeeping/roll_damping.hpp"
 #include "test_data.hpp"
 
-using namespace drift_seakeeping;
+using namespace drift_seakeeping::core;
 using drift_seakeeping_test::dataPath;
 using drift_seakeeping_test::readCsv;
 

@@ -8,7 +8,7 @@
 #include "drift_seakeeping/section_geometry.hpp"
 #include "drift_seakeeping/section_solver.hpp"
 
-using namespace drift_seakeeping;
+using namespace drift_seakeeping::core;
 using Eigen::Vector2d;
 
 namespace {

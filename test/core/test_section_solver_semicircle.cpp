@@ -18,7 +18,7 @@
 #include "test_data.hpp"
 #include "test_sections.hpp"
 
-using namespace drift_seakeeping;
+using namespace drift_seakeeping::core;
 using drift_seakeeping_test::dataPath;
 using drift_seakeeping_test::readCsv;
 using drift_seakeeping_test::semicircle;

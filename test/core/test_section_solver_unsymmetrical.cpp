@@ -17,7 +17,7 @@
 #include "drift_seakeeping/section_solver.hpp"
 #include "test_sections.hpp"
 
-using namespace drift_seakeeping;
+using namespace drift_seakeeping::core;
 using drift_seakeeping_test::quarterEllipses;
 using drift_seakeeping_test::unitWater;
 

@@ -11,7 +11,7 @@
 #include "drift_seakeeping/section_geometry.hpp"
 #include "drift_seakeeping/section_solver.hpp"
 
-namespace ds = drift_seakeeping;
+namespace ds = drift_seakeeping::core;
 using Eigen::Vector2d;
 
 namespace {

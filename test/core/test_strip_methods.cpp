@@ -23,7 +23,7 @@
 #include "drift_seakeeping/yaml_config.hpp"
 #include "test_models.hpp"
 
-using namespace drift_seakeeping;
+using namespace drift_seakeeping::core;
 
 namespace {
 

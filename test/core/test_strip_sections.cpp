@@ -10,7 +10,7 @@
 #include "drift_seakeeping/strip_sections.hpp"
 #include "drift_seakeeping/yaml_config.hpp"
 
-namespace ds = drift_seakeeping;
+namespace ds = drift_seakeeping::core;
 
 namespace {
 

@@ -27,7 +27,7 @@
 #include "drift_seakeeping/yaml_config.hpp"
 #include "test_helpers.hpp"
 
-using namespace drift_seakeeping;
+using namespace drift_seakeeping::core;
 
 namespace {
 

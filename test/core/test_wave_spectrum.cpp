@@ -17,7 +17,7 @@
 #include "drift_seakeeping/wave_spectrum.hpp"
 #include "test_helpers.hpp"
 
-using namespace drift_seakeeping;
+using namespace drift_seakeeping::core;
 using drift_seakeeping_test::errorOf;
 
 namespace {

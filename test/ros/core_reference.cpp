@@ -8,7 +8,7 @@
 #include "drift_seakeeping/yaml_config.hpp"
 
 namespace drift_seakeeping_test {
-namespace ds = drift_seakeeping;
+namespace ds = drift_seakeeping::core;
 
 namespace {
 

@@ -7,6 +7,8 @@ namespace drift_seakeeping {
 namespace ros_interface {
 namespace {
 
+using namespace drift_seakeeping::core;
+
 InputState initial() {
   InputState s;
   s.drift_angle = 0.0;

@@ -19,6 +19,8 @@ namespace drift_seakeeping {
 namespace ros_interface {
 namespace {
 
+using namespace drift_seakeeping::core;
+
 const double kNan = std::numeric_limits<double>::quiet_NaN();
 
 Eigen::Quaterniond fromRpy(double roll, double pitch, double yaw) {

@@ -28,8 +28,8 @@ namespace {
 using drift_seakeeping::ComputeCoefficients;
 using drift_seakeeping::ComputeMotions;
 using drift_seakeeping::MotionAmplitudes;
-using drift_seakeeping::kPi;
-using drift_seakeeping::wrapAngle;
+using drift_seakeeping::core::kPi;
+using drift_seakeeping::core::wrapAngle;
 using cd = std::complex<double>;
 
 const std::string kNode = "/drift_seakeeping_node";

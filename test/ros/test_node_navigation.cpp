@@ -33,8 +33,8 @@ namespace drift_seakeeping_test {
 namespace {
 
 using drift_seakeeping::MotionAmplitudes;
-using drift_seakeeping::kPi;
-using drift_seakeeping::wrapAngle;
+using drift_seakeeping::core::kPi;
+using drift_seakeeping::core::wrapAngle;
 
 constexpr double kTolerance = 1e-9;
 const double kNan = std::numeric_limits<double>::quiet_NaN();

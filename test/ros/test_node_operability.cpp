@@ -30,6 +30,7 @@ namespace drift_seakeeping_test {
 namespace {
 
 namespace ds = drift_seakeeping;
+namespace core = drift_seakeeping::core;
 const std::string kNode = "/drift_seakeeping_node";
 const std::string kHull = std::string(DS_CONFIG_DIR) + "/s175.yaml";
 
@@ -48,7 +49,7 @@ ds::ComputeOperability::Request smallRequest() {
   r.sea_state = seaState(3.0, 10.0, 0.0);
   r.drift_angle = 0.0;
   r.method = "asm";
-  for (int h = 0; h < 12; ++h) r.headings.push_back(h * 30.0 * ds::kPi / 180.0);
+  for (int h = 0; h < 12; ++h) r.headings.push_back(h * 30.0 * core::kPi / 180.0);
   r.speeds = {0.0, 6.0};
   return r;
 }
@@ -79,14 +80,14 @@ TEST_F(NodeOperability, ServiceEqualsTheCoreAndIsMirrorSymmetric) {
   ASSERT_EQ(nc, 6u);
   ASSERT_EQ(p.ratios.size(), 12u * 2u * nc);
   // The core on its own model of the same file, default options as the node's.
-  ds::SeakeepingModel model(ds::loadHullDescription(kHull));
-  const ds::SeakeepingSetup setup = ds::parseSeakeepingSetup(ds::loadYamlFile(kHull), model.description());
-  ds::OperabilityRequest request;
+  core::SeakeepingModel model(core::loadHullDescription(kHull));
+  const core::SeakeepingSetup setup = core::parseSeakeepingSetup(core::loadYamlFile(kHull), model.description());
+  core::OperabilityRequest request;
   request.sea.significant_wave_height = 3.0;
   request.sea.peak_period = 10.0;
   request.grid.headings = srv.request.headings;
   request.grid.speeds = srv.request.speeds;
-  const ds::OperabilityPolar core = ds::operabilityPolar(model, setup.points, setup.criteria, request);
+  const core::OperabilityPolar core = core::operabilityPolar(model, setup.points, setup.criteria, request);
   for (size_t i = 0; i < p.ratios.size(); ++i)
     EXPECT_NEAR(p.ratios[i], core.ratios[i], 1e-9 * std::abs(core.ratios[i]) + 1e-15) << i;
   for (size_t h = 1; h < 12; ++h)
@@ -144,10 +145,10 @@ TEST_F(NodeOperability, TopicsHeadingChangeAndAlarm) {
   // Heading change of 90 deg: the point motions come first, then the same polar with a new cell.
   const size_t points_mark = points.count(), polar_mark = polar.count();
   std_msgs::Float64 heading;
-  heading.data = ds::kPi / 2.0;
+  heading.data = core::kPi / 2.0;
   heading_.publish(heading);
   ds::PointMotions turned;
-  ASSERT_TRUE(points.waitFor([](const ds::PointMotions& m) { return m.heading == ds::kPi / 2.0; }, 10.0, &turned,
+  ASSERT_TRUE(points.waitFor([](const ds::PointMotions& m) { return m.heading == core::kPi / 2.0; }, 10.0, &turned,
                              points_mark));
   ds::OperabilityMap moved;
   ASSERT_TRUE(polar.waitFor([&](const ds::OperabilityMap& m) { return m.present_heading_index != map.present_heading_index; },
@@ -155,7 +156,7 @@ TEST_F(NodeOperability, TopicsHeadingChangeAndAlarm) {
   EXPECT_EQ(moved.ratios, map.ratios);  // re-published, not recomputed
   EXPECT_LE(turned.header.stamp.toSec(), moved.header.stamp.toSec());
   // A severe head sea: the present cell (head seas at the node's speed) exceeds the criteria.
-  ds::SeaState severe = seaState(9.0, 11.0, ds::kPi / 2.0 + ds::kPi);  // towards the ship's -x: head seas
+  ds::SeaState severe = seaState(9.0, 11.0, core::kPi / 2.0 + core::kPi);  // towards the ship's -x: head seas
   sea_state_.publish(severe);
   ds::OperabilityMap stormy;
   ASSERT_TRUE(polar.waitFor([](const ds::OperabilityMap& m) { return m.sea_state.significant_wave_height == 9.0; },

@@ -16,7 +16,7 @@ namespace drift_seakeeping_test {
 namespace {
 
 using drift_seakeeping::MotionAmplitudes;
-using drift_seakeeping::wrapAngle;
+using drift_seakeeping::core::wrapAngle;
 
 // Broadcasts map -> base_link with a given yaw (and some roll/pitch) at 20 Hz.
 class ShipPose {

@@ -15,6 +15,8 @@ namespace drift_seakeeping {
 namespace ros_interface {
 namespace {
 
+using namespace drift_seakeeping::core;
+
 using cd = std::complex<double>;
 
 MotionResult twoFrequencyResult() {

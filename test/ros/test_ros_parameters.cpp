@@ -17,6 +17,8 @@ namespace drift_seakeeping {
 namespace ros_interface {
 namespace {
 
+using namespace drift_seakeeping::core;
+
 using drift_seakeeping_test::errorOf;
 
 const std::string kConfigDir = DS_CONFIG_DIR;

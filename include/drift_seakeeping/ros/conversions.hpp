@@ -23,6 +23,7 @@
 
 namespace drift_seakeeping {
 namespace ros_interface {
+using namespace drift_seakeeping::core;
 
 /// Row-major copy of a 6x6 matrix: out[6 j + k] = m(j, k).
 void toRowMajor(const Matrix6& m, boost::array<double, 36>& out);

@@ -17,6 +17,7 @@
 
 namespace drift_seakeeping {
 namespace ros_interface {
+using namespace drift_seakeeping::core;
 
 /// Where the velocity and heading of a prediction came from, with the stamps of the inputs used
 /// (the MotionAmplitudes fields velocity_source ... low_speed).

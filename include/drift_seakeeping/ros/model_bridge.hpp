@@ -26,9 +26,12 @@
 
 namespace drift_seakeeping {
 
+namespace core {
 class SeakeepingModel;  // seakeeping_model.hpp
+}
 
 namespace ros_interface {
+using namespace drift_seakeeping::core;
 
 using Matrix6 = Eigen::Matrix<double, 6, 6>;
 using Vector6c = Eigen::Matrix<std::complex<double>, 6, 1>;

@@ -29,6 +29,7 @@
 
 namespace drift_seakeeping {
 namespace ros_interface {
+using namespace drift_seakeeping::core;
 
 class OperabilityPublisher {
  public:

@@ -20,9 +20,12 @@
 
 namespace drift_seakeeping {
 
+namespace core {
 struct SeakeepingSetup;  // operability.hpp
+}
 
 namespace ros_interface {
+using namespace drift_seakeeping::core;
 
 enum class HeadingSource { kTopic, kTf };
 /// Where heading, speed and drift angle come from (docs/ROS_INTERFACE.md, "Wiring into a

@@ -46,6 +46,7 @@
 
 namespace drift_seakeeping {
 namespace ros_interface {
+using namespace drift_seakeeping::core;
 
 class SeakeepingNode {
  public:
