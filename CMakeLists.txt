@@ -80,8 +80,8 @@ install(DIRECTORY config launch docs DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINAT
 
 # ---------------------------------------------------------------------------------------------
 # ROS node: a thin layer over the core (src/ros, include/drift_seakeeping/ros, docs/ROS_INTERFACE.md).
-# model_bridge.cpp and parameters.cpp include the core facade, the other files the generated
-# messages; the two never meet in one file (FrequencyCoefficients and SeaState exist in both).
+# The core is in namespace drift_seakeeping::core, the generated messages in drift_seakeeping;
+# conversions.cpp is the one unit that turns core results into messages.
 file(GLOB ROS_SOURCES CONFIGURE_DEPENDS src/ros/*.cpp)
 list(REMOVE_ITEM ROS_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/src/ros/drift_seakeeping_node.cpp)
 add_library(${PROJECT_NAME}_ros ${ROS_SOURCES})
@@ -137,7 +137,7 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_navigation_input ${PROJECT_NAME}_ros gtest_main)
   find_package(rostest REQUIRED)
   add_rostest_gtest(test_node_interface test/ros/node_interface.test
-    test/ros/test_node_interface.cpp test/ros/core_reference.cpp)
+    test/ros/test_node_interface.cpp)
   target_link_libraries(test_node_interface ${PROJECT_NAME}_ros ${DS_YAML_LIBRARY})
   target_compile_definitions(test_node_interface PRIVATE DS_CONFIG_DIR="${DS_CONFIG_DIR}")
   add_rostest_gtest(test_node_operability test/ros/node_operability.test test/ros/test_node_operability.cpp)

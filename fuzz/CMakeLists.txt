@@ -44,9 +44,18 @@ if(DS_FUZZ)
   add_library(ds_cli STATIC ${ROOT}/src/cli/contour_csv.cpp ${ROOT}/src/cli/cli_args.cpp)
   target_include_directories(ds_cli PUBLIC ${ROOT}/src/cli)
   target_link_libraries(ds_cli PUBLIC ds_core ds_mesh)
-  # the node's parameter conversion (src/ros/parameters.cpp): ROS headers, roscpp only linked
-  add_library(ds_ros_parameters STATIC ${ROOT}/src/ros/parameters.cpp ${ROOT}/src/ros/model_bridge.cpp)
-  target_include_directories(ds_ros_parameters PUBLIC /usr/include/xmlrpcpp)
+  # the node's parameter conversion (src/ros/parameters.cpp): ROS headers, roscpp only linked.
+  # Its options hold a SeaState message: the header is generated here as catkin generates it.
+  set(DS_MSG_INCLUDE ${CMAKE_CURRENT_BINARY_DIR}/msg_include)
+  add_custom_command(OUTPUT ${DS_MSG_INCLUDE}/drift_seakeeping/SeaState.h
+    COMMAND /usr/bin/python3 /usr/lib/gencpp/gen_cpp.py ${ROOT}/msg/SeaState.msg
+      -Idrift_seakeeping:${ROOT}/msg -Istd_msgs:/usr/share/std_msgs/msg -p drift_seakeeping
+      -o ${DS_MSG_INCLUDE}/drift_seakeeping -e /usr/share/gencpp
+    DEPENDS ${ROOT}/msg/SeaState.msg)
+  add_custom_target(ds_messages DEPENDS ${DS_MSG_INCLUDE}/drift_seakeeping/SeaState.h)
+  add_library(ds_ros_parameters STATIC ${ROOT}/src/ros/parameters.cpp)
+  add_dependencies(ds_ros_parameters ds_messages)
+  target_include_directories(ds_ros_parameters PUBLIC /usr/include/xmlrpcpp ${DS_MSG_INCLUDE})
   target_link_libraries(ds_ros_parameters PUBLIC ds_core ds_mesh roscpp xmlrpcpp rosconsole cpp_common rostime)
 
   foreach(target fuzz_hull_yaml fuzz_contour_csv fuzz_section_geometry fuzz_request_validation)

@@ -1,5 +1,4 @@
-// Plain results <-> ROS messages (see conversions.hpp). Includes generated messages: never
-// include the core facade here.
+// Core types <-> ROS messages (see conversions.hpp).
 #include "drift_seakeeping/ros/conversions.hpp"
 
 #include <array>
@@ -31,20 +30,26 @@ auto phaseFields(Msg& msg) {
 }
 
 template <class Msg>
-void fillRaos(const MotionResult& result, Msg& msg) {
-  msg.method = result.method;
-  msg.wave_frequencies = result.wave_frequencies;
-  msg.encounter_frequencies = result.encounter_frequencies;
-  msg.near_zero_encounter.assign(result.near_zero_encounter.begin(), result.near_zero_encounter.end());
-  msg.outside_validity.assign(result.outside_validity.begin(), result.outside_validity.end());
+void fillRaos(const MotionSet& set, Msg& msg) {
+  msg.method = methodName(set.method);
+  msg.wave_frequencies.clear();
+  msg.encounter_frequencies.clear();
+  msg.near_zero_encounter.clear();
+  msg.outside_validity.clear();
+  for (const FrequencyMotions& f : set.frequencies) {
+    msg.wave_frequencies.push_back(f.omega);
+    msg.encounter_frequencies.push_back(f.encounter_frequency);
+    msg.near_zero_encounter.push_back(f.near_zero_encounter);
+    msg.outside_validity.push_back(f.outside_validity);
+  }
   for (int mode = 0; mode < 5; ++mode) {
     std::vector<double>& amplitude = *amplitudeFields(msg)[mode];
     std::vector<double>& phase = *phaseFields(msg)[mode];
     amplitude.clear();
     phase.clear();
-    for (const Vector5c& rao : result.raos) {
-      amplitude.push_back(std::abs(rao(mode)));
-      phase.push_back(std::arg(rao(mode)));
+    for (const FrequencyMotions& f : set.frequencies) {
+      amplitude.push_back(std::abs(f.amplitude(mode)));
+      phase.push_back(std::arg(f.amplitude(mode)));
     }
   }
 }
@@ -86,21 +91,25 @@ void fillNavigation(const NavigationInfo& info, ::drift_seakeeping::MotionAmplit
 
 }  // namespace
 
-void toRowMajor(const Matrix6& m, boost::array<double, 36>& out) {
+void toRowMajor(const Matrix6d& m, boost::array<double, 36>& out) {
   for (int j = 0; j < 6; ++j)
     for (int k = 0; k < 6; ++k) out[6 * j + k] = m(j, k);
 }
 
 double yawOf(const geometry_msgs::Quaternion& orientation) { return tf2::getYaw(orientation); }
 
-void fillCoefficientsResponse(const CoefficientResult& result, ::drift_seakeeping::ComputeCoefficients::Response& response) {
-  response.method = result.method;
-  toRowMajor(result.restoring, response.restoring);
-  toRowMajor(result.mass, response.mass);
+StripMethod methodOf(const std::string& name, StripMethod default_method) {
+  return name.empty() ? default_method : parseMethod(name);
+}
+
+void toMessage(const CoefficientSet& set, ::drift_seakeeping::ComputeCoefficients::Response& response) {
+  response.method = methodName(set.method);
+  toRowMajor(set.restoring, response.restoring);
+  toRowMajor(set.mass, response.mass);
   response.coefficients.clear();
-  for (const CoefficientsAtFrequency& f : result.frequencies) {
+  for (const HydrodynamicsAtFrequency& f : set.frequencies) {
     ::drift_seakeeping::FrequencyCoefficients msg;
-    msg.wave_frequency = f.wave_frequency;
+    msg.wave_frequency = f.omega;
     msg.encounter_frequency = f.encounter_frequency;
     msg.near_zero_encounter = f.near_zero_encounter;
     msg.outside_validity = f.outside_validity;
@@ -115,22 +124,23 @@ void fillCoefficientsResponse(const CoefficientResult& result, ::drift_seakeepin
   }
 }
 
-void fillMotionsResponse(const MotionResult& result, ::drift_seakeeping::ComputeMotions::Response& response) {
-  fillRaos(result, response);
+void toMessage(const MotionSet& set, ::drift_seakeeping::ComputeMotions::Response& response) {
+  fillRaos(set, response);
 }
 
-::drift_seakeeping::MotionAmplitudes toMotionAmplitudes(const MotionResult& result, const InputState& inputs,
-                                                        double wave_heading, const Vector5* significant,
+::drift_seakeeping::MotionAmplitudes toMotionAmplitudes(const MotionSet& set, const InputState& inputs,
+                                                        const Eigen::VectorXd* significant,
                                                         const std::string& frame_id) {
   ::drift_seakeeping::MotionAmplitudes msg;
   msg.header.stamp = inputs.stamp;
   msg.header.frame_id = frame_id;
-  fillRaos(result, msg);
-  msg.speed = inputs.speed;
-  msg.drift_angle = inputs.drift_angle;
+  fillRaos(set, msg);
+  // what the set was computed for
+  msg.speed = set.condition.speed;
+  msg.drift_angle = set.condition.drift_angle;
+  msg.wave_heading = set.condition.wave_heading;
   msg.heading = inputs.heading;
-  msg.wave_heading = wave_heading;
-  msg.sea_state = toMsg(inputs.sea_state, inputs.sea_state_stamp);  // the estimate's own time
+  msg.sea_state = stamped(inputs.sea_state, inputs.sea_state_stamp);  // the estimate's own time
   fillNavigation(inputs.navigation, msg);
   msg.has_significant = significant != nullptr;
   if (significant) {
@@ -143,28 +153,27 @@ void fillMotionsResponse(const MotionResult& result, ::drift_seakeeping::Compute
   return msg;
 }
 
-SeaStateSpec fromMsg(const ::drift_seakeeping::SeaState& msg) {
-  SeaStateSpec sea;
-  sea.significant_wave_height = msg.significant_wave_height;
-  sea.peak_period = msg.peak_period;
+::drift_seakeeping::SeaState validatedSeaState(const ::drift_seakeeping::SeaState& msg) {
+  ::drift_seakeeping::SeaState sea = msg;
   sea.mean_direction = std::isfinite(msg.mean_direction) ? wrapAngle(msg.mean_direction) : msg.mean_direction;
-  sea.spectrum = msg.spectrum.empty() ? "jonswap" : msg.spectrum;
-  sea.jonswap_gamma = msg.jonswap_gamma == 0.0 ? 3.3 : msg.jonswap_gamma;
-  sea.spreading_exponent = msg.spreading_exponent;
+  if (sea.spectrum.empty()) sea.spectrum = "jonswap";
+  if (sea.jonswap_gamma == 0.0) sea.jonswap_gamma = 3.3;
   validateSeaState(sea, "sea_state");
   return sea;
 }
 
-::drift_seakeeping::SeaState toMsg(const SeaStateSpec& sea, const ros::Time& stamp) {
-  ::drift_seakeeping::SeaState msg;
-  msg.header.stamp = stamp;
-  msg.significant_wave_height = sea.significant_wave_height;
-  msg.peak_period = sea.peak_period;
-  msg.mean_direction = sea.mean_direction;
-  msg.spectrum = sea.spectrum;
-  msg.jonswap_gamma = sea.jonswap_gamma;
-  msg.spreading_exponent = sea.spreading_exponent;
-  return msg;
+::drift_seakeeping::SeaState stamped(const ::drift_seakeeping::SeaState& sea, const ros::Time& stamp) {
+  ::drift_seakeeping::SeaState out = sea;
+  out.header.stamp = stamp;
+  return out;
+}
+
+SeaSpectrum toSeaSpectrum(const ::drift_seakeeping::SeaState& sea, double mean_wave_heading) {
+  SeaSpectrum out{sea.significant_wave_height, sea.peak_period, mean_wave_heading};
+  out.spectrum = parseSpectrum(sea.spectrum);
+  out.gamma = sea.jonswap_gamma;
+  out.spreading_exponent = sea.spreading_exponent;
+  return out;
 }
 
 std::string firstNonFinite(const ::drift_seakeeping::MotionAmplitudes& msg) {

@@ -29,7 +29,7 @@ void InputTracker::setSpeed(double speed, const ros::Time& stamp) {
   update(std::abs(speed - reference_.speed) > thresholds_.speed, stamp, "speed");
 }
 
-void InputTracker::setSeaState(const SeaStateSpec& sea_state, const ros::Time& stamp) {
+void InputTracker::setSeaState(const ::drift_seakeeping::SeaState& sea_state, const ros::Time& stamp) {
   latest_.sea_state = sea_state;
   latest_.sea_state_stamp = stamp;
   update(true, stamp, "sea_state");

@@ -17,16 +17,9 @@ namespace {
 
 using Msg = ::drift_seakeeping::OperabilityMap;
 
-// The core sea state with its mean direction mu relative to the ship x axis.
-SeaSpectrum relativeSea(const SeaStateSpec& sea, double mean_wave_heading) {
-  SeaSpectrum out{sea.significant_wave_height, sea.peak_period, mean_wave_heading};
-  out.spectrum = parseSpectrum(sea.spectrum);
-  out.gamma = sea.jonswap_gamma;
-  out.spreading_exponent = sea.spreading_exponent;
-  return out;
-}
+using ::drift_seakeeping::SeaState;
 
-bool sameSea(const SeaStateSpec& a, const SeaStateSpec& b) {
+bool sameSea(const SeaState& a, const SeaState& b) {
   return a.significant_wave_height == b.significant_wave_height && a.peak_period == b.peak_period &&
          a.spectrum == b.spectrum && a.jonswap_gamma == b.jonswap_gamma && a.spreading_exponent == b.spreading_exponent;
 }
@@ -43,14 +36,14 @@ void requireFinite(const std::vector<double>& values, const char* field) {
       throw std::runtime_error(std::string("non-finite ") + field + "[" + std::to_string(i) + "] in the result");
 }
 
-Msg polarMessage(const OperabilityPolar& p, const std::string& method, double drift_angle, const SeaStateSpec& sea,
+Msg polarMessage(const OperabilityPolar& p, StripMethod method, double drift_angle, const SeaState& sea,
           const ros::Time& stamp) {
   requireFinite(p.ratios, "ratios");
   Msg msg;
   msg.header.stamp = stamp;
-  msg.method = method;
+  msg.method = methodName(method);
   msg.drift_angle = drift_angle;
-  msg.sea_state = ros_interface::toMsg(sea, stamp);
+  msg.sea_state = stamped(sea, stamp);
   msg.headings = p.headings;
   msg.speeds = p.speeds;
   msg.criterion_names = p.criterion_names;
@@ -76,12 +69,12 @@ OperabilityPolar sectorsInput(const Msg& msg) {
   return p;
 }
 
-OperabilityPolar computePolar(SeakeepingModel& model, const SeakeepingSetup& setup, const std::string& method,
-                              const SeaStateSpec& sea, double drift_angle, OperabilityGrid grid,
+OperabilityPolar computePolar(SeakeepingModel& model, const SeakeepingSetup& setup, StripMethod method,
+                              const SeaState& sea, double drift_angle, OperabilityGrid grid,
                               const CancellationToken* cancel) {
   OperabilityRequest request;
-  request.method = parseMethod(method);
-  request.sea = relativeSea(sea, kPi);
+  request.method = method;
+  request.sea = toSeaSpectrum(sea, kPi);
   request.drift_angle = drift_angle;
   request.grid = std::move(grid);
   return operabilityPolar(model, setup.points, setup.criteria, request, cancel);
@@ -134,7 +127,7 @@ void fillPointMotions(::drift_seakeeping::PointMotions& msg, const SeakeepingSet
 
 }  // namespace
 
-OperabilityPublisher::OperabilityPublisher(ros::NodeHandle& nh, ros::NodeHandle& service_node, ModelBridge& model,
+OperabilityPublisher::OperabilityPublisher(ros::NodeHandle& nh, ros::NodeHandle& service_node, SharedModel& model,
                                            const NodeOptions& options)
     : options_(options), model_(model) {
   if (!options_.operability) throw std::invalid_argument("OperabilityPublisher: the node has no ~points / ~criteria");
@@ -162,18 +155,18 @@ void OperabilityPublisher::update(const InputState& inputs) {
   condition.drift_angle = inputs.drift_angle;
   condition.wave_heading = mu;
   // Point motions first: one cell, so a heading change is answered before any polar work.
-  const PointSeaResponse response = pointSeaResponse(*model_.coreModel(), parseMethod(options_.method), condition,
-                                                     relativeSea(inputs.sea_state, mu), setup.points);
+  const PointSeaResponse response = pointSeaResponse(*model_.get(), options_.method, condition,
+                                                     toSeaSpectrum(inputs.sea_state, mu), setup.points);
   const std::vector<CriterionResult> criteria = evaluateCriteria(setup.criteria, response);
   ::drift_seakeeping::PointMotions msg;
   msg.header.stamp = inputs.stamp;
   msg.header.frame_id = options_.frame_id;
-  msg.method = options_.method;
+  msg.method = methodName(options_.method);
   msg.speed = inputs.speed;
   msg.drift_angle = inputs.drift_angle;
   msg.heading = inputs.heading;
   msg.wave_heading = mu;
-  msg.sea_state = ros_interface::toMsg(inputs.sea_state, inputs.sea_state_stamp);
+  msg.sea_state = stamped(inputs.sea_state, inputs.sea_state_stamp);
   msg.duration = PointSeaOptions().duration;
   fillPointMotions(msg, setup, response, criteria);
   point_publisher_.publish(msg);
@@ -229,11 +222,11 @@ void OperabilityPublisher::polarLoop() {
     const auto start = std::chrono::steady_clock::now();
     try {
       const OperabilityPolar polar =
-          computePolar(*model_.coreModel(), *options_.operability, options_.method, inputs.sea_state,
+          computePolar(*model_.get(), *options_.operability, options_.method, inputs.sea_state,
                        inputs.drift_angle, nodeGrid(*options_.operability, options_), &cancel_);
       Msg msg = polarMessage(polar, options_.method, inputs.drift_angle, inputs.sea_state, inputs.stamp);
       msg.header.frame_id = options_.frame_id;
-      msg.sea_state = ros_interface::toMsg(inputs.sea_state, inputs.sea_state_stamp);
+      msg.sea_state = stamped(inputs.sea_state, inputs.sea_state_stamp);
       std::lock_guard<std::mutex> lock(mutex_);
       polar_ = std::move(msg);
       polar_inputs_ = inputs;
@@ -254,13 +247,12 @@ void OperabilityPublisher::polarLoop() {
 bool OperabilityPublisher::onCompute(::drift_seakeeping::ComputeOperability::Request& request,
                                      ::drift_seakeeping::ComputeOperability::Response& response) {
   try {
-    const SeaStateSpec sea = ros_interface::fromMsg(request.sea_state);
-    const std::string method = request.method.empty() ? options_.method : request.method;
-    validateMethod(method);
+    const SeaState sea = validatedSeaState(request.sea_state);
+    const StripMethod method = methodOf(request.method, options_.method);
     OperabilityGrid grid = nodeGrid(*options_.operability, options_);
     if (!request.headings.empty()) grid.headings = request.headings;
     if (!request.speeds.empty()) grid.speeds = request.speeds;
-    const OperabilityPolar polar = computePolar(*model_.coreModel(), *options_.operability, method, sea,
+    const OperabilityPolar polar = computePolar(*model_.get(), *options_.operability, method, sea,
                                                 request.drift_angle, grid, nullptr);
     response.polar = polarMessage(polar, method, request.drift_angle, sea, ros::Time::now());
     response.polar.header.frame_id = options_.frame_id;

@@ -58,7 +58,7 @@ std::string countText(double count) {
 }
 
 // The spectrum of a sea state (parseSpectrum), or ConfigError "<path>.spectrum: must be ...".
-SpectrumType spectrumOf(const SeaStateSpec& sea, const std::string& path) {
+SpectrumType spectrumOf(const ::drift_seakeeping::SeaState& sea, const std::string& path) {
   try {
     return parseSpectrum(sea.spectrum);
   } catch (const std::invalid_argument&) {
@@ -120,8 +120,8 @@ std::vector<double> parseFrequencies(const ConfigNode& params) {
   return omegas;
 }
 
-SeaStateSpec parseSeaState(const ConfigNode& params) {
-  SeaStateSpec sea;
+::drift_seakeeping::SeaState parseSeaState(const ConfigNode& params) {
+  ::drift_seakeeping::SeaState sea = defaultSeaState();
   const ConfigNode* node = params.find("sea_state");
   if (!node) return sea;
   const std::string path = "sea_state";
@@ -219,10 +219,9 @@ NodeOptions parseUnprefixed(const ConfigNode& params) {
   o.hull = parseHull(params);
   o.model.strip_count = integerOr(params, "strip_count", o.model.strip_count, 4, 400);
   o.model.threads = integerOr(params, "threads", o.model.threads, 1, 64);
-  o.model.section_cache_directory = stringOr(params, "section_cache_dir", o.model.section_cache_directory);
-  o.method = stringOr(params, "method", o.method);
+  o.model.cache.directory = stringOr(params, "section_cache_dir", o.model.cache.directory);
   try {
-    validateMethod(o.method);
+    o.method = parseMethod(stringOr(params, "method", methodName(o.method)));
   } catch (const std::invalid_argument& e) {
     throw ConfigError(e.what());  // "method: unknown method ..."
   }
@@ -248,6 +247,15 @@ NodeOptions parseUnprefixed(const ConfigNode& params) {
 }
 
 }  // namespace
+
+SeakeepingOptions nodeModelOptions() {
+  SeakeepingOptions options;
+  options.cache.asm_sets = false;  // one file per drift angle: not for a continuously changing estimate
+  // the node caps frequencies per request itself (~max_request_frequencies, runtime-changeable up
+  // to 100000); the core's own cap must not be the lower one
+  options.limits.max_frequencies = 100000;
+  return options;
+}
 
 ConfigNode toConfigNode(const XmlRpc::XmlRpcValue& value, const std::string& path) {
   XmlRpc::XmlRpcValue v = value;  // the scalar conversion operators are non-const
@@ -298,7 +306,7 @@ NodeOptions loadNodeOptions(const ros::NodeHandle& private_node) {
   return parseNodeOptions(tree);
 }
 
-void validateSeaState(const SeaStateSpec& sea, const std::string& path) {
+void validateSeaState(const ::drift_seakeeping::SeaState& sea, const std::string& path) {
   requirePositive(sea.significant_wave_height, path + ".significant_wave_height", " m");
   requirePositive(sea.peak_period, path + ".peak_period", " s");
   if (!std::isfinite(sea.mean_direction))
@@ -341,7 +349,7 @@ std::string describe(const NodeOptions& o) {
       << " m, " << h.hull.sections.size() << " sections, displacement " << h.mass.displacement_mass / 1000.0
       << " t, KG " << h.mass.kg << " m, roll damping " << rollDampingModelName(h.mass.roll_damping.model) << ")\n"
       << "water: density " << h.water.density << " kg/m^3, gravity " << h.water.gravity << " m/s^2\n"
-      << "method: " << o.method << ", strip_count " << o.model.strip_count << ", threads " << o.model.threads << "\n"
+      << "method: " << methodName(o.method) << ", strip_count " << o.model.strip_count << ", threads " << o.model.threads << "\n"
       << "wave_frequencies: " << o.wave_frequencies.size() << " from " << o.wave_frequencies.front() << " to "
       << o.wave_frequencies.back() << " rad/s\n"
       << "speed: " << o.speed << " m/s, initial_heading: " << o.initial_heading << " rad (ENU)\n"

@@ -1,5 +1,4 @@
-// drift_seakeeping_node (see seakeeping_node.hpp). Includes generated messages: never include the
-// core facade here; the model is reached through ModelBridge.
+// drift_seakeeping_node (see seakeeping_node.hpp).
 #include "drift_seakeeping/ros/seakeeping_node.hpp"
 
 #include <chrono>
@@ -11,6 +10,7 @@
 #include <visualization_msgs/MarkerArray.h>
 
 #include "drift_seakeeping/conventions.hpp"
+#include "drift_seakeeping/irregular_sea.hpp"
 #include "drift_seakeeping/ros/conversions.hpp"
 #include "drift_seakeeping/ros/navigation_messages.hpp"
 
@@ -35,15 +35,13 @@ InputState initialInputs(const NodeOptions& o) {
   return inputs;
 }
 
-// The model request of a prediction: the node's method and frequencies, mu from heading and sea.
-ModelRequest requestFor(const InputState& inputs, const NodeOptions& o) {
-  ModelRequest request;
-  request.method = o.method;
-  request.speed = inputs.speed;
-  request.drift_angle = inputs.drift_angle;
-  request.wave_heading = relativeWaveHeading(inputs.heading, inputs.sea_state.mean_direction);
-  request.wave_frequencies = o.wave_frequencies;
-  return request;
+// The ship condition of a prediction: mu from heading and sea.
+ShipCondition conditionFor(const InputState& inputs) {
+  ShipCondition condition;
+  condition.speed = inputs.speed;
+  condition.drift_angle = inputs.drift_angle;
+  condition.wave_heading = relativeWaveHeading(inputs.heading, inputs.sea_state.mean_direction);
+  return condition;
 }
 
 InputThresholds thresholdsOf(const NodeOptions& o) {
@@ -160,7 +158,7 @@ std::string restartOnlyChanges(const NodeOptions& started, const NodeOptions& ne
   return out;
 }
 
-bool sameSeaState(const SeaStateSpec& a, const SeaStateSpec& b) {
+bool sameSeaState(const ::drift_seakeeping::SeaState& a, const ::drift_seakeeping::SeaState& b) {
   return a.significant_wave_height == b.significant_wave_height && a.peak_period == b.peak_period &&
          a.mean_direction == b.mean_direction && a.spectrum == b.spectrum && a.jonswap_gamma == b.jonswap_gamma &&
          a.spreading_exponent == b.spreading_exponent;
@@ -170,7 +168,7 @@ using ::drift_seakeeping::SeakeepingConfig;
 
 SeakeepingConfig configOf(const NodeOptions& o) {
   SeakeepingConfig c;
-  c.method = o.method;
+  c.method = methodName(o.method);
   c.drift_angle_threshold = o.drift_angle_threshold;
   c.heading_threshold = o.heading_threshold;
   c.speed_threshold = o.speed_threshold;
@@ -202,8 +200,8 @@ bool operator==(const SeakeepingConfig& a, const SeakeepingConfig& b) {
 // A dynamic_reconfigure request on top of `o`, checked as the parameters are at start-up
 // (the .cfg ranges are only clamped by the server). Throws naming the field.
 void applyConfig(const SeakeepingConfig& c, NodeOptions& o) {
-  validateMethod(c.method);
-  SeaStateSpec sea;
+  const StripMethod method = parseMethod(c.method);
+  ::drift_seakeeping::SeaState sea = defaultSeaState();
   sea.significant_wave_height = c.sea_state_significant_wave_height;
   sea.peak_period = c.sea_state_peak_period;
   sea.mean_direction = wrapAngle(c.sea_state_mean_direction);
@@ -211,7 +209,7 @@ void applyConfig(const SeakeepingConfig& c, NodeOptions& o) {
   sea.jonswap_gamma = c.sea_state_jonswap_gamma;
   sea.spreading_exponent = c.sea_state_spreading_exponent;
   validateSeaState(sea, "sea_state");
-  o.method = c.method;
+  o.method = method;
   o.sea_state = sea;
   o.drift_angle_threshold = c.drift_angle_threshold;
   o.heading_threshold = c.heading_threshold;
@@ -227,7 +225,7 @@ std::string describeChanges(const NodeOptions& next, const NodeOptions& started)
   std::string out = "new model built (hull " + next.hull.hull.name + ", " +
                     std::to_string(next.hull.hull.sections.size()) + " sections, strip_count " +
                     std::to_string(next.model.strip_count) + ")";
-  out += "; method " + next.method + ", " + std::to_string(next.wave_frequencies.size()) +
+  out += "; method " + methodName(next.method) + ", " + std::to_string(next.wave_frequencies.size()) +
          " wave frequencies, thresholds, sea state and limits applied";
   const std::string ignored = restartOnlyChanges(started, next);
   if (!ignored.empty()) out += "; changed but only applied at a restart: " + ignored;
@@ -323,7 +321,7 @@ void SeakeepingNode::setUpDiagnostics() {
 
 void SeakeepingNode::onDriftAngle(const std_msgs::Float64::ConstPtr& msg) {
   const double beta = msg->data;
-  const std::string error = rejection(validateDriftAngle, beta);
+  const std::string error = rejection(SeakeepingModel::validateDriftAngle, beta);
   if (!error.empty()) return rejectInput(error);
   std::lock_guard<std::mutex> lock(mutex_);
   status_.drift_angle = ros::Time::now();
@@ -340,7 +338,7 @@ void SeakeepingNode::onHeading(const std_msgs::Float64::ConstPtr& msg) {
 }
 
 void SeakeepingNode::onSpeed(const std_msgs::Float64::ConstPtr& msg) {
-  const std::string error = rejection(validateSpeed, msg->data);
+  const std::string error = rejection(SeakeepingModel::validateSpeed, msg->data);
   if (!error.empty()) return rejectInput(error);
   std::lock_guard<std::mutex> lock(mutex_);
   status_.speed = ros::Time::now();
@@ -349,9 +347,9 @@ void SeakeepingNode::onSpeed(const std_msgs::Float64::ConstPtr& msg) {
 }
 
 void SeakeepingNode::onSeaState(const ::drift_seakeeping::SeaState::ConstPtr& msg) {
-  SeaStateSpec sea;
+  ::drift_seakeeping::SeaState sea;
   try {
-    sea = fromMsg(*msg);
+    sea = validatedSeaState(*msg);
   } catch (const std::exception& e) {
     return rejectInput(e.what());
   }
@@ -523,7 +521,9 @@ bool SeakeepingNode::onComputeCoefficients(::drift_seakeeping::ComputeCoefficien
   answer("compute_coefficients", response, [&] {
     checkRequestSize(request.wave_frequencies.size(), s->max_request_frequencies);
     timedServiceCall([&] {
-      fillCoefficientsResponse(service_model_.coefficients(toModelRequest(request, s->method), &cancel_), response);
+      toMessage(service_model_.get()->coefficients(methodOf(request.method, s->method), conditionOf(request),
+                                                   frequenciesOf(request), &cancel_),
+                response);
     });
   });
   return true;
@@ -534,8 +534,11 @@ bool SeakeepingNode::onComputeMotions(::drift_seakeeping::ComputeMotions::Reques
   const auto s = settings();
   answer("compute_motions", response, [&] {
     checkRequestSize(request.wave_frequencies.size(), s->max_request_frequencies);
-    timedServiceCall(
-        [&] { fillMotionsResponse(service_model_.motions(toModelRequest(request, s->method), &cancel_), response); });
+    timedServiceCall([&] {
+      toMessage(service_model_.get()->motions(methodOf(request.method, s->method), conditionOf(request),
+                                              frequenciesOf(request), &cancel_),
+                response);
+    });
   });
   return true;
 }
@@ -614,7 +617,7 @@ void SeakeepingNode::applySettings(const NodeOptions& next, const char* trigger)
   auto applied = std::make_shared<NodeOptions>(next);
   keepRestartOnly(options_, *applied);
   std::lock_guard<std::mutex> lock(mutex_);
-  const SeaStateSpec previous_sea = settings_->sea_state;
+  const ::drift_seakeeping::SeaState previous_sea = settings_->sea_state;
   settings_ = applied;
   ++settings_generation_;
   tracker_.setThresholds(thresholdsOf(*applied));
@@ -650,12 +653,12 @@ void SeakeepingNode::onReconfigure(::drift_seakeeping::SeakeepingConfig& config,
   }
   applySettings(next, "reconfigure");
   writeBackParameters(next);
-  ROS_INFO("dynamic_reconfigure: method %s, thresholds, sea state and limits applied", next.method.c_str());
+  ROS_INFO("dynamic_reconfigure: method %s, thresholds, sea state and limits applied", methodName(next.method).c_str());
 }
 
 // The private parameters follow dynamic_reconfigure, so ~reload and a master restart keep it.
 void SeakeepingNode::writeBackParameters(const NodeOptions& o) {
-  pnh_.setParam("method", o.method);
+  pnh_.setParam("method", methodName(o.method));
   pnh_.setParam("drift_angle_threshold", o.drift_angle_threshold);
   pnh_.setParam("heading_threshold", o.heading_threshold);
   pnh_.setParam("speed_threshold", o.speed_threshold);
@@ -707,29 +710,33 @@ void SeakeepingNode::predict(const InputState& inputs) {
 SeakeepingNode::PredictionRecord SeakeepingNode::computeAndPublish(const InputState& inputs) {
   const Clock::time_point start = Clock::now();
   const auto s = settings();
-  ModelRequest request = requestFor(inputs, *s);
+  const ShipCondition condition = conditionFor(inputs);
+  const std::shared_ptr<SeakeepingModel> model = model_.get();  // one model for the whole prediction
   PredictionRecord record;
   record.trigger = inputs.trigger;
   try {
     // frequencies whose encounter waves are shorter than the sections resolve are left out of
     // this prediction (its wave_frequencies say which were computed), not the whole prediction
-    const size_t configured = request.wave_frequencies.size();
-    request.wave_frequencies = model_.resolvedFrequencies(request);
-    if (request.wave_frequencies.size() < configured)
+    const size_t configured = s->wave_frequencies.size();
+    const std::vector<double> omegas = model->resolvedFrequencies(s->method, condition, s->wave_frequencies);
+    if (omegas.size() < configured)
       ROS_WARN_THROTTLE(10.0, "prediction (%s): %zu of the %zu ~wave_frequencies left out, their encounter "
                         "frequency is above what the sections resolve (docs/RELIABILITY.md)",
-                        describeInputs(inputs).c_str(), configured - request.wave_frequencies.size(), configured);
-    if (request.wave_frequencies.empty())
-      throw std::invalid_argument("wave_frequencies: none is resolved at this speed and heading");
-    const MotionResult raos = model_.motions(request, &cancel_);
+                        describeInputs(inputs).c_str(), configured - omegas.size(), configured);
+    if (omegas.empty()) throw std::invalid_argument("wave_frequencies: none is resolved at this speed and heading");
+    const MotionSet raos = model->motions(s->method, condition, omegas, &cancel_);
     record.rao_time = secondsSince(start);
     if (record.rao_time > s->early_publication_time) {  // cold: new sections were solved
-      publishChecked(toMotionAmplitudes(raos, inputs, request.wave_heading, nullptr, options_.frame_id));
+      publishChecked(toMotionAmplitudes(raos, inputs, nullptr, options_.frame_id));
       record.early_raos_published = true;
     }
-    const Vector5 significant =
-        model_.significantAmplitudes(request, inputs.sea_state, s->spectral_frequencies, s->spectral_directions);
-    publishChecked(toMotionAmplitudes(raos, inputs, request.wave_heading, &significant, options_.frame_id));
+    // the sea's mean direction relative to the ship is the condition's mu; the sea state is
+    // integrated over its own spectrum (~spectral_frequencies, ~spectral_directions)
+    const IrregularSeaResponse sea =
+        irregularSeaResponse(*model, s->method, condition, toSeaSpectrum(inputs.sea_state, condition.wave_heading),
+                             s->spectral_frequencies, s->spectral_directions);
+    const Eigen::VectorXd& significant = sea.statistics.significant_amplitude;
+    publishChecked(toMotionAmplitudes(raos, inputs, &significant, options_.frame_id));
   } catch (const ComputationCancelled&) {
     record.ok = false;
     record.error = "cancelled: the node is shutting down";
@@ -756,11 +763,12 @@ void SeakeepingNode::publishStripsIfChanged(double drift_angle, const ros::Time&
     std::lock_guard<std::mutex> lock(mutex_);
     generation = settings_generation_;
   }
-  const bool depends_on_drift = s->method == "asm";
+  const bool depends_on_drift = s->method == StripMethod::kAlternativeStrip;
   if (generation != strips_generation_) strips_published_ = false;  // reloaded: method or hull may differ
   if (strips_published_ && (!depends_on_drift || drift_angle == strips_drift_angle_)) return;
-  const StripSet strips = model_.strips(s->method, drift_angle);
-  strip_publisher_.publish(stripMarkers(strips, model_.centreOfGravityHeight(), options_.frame_id, stamp));
+  const std::shared_ptr<SeakeepingModel> model = model_.get();
+  const StripSet strips = model->strips(s->method, drift_angle);
+  strip_publisher_.publish(stripMarkers(strips, model->centreOfGravityHeight(), options_.frame_id, stamp));
   strips_published_ = true;
   strips_drift_angle_ = drift_angle;
   strips_generation_ = generation;
@@ -780,14 +788,14 @@ void SeakeepingNode::recordPrediction(const PredictionRecord& record) {
 void SeakeepingNode::diagnoseModel(diagnostic_updater::DiagnosticStatusWrapper& status) {
   const auto s = settings();
   const HullDescription& h = s->hull;
-  const Hydrostatics& hydro = model_.hydrostatics();
+  const Hydrostatics hydro = model_.get()->hydrostatics();
   status.summaryf(diagnostic_updater::DiagnosticStatusWrapper::OK, "model valid: %s, method %s", h.hull.name.c_str(),
-                  s->method.c_str());
+                  methodName(s->method).c_str());
   status.add("hull", h.hull.name);
   status.add("sections", h.hull.sections.size());
   status.add("displacement [t]", hydro.displacement_mass / 1000.0);
   status.add("GM transverse [m]", hydro.gm_transverse);
-  status.add("method", s->method);
+  status.add("method", methodName(s->method));
   status.add("strip_count", s->model.strip_count);
   status.add("wave frequencies", s->wave_frequencies.size());
   status.add("hull warnings", h.warnings.size());

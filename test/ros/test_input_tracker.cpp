@@ -66,7 +66,7 @@ TEST(InputTracker, SpeedThresholdAndSeaStateAlwaysTriggers) {
   tracker.setSpeed(5.2, ros::Time(3.0));
   EXPECT_TRUE(tracker.hasPending());
   tracker.takePending();
-  SeaStateSpec sea;  // identical to the initial sea state
+  ::drift_seakeeping::SeaState sea = defaultSeaState();  // identical to the initial sea state
   tracker.setSeaState(sea, ros::Time(4.0));
   ASSERT_TRUE(tracker.hasPending());
   EXPECT_EQ(tracker.takePending().trigger, "sea_state");
@@ -100,7 +100,7 @@ TEST(InputTracker, InputsBelowTheirThresholdKeepThePendingTrigger) {
 TEST(InputTracker, SeaStateStampIsKeptForLaterComputations) {
   InputTracker tracker(initial(), kThresholds);
   tracker.takePending();
-  tracker.setSeaState(SeaStateSpec(), ros::Time(4.0));
+  tracker.setSeaState(defaultSeaState(), ros::Time(4.0));
   EXPECT_EQ(tracker.takePending().sea_state_stamp, ros::Time(4.0));
   tracker.setDriftAngle(0.05, ros::Time(6.0));
   const InputState s = tracker.takePending();

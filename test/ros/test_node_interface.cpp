@@ -3,6 +3,7 @@
 // bad requests and inputs are refused, floods are coalesced, strips and diagnostics are published.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <complex>
 #include <limits>
@@ -18,8 +19,10 @@
 #include <drift_seakeeping/MotionAmplitudes.h>
 #include <drift_seakeeping/SeaState.h>
 
-#include "core_reference.hpp"
 #include "drift_seakeeping/conventions.hpp"
+#include "drift_seakeeping/irregular_sea.hpp"
+#include "drift_seakeeping/seakeeping_model.hpp"
+#include "drift_seakeeping/yaml_config.hpp"
 #include "inbox.hpp"
 
 namespace drift_seakeeping_test {
@@ -28,6 +31,7 @@ namespace {
 using drift_seakeeping::ComputeCoefficients;
 using drift_seakeeping::ComputeMotions;
 using drift_seakeeping::MotionAmplitudes;
+namespace core = drift_seakeeping::core;
 using drift_seakeeping::core::kPi;
 using drift_seakeeping::core::wrapAngle;
 using cd = std::complex<double>;
@@ -51,10 +55,37 @@ std::vector<double> nodeFrequencies() {
   return out;
 }
 
-CoreReference& reference() {
-  static CoreReference model(std::string(DS_CONFIG_DIR) + "/s175.yaml", nodeParam("strip_count", 30),
-                             nodeParam("threads", 2));
+// The expected results: the core's own model of the node's hull and settings, independent of
+// the node's conversions.
+core::SeakeepingModel& reference() {
+  static core::SeakeepingModel model = [] {
+    core::SeakeepingOptions options;
+    options.strip_count = nodeParam("strip_count", 30);
+    options.threads = nodeParam("threads", 2);
+    return core::SeakeepingModel(core::loadHullDescription(std::string(DS_CONFIG_DIR) + "/s175.yaml"), options);
+  }();
   return model;
+}
+
+struct ReferenceCondition {
+  std::string method;
+  double speed, drift_angle, wave_heading;  // [m/s], [rad], mu [rad]
+  std::vector<double> omegas;               // [rad/s]
+};
+
+core::ShipCondition conditionOf(const ReferenceCondition& c) {
+  core::ShipCondition s;
+  s.speed = c.speed;
+  s.drift_angle = c.drift_angle;
+  s.wave_heading = c.wave_heading;
+  return s;
+}
+
+std::array<double, 36> rowMajor(const core::Matrix6d& m) {
+  std::array<double, 36> out;
+  for (int j = 0; j < 6; ++j)
+    for (int k = 0; k < 6; ++k) out[6 * j + k] = m(j, k);
+  return out;
 }
 
 // |a - b| <= 1e-9 (|b| + 1e-6 scale): relative, with a floor for entries that are ~0.
@@ -82,17 +113,19 @@ std::vector<cd> modeRaos(const Msg& msg, int mode) {
 
 template <class Msg>
 void expectRaosEqual(const Msg& msg, const ReferenceCondition& c) {
-  const ReferenceMotions ref = reference().motions(c);
-  ASSERT_EQ(msg.encounter_frequencies.size(), ref.raos.size());
-  for (size_t i = 0; i < ref.raos.size(); ++i)
-    expectClose(msg.encounter_frequencies[i], ref.encounter_frequencies[i], 1.0, "omega_e");
+  const core::MotionSet ref = reference().motions(core::parseMethod(c.method), conditionOf(c), c.omegas);
+  ASSERT_EQ(msg.encounter_frequencies.size(), ref.frequencies.size());
+  for (size_t i = 0; i < ref.frequencies.size(); ++i)
+    expectClose(msg.encounter_frequencies[i], ref.frequencies[i].encounter_frequency, 1.0, "omega_e");
   for (int mode = 0; mode < 5; ++mode) {
     const std::vector<cd> raos = modeRaos(msg, mode);
     double scale = 0.0;
-    for (const auto& r : ref.raos) scale = std::max(scale, std::abs(r[mode]));
-    for (size_t i = 0; i < raos.size(); ++i)
-      EXPECT_LE(std::abs(raos[i] - ref.raos[i][mode]), 1e-9 * (std::abs(ref.raos[i][mode]) + 1e-6 * scale))
+    for (const auto& r : ref.frequencies) scale = std::max(scale, std::abs(r.amplitude(mode)));
+    for (size_t i = 0; i < raos.size(); ++i) {
+      const cd want = ref.frequencies[i].amplitude(mode);
+      EXPECT_LE(std::abs(raos[i] - want), 1e-9 * (std::abs(want) + 1e-6 * scale))
           << c.method << " mode " << mode << " frequency " << i;
+    }
   }
 }
 
@@ -157,26 +190,28 @@ TEST_F(NodeInterface, ServiceCoefficientsEqualTheCore) {
     ASSERT_TRUE(coefficients_.call(srv));
     ASSERT_TRUE(srv.response.success) << srv.response.message;
     EXPECT_EQ(srv.response.method, method);
-    const ReferenceCoefficients ref =
-        reference().coefficients({method, 5.0, 0.12, 2.6, serviceFrequencies()});
+    const ReferenceCondition c{method, 5.0, 0.12, 2.6, serviceFrequencies()};
+    const core::CoefficientSet ref = reference().coefficients(core::parseMethod(method), conditionOf(c), c.omegas);
+    const std::array<double, 36> restoring = rowMajor(ref.restoring), mass = rowMajor(ref.mass);
     for (int i = 0; i < 36; ++i) {
-      expectClose(srv.response.restoring[i], ref.restoring[i], maxAbs(ref.restoring), "restoring");
-      expectClose(srv.response.mass[i], ref.mass[i], maxAbs(ref.mass), "mass");
+      expectClose(srv.response.restoring[i], restoring[i], maxAbs(restoring), "restoring");
+      expectClose(srv.response.mass[i], mass[i], maxAbs(mass), "mass");
     }
     ASSERT_EQ(srv.response.coefficients.size(), ref.frequencies.size());
     for (size_t f = 0; f < ref.frequencies.size(); ++f) {
       const auto& got = srv.response.coefficients[f];
       const auto& want = ref.frequencies[f];
+      const std::array<double, 36> added_mass = rowMajor(want.added_mass), damping = rowMajor(want.damping);
       EXPECT_EQ(got.wave_frequency, serviceFrequencies()[f]);
       expectClose(got.encounter_frequency, want.encounter_frequency, 1.0, "omega_e");
       for (int i = 0; i < 36; ++i) {
-        expectClose(got.added_mass[i], want.added_mass[i], maxAbs(want.added_mass), std::string(method) + " A");
-        expectClose(got.damping[i], want.damping[i], maxAbs(want.damping), std::string(method) + " B");
+        expectClose(got.added_mass[i], added_mass[i], maxAbs(added_mass), std::string(method) + " A");
+        expectClose(got.damping[i], damping[i], maxAbs(damping), std::string(method) + " B");
       }
       for (int j = 0; j < 6; ++j) {
-        const double scale = maxAbs(want.exciting_force);
-        expectClose(got.exciting_force_real[j], want.exciting_force[j].real(), scale, "Re F");
-        expectClose(got.exciting_force_imag[j], want.exciting_force[j].imag(), scale, "Im F");
+        const double scale = want.exciting_force.cwiseAbs().maxCoeff();
+        expectClose(got.exciting_force_real[j], want.exciting_force(j).real(), scale, "Re F");
+        expectClose(got.exciting_force_imag[j], want.exciting_force(j).imag(), scale, "Im F");
       }
       EXPECT_EQ(got.added_mass[0], 0.0);  // surge row and column are zero
       EXPECT_EQ(got.damping[6 * 2], 0.0);
@@ -228,13 +263,16 @@ TEST_F(NodeInterface, DriftMessageGivesPredictionWithinOneSecond) {
   EXPECT_NEAR(msg.wave_heading, wrapAngle(msg.sea_state.mean_direction - msg.heading), 1e-12);
   const ReferenceCondition c{"asm", msg.speed, beta, msg.wave_heading, nodeFrequencies()};
   expectRaosEqual(msg, c);
-  const ReferenceSea sea{msg.sea_state.significant_wave_height, msg.sea_state.peak_period, msg.wave_heading,
-                         msg.sea_state.jonswap_gamma, msg.sea_state.spreading_exponent};
-  const auto significant = reference().significant(c, sea, nodeParam("spectral_frequencies", 60),
-                                                   nodeParam("spectral_directions", 9));
+  core::SeaSpectrum sea{msg.sea_state.significant_wave_height, msg.sea_state.peak_period, msg.wave_heading};
+  sea.gamma = msg.sea_state.jonswap_gamma;
+  sea.spreading_exponent = msg.sea_state.spreading_exponent;
+  const Eigen::VectorXd significant =
+      core::irregularSeaResponse(reference(), core::StripMethod::kAlternativeStrip, conditionOf(c), sea,
+                                 nodeParam("spectral_frequencies", 60), nodeParam("spectral_directions", 9))
+          .statistics.significant_amplitude;
   const double got[5] = {msg.significant_sway, msg.significant_heave, msg.significant_roll, msg.significant_pitch,
                          msg.significant_yaw};
-  for (int mode = 0; mode < 5; ++mode) expectClose(got[mode], significant[mode], significant[1], "significant");
+  for (int mode = 0; mode < 5; ++mode) expectClose(got[mode], significant(mode), significant(1), "significant");
 }
 
 TEST_F(NodeInterface, HeadingTopicSetsRelativeWaveHeadingWithThreshold) {
@@ -372,7 +410,19 @@ TEST_F(NodeInterface, StripMarkersShowTheAsmCutsAboutG) {
   Inbox<visualization_msgs::MarkerArray> inbox(nh_, "strip_markers");
   const double beta = 0.09;
   send(drift_, beta);
-  const auto outlines = reference().stripOutlines("asm", beta);
+  // the contour pieces of every strip in body axes about G: x = xi' cos b - s sin b,
+  // y = xi' sin b + s cos b, z = z_waterline - (KG - draft)
+  const core::StripSet strips = reference().strips(core::StripMethod::kAlternativeStrip, beta);
+  const double zg = reference().centreOfGravityHeight();
+  const double cb = std::cos(strips.drift_angle), sb = std::sin(strips.drift_angle);
+  std::vector<std::vector<Eigen::Vector3d>> outlines;
+  for (const auto& strip : strips.strips)
+    for (const auto& piece : strip.contour.pieces) {
+      std::vector<Eigen::Vector3d> points;
+      for (const auto& p : piece.points)
+        points.emplace_back(strip.position * cb - p.x() * sb, strip.position * sb + p.x() * cb, p.y() - zg);
+      outlines.push_back(points);
+    }
   ASSERT_FALSE(outlines.empty());
   auto matches = [&](const visualization_msgs::MarkerArray& a) {
     if (a.markers.size() != outlines.size() + 1) return false;  // DELETEALL first
@@ -380,8 +430,8 @@ TEST_F(NodeInterface, StripMarkersShowTheAsmCutsAboutG) {
       const auto& points = a.markers[i + 1].points;
       if (points.size() != outlines[i].size() + 1) return false;  // closed along the waterline
       for (size_t k = 0; k < outlines[i].size(); ++k)
-        if (std::abs(points[k].x - outlines[i][k].x) > 1e-9 || std::abs(points[k].y - outlines[i][k].y) > 1e-9 ||
-            std::abs(points[k].z - outlines[i][k].z) > 1e-9)
+        if (std::abs(points[k].x - outlines[i][k].x()) > 1e-9 || std::abs(points[k].y - outlines[i][k].y()) > 1e-9 ||
+            std::abs(points[k].z - outlines[i][k].z()) > 1e-9)
           return false;
     }
     return true;

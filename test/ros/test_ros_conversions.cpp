@@ -1,4 +1,4 @@
-// Conversions between the node's plain results and ROS messages, without a master.
+// Conversions between the core's results and ROS messages, without a master.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -19,22 +19,27 @@ using namespace drift_seakeeping::core;
 
 using cd = std::complex<double>;
 
-MotionResult twoFrequencyResult() {
-  MotionResult r;
-  r.method = "asm";
-  r.wave_frequencies = {0.5, 0.8};
-  r.encounter_frequencies = {0.6, -0.1};
-  r.near_zero_encounter = {false, true};
-  r.outside_validity = {true, false};
-  Vector5c a, b;
-  a << cd(0.1, 0.0), cd(0.0, 1.0), cd(-0.02, 0.0), cd(0.003, -0.004), cd(0.0, -0.001);
-  b << cd(1.0, 1.0), cd(0.5, 0.0), cd(0.0, 0.0), cd(-1.0, 1e-3), cd(2.0, -2.0);
-  r.raos = {a, b};
+MotionSet twoFrequencyResult() {
+  MotionSet r;
+  r.method = StripMethod::kAlternativeStrip;
+  r.condition.speed = 4.0;
+  r.condition.drift_angle = 0.1;
+  r.condition.wave_heading = 2.8;
+  FrequencyMotions a, b;
+  a.omega = 0.5;
+  a.encounter_frequency = 0.6;
+  a.outside_validity = true;
+  a.amplitude << cd(0.1, 0.0), cd(0.0, 1.0), cd(-0.02, 0.0), cd(0.003, -0.004), cd(0.0, -0.001);
+  b.omega = 0.8;
+  b.encounter_frequency = -0.1;
+  b.near_zero_encounter = true;
+  b.amplitude << cd(1.0, 1.0), cd(0.5, 0.0), cd(0.0, 0.0), cd(-1.0, 1e-3), cd(2.0, -2.0);
+  r.frequencies = {a, b};
   return r;
 }
 
 TEST(Conversions, RowMajorMatrix) {
-  Matrix6 m;
+  Matrix6d m;
   for (int j = 0; j < 6; ++j)
     for (int k = 0; k < 6; ++k) m(j, k) = 10.0 * j + k;
   boost::array<double, 36> out;
@@ -61,7 +66,7 @@ TEST(Conversions, YawOfQuaternionIsEnuYaw) {
 
 TEST(Conversions, MotionsResponseHasAmplitudeAndPhase) {
   ::drift_seakeeping::ComputeMotions::Response res;
-  fillMotionsResponse(twoFrequencyResult(), res);
+  toMessage(twoFrequencyResult(), res);
   EXPECT_EQ(res.method, "asm");
   EXPECT_EQ(res.wave_frequencies, (std::vector<double>{0.5, 0.8}));
   EXPECT_EQ(res.encounter_frequencies, (std::vector<double>{0.6, -0.1}));
@@ -83,19 +88,19 @@ TEST(Conversions, MotionsResponseHasAmplitudeAndPhase) {
   EXPECT_EQ(firstNonFinite(res), "");
 }
 
-TEST(Conversions, TopicMessageCarriesInputsAndSignificantAmplitudes) {
+TEST(Conversions, TopicMessageCarriesTheResultsConditionAndSignificantAmplitudes) {
   InputState inputs;
-  inputs.drift_angle = 0.1;
+  inputs.drift_angle = 0.25;  // differs from the result's condition (speed 4, drift 0.1, mu 2.8):
+  inputs.speed = 6.0;         // the message says what the RAOs were computed for
   inputs.heading = 0.3;
-  inputs.speed = 4.0;
   inputs.stamp = ros::Time(12.5);
   inputs.sea_state.significant_wave_height = 2.0;
-  auto early = toMotionAmplitudes(twoFrequencyResult(), inputs, 2.8, nullptr, "ship");
+  auto early = toMotionAmplitudes(twoFrequencyResult(), inputs, nullptr, "ship");
   EXPECT_FALSE(early.has_significant);
   EXPECT_EQ(early.significant_heave, 0.0);
-  Vector5 significant;
+  Eigen::VectorXd significant(5);
   significant << 0.1, 0.2, 0.3, 0.4, 0.5;
-  auto msg = toMotionAmplitudes(twoFrequencyResult(), inputs, 2.8, &significant, "ship");
+  auto msg = toMotionAmplitudes(twoFrequencyResult(), inputs, &significant, "ship");
   EXPECT_EQ(msg.header.stamp, ros::Time(12.5));
   EXPECT_EQ(msg.header.frame_id, "ship");
   EXPECT_EQ(msg.method, "asm");
@@ -115,7 +120,7 @@ TEST(Conversions, EmbeddedSeaStateKeepsItsOwnStamp) {
   InputState inputs;
   inputs.stamp = ros::Time(20.0);           // a later drift-angle message triggered the prediction
   inputs.sea_state_stamp = ros::Time(8.0);  // time of the sea-state estimate
-  const auto msg = toMotionAmplitudes(twoFrequencyResult(), inputs, 1.0, nullptr, "ship");
+  const auto msg = toMotionAmplitudes(twoFrequencyResult(), inputs, nullptr, "ship");
   EXPECT_EQ(msg.header.stamp, ros::Time(20.0));
   EXPECT_EQ(msg.sea_state.header.stamp, ros::Time(8.0));
 }
@@ -132,7 +137,7 @@ TEST(Conversions, NavigationFieldsCarryTheStampsOfTheInputsUsed) {
   inputs.navigation.current_north = -0.2;
   inputs.navigation.speed_over_ground = 6.5;
   inputs.navigation.low_speed = true;
-  const auto msg = toMotionAmplitudes(twoFrequencyResult(), inputs, 1.0, nullptr, "ship");
+  const auto msg = toMotionAmplitudes(twoFrequencyResult(), inputs, nullptr, "ship");
   EXPECT_EQ(msg.velocity_source, "odometry");
   EXPECT_EQ(msg.velocity_stamp, ros::Time(30.0));
   EXPECT_EQ(msg.heading_stamp, ros::Time(29.5));
@@ -143,35 +148,35 @@ TEST(Conversions, NavigationFieldsCarryTheStampsOfTheInputsUsed) {
   EXPECT_EQ(msg.speed_over_ground, 6.5);
   EXPECT_TRUE(msg.low_speed);
   InputState topics;  // the Float64 inputs
-  EXPECT_EQ(toMotionAmplitudes(twoFrequencyResult(), topics, 1.0, nullptr, "ship").velocity_source, "topics");
+  EXPECT_EQ(toMotionAmplitudes(twoFrequencyResult(), topics, nullptr, "ship").velocity_source, "topics");
 }
 
 TEST(Conversions, FirstNonFiniteNamesTheField) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  MotionResult r = twoFrequencyResult();
-  r.raos[1](1) = cd(nan, 0.0);
+  MotionSet r = twoFrequencyResult();
+  r.frequencies[1].amplitude(1) = cd(nan, 0.0);
   InputState inputs;
-  auto msg = toMotionAmplitudes(r, inputs, 1.0, nullptr, "ship");
+  auto msg = toMotionAmplitudes(r, inputs, nullptr, "ship");
   EXPECT_EQ(firstNonFinite(msg), "heave_amplitude[1]");
-  msg = toMotionAmplitudes(twoFrequencyResult(), inputs, 1.0, nullptr, "ship");
+  msg = toMotionAmplitudes(twoFrequencyResult(), inputs, nullptr, "ship");
   msg.significant_roll = std::numeric_limits<double>::infinity();
   EXPECT_EQ(firstNonFinite(msg), "significant_roll");
 
-  CoefficientResult c;
+  CoefficientSet c;
   c.frequencies.resize(2);
   c.frequencies[1].damping(1, 1) = nan;
   ::drift_seakeeping::ComputeCoefficients::Response res;
-  fillCoefficientsResponse(c, res);
+  toMessage(c, res);
   EXPECT_EQ(firstNonFinite(res), "coefficients[1].damping[7]");
 }
 
 TEST(Conversions, CoefficientsResponseIsRowMajorWithComplexForce) {
-  CoefficientResult c;
-  c.method = "strip";
+  CoefficientSet c;
+  c.method = StripMethod::kStrip;
   c.restoring(2, 4) = -3.0;
   c.mass(3, 3) = 7.0;
-  CoefficientsAtFrequency f;
-  f.wave_frequency = 0.7;
+  HydrodynamicsAtFrequency f;
+  f.omega = 0.7;
   f.encounter_frequency = 0.9;
   f.added_mass(1, 5) = 11.0;
   f.damping(5, 1) = 13.0;
@@ -180,7 +185,7 @@ TEST(Conversions, CoefficientsResponseIsRowMajorWithComplexForce) {
   f.validity_reason = "drift_correction_low_encounter";
   c.frequencies = {f};
   ::drift_seakeeping::ComputeCoefficients::Response res;
-  fillCoefficientsResponse(c, res);
+  toMessage(c, res);
   EXPECT_EQ(res.method, "strip");
   EXPECT_EQ(res.restoring[6 * 2 + 4], -3.0);
   EXPECT_EQ(res.mass[6 * 3 + 3], 7.0);
@@ -201,22 +206,29 @@ TEST(Conversions, SeaStateMessageDefaultsAndValidation) {
   msg.significant_wave_height = 4.0;
   msg.peak_period = 9.0;
   msg.mean_direction = 4.0;  // wrapped
-  const SeaStateSpec sea = fromMsg(msg);
+  const ::drift_seakeeping::SeaState sea = validatedSeaState(msg);
   EXPECT_EQ(sea.spectrum, "jonswap");
   EXPECT_EQ(sea.jonswap_gamma, 3.3);
   EXPECT_NEAR(sea.mean_direction, 4.0 - 2.0 * kPi, 1e-12);
-  EXPECT_EQ(toMsg(sea, ros::Time(3.0)).significant_wave_height, 4.0);
+  EXPECT_EQ(stamped(sea, ros::Time(3.0)).significant_wave_height, 4.0);
+  EXPECT_EQ(stamped(sea, ros::Time(3.0)).header.stamp, ros::Time(3.0));
+  const SeaSpectrum spectrum = toSeaSpectrum(sea, 2.5);  // seen from the ship: mu, not the ENU direction
+  EXPECT_EQ(spectrum.mean_direction, 2.5);
+  EXPECT_EQ(spectrum.significant_wave_height, 4.0);
+  EXPECT_EQ(spectrum.peak_period, 9.0);
+  EXPECT_EQ(spectrum.spectrum, SpectrumType::kJonswap);
+  EXPECT_EQ(spectrum.gamma, 3.3);
   msg.significant_wave_height = -1.0;
-  const std::string message = drift_seakeeping_test::errorOf<ConfigError>([&] { fromMsg(msg); });
+  const std::string message = drift_seakeeping_test::errorOf<ConfigError>([&] { validatedSeaState(msg); });
   EXPECT_EQ(message.rfind("sea_state.significant_wave_height: must be > 0", 0), 0u) << message;
   msg.significant_wave_height = std::numeric_limits<double>::infinity();
-  EXPECT_THROW(fromMsg(msg), ConfigError);
+  EXPECT_THROW(validatedSeaState(msg), ConfigError);
   msg.significant_wave_height = 4.0;
   msg.peak_period = std::numeric_limits<double>::infinity();
-  EXPECT_THROW(fromMsg(msg), ConfigError);
+  EXPECT_THROW(validatedSeaState(msg), ConfigError);
   msg.peak_period = 9.0;
   msg.spectrum = "pm";
-  EXPECT_THROW(fromMsg(msg), ConfigError);
+  EXPECT_THROW(validatedSeaState(msg), ConfigError);
 }
 
 TEST(Conversions, StripPointsInBodyAxesAboutG) {
@@ -262,14 +274,16 @@ TEST(Conversions, ServiceRequestUsesTheDefaultMethodWhenEmpty) {
   req.drift_angle = 0.1;
   req.wave_heading = 2.0;
   req.wave_frequencies = {0.5, 0.6};
-  ModelRequest r = toModelRequest(req, "strip");
-  EXPECT_EQ(r.method, "strip");
-  EXPECT_EQ(r.speed, 3.0);
-  EXPECT_EQ(r.drift_angle, 0.1);
-  EXPECT_EQ(r.wave_heading, 2.0);
-  EXPECT_EQ(r.wave_frequencies, (std::vector<double>{0.5, 0.6}));
+  EXPECT_EQ(methodOf(req.method, StripMethod::kStrip), StripMethod::kStrip);
+  const ShipCondition c = conditionOf(req);
+  EXPECT_EQ(c.speed, 3.0);
+  EXPECT_EQ(c.drift_angle, 0.1);
+  EXPECT_EQ(c.wave_heading, 2.0);
+  EXPECT_EQ(frequenciesOf(req), (std::vector<double>{0.5, 0.6}));
   req.method = "asm";
-  EXPECT_EQ(toModelRequest(req, "strip").method, "asm");
+  EXPECT_EQ(methodOf(req.method, StripMethod::kStrip), StripMethod::kAlternativeStrip);
+  req.method = "panel";
+  EXPECT_THROW(methodOf(req.method, StripMethod::kStrip), std::invalid_argument);
 }
 
 }  // namespace

@@ -117,7 +117,7 @@ TEST(NodeOptions, HullFromParametersEqualsHullFromYaml) {
 
 TEST(NodeOptions, DefaultsWithOnlyTheHull) {
   const NodeOptions o = parseNodeOptions(hullOnly());
-  EXPECT_EQ(o.method, "asm");
+  EXPECT_EQ(o.method, core::StripMethod::kAlternativeStrip);
   ASSERT_EQ(o.wave_frequencies.size(), 41u);
   EXPECT_DOUBLE_EQ(o.wave_frequencies.front(), 0.2);
   EXPECT_NEAR(o.wave_frequencies.back(), 1.6, 1e-12);
@@ -175,7 +175,7 @@ TEST(NodeOptions, OtherValuesAreTakenOver) {
   params.set("sea_state", yamlNode("{significant_wave_height: 2, peak_period: 8, mean_direction: 1.0, "
                                    "spectrum: pierson_moskowitz, spreading_exponent: 2}"));
   const NodeOptions o = parseNodeOptions(params);
-  EXPECT_EQ(o.method, "drift_correction");
+  EXPECT_EQ(o.method, core::StripMethod::kDriftCorrection);
   EXPECT_EQ(o.heading_source, HeadingSource::kTf);
   EXPECT_EQ(o.base_frame, "ship");
   EXPECT_EQ(o.frame_id, "ship");  // follows base_frame unless given
@@ -266,7 +266,7 @@ TEST(FrequencyRange, IncludesTheEndWithinRoundOff) {
 }
 
 TEST(ValidateSeaState, PrefixesThePath) {
-  SeaStateSpec sea;
+  ::drift_seakeeping::SeaState sea = defaultSeaState();
   sea.mean_direction = std::nan("");
   const std::string message = errorOf<ConfigError>([&] { validateSeaState(sea, "sea_state"); });
   EXPECT_EQ(message.rfind("sea_state.mean_direction: must be a finite angle", 0), 0u) << message;

@@ -1,9 +1,9 @@
-// Conversions between the node's plain result types (model_bridge.hpp) and ROS messages, in the
-// style of cartographer_ros msg_conversion: pure functions, testable without a master.
+// Conversions between the core's types (namespace drift_seakeeping::core) and the ROS messages
+// (namespace drift_seakeeping), in the style of grid_map's GridMapRosConverter: pure functions,
+// testable without a master. This is the one place where core results become messages.
 //
 // Conventions: REP 103 body axes about G (x forward, y port, z up), world ENU, yaw CCW from
 // east; 6x6 matrices row-major (index 6 j + k), DOF order surge, sway, heave, roll, pitch, yaw.
-// Includes generated messages: never include the core facade (seakeeping_model.hpp) next to this.
 #pragma once
 
 #include <string>
@@ -19,46 +19,61 @@
 #include <drift_seakeeping/SeaState.h>
 
 #include "drift_seakeeping/ros/input_tracker.hpp"
-#include "drift_seakeeping/ros/model_bridge.hpp"
+#include "drift_seakeeping/seakeeping_model.hpp"
+#include "drift_seakeeping/wave_spectrum.hpp"
 
 namespace drift_seakeeping {
 namespace ros_interface {
-using namespace drift_seakeeping::core;
 
 /// Row-major copy of a 6x6 matrix: out[6 j + k] = m(j, k).
-void toRowMajor(const Matrix6& m, boost::array<double, 36>& out);
+void toRowMajor(const core::Matrix6d& m, boost::array<double, 36>& out);
 
 /// ENU yaw [rad] (ZYX convention, CCW about +z) of an orientation quaternion.
 double yawOf(const geometry_msgs::Quaternion& orientation);
 
-/// The model request of a ComputeCoefficients / ComputeMotions request; an empty method means
-/// `default_method`. Not validated here (the bridge validates).
+/// The method of a ComputeCoefficients / ComputeMotions / ComputeOperability request: an empty
+/// name means `default_method`; throws std::invalid_argument "method: unknown method ...".
+core::StripMethod methodOf(const std::string& name, core::StripMethod default_method);
+
+/// The ship condition of a ComputeCoefficients / ComputeMotions request (speed, drift_angle,
+/// wave_heading). Not validated here (the model validates every request).
 template <class ServiceRequest>
-ModelRequest toModelRequest(const ServiceRequest& request, const std::string& default_method) {
-  ModelRequest out;
-  out.method = request.method.empty() ? default_method : request.method;
-  out.speed = request.speed;
-  out.drift_angle = request.drift_angle;
-  out.wave_heading = request.wave_heading;
-  out.wave_frequencies.assign(request.wave_frequencies.begin(), request.wave_frequencies.end());
-  return out;
+core::ShipCondition conditionOf(const ServiceRequest& request) {
+  core::ShipCondition condition;
+  condition.speed = request.speed;
+  condition.drift_angle = request.drift_angle;
+  condition.wave_heading = request.wave_heading;
+  return condition;
 }
 
-/// Fills everything but success and message.
-void fillCoefficientsResponse(const CoefficientResult& result, ::drift_seakeeping::ComputeCoefficients::Response& response);
-void fillMotionsResponse(const MotionResult& result, ::drift_seakeeping::ComputeMotions::Response& response);
+/// The wave frequencies of a service request [rad/s].
+template <class ServiceRequest>
+std::vector<double> frequenciesOf(const ServiceRequest& request) {
+  return std::vector<double>(request.wave_frequencies.begin(), request.wave_frequencies.end());
+}
 
-/// The topic message for `inputs`: RAOs, the inputs, the relative wave heading mu [rad] and, when
-/// `significant` is given, the significant amplitudes (has_significant true). header.stamp is
-/// inputs.stamp, sea_state.header.stamp inputs.sea_state_stamp.
-::drift_seakeeping::MotionAmplitudes toMotionAmplitudes(const MotionResult& result, const InputState& inputs,
-                                                        double wave_heading, const Vector5* significant,
+/// Fill everything but success and message.
+void toMessage(const core::CoefficientSet& set, ::drift_seakeeping::ComputeCoefficients::Response& response);
+void toMessage(const core::MotionSet& set, ::drift_seakeeping::ComputeMotions::Response& response);
+
+/// The topic message of a motion set computed for `inputs`: RAOs, the condition the set was
+/// computed for (speed, drift_angle, wave_heading mu [rad]), the inputs' heading, sea state and
+/// navigation and, when `significant` is given, the significant amplitudes 2 sqrt(m0) of sway..yaw
+/// (core::irregularSeaResponse; has_significant true).
+/// header.stamp is inputs.stamp, sea_state.header.stamp inputs.sea_state_stamp.
+::drift_seakeeping::MotionAmplitudes toMotionAmplitudes(const core::MotionSet& set, const InputState& inputs,
+                                                        const Eigen::VectorXd* significant,
                                                         const std::string& frame_id);
 
-/// A sea-state message in node terms, validated (ConfigError naming "sea_state.<field>");
-/// jonswap_gamma 0 means 3.3, an empty spectrum "jonswap".
-SeaStateSpec fromMsg(const ::drift_seakeeping::SeaState& msg);
-::drift_seakeeping::SeaState toMsg(const SeaStateSpec& sea, const ros::Time& stamp);
+/// A sea-state message checked and completed in node terms (ConfigError naming
+/// "sea_state.<field>"): jonswap_gamma 0 means 3.3, an empty spectrum "jonswap", mean_direction
+/// wrapped to (-pi, pi]. The header is kept.
+::drift_seakeeping::SeaState validatedSeaState(const ::drift_seakeeping::SeaState& msg);
+/// `sea` with header.stamp = stamp.
+::drift_seakeeping::SeaState stamped(const ::drift_seakeeping::SeaState& sea, const ros::Time& stamp);
+/// The core sea spectrum of a validated sea state seen from the ship: mean wave direction
+/// `mean_wave_heading` mu [rad] relative to body +x (the ENU mean_direction is not used).
+core::SeaSpectrum toSeaSpectrum(const ::drift_seakeeping::SeaState& sea, double mean_wave_heading);
 
 /// Name of the first non-finite number ("heave_amplitude[3]"), or "" when every number is finite.
 std::string firstNonFinite(const ::drift_seakeeping::MotionAmplitudes& msg);
@@ -73,7 +88,7 @@ Eigen::Vector3d stripPointInBody(double position, double drift_angle, const Eige
 
 /// The strips as LINE_STRIP markers (one per contour piece, open pieces closed along the
 /// waterline) in `frame_id` with origin at G, preceded by a DELETEALL marker.
-visualization_msgs::MarkerArray stripMarkers(const StripSet& strips, double cog_height, const std::string& frame_id,
+visualization_msgs::MarkerArray stripMarkers(const core::StripSet& strips, double cog_height, const std::string& frame_id,
                                              const ros::Time& stamp);
 
 }  // namespace ros_interface

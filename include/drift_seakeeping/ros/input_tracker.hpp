@@ -6,18 +6,33 @@
 // While a triggered computation has not been taken by the worker, every further input refreshes
 // it (values and stamp; the trigger changes only when an input exceeds its threshold), so a flood
 // of messages is coalesced into one computation of the latest values.
-// Not thread-safe: the node guards it with its mutex. ROS-free apart from ros::Time stamps.
+// Not thread-safe: the node guards it with its mutex. ROS-free apart from ros::Time stamps and the
+// SeaState message it stores.
 #pragma once
 
 #include <string>
 
 #include <ros/time.h>
 
-#include "drift_seakeeping/ros/model_bridge.hpp"
+#include <drift_seakeeping/SeaState.h>
+
+#include "drift_seakeeping/conventions.hpp"
 
 namespace drift_seakeeping {
 namespace ros_interface {
-using namespace drift_seakeeping::core;
+
+/// The node's sea state until ~sea_state or a sea_state message says otherwise: Hs 3 m, Tp 10 s,
+/// waves travelling towards ENU yaw pi (west), JONSWAP gamma 3.3, long-crested.
+inline ::drift_seakeeping::SeaState defaultSeaState() {
+  ::drift_seakeeping::SeaState sea;
+  sea.significant_wave_height = 3.0;
+  sea.peak_period = 10.0;
+  sea.mean_direction = core::kPi;
+  sea.spectrum = "jonswap";
+  sea.jonswap_gamma = 3.3;
+  sea.spreading_exponent = 0.0;
+  return sea;
+}
 
 /// Where the velocity and heading of a prediction came from, with the stamps of the inputs used
 /// (the MotionAmplitudes fields velocity_source ... low_speed).
@@ -37,7 +52,8 @@ struct InputState {
   double drift_angle = 0.0;  ///< beta [rad], > 0 moving towards port
   double heading = 0.0;      ///< ship ENU yaw [rad], CCW from east
   double speed = 0.0;        ///< U [m/s] along the track
-  SeaStateSpec sea_state;    ///< mean_direction ENU [rad], towards
+  /// validated, defaults applied (conversions.hpp validatedSeaState); header unused
+  ::drift_seakeeping::SeaState sea_state = defaultSeaState();  ///< mean_direction ENU [rad], towards
   ros::Time sea_state_stamp;  ///< time of the sea-state estimate (SeaState header.stamp or receipt time)
   /// Stamp of the input that triggered the computation, or of a later one that refreshed it
   /// while it was pending.
@@ -60,7 +76,7 @@ class InputTracker {
   void setDriftAngle(double drift_angle, const ros::Time& stamp);
   void setHeading(double heading, const ros::Time& stamp);
   void setSpeed(double speed, const ros::Time& stamp);
-  void setSeaState(const SeaStateSpec& sea_state, const ros::Time& stamp);
+  void setSeaState(const ::drift_seakeeping::SeaState& sea_state, const ros::Time& stamp);
   /// Heading, speed and drift angle of one navigation sample (one instant): triggers, named
   /// info.velocity_source, when any passes its threshold or current_applied / low_speed changes.
   void setNavigation(double drift_angle, double heading, double speed, const NavigationInfo& info,

@@ -24,18 +24,17 @@
 
 #include "drift_seakeeping/cancellation.hpp"
 #include "drift_seakeeping/ros/input_tracker.hpp"
-#include "drift_seakeeping/ros/model_bridge.hpp"
 #include "drift_seakeeping/ros/parameters.hpp"
+#include "drift_seakeeping/ros/shared_model.hpp"
 
 namespace drift_seakeeping {
 namespace ros_interface {
-using namespace drift_seakeeping::core;
 
 class OperabilityPublisher {
  public:
   /// Advertises point_motions and operability on `nh` (latched) and ~compute_operability on
   /// `service_node` (the node's service queue). options.operability must be set.
-  OperabilityPublisher(ros::NodeHandle& nh, ros::NodeHandle& service_node, ModelBridge& model,
+  OperabilityPublisher(ros::NodeHandle& nh, ros::NodeHandle& service_node, SharedModel& model,
                        const NodeOptions& options);
   ~OperabilityPublisher();
   OperabilityPublisher(const OperabilityPublisher&) = delete;
@@ -54,7 +53,7 @@ class OperabilityPublisher {
   void publishPolarLocked();  // with mutex_ held: present cell from present_, then publish
 
   const NodeOptions& options_;
-  ModelBridge& model_;
+  SharedModel& model_;  // the node's topic model
   ros::Publisher point_publisher_, polar_publisher_;
   ros::ServiceServer service_;
 
@@ -72,7 +71,7 @@ class OperabilityPublisher {
   double last_polar_time_ = 0.0;  // [s]
   double present_worst_ratio_ = 0.0;
   std::string present_worst_criterion_;
-  CancellationToken cancel_;
+  core::CancellationToken cancel_;
   std::thread thread_;
 };
 

@@ -14,9 +14,12 @@
 #include <ros/node_handle.h>
 #include <xmlrpcpp/XmlRpcValue.h>
 
+#include <drift_seakeeping/SeaState.h>
+
 #include "drift_seakeeping/config_node.hpp"
 #include "drift_seakeeping/hull_description.hpp"
-#include "drift_seakeeping/ros/model_bridge.hpp"
+#include "drift_seakeeping/ros/input_tracker.hpp"
+#include "drift_seakeeping/seakeeping_model.hpp"
 
 namespace drift_seakeeping {
 
@@ -25,7 +28,12 @@ struct SeakeepingSetup;  // operability.hpp
 }
 
 namespace ros_interface {
-using namespace drift_seakeeping::core;
+
+/// The core options of the node's models before the parameters: the core's defaults, except that
+/// the per-drift-angle ASM lattices are not cached on disk (one file per drift angle does not suit
+/// a continuously changing estimate) and the core's cap on frequencies per request is lifted to
+/// 100000 (the node caps requests itself, ~max_request_frequencies).
+core::SeakeepingOptions nodeModelOptions();
 
 enum class HeadingSource { kTopic, kTf };
 /// Where heading, speed and drift angle come from (docs/ROS_INTERFACE.md, "Wiring into a
@@ -34,13 +42,15 @@ enum class NavigationInput { kTopics, kOdometry, kTwist };
 
 /// The validated configuration of the node.
 struct NodeOptions {
-  HullDescription hull;        ///< ~hull, ~mass, ~water (docs/HULL_FORMAT.md)
-  ModelSettings model;         ///< ~strip_count, ~threads
-  std::string method = "asm";  ///< ~method: "asm", "strip" or "drift_correction"
+  core::HullDescription hull;  ///< ~hull, ~mass, ~water (docs/HULL_FORMAT.md)
+  /// The options of both models: ~strip_count, ~threads, ~section_cache_dir (nodeModelOptions);
+  /// the rest at the core's defaults.
+  core::SeakeepingOptions model = nodeModelOptions();
+  core::StripMethod method = core::StripMethod::kAlternativeStrip;  ///< ~method (core::parseMethod)
   std::vector<double> wave_frequencies;  ///< ~wave_frequencies omega [rad/s], increasing, > 0
   double speed = 5.0;            ///< ~speed U [m/s] until a speed message arrives
   double initial_heading = 0.0;  ///< ~initial_heading [rad] ENU yaw until a heading arrives
-  SeaStateSpec sea_state;        ///< ~sea_state (mean_direction ENU, towards)
+  ::drift_seakeeping::SeaState sea_state = defaultSeaState();  ///< ~sea_state (mean_direction ENU, towards)
   int spectral_frequencies = 60;  ///< ~spectral_frequencies: quadrature frequencies of the sea state
   int spectral_directions = 9;    ///< ~spectral_directions: directions when spreading_exponent > 0
   HeadingSource heading_source = HeadingSource::kTopic;  ///< ~heading_source: "topic" or "tf"
@@ -48,8 +58,8 @@ struct NodeOptions {
   std::string base_frame = "base_link";  ///< ~base_frame (REP 103 body frame)
   std::string frame_id;                 ///< ~frame_id of outputs and strip markers (default base_frame)
   double tf_rate = 20.0;                ///< ~tf_rate [Hz] of heading look-ups with heading_source tf
-  double drift_angle_threshold = 0.2 * kPi / 180.0;  ///< ~drift_angle_threshold [rad]
-  double heading_threshold = 1.0 * kPi / 180.0;      ///< ~heading_threshold [rad]
+  double drift_angle_threshold = 0.2 * core::kPi / 180.0;  ///< ~drift_angle_threshold [rad]
+  double heading_threshold = 1.0 * core::kPi / 180.0;      ///< ~heading_threshold [rad]
   double speed_threshold = 0.1;                      ///< ~speed_threshold [m/s]
   /// ~early_publication_time [s]: when the RAOs of a change took longer than this (new sections had
   /// to be solved), they are published at once (has_significant false) before the sea-state
@@ -78,7 +88,7 @@ struct NodeOptions {
   double max_current_age = 60.0;         ///< ~max_current_age [s]: older currents -> diagnostics WARN
   /// ~points, ~criteria, ~operability (docs/OPERABILITY.md): null when neither ~points nor
   /// ~criteria is set (then the node has no point_motions, operability or compute_operability).
-  std::shared_ptr<const SeakeepingSetup> operability;
+  std::shared_ptr<const core::SeakeepingSetup> operability;
   /// Non-fatal findings (unknown top-level parameters); the hull's own are in hull.warnings.
   std::vector<std::string> warnings;
 };
@@ -88,11 +98,11 @@ struct NodeOptions {
 /// decimal number with an exponent ("24609.6e3", "1e3") becomes a number, because rosparam's
 /// YAML 1.1 loader leaves such YAML 1.2 floats as strings (the YAML front end reads them as
 /// numbers). `path` names the value in errors (date/time and binary values are rejected).
-ConfigNode toConfigNode(const XmlRpc::XmlRpcValue& value, const std::string& path);
+core::ConfigNode toConfigNode(const XmlRpc::XmlRpcValue& value, const std::string& path);
 
 /// Fills and validates NodeOptions from the tree of the node's private namespace (a map whose
 /// keys are the parameter names without "~"). Throws ConfigError naming the parameter.
-NodeOptions parseNodeOptions(const ConfigNode& private_parameters);
+NodeOptions parseNodeOptions(const core::ConfigNode& private_parameters);
 
 /// Reads the whole private namespace of `private_node` from the parameter server and parses it.
 /// Throws ConfigError.
@@ -100,7 +110,7 @@ NodeOptions loadNodeOptions(const ros::NodeHandle& private_node);
 
 /// Checks a sea state; `path` prefixes the field names ("~sea_state", "sea_state"). Throws
 /// ConfigError, e.g. "sea_state.peak_period: must be > 0 s, got 0".
-void validateSeaState(const SeaStateSpec& sea, const std::string& path);
+void validateSeaState(const ::drift_seakeeping::SeaState& sea, const std::string& path);
 
 /// The frequencies of {min, max, step} [rad/s]: min, min + step, ... up to max (inclusive within
 /// 1e-9 step). Throws ConfigError with paths under `path`.

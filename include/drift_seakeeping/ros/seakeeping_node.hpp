@@ -38,15 +38,15 @@
 #include <drift_seakeeping/SeakeepingConfig.h>
 
 #include "drift_seakeeping/ros/input_tracker.hpp"
-#include "drift_seakeeping/ros/model_bridge.hpp"
+#include "drift_seakeeping/cancellation.hpp"
 #include "drift_seakeeping/ros/node_health.hpp"
 #include "drift_seakeeping/ros/navigation_input.hpp"
 #include "drift_seakeeping/ros/operability_publisher.hpp"
 #include "drift_seakeeping/ros/parameters.hpp"
+#include "drift_seakeeping/ros/shared_model.hpp"
 
 namespace drift_seakeeping {
 namespace ros_interface {
-using namespace drift_seakeeping::core;
 
 class SeakeepingNode {
  public:
@@ -146,8 +146,8 @@ class SeakeepingNode {
   void diagnoseComputations(diagnostic_updater::DiagnosticStatusWrapper& status);
 
   const NodeOptions options_;  // as started; settings_ holds what changed at runtime
-  ModelBridge model_;          // topic predictions (worker thread)
-  ModelBridge service_model_;  // services, so that they never delay a prediction
+  SharedModel model_;          // topic predictions (worker thread)
+  SharedModel service_model_;  // services, so that they never delay a prediction
   ros::NodeHandle nh_, pnh_;
   ros::CallbackQueue service_queue_;
   ros::AsyncSpinner service_spinner_;
@@ -175,7 +175,7 @@ class SeakeepingNode {
   ComputationClock clock_;                       // guarded by mutex_
   int next_service_id_ = 0;                      // guarded by mutex_
   std::mutex reload_mutex_;                      // one reload at a time
-  CancellationToken cancel_;                     // cancelled on shutdown
+  core::CancellationToken cancel_;               // cancelled on shutdown
   boost::recursive_mutex reconfigure_mutex_;     // of the dynamic_reconfigure server
   std::unique_ptr<dynamic_reconfigure::Server<::drift_seakeeping::SeakeepingConfig>> reconfigure_;
   const std::chrono::steady_clock::time_point epoch_ = std::chrono::steady_clock::now();
