@@ -14,6 +14,7 @@
 # pitch positive bow down, yaw positive bow to port (right-handed about x, y, z).
 std_msgs/Header header
 string method                     # "asm", "strip" or "drift_correction"
+string model_options              # hash of the model options the numbers were computed with (docs/MODEL_OPTIONS.md)
 
 # Inputs this prediction was computed for
 float64 speed                     # U [m/s] speed through the water along the track, U = sqrt(u^2 + v^2)

@@ -30,7 +30,8 @@ def run_cli(cli, command, **options):
     for key, value in options.items():
         args += ["--" + key.replace("_", "-"), str(value)]
     text = subprocess.run(args, check=True, capture_output=True, text=True).stdout
-    return list(csv.DictReader(io.StringIO(text)))
+    # the CSV follows '#' lines (method, model options)
+    return list(csv.DictReader(line for line in io.StringIO(text) if not line.startswith("#")))
 
 
 def veres_raos(speed_kn, veres_heading):

@@ -86,7 +86,9 @@ struct HullDescription {
 };
 
 /// Parses a configuration tree with the keys `hull`, `mass` and (optional) `water`; see
-/// docs/HULL_FORMAT.md for the schema. Unknown keys are errors. Throws ConfigError.
+/// docs/HULL_FORMAT.md for the schema. The keys of the later stages (`points`, `criteria`,
+/// `operability`: operability.hpp; `model`: model_options.hpp) are left to their parsers; other
+/// keys are errors. Throws ConfigError.
 HullDescription parseHullDescription(const ConfigNode& root);
 
 /// Checks a hull built in code or parsed from a file; the messages use the path "hull"

@@ -47,10 +47,14 @@ std::string methodName(StripMethod method);
 /// Parses a method name; throws std::invalid_argument naming the unknown value.
 StripMethod parseMethod(const std::string& name);
 
+/// The model's options. As a file, parameter or flag tree they are read and validated by
+/// parseModelOptions (model_options.hpp, docs/MODEL_OPTIONS.md).
 struct SeakeepingOptions {
   int strip_count = kDefaultStripCount;
   /// Section discretisation for the strips: 24 panels per section (S-175 RAOs within 1 % of
   /// the peak of a 60-strip, 40-panel solution, see test_strip_convergence and docs/PERFORMANCE.md).
+  /// section.roll_axis is derived by the model (the axis through G, (0, KG - draft) in section
+  /// axes) and must be left at (0, 0): the constructor refuses any other value.
   SectionSolverOptions section = defaultStripSectionOptions();
   /// Lattice spacing of the section database [rad/s]: < 0 automatic (0.15 sqrt(g/B)), 0 exact.
   double frequency_step = -1.0;
@@ -73,7 +77,8 @@ struct SeakeepingOptions {
   /// limits); false reproduces classical STF (and VERES).
   bool longitudinal_froude_krylov = true;
   DriftCorrectionTerms drift_terms;
-  /// Worker threads for section solves.
+  /// Worker threads for section solves and frequencies, 1..kMaxThreads (request_limits.hpp); a
+  /// loop with fewer work items than threads starts one thread per item.
   int threads = 2;
   /// ASM strip sets kept in memory (one per recent drift angle), 1..kMaxCachedDriftAngles.
   int cached_drift_angles = 4;
@@ -129,6 +134,9 @@ struct HydrodynamicsAtFrequency {
 struct CoefficientSet {
   StripMethod method = StripMethod::kAlternativeStrip;
   ShipCondition condition;
+  /// modelOptionsHash of the model's options (model_options.hpp): which options the numbers were
+  /// computed with (16 hexadecimal digits).
+  std::string model_options;
   Matrix6d mass = Matrix6d::Zero();       ///< rigid-body mass matrix about G
   Matrix6d restoring = Matrix6d::Zero();  ///< hydrostatic restoring about G
   std::vector<HydrodynamicsAtFrequency> frequencies;
@@ -155,6 +163,7 @@ struct FrequencyMotions {
 struct MotionSet {
   StripMethod method = StripMethod::kAlternativeStrip;
   ShipCondition condition;
+  std::string model_options;  ///< as CoefficientSet::model_options
   std::vector<FrequencyMotions> frequencies;
 };
 
@@ -204,6 +213,8 @@ class SeakeepingModel {
   const Hull& hull() const { return *hull_; }
   const Hydrostatics& hydrostatics() const { return hydrostatics_; }
   const SeakeepingOptions& options() const { return options_; }
+  /// modelOptionsHash(options()): recorded in every result (model_options.hpp).
+  const std::string& optionsHash() const { return options_hash_; }
   /// Height of G above the waterline [m] (the roll axis of every section).
   double centreOfGravityHeight() const;
   /// The strips a method uses at a drift angle (ordinary strips for strip / drift_correction).
@@ -219,6 +230,7 @@ class SeakeepingModel {
   std::unique_ptr<Impl> impl_;
   HullDescription description_;
   SeakeepingOptions options_;
+  std::string options_hash_;
   std::unique_ptr<Hull> hull_;
   Hydrostatics hydrostatics_;
 };

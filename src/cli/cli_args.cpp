@@ -2,10 +2,12 @@
 #include "cli_args.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <iostream>
 #include <sstream>
 
 #include "drift_seakeeping/mesh_import.hpp"
+#include "drift_seakeeping/model_options.hpp"
 #include "drift_seakeeping/yaml_config.hpp"
 
 namespace drift_seakeeping {
@@ -106,6 +108,63 @@ HullDescription loadHullArgument(const Arguments& args) {
   HullDescription description = loadHullFile(args.text("hull"));  // offsets or a mesh (mesh_import.hpp)
   for (const std::string& warning : description.warnings) std::cerr << "warning: " << warning << "\n";
   return description;
+}
+
+namespace {
+
+// The flag of each model option the CLI sets (for error messages).
+const std::pair<const char*, const char*> kOptionFlags[] = {
+    {"model.discretisation.strips", "--strips"},           {"model.discretisation.panels", "--panels"},
+    {"model.discretisation.frequency_step", "--frequency-step"}, {"model.resources.threads", "--threads"},
+    {"model.formulation.diffraction", "--diffraction"}};
+
+}  // namespace
+
+SeakeepingOptions modelOptionsArgument(const Arguments& args) {
+  ConfigNode file_tree;
+  try {
+    file_tree = loadYamlFile(args.text("hull"));
+  } catch (const std::exception&) {
+    file_tree = ConfigNode();  // loadHullArgument reports an unreadable file
+  }
+  SeakeepingOptions options;
+  try {
+    options = modelOptionsOfHullFile(file_tree);
+  } catch (const ConfigError& e) {
+    throw UsageError(args.text("hull") + ": " + e.what());
+  }
+  // the flags, mapped onto the same tree
+  ConfigNode formulation = ConfigNode::map(), discretisation = ConfigNode::map(), resources = ConfigNode::map();
+  if (args.has("strips")) discretisation.set("strips", ConfigNode::integer(args.integer("strips", 0)));
+  if (args.has("panels")) discretisation.set("panels", ConfigNode::integer(args.integer("panels", 0)));
+  if (args.has("frequency-step")) {
+    const double step = args.number("frequency-step");
+    discretisation.set("frequency_step", step < 0.0 ? ConfigNode::string("auto") : ConfigNode::number(step));
+  }
+  if (args.has("no-rotation")) formulation.set("asm_rotate_to_ship_axes", ConfigNode::boolean(false));
+  if (args.has("lateral-speed-squared")) {
+    formulation.set("asm_lateral_speed_squared_added_mass", ConfigNode::boolean(true));
+    formulation.set("asm_lateral_speed_squared_damping", ConfigNode::boolean(true));
+  }
+  if (args.has("diffraction")) formulation.set("diffraction", ConfigNode::string(args.text("diffraction")));
+  if (args.has("threads")) resources.set("threads", ConfigNode::integer(args.integer("threads", 0)));
+  ConfigNode tree = ConfigNode::map();
+  tree.set("formulation", formulation);
+  tree.set("discretisation", discretisation);
+  tree.set("resources", resources);
+  try {
+    return parseModelOptions(tree, "model", options);
+  } catch (const ConfigError& e) {
+    const std::string message = e.what();
+    for (const auto& [field, flag] : kOptionFlags)
+      if (message.rfind(field, 0) == 0) throw UsageError(std::string(flag) + " (" + message + ")");
+    throw UsageError(message + " (the flags or the model block of " + args.text("hull") + ")");
+  }
+}
+
+void printResultHeader(StripMethod method, const SeakeepingModel& model) {
+  std::printf("# method: %s\n# model_options: %s\n# model_options_hash: %s\n", methodName(method).c_str(),
+              describeModelOptions(model.options()).c_str(), model.optionsHash().c_str());
 }
 
 }  // namespace cli

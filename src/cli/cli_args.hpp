@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "drift_seakeeping/hull_description.hpp"
+#include "drift_seakeeping/seakeeping_model.hpp"
 
 namespace drift_seakeeping {
 namespace cli {
@@ -46,6 +47,16 @@ std::vector<double> parseNumberList(const std::string& text, const std::string& 
 
 /// The hull file of --hull (docs/HULL_FORMAT.md), its warnings printed on stderr.
 HullDescription loadHullArgument(const Arguments& args);
+
+/// The model options of a command (docs/MODEL_OPTIONS.md): the `model:` block of the --hull file,
+/// then the flags mapped onto the same tree (--strips, --panels, --frequency-step, --no-rotation,
+/// --lateral-speed-squared, --diffraction, --threads; only those the command knows) and validated
+/// once by parseModelOptions. Errors name the flag and the field. Throws UsageError.
+core::SeakeepingOptions modelOptionsArgument(const Arguments& args);
+
+/// The `#` header lines of a result: its method, the options it was computed with
+/// (describeModelOptions) and their hash (the model_options field of the messages).
+void printResultHeader(core::StripMethod method, const core::SeakeepingModel& model);
 
 }  // namespace cli
 }  // namespace drift_seakeeping

@@ -63,17 +63,8 @@ std::string fileSafe(std::string name) {
   return name;
 }
 
-SeakeepingOptions optionsFrom(const Arguments& args) {
-  SeakeepingOptions options;
-  options.strip_count = args.integer("strips", options.strip_count);
-  options.section.panels.panels = args.integer("panels", options.section.panels.panels);
-  options.frequency_step = args.number("frequency-step", options.frequency_step);
-  options.threads = args.integer("threads", options.threads);
-  if (options.strip_count < 4) throw UsageError("--strips must be at least 4");
-  if (options.section.panels.panels < 8) throw UsageError("--panels must be at least 8");
-  if (options.threads < 1) throw UsageError("--threads must be at least 1");
-  return options;
-}
+// the hull file's model block and --strips, --panels, --frequency-step, --threads
+SeakeepingOptions optionsFrom(const Arguments& args) { return modelOptionsArgument(args); }
 
 WamitRequest wamitRequestFrom(const Arguments& args) {
   WamitRequest r;

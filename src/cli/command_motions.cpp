@@ -58,28 +58,7 @@ struct Request {
 double toRadians(double degrees) { return degrees * kPi / 180.0; }
 
 std::unique_ptr<SeakeepingModel> modelFrom(const Arguments& args) {
-  SeakeepingOptions options;
-  options.strip_count = args.integer("strips", options.strip_count);
-  options.section.panels.panels = args.integer("panels", options.section.panels.panels);
-  options.frequency_step = args.number("frequency-step", options.frequency_step);
-  options.asm_rotate_to_ship_axes = !args.has("no-rotation");
-  options.asm_lateral_speed_squared_added_mass = args.has("lateral-speed-squared");
-  options.asm_lateral_speed_squared_damping = args.has("lateral-speed-squared");
-  options.threads = args.integer("threads", options.threads);
-  const std::string diffraction = args.text("diffraction", "exact");
-  if (diffraction == "equivalent_depth") {
-    options.diffraction = DiffractionModel::kEquivalentDepth;
-  } else if (diffraction != "exact") {
-    throw UsageError("--diffraction must be exact or equivalent_depth");
-  }
-  if (options.strip_count < 4) throw UsageError("--strips must be at least 4");
-  if (options.section.panels.panels < 8) throw UsageError("--panels must be at least 8");
-  if (options.threads < 1) throw UsageError("--threads must be at least 1");
-  try {  // the core's limits (request_limits.hpp), named as the model options
-    checkModelOptions(options.strip_count, options.section.panels.panels, options.threads, options.cached_drift_angles);
-  } catch (const std::invalid_argument& e) {
-    throw UsageError(std::string("--strips/--panels/--threads: ") + e.what());
-  }
+  SeakeepingOptions options = modelOptionsArgument(args);  // the hull file's model block and the flags
   if (args.has("cache-dir") && args.has("no-cache")) throw UsageError("--cache-dir and --no-cache exclude each other");
   if (!args.has("no-cache")) options.cache.directory = args.text("cache-dir", defaultSectionCacheDirectory());
   return std::make_unique<SeakeepingModel>(loadHullArgument(args), options);
@@ -167,12 +146,15 @@ int runMotions(int argc, char** argv) {
   const std::optional<Prepared> prepared =
       prepare(argc, argv, "motions",
               "Output: translations m/m, rotations rad/m at G; phases in degrees relative to the\n"
-              "incident wave elevation above G, time factor exp(+i omega_e t), positive = leads.\n");
+              "incident wave elevation above G, time factor exp(+i omega_e t), positive = leads.\n"
+              "The CSV is preceded by '#' lines: the method, the model options (docs/MODEL_OPTIONS.md)\n"
+              "and their hash.\n");
   if (!prepared) return 0;
   const Request& request = prepared->request;
   const auto& model = prepared->model;
   const double length = model->description().hull.length_between_perpendiculars;
   const double g = model->description().water.gravity;
+  printResultHeader(request.method, *model);
   std::printf(
       "speed,heading_deg,drift_deg,omega,omega_e,wavelength_over_lpp,sway_amp,sway_phase_deg,heave_amp,heave_phase_deg,"
       "roll_amp,roll_phase_deg,pitch_amp,pitch_phase_deg,yaw_amp,yaw_phase_deg,outside_validity,validity_reason\n");
@@ -197,7 +179,9 @@ int runCoefficients(int argc, char** argv) {
   const std::optional<Prepared> prepared =
       prepare(argc, argv, "coefficients",
               "Output: A_jk [kg, kg m, kg m^2], B_jk [kg/s, ...], F_j per m of wave amplitude [N/m, N m/m],\n"
-              "j, k = 2 sway, 3 heave, 4 roll, 5 pitch, 6 yaw; REP 103 body axes about G.\n");
+              "j, k = 2 sway, 3 heave, 4 roll, 5 pitch, 6 yaw; REP 103 body axes about G.\n"
+              "The CSV is preceded by '#' lines: the method, the model options (docs/MODEL_OPTIONS.md)\n"
+              "and their hash.\n");
   if (!prepared) return 0;
   const Request& request = prepared->request;
   const auto& model = prepared->model;
@@ -207,6 +191,7 @@ int runCoefficients(int argc, char** argv) {
       for (int k = 2; k <= 6; ++k) header += "," + std::string(name) + std::to_string(j) + std::to_string(k);
   for (int j = 2; j <= 6; ++j) header += ",F" + std::to_string(j) + "_re,F" + std::to_string(j) + "_im";
   header += ",outside_validity,validity_reason";
+  printResultHeader(request.method, *model);
   std::printf("%s\n", header.c_str());
   for (const ShipCondition& condition : request.conditions) {
     const CoefficientSet set = model->coefficients(request.method, condition, request.omegas);

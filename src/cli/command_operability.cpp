@@ -80,9 +80,7 @@ struct Loaded {
 };
 
 Loaded load(const Arguments& args) {
-  SeakeepingOptions options;
-  options.threads = args.integer("threads", options.threads);
-  if (options.threads < 1) throw UsageError("--threads must be at least 1");
+  SeakeepingOptions options = modelOptionsArgument(args);  // the hull file's model block and --threads
   Loaded out;
   const HullDescription description = loadHullArgument(args);
   const std::string path = args.text("hull");

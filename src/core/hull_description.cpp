@@ -461,8 +461,9 @@ HullDescription parseHullDescription(const ConfigNode& root) {
   if (!root.isMap())
     throw ConfigError("configuration: expected a map with the keys hull, mass and water, got " + root.typeName());
   // points, criteria and operability belong to the operability stage (operability.hpp), read
-  // from the same tree by parseSeakeepingSetup.
-  root.requireOnlyKeys({"hull", "mass", "water", "points", "criteria", "operability"}, "");
+  // from the same tree by parseSeakeepingSetup; model holds the model options
+  // (model_options.hpp, modelOptionsOfHullFile).
+  root.requireOnlyKeys({"hull", "mass", "water", "points", "criteria", "operability", "model"}, "");
   HullGeometry hull = parseHullGeometry(root.at("hull", ""), "hull");
   MassProperties mass = parseMass(root.at("mass", ""), "mass");
   const ConfigNode* water_node = root.find("water");

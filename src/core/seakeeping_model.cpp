@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "drift_seakeeping/drift_correction.hpp"
+#include "drift_seakeeping/model_options.hpp"
 #include "drift_seakeeping/oblique_cuts.hpp"
 #include "drift_seakeeping/parallel.hpp"
 #include "drift_seakeeping/viscous_roll_damping.hpp"
@@ -294,6 +295,12 @@ SeakeepingModel::SeakeepingModel(const HullDescription& description, const Seake
   // the reciprocal first-order diffraction uses the cross-flow potentials phi1 (DRIFT_METHODS.md)
   if (options_.drift_terms.first_order_diffraction && !options_.drift_terms.free_surface_cross_flow)
     throw std::invalid_argument("drift_terms.first_order_diffraction needs drift_terms.free_surface_cross_flow");
+  // the roll axis of every section is the axis through G, derived below: never overwrite a value
+  // the caller set
+  if (options_.section.roll_axis != Eigen::Vector2d::Zero())
+    throw std::invalid_argument("section.roll_axis: derived by the model (the axis through G, (0, KG - draft)); "
+                                "leave it at (0, 0)");
+  options_hash_ = modelOptionsHash(options_);
   hull_ = std::make_unique<Hull>(description_.hull);
   hydrostatics_ = computeHydrostatics(*hull_, description_.mass, description_.water);
   validateFloating(hydrostatics_);
@@ -409,6 +416,7 @@ CoefficientSet SeakeepingModel::coefficients(StripMethod method, const ShipCondi
   CoefficientSet out;
   out.method = method;
   out.condition = condition;
+  out.model_options = options_hash_;
   out.mass = hydrostatics_.mass_matrix;
   out.restoring = hydrostatics_.restoring;
   out.frequencies.resize(omegas.size());
@@ -500,6 +508,7 @@ MotionSet SeakeepingModel::motions(StripMethod method, const ShipCondition& cond
   MotionSet out;
   out.method = method;
   out.condition = condition;
+  out.model_options = options_hash_;
   out.frequencies.resize(omegas.size());
   parallelFor(static_cast<int>(omegas.size()), options_.threads,
               [&](int i) {

@@ -32,6 +32,7 @@ auto phaseFields(Msg& msg) {
 template <class Msg>
 void fillRaos(const MotionSet& set, Msg& msg) {
   msg.method = methodName(set.method);
+  msg.model_options = set.model_options;
   msg.wave_frequencies.clear();
   msg.encounter_frequencies.clear();
   msg.near_zero_encounter.clear();
@@ -104,6 +105,7 @@ StripMethod methodOf(const std::string& name, StripMethod default_method) {
 
 void toMessage(const CoefficientSet& set, ::drift_seakeeping::ComputeCoefficients::Response& response) {
   response.method = methodName(set.method);
+  response.model_options = set.model_options;
   toRowMajor(set.restoring, response.restoring);
   toRowMajor(set.mass, response.mass);
   response.coefficients.clear();

@@ -11,6 +11,7 @@
 
 #include "drift_seakeeping/conventions.hpp"
 #include "drift_seakeeping/mesh_import.hpp"
+#include "drift_seakeeping/model_options.hpp"
 #include "drift_seakeeping/operability.hpp"
 #include "drift_seakeeping/wave_spectrum.hpp"
 
@@ -27,7 +28,7 @@ const std::vector<std::string> kParameters = {
     "hull", "mass", "water", "method", "wave_frequencies", "speed", "initial_heading", "sea_state",
     "spectral_frequencies", "spectral_directions", "heading_source", "world_frame", "base_frame", "frame_id",
     "tf_rate", "drift_angle_threshold", "heading_threshold", "speed_threshold", "early_publication_time",
-    "strip_count", "threads", "section_cache_dir",
+    "model", "strip_count", "threads", "section_cache_dir",
     "diagnostic_period",  // also read by diagnostic_updater
     "max_request_frequencies", "max_prediction_age", "computation_budget", "master_check_period",
     "navigation_input", "use_current", "low_speed_guard", "velocity_time_constant", "max_input_age",
@@ -217,6 +218,18 @@ NodeOptions parseUnprefixed(const ConfigNode& params) {
   if (!params.isMap()) throw ConfigError("parameters: expected a map of private parameters, got " + params.typeName());
   NodeOptions o;
   o.hull = parseHull(params);
+  // ~model: the core's options schema (docs/MODEL_OPTIONS.md); ~strip_count and ~threads are
+  // the short forms of ~model/discretisation/strips and ~model/resources/threads
+  const ConfigNode* model = params.find("model");
+  o.model = parseModelOptions(model ? *model : ConfigNode(), "model", o.model);
+  auto inModel = [model](const char* group, const char* key) {
+    const ConfigNode* g = model && model->isMap() ? model->find(group) : nullptr;
+    return g && g->isMap() && g->has(key);
+  };
+  if (params.has("strip_count") && inModel("discretisation", "strips"))
+    throw ConfigError("strip_count: also given as ~model/discretisation/strips; set one of them");
+  if (params.has("threads") && inModel("resources", "threads"))
+    throw ConfigError("threads: also given as ~model/resources/threads; set one of them");
   o.model.strip_count = integerOr(params, "strip_count", o.model.strip_count, 4, 400);
   o.model.threads = integerOr(params, "threads", o.model.threads, 1, 64);
   o.model.cache.directory = stringOr(params, "section_cache_dir", o.model.cache.directory);
@@ -350,6 +363,7 @@ std::string describe(const NodeOptions& o) {
       << " t, KG " << h.mass.kg << " m, roll damping " << rollDampingModelName(h.mass.roll_damping.model) << ")\n"
       << "water: density " << h.water.density << " kg/m^3, gravity " << h.water.gravity << " m/s^2\n"
       << "method: " << methodName(o.method) << ", strip_count " << o.model.strip_count << ", threads " << o.model.threads << "\n"
+      << "model options (hash " << modelOptionsHash(o.model) << "): " << describeModelOptions(o.model) << "\n"
       << "wave_frequencies: " << o.wave_frequencies.size() << " from " << o.wave_frequencies.front() << " to "
       << o.wave_frequencies.back() << " rad/s\n"
       << "speed: " << o.speed << " m/s, initial_heading: " << o.initial_heading << " rad (ENU)\n"

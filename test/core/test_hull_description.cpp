@@ -239,7 +239,7 @@ TEST(HullDescription, ErrorsNameTheFieldAndStation) {
       {sectionsYaml(first + "    - {x: 10, y: [0, 2, 1, 2], z: [0, 0, 0, 3]}\n"),
        "hull.sections[1].y[2]: the points at height z = 0.0 m turn back on themselves (station x = 10.0 m)"},
       {smallHullYaml(two_sections, "", "  draught: 2.0\n"), "hull.draught: unknown field (allowed: name, "},
-      {base + "wind: {speed: 3}\n", "wind: unknown field (allowed: hull, mass, water, points, criteria, operability)"},
+      {base + "wind: {speed: 3}\n", "wind: unknown field (allowed: hull, mass, water, points, criteria, operability, model)"},
       {replaced(base, "draft: 2.0", "draft: deep"), "hull.draft: expected a number, got a string"},
       {replaced(base, "  lcg: 10.0\n", ""), "mass.lcg: missing"},
       {smallHullYaml(two_sections, "  displacement: -1\n"), "mass.displacement: must be > 0 kg, got -1.0"},

@@ -156,6 +156,26 @@ TEST(NodeOptions, ShippedNodeYamlRepeatsTheCodeDefaults) {
   EXPECT_TRUE(shipped.warnings.empty());
 }
 
+TEST(NodeOptions, ModelParameterIsTheCoreSchema) {
+  ConfigNode params = hullOnly();
+  const NodeOptions defaults = parseNodeOptions(params);
+  EXPECT_FALSE(defaults.model.cache.asm_sets);  // nodeModelOptions, as before
+  EXPECT_EQ(defaults.model.limits.max_frequencies, 100000u);
+  params.set("model", yamlNode("{discretisation: {strips: 20, panels: 32}, formulation: {diffraction: equivalent_depth}}"));
+  const NodeOptions o = parseNodeOptions(params);
+  EXPECT_EQ(o.model.strip_count, 20);
+  EXPECT_EQ(o.model.section.panels.panels, 32);
+  EXPECT_EQ(o.model.diffraction, DiffractionModel::kEquivalentDepth);
+  EXPECT_FALSE(o.model.cache.asm_sets);
+  params.set("model", yamlNode("{resources: {threads: 0}}"));
+  std::string message = errorOf<ConfigError>([&] { parseNodeOptions(params); });
+  EXPECT_EQ(message.rfind("~model.resources.threads:", 0), 0u) << message;
+  params.set("model", yamlNode("{discretisation: {strips: 20}}"));
+  params.set("strip_count", yamlNode("30"));  // the short form as well: ambiguous
+  message = errorOf<ConfigError>([&] { parseNodeOptions(params); });
+  EXPECT_EQ(message.rfind("~strip_count:", 0), 0u) << message;
+}
+
 TEST(NodeOptions, FrequencyListAndIntegerRange) {
   ConfigNode params = hullOnly();
   params.set("wave_frequencies", yamlNode("[0.3, 1, 1.25]"));

@@ -1,0 +1,227 @@
+// The model options schema (see model_options.hpp, docs/MODEL_OPTIONS.md).
+#include "drift_seakeeping/model_options.hpp"
+
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+
+#include "drift_seakeeping/request_limits.hpp"
+
+namespace drift_seakeeping::core {
+namespace {
+
+const char* diffractionName(DiffractionModel model) {
+  return model == DiffractionModel::kEquivalentDepth ? "equivalent_depth" : "exact";
+}
+
+// The boolean `map[key]` into `value` when present.
+void readBool(const ConfigNode& map, const std::string& key, const std::string& path, bool& value) {
+  if (const ConfigNode* node = map.find(key))
+    if (!node->isNull()) value = node->asBool(childPath(path, key));
+}
+
+// The integer `map[key]` into `value` when present.
+void readInteger(const ConfigNode& map, const std::string& key, const std::string& path, long& value) {
+  const ConfigNode* node = map.find(key);
+  if (!node || node->isNull()) return;
+  const std::string at = childPath(path, key);
+  if (node->type() != ConfigNode::Type::kInteger) throw ConfigError(at + ": expected an integer, got " + node->typeName());
+  value = static_cast<long>(node->asNumber(at));
+}
+
+void requireIntegerIn(long value, long min, long max, const std::string& path) {
+  if (value < min || value > max)
+    throw ConfigError(path + ": must be an integer in [" + std::to_string(min) + ", " + std::to_string(max) +
+                      "], got " + std::to_string(value));
+}
+
+// A map child of `tree` (or null), checked to be a map.
+const ConfigNode* group(const ConfigNode& tree, const std::string& key, const std::string& path) {
+  const ConfigNode* node = tree.find(key);
+  if (!node || node->isNull()) return nullptr;
+  requireMap(*node, childPath(path, key));
+  return node;
+}
+
+void parseFormulation(const ConfigNode& node, const std::string& path, SeakeepingOptions& o) {
+  node.requireOnlyKeys({"diffraction", "longitudinal_froude_krylov", "asm_rotate_to_ship_axes",
+                        "asm_lateral_speed_squared_added_mass", "asm_lateral_speed_squared_damping", "drift_terms"},
+                       path);
+  if (const ConfigNode* d = node.find("diffraction")) {
+    const std::string name = d->asString(childPath(path, "diffraction"));
+    if (name == "exact") {
+      o.diffraction = DiffractionModel::kExactSectional;
+    } else if (name == "equivalent_depth") {
+      o.diffraction = DiffractionModel::kEquivalentDepth;
+    } else {
+      throw ConfigError(childPath(path, "diffraction") + ": must be 'exact' or 'equivalent_depth', got '" + name + "'");
+    }
+  }
+  readBool(node, "longitudinal_froude_krylov", path, o.longitudinal_froude_krylov);
+  readBool(node, "asm_rotate_to_ship_axes", path, o.asm_rotate_to_ship_axes);
+  readBool(node, "asm_lateral_speed_squared_added_mass", path, o.asm_lateral_speed_squared_added_mass);
+  readBool(node, "asm_lateral_speed_squared_damping", path, o.asm_lateral_speed_squared_damping);
+  if (const ConfigNode* terms = group(node, "drift_terms", path)) {
+    const std::string at = childPath(path, "drift_terms");
+    DriftCorrectionTerms& t = o.drift_terms;
+    terms->requireOnlyKeys({"free_surface_cross_flow", "roll_body_condition", "convective_pressure",
+                            "lateral_tuck_form", "lateral_tuck_line_terms", "first_order_diffraction",
+                            "diffraction_stream_pressure"},
+                           at);
+    readBool(*terms, "free_surface_cross_flow", at, t.free_surface_cross_flow);
+    readBool(*terms, "roll_body_condition", at, t.roll_body_condition);
+    readBool(*terms, "convective_pressure", at, t.convective_pressure);
+    readBool(*terms, "lateral_tuck_form", at, t.lateral_tuck_form);
+    readBool(*terms, "lateral_tuck_line_terms", at, t.lateral_tuck_line_terms);
+    readBool(*terms, "first_order_diffraction", at, t.first_order_diffraction);
+    readBool(*terms, "diffraction_stream_pressure", at, t.diffraction_stream_pressure);
+  }
+}
+
+void parseDiscretisation(const ConfigNode& node, const std::string& path, SeakeepingOptions& o) {
+  node.requireOnlyKeys({"strips", "panels", "frequency_step", "free_surface_quadrature"}, path);
+  long strips = o.strip_count, panels = o.section.panels.panels;
+  readInteger(node, "strips", path, strips);
+  readInteger(node, "panels", path, panels);
+  o.strip_count = static_cast<int>(strips);
+  o.section.panels.panels = static_cast<int>(panels);
+  if (const ConfigNode* step = node.find("frequency_step")) {
+    const std::string at = childPath(path, "frequency_step");
+    if (step->type() == ConfigNode::Type::kString) {
+      if (step->asString(at) != "auto") throw ConfigError(at + ": must be 'auto' or a number >= 0 rad/s");
+      o.frequency_step = -1.0;
+    } else if (!step->isNull()) {
+      o.frequency_step = step->asNumber(at);
+      requireNonNegative(o.frequency_step, at, " rad/s ('auto' for the automatic spacing)");
+    }
+  }
+  if (const ConfigNode* q = group(node, "free_surface_quadrature", path)) {
+    const std::string at = childPath(path, "free_surface_quadrature");
+    q->requireOnlyKeys({"first_step", "growth", "extent"}, at);
+    FreeSurfaceQuadratureOptions& f = o.drift_terms.quadrature;
+    f.first_step = numberOr(*q, "first_step", at, f.first_step);
+    f.growth = numberOr(*q, "growth", at, f.growth);
+    f.extent = numberOr(*q, "extent", at, f.extent);
+  }
+}
+
+void parseResources(const ConfigNode& node, const std::string& path, SeakeepingOptions& o) {
+  node.requireOnlyKeys({"threads", "cached_drift_angles", "section_cache_bytes"}, path);
+  long threads = o.threads, cached = o.cached_drift_angles, bytes = static_cast<long>(o.section_cache_bytes);
+  readInteger(node, "threads", path, threads);
+  readInteger(node, "cached_drift_angles", path, cached);
+  readInteger(node, "section_cache_bytes", path, bytes);
+  requireIntegerIn(threads, 1, kMaxThreads, childPath(path, "threads"));  // before the narrowing casts
+  requireIntegerIn(cached, 1, kMaxCachedDriftAngles, childPath(path, "cached_drift_angles"));
+  if (bytes < 1) throw ConfigError(childPath(path, "section_cache_bytes") + ": must be an integer >= 1, got " +
+                                   std::to_string(bytes));
+  o.threads = static_cast<int>(threads);
+  o.cached_drift_angles = static_cast<int>(cached);
+  o.section_cache_bytes = static_cast<std::size_t>(bytes);
+}
+
+std::string flag(bool value) { return value ? "true" : "false"; }
+
+// The shortest decimal form that reads back as the same double ("0.03", not 0.029999999999999999).
+std::string number(double value) {
+  char text[32];
+  for (int digits = 1; digits <= 17; ++digits) {
+    std::snprintf(text, sizeof(text), "%.*g", digits, value);
+    if (std::strtod(text, nullptr) == value) break;
+  }
+  return text;
+}
+
+std::string describeResults(const SeakeepingOptions& o) {
+  const DriftCorrectionTerms& t = o.drift_terms;
+  std::string out;
+  auto item = [&out](const std::string& key, const std::string& value) {
+    out += (out.empty() ? "" : ", ") + key + "=" + value;
+  };
+  item("formulation.diffraction", diffractionName(o.diffraction));
+  item("formulation.longitudinal_froude_krylov", flag(o.longitudinal_froude_krylov));
+  item("formulation.asm_rotate_to_ship_axes", flag(o.asm_rotate_to_ship_axes));
+  item("formulation.asm_lateral_speed_squared_added_mass", flag(o.asm_lateral_speed_squared_added_mass));
+  item("formulation.asm_lateral_speed_squared_damping", flag(o.asm_lateral_speed_squared_damping));
+  item("formulation.drift_terms.free_surface_cross_flow", flag(t.free_surface_cross_flow));
+  item("formulation.drift_terms.roll_body_condition", flag(t.roll_body_condition));
+  item("formulation.drift_terms.convective_pressure", flag(t.convective_pressure));
+  item("formulation.drift_terms.lateral_tuck_form", flag(t.lateral_tuck_form));
+  item("formulation.drift_terms.lateral_tuck_line_terms", flag(t.lateral_tuck_line_terms));
+  item("formulation.drift_terms.first_order_diffraction", flag(t.first_order_diffraction));
+  item("formulation.drift_terms.diffraction_stream_pressure", flag(t.diffraction_stream_pressure));
+  item("discretisation.strips", std::to_string(o.strip_count));
+  item("discretisation.panels", std::to_string(o.section.panels.panels));
+  item("discretisation.frequency_step", o.frequency_step < 0.0 ? "auto" : number(o.frequency_step));
+  item("discretisation.free_surface_quadrature.first_step", number(t.quadrature.first_step));
+  item("discretisation.free_surface_quadrature.growth", number(t.quadrature.growth));
+  item("discretisation.free_surface_quadrature.extent", number(t.quadrature.extent));
+  return out;
+}
+
+}  // namespace
+
+void validateModelOptions(const SeakeepingOptions& o, const std::string& path) {
+  const std::string discretisation = childPath(path, "discretisation");
+  const std::string resources = childPath(path, "resources");
+  requireIntegerIn(o.strip_count, kMinStripCount, kMaxStripCount, childPath(discretisation, "strips"));
+  requireIntegerIn(o.section.panels.panels, kMinPanels, kMaxPanels, childPath(discretisation, "panels"));
+  if (!(o.frequency_step < 0.0))
+    requireNonNegative(o.frequency_step, childPath(discretisation, "frequency_step"), " rad/s");
+  const std::string quadrature = childPath(discretisation, "free_surface_quadrature");
+  requirePositive(o.drift_terms.quadrature.first_step, childPath(quadrature, "first_step"), " section breadths");
+  if (!(o.drift_terms.quadrature.growth >= 1.0) || !std::isfinite(o.drift_terms.quadrature.growth))
+    throw ConfigError(childPath(quadrature, "growth") + ": must be a finite number >= 1, got " +
+                      numberText(o.drift_terms.quadrature.growth));
+  requirePositive(o.drift_terms.quadrature.extent, childPath(quadrature, "extent"), " wave lengths");
+  requireIntegerIn(o.threads, 1, kMaxThreads, childPath(resources, "threads"));
+  requireIntegerIn(o.cached_drift_angles, 1, kMaxCachedDriftAngles, childPath(resources, "cached_drift_angles"));
+  if (o.section_cache_bytes < 1)
+    throw ConfigError(childPath(resources, "section_cache_bytes") + ": must be an integer >= 1, got 0");
+  // the reciprocal first-order diffraction uses the cross-flow potentials phi1 (DRIFT_METHODS.md)
+  if (o.drift_terms.first_order_diffraction && !o.drift_terms.free_surface_cross_flow)
+    throw ConfigError(childPath(childPath(path, "formulation"), "drift_terms.first_order_diffraction") +
+                      ": needs drift_terms.free_surface_cross_flow");
+}
+
+SeakeepingOptions parseModelOptions(const ConfigNode& tree, const std::string& path,
+                                    const SeakeepingOptions& defaults) {
+  SeakeepingOptions o = defaults;
+  if (tree.isNull()) {
+    validateModelOptions(o, path);
+    return o;
+  }
+  requireMap(tree, path);
+  tree.requireOnlyKeys({"formulation", "discretisation", "resources"}, path);
+  if (const ConfigNode* node = group(tree, "formulation", path)) parseFormulation(*node, childPath(path, "formulation"), o);
+  if (const ConfigNode* node = group(tree, "discretisation", path))
+    parseDiscretisation(*node, childPath(path, "discretisation"), o);
+  if (const ConfigNode* node = group(tree, "resources", path)) parseResources(*node, childPath(path, "resources"), o);
+  validateModelOptions(o, path);
+  return o;
+}
+
+SeakeepingOptions modelOptionsOfHullFile(const ConfigNode& root, const SeakeepingOptions& defaults) {
+  const ConfigNode* model = root.isMap() ? root.find("model") : nullptr;
+  return parseModelOptions(model ? *model : ConfigNode(), "model", defaults);
+}
+
+std::string describeModelOptions(const SeakeepingOptions& o) {
+  return describeResults(o) + ", resources.threads=" + std::to_string(o.threads) +
+         ", resources.cached_drift_angles=" + std::to_string(o.cached_drift_angles) +
+         ", resources.section_cache_bytes=" + std::to_string(o.section_cache_bytes);
+}
+
+std::string modelOptionsHash(const SeakeepingOptions& o) {
+  std::uint64_t hash = 1469598103934665603ull;  // FNV-1a 64
+  for (unsigned char c : describeResults(o)) {
+    hash ^= c;
+    hash *= 1099511628211ull;
+  }
+  char text[17];
+  std::snprintf(text, sizeof(text), "%016llx", static_cast<unsigned long long>(hash));
+  return text;
+}
+
+}  // namespace drift_seakeeping::core

@@ -1,0 +1,123 @@
+// The model options schema (model_options.hpp, docs/MODEL_OPTIONS.md): one parser, errors that
+// name the field, nothing clamped, the same tree from a hull file's model block.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "drift_seakeeping/model_options.hpp"
+#include "drift_seakeeping/seakeeping_model.hpp"
+#include "drift_seakeeping/yaml_config.hpp"
+#include "test_helpers.hpp"
+#include "test_models.hpp"
+
+namespace drift_seakeeping::core {
+namespace {
+
+using drift_seakeeping_test::errorOf;
+
+SeakeepingOptions parse(const std::string& yaml) { return parseModelOptions(parseYamlString(yaml)); }
+
+// The message of the ConfigError of parsing `yaml`, checked to start with `field`.
+void expectErrorAt(const std::string& yaml, const std::string& field) {
+  const std::string message = errorOf<ConfigError>([&] { parse(yaml); });
+  EXPECT_EQ(message.rfind(field + ":", 0), 0u) << yaml << " -> '" << message << "'";
+}
+
+TEST(ModelOptions, NoTreeGivesTheCoreDefaults) {
+  const SeakeepingOptions defaults;
+  EXPECT_EQ(describeModelOptions(parseModelOptions(ConfigNode())), describeModelOptions(defaults));
+  EXPECT_EQ(describeModelOptions(parse("{}")), describeModelOptions(defaults));
+  EXPECT_EQ(describeModelOptions(parse("{formulation: {}, discretisation: {}, resources: {}}")),
+            describeModelOptions(defaults));
+}
+
+TEST(ModelOptions, ReadsEveryGroup) {
+  const SeakeepingOptions o = parse(
+      "formulation: {diffraction: equivalent_depth, longitudinal_froude_krylov: false,"
+      " asm_rotate_to_ship_axes: false, asm_lateral_speed_squared_added_mass: true,"
+      " asm_lateral_speed_squared_damping: true, drift_terms: {lateral_tuck_form: false}}\n"
+      "discretisation: {strips: 40, panels: 32, frequency_step: 0,"
+      " free_surface_quadrature: {first_step: 0.02, growth: 1.5, extent: 6}}\n"
+      "resources: {threads: 3, cached_drift_angles: 8, section_cache_bytes: 1000000}\n");
+  EXPECT_EQ(o.diffraction, DiffractionModel::kEquivalentDepth);
+  EXPECT_FALSE(o.longitudinal_froude_krylov);
+  EXPECT_FALSE(o.asm_rotate_to_ship_axes);
+  EXPECT_TRUE(o.asm_lateral_speed_squared_added_mass);
+  EXPECT_TRUE(o.asm_lateral_speed_squared_damping);
+  EXPECT_FALSE(o.drift_terms.lateral_tuck_form);
+  EXPECT_TRUE(o.drift_terms.free_surface_cross_flow);  // not given: the default
+  EXPECT_EQ(o.strip_count, 40);
+  EXPECT_EQ(o.section.panels.panels, 32);
+  EXPECT_EQ(o.frequency_step, 0.0);
+  EXPECT_EQ(o.drift_terms.quadrature.first_step, 0.02);
+  EXPECT_EQ(o.drift_terms.quadrature.growth, 1.5);
+  EXPECT_EQ(o.drift_terms.quadrature.extent, 6.0);
+  EXPECT_EQ(o.threads, 3);
+  EXPECT_EQ(o.cached_drift_angles, 8);
+  EXPECT_EQ(o.section_cache_bytes, 1000000u);
+  EXPECT_LT(parse("discretisation: {frequency_step: auto}").frequency_step, 0.0);
+}
+
+TEST(ModelOptions, ErrorsNameTheFieldAndNothingIsClamped) {
+  expectErrorAt("discretisation: {strips: 2}", "model.discretisation.strips");
+  expectErrorAt("discretisation: {strips: 401}", "model.discretisation.strips");
+  expectErrorAt("discretisation: {strips: 30.5}", "model.discretisation.strips");
+  expectErrorAt("discretisation: {panels: 7}", "model.discretisation.panels");
+  expectErrorAt("discretisation: {frequency_step: -0.1}", "model.discretisation.frequency_step");
+  expectErrorAt("discretisation: {frequency_step: fast}", "model.discretisation.frequency_step");
+  expectErrorAt("discretisation: {free_surface_quadrature: {growth: 0.5}}",
+                "model.discretisation.free_surface_quadrature.growth");
+  expectErrorAt("resources: {threads: 0}", "model.resources.threads");
+  expectErrorAt("resources: {threads: 65}", "model.resources.threads");  // refused, not clamped to 64
+  expectErrorAt("resources: {cached_drift_angles: 0}", "model.resources.cached_drift_angles");
+  expectErrorAt("formulation: {diffraction: panel}", "model.formulation.diffraction");
+  expectErrorAt("formulation: {longitudinal_froude_krylov: 3}", "model.formulation.longitudinal_froude_krylov");
+  expectErrorAt("formulation: {drift_terms: {free_surface_cross_flow: false}}",
+                "model.formulation.drift_terms.first_order_diffraction");
+  expectErrorAt("formulation: {rotate: false}", "model.formulation.rotate");  // unknown key
+  expectErrorAt("threads: 2", "model.threads");                         // not in a group
+  const std::string message =
+      errorOf<ConfigError>([] { parseModelOptions(parseYamlString("resources: {threads: 0}"), "~model"); });
+  EXPECT_EQ(message.rfind("~model.resources.threads:", 0), 0u) << message;
+}
+
+TEST(ModelOptions, HullFileModelBlock) {
+  const ConfigNode root = loadYamlFile(std::string(DS_CONFIG_DIR) + "/s175.yaml");
+  EXPECT_EQ(describeModelOptions(modelOptionsOfHullFile(root)), describeModelOptions(SeakeepingOptions()));
+  ConfigNode with_model = root;
+  with_model.set("model", parseYamlString("discretisation: {strips: 20}"));
+  EXPECT_EQ(modelOptionsOfHullFile(with_model).strip_count, 20);
+  // the hull parser leaves the block to parseModelOptions
+  drift_seakeeping_test::expectSameHull(parseHullDescription(with_model), parseHullDescription(root));
+}
+
+TEST(ModelOptions, HashChangesWithTheNumbersNotWithTheResources) {
+  SeakeepingOptions a, b;
+  b.threads = 7;
+  b.section_cache_bytes = 1u << 20;
+  EXPECT_EQ(modelOptionsHash(a), modelOptionsHash(b));
+  EXPECT_EQ(modelOptionsHash(a).size(), 16u);
+  b.strip_count = 31;
+  EXPECT_NE(modelOptionsHash(a), modelOptionsHash(b));
+  SeakeepingOptions c;
+  c.diffraction = DiffractionModel::kEquivalentDepth;
+  EXPECT_NE(modelOptionsHash(a), modelOptionsHash(c));
+}
+
+TEST(ModelOptions, ResultsRecordTheOptionsAndTheModelRefusesARollAxis) {
+  SeakeepingModel& model = drift_seakeeping_test::s175();
+  ShipCondition condition;
+  condition.speed = 5.0;
+  const MotionSet motions = model.motions(StripMethod::kStrip, condition, {0.5});
+  EXPECT_EQ(motions.method, StripMethod::kStrip);
+  EXPECT_EQ(motions.model_options, modelOptionsHash(model.options()));
+  EXPECT_EQ(model.coefficients(StripMethod::kStrip, condition, {0.5}).model_options, model.optionsHash());
+  SeakeepingOptions options;
+  options.section.roll_axis = Eigen::Vector2d(0.0, 1.0);  // derived by the model: never silently overwritten
+  const std::string message =
+      errorOf([&] { SeakeepingModel refused(drift_seakeeping_test::s175Description(), options); });
+  EXPECT_EQ(message.rfind("section.roll_axis:", 0), 0u) << message;
+}
+
+}  // namespace
+}  // namespace drift_seakeeping::core
