@@ -6,6 +6,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "drift_seakeeping/drift_method.hpp"
 #include "drift_seakeeping/seakeeping_model.hpp"
 
 namespace drift_seakeeping::core {
@@ -47,7 +48,7 @@ void checkSpeed(double speed, double length, double gravity, const RequestLimits
 void checkDriftAngle(StripMethod method, double drift_angle, const RequestLimits& limits, const std::string& field) {
   if (!std::isfinite(drift_angle) || std::abs(drift_angle) >= 0.5 * kPi)
     throw std::invalid_argument(field + " must be a finite angle with |beta| < pi/2 rad, got " + text(drift_angle));
-  if (method != StripMethod::kStrip && std::abs(drift_angle) > limits.max_drift_angle)
+  if (driftMethod(method).limitsDriftAngle() && std::abs(drift_angle) > limits.max_drift_angle)
     throw std::invalid_argument(field + " must satisfy |beta| <= " + text(limits.max_drift_angle) + " rad (" +
                                 text(limits.max_drift_angle * 180.0 / kPi) + " deg) for method " + methodName(method) +
                                 ", got " + text(drift_angle) + " rad");

@@ -1,5 +1,6 @@
-// The seakeeping model: method dispatch, strip sets and section databases, motions (see
-// seakeeping_model.hpp).
+// The seakeeping model: strip sets and section databases, coefficients and motions (see
+// seakeeping_model.hpp). What differs between the methods comes from their objects
+// (drift_method.hpp, one file per method); this file branches on no method.
 #include "drift_seakeeping/seakeeping_model.hpp"
 
 #include <algorithm>
@@ -10,6 +11,7 @@
 #include <stdexcept>
 
 #include "drift_seakeeping/drift_correction.hpp"
+#include "drift_seakeeping/drift_method.hpp"
 #include "drift_seakeeping/model_options.hpp"
 #include "drift_seakeeping/oblique_cuts.hpp"
 #include "drift_seakeeping/parallel.hpp"
@@ -20,54 +22,11 @@ namespace {
 
 using cd = std::complex<double>;
 
-// blockdiag(R, R): track-axis components -> ship-axis components (FORMULATION.md §3.5)
-Matrix6d trackToShip(double drift_angle) {
-  const double c = std::cos(drift_angle), s = std::sin(drift_angle);
-  Eigen::Matrix3d r;
-  r << c, -s, 0.0, s, c, 0.0, 0.0, 0.0, 1.0;
-  Matrix6d t = Matrix6d::Zero();
-  t.topLeftCorner<3, 3>() = r;
-  t.bottomRightCorner<3, 3>() = r;
-  return t;
-}
-
 // Strip theory has no surge: zero its row and column (after an ASM rotation they would hold the
 // neglected longitudinal components of the lateral terms).
 void dropSurge(Matrix6d& m) {
   m.row(kSurge).setZero();
   m.col(kSurge).setZero();
-}
-
-// The lateral-speed parts of ASM's rotated pitch speed term, sin^2(b) (U/omega_e)^2 {A33', B33'}
-// = (v/omega_e)^2 {A33', B33'} in the ship's roll (T E55 T^T has sin^2(b) at (roll, roll)),
-// removed from the ship-axis A44 and B44 unless the options keep them (DRIFT_METHODS.md).
-// `track` holds the track-axis coefficients (A33', B33' carry no speed terms).
-void applyLateralSpeedSquared(const SeakeepingOptions& options, StripMethod method, const ShipCondition& c,
-                              double omega_e, const ShipCoefficients& track, Matrix6d& added, Matrix6d& damping) {
-  if (method != StripMethod::kAlternativeStrip || !options.asm_rotate_to_ship_axes) return;
-  const double factor = std::pow(c.speed * std::sin(c.drift_angle) / omega_e, 2);  // (v/omega_e)^2 [m^2]
-  if (!options.asm_lateral_speed_squared_added_mass) added(kRoll, kRoll) -= factor * track.added_mass(kHeave, kHeave);
-  if (!options.asm_lateral_speed_squared_damping) damping(kRoll, kRoll) -= factor * track.damping(kHeave, kHeave);
-}
-
-// How a method sees the ship: strip axis, speed in the theta terms, heading, lateral speed.
-struct MethodFrame {
-  double speed = 0.0;          // U along the strip axis [m/s]
-  double heading = kPi;        // mu relative to the strip axis [rad]
-  double lateral_speed = 0.0;  // v [m/s] (drift correction)
-};
-
-MethodFrame frameOf(StripMethod method, const ShipCondition& c) {
-  MethodFrame f;
-  f.speed = c.speed;
-  f.heading = c.wave_heading;
-  if (method == StripMethod::kAlternativeStrip) {
-    f.heading = c.wave_heading - c.drift_angle;  // mu* relative to the track
-  } else if (method == StripMethod::kDriftCorrection) {
-    f.speed = c.speed * std::cos(c.drift_angle);  // u
-    f.lateral_speed = c.speed * std::sin(c.drift_angle);  // v
-  }
-  return f;
 }
 
 // Coefficients of one frequency in the axes of the strips (track axes for ASM), before rotation.
@@ -79,22 +38,6 @@ struct NativeCoefficients {
 };
 
 }  // namespace
-
-std::string methodName(StripMethod method) {
-  switch (method) {
-    case StripMethod::kStrip: return "strip";
-    case StripMethod::kAlternativeStrip: return "asm";
-    case StripMethod::kDriftCorrection: return "drift_correction";
-  }
-  return "unknown";
-}
-
-StripMethod parseMethod(const std::string& name) {
-  if (name == "strip") return StripMethod::kStrip;
-  if (name == "asm") return StripMethod::kAlternativeStrip;
-  if (name == "drift_correction") return StripMethod::kDriftCorrection;
-  throw std::invalid_argument("method: unknown method '" + name + "' (use strip, asm or drift_correction)");
-}
 
 SectionSolverOptions SeakeepingOptions::defaultStripSectionOptions() {
   SectionSolverOptions options;
@@ -195,11 +138,12 @@ struct SeakeepingModel::Impl {
   }
 
   SectionDatabase& database(StripMethod method, double drift_angle) {
-    if (method == StripMethod::kStrip) {
+    const SectionDatabaseKind kind = driftMethod(method).database();
+    if (kind == SectionDatabaseKind::kOrdinaryStrips) {
       if (!ordinary) ordinary = makeDatabase(model.strips(method, 0.0), solveRadiationNode);
       return *ordinary;
     }
-    if (method == StripMethod::kDriftCorrection) {
+    if (kind == SectionDatabaseKind::kCrossFlowStrips) {
       if (!drift_correction) {
         const DriftCorrectionTerms terms = model.options_.drift_terms;
         drift_correction = makeDatabase(
@@ -261,7 +205,7 @@ struct SeakeepingModel::Impl {
     NativeCoefficients out;
     out.encounter_frequency = omega_e;
     out.zeroth = integrateStrips(db, sections, input, model.description_.water);
-    if (method == StripMethod::kDriftCorrection) {
+    if (driftMethod(method).hasFirstOrderTerms()) {
       out.first_order = firstOrderCoefficients(db, sections, input, model.options_.drift_terms, model.description_.water);
       out.tau = frame.lateral_speed * omega_e / model.description_.water.gravity;
     }
@@ -283,7 +227,7 @@ struct SeakeepingModel::Impl {
     ShipCoefficients out = track;
     out.added_mass = rotation * track.added_mass * rotation.transpose();
     out.damping = rotation * track.damping * rotation.transpose();
-    applyLateralSpeedSquared(model.options_, method, condition, w, track, out.added_mass, out.damping);
+    driftMethod(method).addShipAxisTerms(model.options_, condition, w, track, out.added_mass, out.damping);
     return out;
   }
 };
@@ -325,18 +269,11 @@ double SeakeepingModel::encounterLimit(double speed) const {
 }
 
 std::string SeakeepingModel::validityReason(StripMethod method, const ShipCondition& c, double omega_e) const {
-  if (method == StripMethod::kAlternativeStrip && std::abs(c.drift_angle) > kAsmDriftAngleLimit) return kValidityDriftAngle;
-  if (method == StripMethod::kDriftCorrection) {
-    const double v = std::abs(c.speed * std::sin(c.drift_angle));  // lateral speed [m/s]
-    // v/(|omega_e| B) > limit, written without dividing by omega_e (which may be 0)
-    if (v > kDriftCorrectionLateralRatioLimit * std::abs(omega_e) * hydrostatics_.max_waterline_breadth)
-      return kValidityLowEncounter;
-  }
-  return "";
+  return driftMethod(method).validityReason(c, omega_e, hydrostatics_.max_waterline_breadth);
 }
 
 double SeakeepingModel::encounterFrequency(StripMethod method, const ShipCondition& c, double omega) const {
-  const double drift = method == StripMethod::kStrip ? 0.0 : c.drift_angle;
+  const double drift = driftMethod(method).encounterDriftAngle(c.drift_angle);
   return drift_seakeeping::core::encounterFrequency(omega, c.speed, drift, c.wave_heading, description_.water.gravity);
 }
 
@@ -397,13 +334,12 @@ void SeakeepingModel::checkRequest(StripMethod method, const ShipCondition& c, c
 }
 
 StripSet SeakeepingModel::strips(StripMethod method, double drift_angle) {
-  const double drift = method == StripMethod::kAlternativeStrip ? drift_angle : 0.0;
+  const double drift = driftMethod(method).cutAngle(drift_angle);
   return buildStrips(*hull_, drift, options_.strip_count, description_.mass.lcg);
 }
 
 Matrix6d SeakeepingModel::rotationFor(StripMethod method, double drift_angle) const {
-  const bool rotate = method == StripMethod::kAlternativeStrip && options_.asm_rotate_to_ship_axes;
-  return rotate ? trackToShip(drift_angle) : Matrix6d(Matrix6d::Identity());
+  return driftMethod(method).toShipAxes(drift_angle, options_);
 }
 
 CoefficientSet SeakeepingModel::coefficients(StripMethod method, const ShipCondition& condition,
@@ -411,7 +347,7 @@ CoefficientSet SeakeepingModel::coefficients(StripMethod method, const ShipCondi
   checkRequest(method, condition, omegas);
   throwIfCancelled(cancel);
   std::lock_guard<std::mutex> lock(impl_->mutex);
-  const MethodFrame frame = frameOf(method, condition);
+  const MethodFrame frame = driftMethod(method).frame(condition);
   SectionDatabase& db = impl_->prepared(method, condition, omegas, cancel);
   CoefficientSet out;
   out.method = method;
@@ -432,7 +368,7 @@ CoefficientSet SeakeepingModel::coefficients(StripMethod method, const ShipCondi
     const NativeCoefficients n = impl_->native(method, frame, db, omegas[i], f.encounter_frequency);
     f.added_mass = rotation * (n.zeroth.added_mass + n.tau * n.first_order.added_mass) * rotation.transpose();
     f.damping = rotation * (n.zeroth.damping + n.tau * n.first_order.damping) * rotation.transpose();
-    applyLateralSpeedSquared(options_, method, condition, n.encounter_frequency, n.zeroth, f.added_mass, f.damping);
+    driftMethod(method).addShipAxisTerms(options_, condition, n.encounter_frequency, n.zeroth, f.added_mass, f.damping);
     f.exciting_force = rotation.cast<cd>() * (n.zeroth.exciting_force + n.tau * n.first_order.exciting_force);
     if (n.encounter_frequency < 0.0) f.exciting_force = f.exciting_force.conjugate();  // exp(+i|omega_e|t)
     dropSurge(f.added_mass);
@@ -447,7 +383,8 @@ CoefficientSet SeakeepingModel::coefficients(StripMethod method, const ShipCondi
 // correction its second set of equations.
 FrequencyMotions SeakeepingModel::motionsAt(StripMethod method, const ShipCondition& condition, double omega,
                                             SectionDatabase& db, double linear_roll) const {
-  const MethodFrame frame = frameOf(method, condition);
+  const DriftMethod& drift_method = driftMethod(method);
+  const MethodFrame frame = drift_method.frame(condition);
   const Matrix6d rotation = rotationFor(method, condition.drift_angle);
   const Matrix6d& mass = hydrostatics_.mass_matrix;
   const Matrix6d& restoring = hydrostatics_.restoring;
@@ -461,7 +398,7 @@ FrequencyMotions SeakeepingModel::motionsAt(StripMethod method, const ShipCondit
   const double omega_e = n.encounter_frequency;
   Matrix6d added = rotation * n.zeroth.added_mass * rotation.transpose();
   Matrix6d damping = rotation * n.zeroth.damping * rotation.transpose();
-  applyLateralSpeedSquared(options_, method, condition, omega_e, n.zeroth, added, damping);
+  drift_method.addShipAxisTerms(options_, condition, omega_e, n.zeroth, added, damping);
   const Vector6cd force = rotation.cast<cd>() * n.zeroth.exciting_force;
   dropSurge(added);
   dropSurge(damping);
@@ -472,7 +409,7 @@ FrequencyMotions SeakeepingModel::motionsAt(StripMethod method, const ShipCondit
   };
   auto solve = [&](double roll_viscous) { return solveMotions(stiffness(roll_viscous), withoutSurge(force)); };
   m.roll_viscous_damping = impl_->roll_damping->iterate(linear_roll, condition.speed, omega_e, solve, m.amplitude);
-  if (method == StripMethod::kDriftCorrection) {
+  if (drift_method.hasFirstOrderTerms()) {
     // set 2 (FORMULATION.md §4.3): the same stiffness, right-hand side F1 - (-w^2 A1 + i w B1) xi0
     Matrix6d a1 = n.first_order.added_mass, b1 = n.first_order.damping;
     dropSurge(a1);
@@ -500,7 +437,7 @@ MotionSet SeakeepingModel::motions(StripMethod method, const ShipCondition& cond
   SectionDatabase& db = impl_->prepared(method, condition, omegas, cancel);
   // the fraction-of-critical model's constant viscous roll damping, from the method's own
   // coefficients at the natural roll frequency
-  const MethodFrame frame = frameOf(method, condition);
+  const MethodFrame frame = driftMethod(method).frame(condition);
   const Matrix6d rotation = rotationFor(method, condition.drift_angle);
   const RollDampingRequest roll_request{
       [&](double omega_e) { return impl_->radiationInShipAxes(method, condition, frame, db, omega_e, rotation); }};

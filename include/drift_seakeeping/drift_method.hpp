@@ -1,0 +1,73 @@
+// The three ways of treating a drifting ship (strip, asm, drift_correction) as objects behind one
+// small interface, and their registry. SeakeepingModel (seakeeping_model.cpp) asks the method
+// for everything that differs between them and branches on nothing else. docs/DRIFT_METHODS.md
+// describes each method in the same sections: frame, cuts, section solver, transformation to
+// ship axes, extra terms, validity limits; and how to add one.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "drift_seakeeping/seakeeping_model.hpp"
+
+namespace drift_seakeeping::core {
+
+/// How a method sees the ship: the strip axis and what moves along and across it.
+struct MethodFrame {
+  double speed = 0.0;          ///< U along the strip axis [m/s] (the theta / speed terms)
+  double heading = kPi;        ///< mu relative to the strip axis [rad]
+  double lateral_speed = 0.0;  ///< v [m/s] of the O(tau) terms (drift correction)
+};
+
+/// The section databases of the model (seakeeping_model.cpp keeps one of each kind).
+enum class SectionDatabaseKind {
+  kOrdinaryStrips,   ///< radiation and diffraction of the strips perpendicular to x
+  kCrossFlowStrips,  ///< the same strips with the drift correction's cross-flow solutions
+  kPerDriftAngle,    ///< strips cut perpendicular to the track, one database per drift angle
+                     ///< (with the oblique-cut lever modes when the drift angle is not 0)
+};
+
+class DriftMethod {
+ public:
+  virtual ~DriftMethod() = default;
+  virtual StripMethod id() const = 0;
+  /// The name in files, parameters and messages ("strip", "asm", "drift_correction").
+  virtual const char* name() const = 0;
+
+  /// Frame: speed, heading and lateral speed relative to the strip axis.
+  virtual MethodFrame frame(const ShipCondition& condition) const = 0;
+  /// Cut angle: the drift angle of the strip cuts (0: perpendicular to the ship's x axis).
+  virtual double cutAngle(double drift_angle) const = 0;
+  /// The drift angle in the encounter frequency omega_e = omega - k U cos(mu - beta).
+  virtual double encounterDriftAngle(double drift_angle) const = 0;
+  /// Section solver: the database the method's strips are solved in.
+  virtual SectionDatabaseKind database() const = 0;
+  /// Transformation from the strip axes to ship axes (6x6, applied as T Z T^T and T F).
+  virtual Matrix6d toShipAxes(double drift_angle, const SeakeepingOptions& options) const = 0;
+  /// Extra terms on the ship-axis added mass and damping at omega_e; `strip_axes` holds the
+  /// coefficients in strip axes. Default: none.
+  virtual void addShipAxisTerms(const SeakeepingOptions& options, const ShipCondition& condition, double omega_e,
+                                const ShipCoefficients& strip_axes, Matrix6d& added_mass, Matrix6d& damping) const;
+  /// Extra terms: the O(tau) first-order coefficients and the second set of equations of motion
+  /// (FORMULATION.md §4.3). Default: none.
+  virtual bool hasFirstOrderTerms() const { return false; }
+  /// Validity limits: whether RequestLimits::max_drift_angle applies (request_limits.hpp)...
+  virtual bool limitsDriftAngle() const = 0;
+  /// ... and the reason code of a result outside the documented validity (kValidity*,
+  /// seakeeping_model.hpp), or "". `max_waterline_breadth` B [m].
+  virtual std::string validityReason(const ShipCondition& condition, double encounter_frequency,
+                                     double max_waterline_breadth) const = 0;
+};
+
+/// The methods, one implementation file each (method_strip.cpp, method_asm.cpp,
+/// method_drift_correction.cpp).
+const DriftMethod& stripMethod();
+const DriftMethod& alternativeStripMethod();
+const DriftMethod& driftCorrectionMethod();
+
+/// The registry (drift_method.cpp): every method, in the order of StripMethod.
+const std::vector<const DriftMethod*>& driftMethods();
+/// The object of a method.
+const DriftMethod& driftMethod(StripMethod method);
+
+}  // namespace drift_seakeeping::core

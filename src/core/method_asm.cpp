@@ -1,0 +1,66 @@
+// The Alternative Strip Method: strips cut perpendicular to the track (docs/DRIFT_METHODS.md,
+// "asm").
+#include <cmath>
+
+#include "drift_seakeeping/drift_method.hpp"
+
+namespace drift_seakeeping::core {
+namespace {
+
+// blockdiag(R, R): track-axis components -> ship-axis components (FORMULATION.md §3.5)
+Matrix6d trackToShip(double drift_angle) {
+  const double c = std::cos(drift_angle), s = std::sin(drift_angle);
+  Eigen::Matrix3d r;
+  r << c, -s, 0.0, s, c, 0.0, 0.0, 0.0, 1.0;
+  Matrix6d t = Matrix6d::Zero();
+  t.topLeftCorner<3, 3>() = r;
+  t.bottomRightCorner<3, 3>() = r;
+  return t;
+}
+
+class AlternativeStrip : public DriftMethod {
+ public:
+  StripMethod id() const override { return StripMethod::kAlternativeStrip; }
+  const char* name() const override { return "asm"; }
+  // frame: the track, speed U along it, heading mu* = mu - beta relative to the track
+  MethodFrame frame(const ShipCondition& c) const override {
+    MethodFrame f;
+    f.speed = c.speed;
+    f.heading = c.wave_heading - c.drift_angle;  // mu* relative to the track
+    return f;
+  }
+  // cuts perpendicular to the track, at the drift angle; the exact omega_e with drift
+  double cutAngle(double drift_angle) const override { return drift_angle; }
+  double encounterDriftAngle(double drift_angle) const override { return drift_angle; }
+  // one database per drift angle (oblique-cut lever modes, oblique_cuts.hpp)
+  SectionDatabaseKind database() const override { return SectionDatabaseKind::kPerDriftAngle; }
+  // track axes -> ship axes, unless the "no rotation" variant solves in track axes
+  Matrix6d toShipAxes(double drift_angle, const SeakeepingOptions& options) const override {
+    return options.asm_rotate_to_ship_axes ? trackToShip(drift_angle) : Matrix6d(Matrix6d::Identity());
+  }
+  // The lateral-speed parts of the rotated pitch speed term, sin^2(b) (U/omega_e)^2 {A33', B33'}
+  // = (v/omega_e)^2 {A33', B33'} in the ship's roll (T E55 T^T has sin^2(b) at (roll, roll)),
+  // removed from the ship-axis A44 and B44 unless the options keep them (DRIFT_METHODS.md).
+  // `track` holds the track-axis coefficients (A33', B33' carry no speed terms).
+  void addShipAxisTerms(const SeakeepingOptions& options, const ShipCondition& c, double omega_e,
+                        const ShipCoefficients& track, Matrix6d& added, Matrix6d& damping) const override {
+    if (!options.asm_rotate_to_ship_axes) return;
+    const double factor = std::pow(c.speed * std::sin(c.drift_angle) / omega_e, 2);  // (v/omega_e)^2 [m^2]
+    if (!options.asm_lateral_speed_squared_added_mass) added(kRoll, kRoll) -= factor * track.added_mass(kHeave, kHeave);
+    if (!options.asm_lateral_speed_squared_damping) damping(kRoll, kRoll) -= factor * track.damping(kHeave, kHeave);
+  }
+  // validity: the documented range of the drift angle (slenderness along the track degrades)
+  bool limitsDriftAngle() const override { return true; }
+  std::string validityReason(const ShipCondition& c, double, double) const override {
+    return std::abs(c.drift_angle) > kAsmDriftAngleLimit ? kValidityDriftAngle : "";
+  }
+};
+
+}  // namespace
+
+const DriftMethod& alternativeStripMethod() {
+  static const AlternativeStrip method;
+  return method;
+}
+
+}  // namespace drift_seakeeping::core

@@ -1,0 +1,36 @@
+// Ordinary strip theory (STF), the drift angle ignored (docs/DRIFT_METHODS.md, "strip").
+#include "drift_seakeeping/drift_method.hpp"
+
+namespace drift_seakeeping::core {
+namespace {
+
+class Strip : public DriftMethod {
+ public:
+  StripMethod id() const override { return StripMethod::kStrip; }
+  const char* name() const override { return "strip"; }
+  // frame: the ship's x axis, speed U along it, heading mu
+  MethodFrame frame(const ShipCondition& c) const override {
+    MethodFrame f;
+    f.speed = c.speed;
+    f.heading = c.wave_heading;
+    return f;
+  }
+  // cuts perpendicular to x whatever the drift, and no drift in omega_e (ignored by design)
+  double cutAngle(double) const override { return 0.0; }
+  double encounterDriftAngle(double) const override { return 0.0; }
+  SectionDatabaseKind database() const override { return SectionDatabaseKind::kOrdinaryStrips; }
+  // the strip axes are the ship axes
+  Matrix6d toShipAxes(double, const SeakeepingOptions&) const override { return Matrix6d::Identity(); }
+  // no drift limit: the method ignores the drift
+  bool limitsDriftAngle() const override { return false; }
+  std::string validityReason(const ShipCondition&, double, double) const override { return ""; }
+};
+
+}  // namespace
+
+const DriftMethod& stripMethod() {
+  static const Strip method;
+  return method;
+}
+
+}  // namespace drift_seakeeping::core
