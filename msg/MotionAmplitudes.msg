@@ -27,6 +27,7 @@ float64 wave_heading              # mu [rad] relative wave heading = wrap(sea_st
 float64[] wave_frequencies        # omega [rad/s], the node's ~wave_frequencies
 float64[] encounter_frequencies   # omega_e [rad/s] of the method, signed (< 0: overtaking waves)
 bool[] near_zero_encounter        # per frequency: |omega_e| below the reliable limit (values less reliable)
+bool[] roll_damping_not_converged # per frequency: the Ikeda roll-amplitude iteration did not converge (last estimate used)
 
 float64[] sway_amplitude          # |xi2| per metre of wave amplitude [m/m]
 float64[] sway_phase              # [rad]

@@ -51,13 +51,12 @@
 
 #include <cmath>
 
+#include "drift_seakeeping/types.hpp"  // Dof, the Eigen aliases
+
 namespace drift_seakeeping::core {
 
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kEulerGamma = 0.57721566490153286061;
-
-/// Index of a degree of freedom in 6-DOF arrays (body axes, see above).
-enum Dof : int { kSurge = 0, kSway = 1, kHeave = 2, kRoll = 3, kPitch = 4, kYaw = 5 };
 
 /// Water properties.
 struct Water {

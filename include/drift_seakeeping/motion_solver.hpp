@@ -10,14 +10,9 @@
 #include <Eigen/LU>
 
 #include "drift_seakeeping/strip_synthesis.hpp"
+#include "drift_seakeeping/types.hpp"
 
 namespace drift_seakeeping::core {
-
-using Vector5cd = Eigen::Matrix<std::complex<double>, 5, 1>;
-using Matrix5cd = Eigen::Matrix<std::complex<double>, 5, 5>;
-
-/// Index of a mode in the 5-DOF vectors (6-DOF index minus one).
-enum MotionMode : int { kMotionSway = 0, kMotionHeave = 1, kMotionRoll = 2, kMotionPitch = 3, kMotionYaw = 4 };
 
 /// The 5x5 dynamic stiffness -omega_e^2 (M + A) + i omega_e B + C from 6x6 matrices (surge dropped).
 Matrix5cd dynamicStiffness(const Matrix6d& mass, const Matrix6d& added_mass, const Matrix6d& damping,

@@ -35,8 +35,6 @@
 
 namespace drift_seakeeping::core {
 
-using Vector3cd = Eigen::Matrix<std::complex<double>, 3, 1>;
-
 /// A named point of the ship in the point input frame (file comment).
 struct ResponsePoint {
   std::string name;

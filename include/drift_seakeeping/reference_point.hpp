@@ -9,7 +9,7 @@
 
 #include <Eigen/Core>
 
-#include "drift_seakeeping/strip_synthesis.hpp"
+#include "drift_seakeeping/types.hpp"
 
 namespace drift_seakeeping::core {
 

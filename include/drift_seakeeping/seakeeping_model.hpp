@@ -147,6 +147,9 @@ struct FrequencyMotions {
   double omega = 0.0;
   double encounter_frequency = 0.0;
   bool near_zero_encounter = false;
+  /// ikeda roll damping: the roll-amplitude iteration did not converge, the damping of its last
+  /// estimate was used (viscous_roll_damping.hpp; less reliable roll, like near_zero_encounter).
+  bool roll_damping_not_converged = false;
   bool outside_validity = false;  ///< as in HydrodynamicsAtFrequency
   std::string validity_reason;
   /// Complex amplitudes per metre of wave amplitude (sway, heave [m/m], roll, pitch, yaw [rad/m]),

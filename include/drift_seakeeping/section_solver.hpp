@@ -28,14 +28,10 @@
 
 #include "drift_seakeeping/conventions.hpp"
 #include "drift_seakeeping/section_geometry.hpp"
+#include "drift_seakeeping/types.hpp"  // SectionMode, Matrix3cd, Vector3cd
 
 namespace drift_seakeeping::core {
 
-/// Index of a 2D radiation mode in 3-vectors and 3x3 matrices.
-enum SectionMode : int { kSectionSway = 0, kSectionHeave = 1, kSectionRoll = 2 };
-
-using Matrix3cd = Eigen::Matrix<std::complex<double>, 3, 3>;
-using Vector3cd = Eigen::Matrix<std::complex<double>, 3, 1>;
 using PanelPotentials = Eigen::Matrix<std::complex<double>, Eigen::Dynamic, 3>;
 
 struct SectionSolverOptions {

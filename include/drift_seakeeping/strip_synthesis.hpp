@@ -30,12 +30,9 @@
 #include <Eigen/Core>
 
 #include "drift_seakeeping/section_database.hpp"
+#include "drift_seakeeping/types.hpp"  // Matrix6d, Vector6cd, Matrix6cd
 
 namespace drift_seakeeping::core {
-
-using Matrix6d = Eigen::Matrix<double, 6, 6>;
-using Vector6cd = Eigen::Matrix<std::complex<double>, 6, 1>;
-using Matrix6cd = Eigen::Matrix<std::complex<double>, 6, 6>;
 
 /// How the diffraction part of the sectional exciting force is computed.
 enum class DiffractionModel {

@@ -23,6 +23,15 @@
 
 namespace drift_seakeeping::core {
 
+/// The viscous roll damping used at one frequency, and whether it is self-consistent.
+struct ViscousRollDampingResult {
+  double damping = 0.0;   ///< B44 viscous [N m s/rad]
+  /// ikeda without a fixed roll_amplitude: the roll-amplitude iteration converged. false: it
+  /// ran out of its evaluation budget and its last estimate is used. Always true for the other
+  /// models.
+  bool converged = true;
+};
+
 /// What the fraction-of-critical model needs from the current method: the radiation
 /// coefficients in ship axes about G at an encounter frequency.
 struct RollDampingRequest {
@@ -37,13 +46,15 @@ class ViscousRollDamping {
   /// Constant viscous B44 [N m s/rad] of the fraction-of-critical model (0 for the others).
   double linearDamping(const RollDampingRequest& request) const;
   /// Solves the motions at one encounter frequency with the viscous roll damping of the model:
-  /// `solve(B44_viscous)` returns the motions; writes them to `motions` and returns the B44 used.
+  /// `solve(B44_viscous)` returns the motions; writes them to `motions` and returns the B44 used
+  /// with the convergence of its iteration in one result.
   /// fraction_of_critical and none: B44 = linear_damping, one solve. ikeda: Ikeda's total at
   /// |encounter_frequency| and the fixed roll_amplitude, or at the roll amplitude found by
   /// solveRollAmplitude(). If that iteration does not converge within its evaluation budget, the
-  /// damping at its last estimate is used; convergence is neither reported nor warned about.
-  double iterate(double linear_damping, double speed, double encounter_frequency,
-                 const std::function<Vector5cd(double)>& solve, Vector5cd& motions) const;
+  /// damping at its last estimate is used and `converged` is false (the motions carry the flag
+  /// roll_damping_not_converged, the CLI and the node warn).
+  ViscousRollDampingResult iterate(double linear_damping, double speed, double encounter_frequency,
+                                   const std::function<Vector5cd(double)>& solve, Vector5cd& motions) const;
 
  private:
   /// Ikeda's input for the ship at a speed (ordinary strips, bilge keels of the description).

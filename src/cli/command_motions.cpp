@@ -114,6 +114,18 @@ void warnNearZero(const ShipCondition& c, const std::vector<double>& flagged_ome
   std::cerr << " rad/s\n";
 }
 
+void warnRollDamping(const ShipCondition& c, const MotionSet& motions) {
+  std::vector<double> flagged;
+  for (const FrequencyMotions& m : motions.frequencies)
+    if (m.roll_damping_not_converged) flagged.push_back(m.omega);
+  if (flagged.empty()) return;
+  std::cerr << "warning: speed " << c.speed << " m/s, heading " << toDegrees(c.wave_heading) << " deg, drift "
+            << toDegrees(c.drift_angle) << " deg: the Ikeda roll-amplitude iteration did not converge (its last "
+            << "estimate is used) at omega =";
+  for (double w : flagged) std::cerr << " " << w;
+  std::cerr << " rad/s\n";
+}
+
 // The request and model of `motions` / `coefficients`, or nothing after --help.
 struct Prepared {
   Request request;
@@ -171,6 +183,7 @@ int runMotions(int argc, char** argv) {
       if (m.near_zero_encounter) flagged.push_back(m.omega);
     }
     warnNearZero(condition, flagged);
+    warnRollDamping(condition, motions);
   }
   return 0;
 }

@@ -408,7 +408,9 @@ FrequencyMotions SeakeepingModel::motionsAt(StripMethod method, const ShipCondit
     return dynamicStiffness(mass, added, total_damping, restoring, omega_e);
   };
   auto solve = [&](double roll_viscous) { return solveMotions(stiffness(roll_viscous), withoutSurge(force)); };
-  m.roll_viscous_damping = impl_->roll_damping->iterate(linear_roll, condition.speed, omega_e, solve, m.amplitude);
+  const ViscousRollDampingResult roll = impl_->roll_damping->iterate(linear_roll, condition.speed, omega_e, solve, m.amplitude);
+  m.roll_viscous_damping = roll.damping;
+  m.roll_damping_not_converged = !roll.converged;
   if (drift_method.hasFirstOrderTerms()) {
     // set 2 (FORMULATION.md §4.3): the same stiffness, right-hand side F1 - (-w^2 A1 + i w B1) xi0
     Matrix6d a1 = n.first_order.added_mass, b1 = n.first_order.damping;

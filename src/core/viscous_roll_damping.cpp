@@ -86,11 +86,12 @@ double ViscousRollDamping::linearDamping(const RollDampingRequest& request) cons
                                        at_resonance.damping(kRoll, kRoll));
 }
 
-double ViscousRollDamping::iterate(double linear_damping, double speed, double encounter_frequency,
-                                   const std::function<Vector5cd(double)>& solve, Vector5cd& motions) const {
+ViscousRollDampingResult ViscousRollDamping::iterate(double linear_damping, double speed, double encounter_frequency,
+                                                     const std::function<Vector5cd(double)>& solve,
+                                                     Vector5cd& motions) const {
   if (spec_.model != RollDampingModel::kIkeda) {
     motions = solve(linear_damping);
-    return linear_damping;
+    return {linear_damping, true};
   }
   const IkedaInput input = ikedaInput(speed);  // C_R cached: one evaluation is about 1 us
   const double omega = std::abs(encounter_frequency);
@@ -100,15 +101,14 @@ double ViscousRollDamping::iterate(double linear_damping, double speed, double e
   if (spec_.roll_amplitude > 0.0) {
     const double damping = damping_at(spec_.roll_amplitude);
     motions = solve(damping);
-    return damping;
+    return {damping, true};
   }
   const double wave_amplitude = spec_.linearization_wave_amplitude;
   const RollAmplitudeSolution solution = solveRollAmplitude(
       damping_at, [&](double damping) { return std::abs(solve(damping)(kMotionRoll)) * wave_amplitude; });
-  // solution.converged is not checked: without convergence its damping is still the best
-  // estimate found (documented in the header).
+  // without convergence its damping is still the best estimate found: used, and reported
   motions = solve(solution.damping);
-  return solution.damping;
+  return {solution.damping, solution.converged};
 }
 
 }  // namespace drift_seakeeping::core

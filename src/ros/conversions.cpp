@@ -36,11 +36,13 @@ void fillRaos(const MotionSet& set, Msg& msg) {
   msg.wave_frequencies.clear();
   msg.encounter_frequencies.clear();
   msg.near_zero_encounter.clear();
+  msg.roll_damping_not_converged.clear();
   msg.outside_validity.clear();
   for (const FrequencyMotions& f : set.frequencies) {
     msg.wave_frequencies.push_back(f.omega);
     msg.encounter_frequencies.push_back(f.encounter_frequency);
     msg.near_zero_encounter.push_back(f.near_zero_encounter);
+    msg.roll_damping_not_converged.push_back(f.roll_damping_not_converged);
     msg.outside_validity.push_back(f.outside_validity);
   }
   for (int mode = 0; mode < 5; ++mode) {

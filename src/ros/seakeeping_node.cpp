@@ -60,6 +60,14 @@ size_t nearZeroCount(const ::drift_seakeeping::ComputeCoefficients::Response& re
   return n;
 }
 
+size_t rollDampingCount(const ::drift_seakeeping::ComputeMotions::Response& response) {
+  size_t n = 0;
+  for (auto flag : response.roll_damping_not_converged) n += flag ? 1 : 0;
+  return n;
+}
+
+size_t rollDampingCount(const ::drift_seakeeping::ComputeCoefficients::Response&) { return 0; }
+
 // Runs one service computation: success with notes, or success = false with the reason.
 template <class Response, class Compute>
 void answer(const char* service, Response& response, Compute compute) {
@@ -72,6 +80,11 @@ void answer(const char* service, Response& response, Compute compute) {
     response.message = flagged == 0 ? "" : std::to_string(flagged) +
                                                " frequencies have |omega_e| below the reliable limit "
                                                "(near_zero_encounter)";
+    const size_t unconverged = rollDampingCount(response);
+    if (unconverged > 0)
+      response.message += (response.message.empty() ? "" : "; ") + std::to_string(unconverged) +
+                          " frequencies: the Ikeda roll-amplitude iteration did not converge "
+                          "(roll_damping_not_converged)";
   } catch (const std::exception& e) {
     response = Response();
     response.success = false;
@@ -726,6 +739,12 @@ SeakeepingNode::PredictionRecord SeakeepingNode::computeAndPublish(const InputSt
     if (omegas.empty()) throw std::invalid_argument("wave_frequencies: none is resolved at this speed and heading");
     const MotionSet raos = model->motions(s->method, condition, omegas, &cancel_);
     record.rao_time = secondsSince(start);
+    size_t unconverged = 0;
+    for (const FrequencyMotions& f : raos.frequencies) unconverged += f.roll_damping_not_converged ? 1 : 0;
+    if (unconverged > 0)
+      ROS_WARN_THROTTLE(10.0, "prediction (%s): at %zu frequencies the Ikeda roll-amplitude iteration did not "
+                        "converge; its last estimate is used (roll_damping_not_converged)",
+                        describeInputs(inputs).c_str(), unconverged);
     if (record.rao_time > s->early_publication_time) {  // cold: new sections were solved
       publishChecked(toMotionAmplitudes(raos, inputs, nullptr, options_.frame_id));
       record.early_raos_published = true;

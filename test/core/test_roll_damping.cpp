@@ -20,7 +20,9 @@
 
 #include "drift_seakeeping/conventions.hpp"
 #include "drift_seakeeping/roll_damping.hpp"
+#include "drift_seakeeping/viscous_roll_damping.hpp"
 #include "test_data.hpp"
+#include "test_models.hpp"
 
 using namespace drift_seakeeping::core;
 using drift_seakeeping_test::dataPath;
@@ -498,3 +500,32 @@ TEST(RollAmplitudeIteration, ResonantOscillatorWithQuadraticDamping) {
     EXPECT_LT(s.iterations, 80);
   }
 }
+
+// iterate() returns the damping with the convergence of its amplitude iteration (issue 10): a
+// motion solve whose roll grows without bound with any damping gives a fixed point beyond the
+// bracket the 200-evaluation budget can reach, so `converged` must be false; an ordinary solve
+// converges. The model flags the frequency (roll_damping_not_converged) from this result.
+namespace {
+
+TEST(ViscousRollDamping, IterateReportsConvergence) {
+  SeakeepingModel& model = drift_seakeeping_test::s175();  // mass.roll_damping.model: ikeda
+  ASSERT_EQ(model.description().mass.roll_damping.model, RollDampingModel::kIkeda);
+  const ViscousRollDamping damping(model.description(), model.hydrostatics(), model.strips(StripMethod::kStrip, 0.0));
+  Vector5cd motions;
+  // roll 0.05 rad/m at every damping: the fixed point is phi_a = 0.05 rad (wave amplitude 1 m)
+  const ViscousRollDampingResult ordinary = damping.iterate(
+      0.0, 5.0, 0.4, [](double) { Vector5cd m = Vector5cd::Zero(); m(kMotionRoll) = 0.05; return m; }, motions);
+  EXPECT_TRUE(ordinary.converged);
+  EXPECT_GT(ordinary.damping, 0.0);
+  // roll 1e250 rad/m: unreachable within the budget
+  const ViscousRollDampingResult runaway = damping.iterate(
+      0.0, 5.0, 0.4, [](double) { Vector5cd m = Vector5cd::Zero(); m(kMotionRoll) = 1e250; return m; }, motions);
+  EXPECT_FALSE(runaway.converged);
+  // the model's results carry the flag; the S-175 converges everywhere here
+  ShipCondition condition;
+  condition.speed = 5.0;
+  for (const FrequencyMotions& f : model.motions(StripMethod::kStrip, condition, {0.3, 0.5, 0.7}).frequencies)
+    EXPECT_FALSE(f.roll_damping_not_converged) << f.omega;
+}
+
+}  // namespace
