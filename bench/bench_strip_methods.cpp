@@ -13,6 +13,7 @@
 
 namespace drift_seakeeping {
 namespace bench {
+using namespace drift_seakeeping::core;
 namespace {
 
 // 0.2-1.45 rad/s: at U = 8 m/s and heading 150 deg (+-7 deg of drift) the highest meets the ship at

@@ -51,13 +51,12 @@
 
 #include <cmath>
 
-namespace drift_seakeeping {
+#include "drift_seakeeping/types.hpp"  // Dof, the Eigen aliases
+
+namespace drift_seakeeping::core {
 
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kEulerGamma = 0.57721566490153286061;
-
-/// Index of a degree of freedom in 6-DOF arrays (body axes, see above).
-enum Dof : int { kSurge = 0, kSway = 1, kHeave = 2, kRoll = 3, kPitch = 4, kYaw = 5 };
 
 /// Water properties.
 struct Water {
@@ -90,4 +89,4 @@ inline double relativeWaveHeading(double ship_yaw_enu, double wave_direction_tow
   return wrapAngle(wave_direction_towards_enu - ship_yaw_enu);
 }
 
-}  // namespace drift_seakeeping
+}  // namespace drift_seakeeping::core

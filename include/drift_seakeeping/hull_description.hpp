@@ -18,7 +18,7 @@
 #include "drift_seakeeping/config_node.hpp"
 #include "drift_seakeeping/conventions.hpp"
 
-namespace drift_seakeeping {
+namespace drift_seakeeping::core {
 
 struct HullMesh;  // hull.hpp
 
@@ -86,7 +86,9 @@ struct HullDescription {
 };
 
 /// Parses a configuration tree with the keys `hull`, `mass` and (optional) `water`; see
-/// docs/HULL_FORMAT.md for the schema. Unknown keys are errors. Throws ConfigError.
+/// docs/HULL_FORMAT.md for the schema. The keys of the later stages (`points`, `criteria`,
+/// `operability`: operability.hpp; `model`: model_options.hpp) are left to their parsers; other
+/// keys are errors. Throws ConfigError.
 HullDescription parseHullDescription(const ConfigNode& root);
 
 /// Checks a hull built in code or parsed from a file; the messages use the path "hull"
@@ -114,4 +116,4 @@ void validateFloating(const Hydrostatics& hydrostatics);
 /// The YAML/parameter spelling of a roll-damping model ("ikeda", "fraction_of_critical", "none").
 std::string rollDampingModelName(RollDampingModel model);
 
-}  // namespace drift_seakeeping
+}  // namespace drift_seakeeping::core

@@ -33,9 +33,7 @@
 #include "drift_seakeeping/seakeeping_model.hpp"
 #include "drift_seakeeping/wave_spectrum.hpp"
 
-namespace drift_seakeeping {
-
-using Vector3cd = Eigen::Matrix<std::complex<double>, 3, 1>;
+namespace drift_seakeeping::core {
 
 /// A named point of the ship in the point input frame (file comment).
 struct ResponsePoint {
@@ -127,4 +125,4 @@ PointSeaResponse pointSeaResponse(SeakeepingModel& model, StripMethod method, co
                                   const SeaSpectrum& sea, const std::vector<ResponsePoint>& points,
                                   const PointSeaOptions& options = {}, const CancellationToken* cancel = nullptr);
 
-}  // namespace drift_seakeeping
+}  // namespace drift_seakeeping::core

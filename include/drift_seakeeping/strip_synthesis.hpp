@@ -30,12 +30,9 @@
 #include <Eigen/Core>
 
 #include "drift_seakeeping/section_database.hpp"
+#include "drift_seakeeping/types.hpp"  // Matrix6d, Vector6cd, Matrix6cd
 
-namespace drift_seakeeping {
-
-using Matrix6d = Eigen::Matrix<double, 6, 6>;
-using Vector6cd = Eigen::Matrix<std::complex<double>, 6, 1>;
-using Matrix6cd = Eigen::Matrix<std::complex<double>, 6, 6>;
+namespace drift_seakeeping::core {
 
 /// How the diffraction part of the sectional exciting force is computed.
 enum class DiffractionModel {
@@ -123,4 +120,4 @@ Matrix6cd integrateRadiation(const SectionDatabase& database, const std::vector<
 /// A = Re Z and B = -omega_e Im Z of a complex coefficient matrix Z = A - i B / omega_e.
 ShipCoefficients radiationCoefficients(const Matrix6cd& z, double encounter_frequency);
 
-}  // namespace drift_seakeeping
+}  // namespace drift_seakeeping::core

@@ -11,11 +11,13 @@
 
 #include "drift_seakeeping/conventions.hpp"
 #include "drift_seakeeping/mesh_import.hpp"
+#include "drift_seakeeping/model_options.hpp"
 #include "drift_seakeeping/operability.hpp"
 #include "drift_seakeeping/wave_spectrum.hpp"
 
 namespace drift_seakeeping {
 namespace ros_interface {
+using namespace drift_seakeeping::core;
 namespace {
 
 constexpr size_t kMaxFrequencies = 1000;
@@ -26,7 +28,7 @@ const std::vector<std::string> kParameters = {
     "hull", "mass", "water", "method", "wave_frequencies", "speed", "initial_heading", "sea_state",
     "spectral_frequencies", "spectral_directions", "heading_source", "world_frame", "base_frame", "frame_id",
     "tf_rate", "drift_angle_threshold", "heading_threshold", "speed_threshold", "early_publication_time",
-    "strip_count", "threads", "section_cache_dir",
+    "model", "strip_count", "threads", "section_cache_dir",
     "diagnostic_period",  // also read by diagnostic_updater
     "max_request_frequencies", "max_prediction_age", "computation_budget", "master_check_period",
     "navigation_input", "use_current", "low_speed_guard", "velocity_time_constant", "max_input_age",
@@ -57,7 +59,7 @@ std::string countText(double count) {
 }
 
 // The spectrum of a sea state (parseSpectrum), or ConfigError "<path>.spectrum: must be ...".
-SpectrumType spectrumOf(const SeaStateSpec& sea, const std::string& path) {
+SpectrumType spectrumOf(const ::drift_seakeeping::SeaState& sea, const std::string& path) {
   try {
     return parseSpectrum(sea.spectrum);
   } catch (const std::invalid_argument&) {
@@ -119,8 +121,8 @@ std::vector<double> parseFrequencies(const ConfigNode& params) {
   return omegas;
 }
 
-SeaStateSpec parseSeaState(const ConfigNode& params) {
-  SeaStateSpec sea;
+::drift_seakeeping::SeaState parseSeaState(const ConfigNode& params) {
+  ::drift_seakeeping::SeaState sea = defaultSeaState();
   const ConfigNode* node = params.find("sea_state");
   if (!node) return sea;
   const std::string path = "sea_state";
@@ -216,12 +218,23 @@ NodeOptions parseUnprefixed(const ConfigNode& params) {
   if (!params.isMap()) throw ConfigError("parameters: expected a map of private parameters, got " + params.typeName());
   NodeOptions o;
   o.hull = parseHull(params);
+  // ~model: the core's options schema (docs/MODEL_OPTIONS.md); ~strip_count and ~threads are
+  // the short forms of ~model/discretisation/strips and ~model/resources/threads
+  const ConfigNode* model = params.find("model");
+  o.model = parseModelOptions(model ? *model : ConfigNode(), "model", o.model);
+  auto inModel = [model](const char* group, const char* key) {
+    const ConfigNode* g = model && model->isMap() ? model->find(group) : nullptr;
+    return g && g->isMap() && g->has(key);
+  };
+  if (params.has("strip_count") && inModel("discretisation", "strips"))
+    throw ConfigError("strip_count: also given as ~model/discretisation/strips; set one of them");
+  if (params.has("threads") && inModel("resources", "threads"))
+    throw ConfigError("threads: also given as ~model/resources/threads; set one of them");
   o.model.strip_count = integerOr(params, "strip_count", o.model.strip_count, 4, 400);
   o.model.threads = integerOr(params, "threads", o.model.threads, 1, 64);
-  o.model.section_cache_directory = stringOr(params, "section_cache_dir", o.model.section_cache_directory);
-  o.method = stringOr(params, "method", o.method);
+  o.model.cache.directory = stringOr(params, "section_cache_dir", o.model.cache.directory);
   try {
-    validateMethod(o.method);
+    o.method = parseMethod(stringOr(params, "method", methodName(o.method)));
   } catch (const std::invalid_argument& e) {
     throw ConfigError(e.what());  // "method: unknown method ..."
   }
@@ -247,6 +260,15 @@ NodeOptions parseUnprefixed(const ConfigNode& params) {
 }
 
 }  // namespace
+
+SeakeepingOptions nodeModelOptions() {
+  SeakeepingOptions options;
+  options.cache.asm_sets = false;  // one file per drift angle: not for a continuously changing estimate
+  // the node caps frequencies per request itself (~max_request_frequencies, runtime-changeable up
+  // to 100000); the core's own cap must not be the lower one
+  options.limits.max_frequencies = 100000;
+  return options;
+}
 
 ConfigNode toConfigNode(const XmlRpc::XmlRpcValue& value, const std::string& path) {
   XmlRpc::XmlRpcValue v = value;  // the scalar conversion operators are non-const
@@ -297,7 +319,7 @@ NodeOptions loadNodeOptions(const ros::NodeHandle& private_node) {
   return parseNodeOptions(tree);
 }
 
-void validateSeaState(const SeaStateSpec& sea, const std::string& path) {
+void validateSeaState(const ::drift_seakeeping::SeaState& sea, const std::string& path) {
   requirePositive(sea.significant_wave_height, path + ".significant_wave_height", " m");
   requirePositive(sea.peak_period, path + ".peak_period", " s");
   if (!std::isfinite(sea.mean_direction))
@@ -340,7 +362,8 @@ std::string describe(const NodeOptions& o) {
       << " m, " << h.hull.sections.size() << " sections, displacement " << h.mass.displacement_mass / 1000.0
       << " t, KG " << h.mass.kg << " m, roll damping " << rollDampingModelName(h.mass.roll_damping.model) << ")\n"
       << "water: density " << h.water.density << " kg/m^3, gravity " << h.water.gravity << " m/s^2\n"
-      << "method: " << o.method << ", strip_count " << o.model.strip_count << ", threads " << o.model.threads << "\n"
+      << "method: " << methodName(o.method) << ", strip_count " << o.model.strip_count << ", threads " << o.model.threads << "\n"
+      << "model options (hash " << modelOptionsHash(o.model) << "): " << describeModelOptions(o.model) << "\n"
       << "wave_frequencies: " << o.wave_frequencies.size() << " from " << o.wave_frequencies.front() << " to "
       << o.wave_frequencies.back() << " rad/s\n"
       << "speed: " << o.speed << " m/s, initial_heading: " << o.initial_heading << " rad (ENU)\n"

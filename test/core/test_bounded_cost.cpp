@@ -27,7 +27,7 @@
 #include "drift_seakeeping/seakeeping_model.hpp"
 #include "drift_seakeeping/yaml_config.hpp"
 
-namespace drift_seakeeping {
+namespace drift_seakeeping::core {
 namespace {
 
 // Under AddressSanitizer (scripts/run_sanitizers.sh builds this test with -O1 and ASan + UBSan)
@@ -140,4 +140,4 @@ TEST(BoundedCost, EveryAcceptedS175RequestStaysWithinTimeAndMemory) {
 }
 
 }  // namespace
-}  // namespace drift_seakeeping
+}  // namespace drift_seakeeping::core

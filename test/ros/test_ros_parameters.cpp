@@ -17,6 +17,8 @@ namespace drift_seakeeping {
 namespace ros_interface {
 namespace {
 
+using namespace drift_seakeeping::core;
+
 using drift_seakeeping_test::errorOf;
 
 const std::string kConfigDir = DS_CONFIG_DIR;
@@ -115,7 +117,7 @@ TEST(NodeOptions, HullFromParametersEqualsHullFromYaml) {
 
 TEST(NodeOptions, DefaultsWithOnlyTheHull) {
   const NodeOptions o = parseNodeOptions(hullOnly());
-  EXPECT_EQ(o.method, "asm");
+  EXPECT_EQ(o.method, core::StripMethod::kAlternativeStrip);
   ASSERT_EQ(o.wave_frequencies.size(), 41u);
   EXPECT_DOUBLE_EQ(o.wave_frequencies.front(), 0.2);
   EXPECT_NEAR(o.wave_frequencies.back(), 1.6, 1e-12);
@@ -154,6 +156,26 @@ TEST(NodeOptions, ShippedNodeYamlRepeatsTheCodeDefaults) {
   EXPECT_TRUE(shipped.warnings.empty());
 }
 
+TEST(NodeOptions, ModelParameterIsTheCoreSchema) {
+  ConfigNode params = hullOnly();
+  const NodeOptions defaults = parseNodeOptions(params);
+  EXPECT_FALSE(defaults.model.cache.asm_sets);  // nodeModelOptions, as before
+  EXPECT_EQ(defaults.model.limits.max_frequencies, 100000u);
+  params.set("model", yamlNode("{discretisation: {strips: 20, panels: 32}, formulation: {diffraction: equivalent_depth}}"));
+  const NodeOptions o = parseNodeOptions(params);
+  EXPECT_EQ(o.model.strip_count, 20);
+  EXPECT_EQ(o.model.section.panels.panels, 32);
+  EXPECT_EQ(o.model.diffraction, DiffractionModel::kEquivalentDepth);
+  EXPECT_FALSE(o.model.cache.asm_sets);
+  params.set("model", yamlNode("{resources: {threads: 0}}"));
+  std::string message = errorOf<ConfigError>([&] { parseNodeOptions(params); });
+  EXPECT_EQ(message.rfind("~model.resources.threads:", 0), 0u) << message;
+  params.set("model", yamlNode("{discretisation: {strips: 20}}"));
+  params.set("strip_count", yamlNode("30"));  // the short form as well: ambiguous
+  message = errorOf<ConfigError>([&] { parseNodeOptions(params); });
+  EXPECT_EQ(message.rfind("~strip_count:", 0), 0u) << message;
+}
+
 TEST(NodeOptions, FrequencyListAndIntegerRange) {
   ConfigNode params = hullOnly();
   params.set("wave_frequencies", yamlNode("[0.3, 1, 1.25]"));
@@ -173,7 +195,7 @@ TEST(NodeOptions, OtherValuesAreTakenOver) {
   params.set("sea_state", yamlNode("{significant_wave_height: 2, peak_period: 8, mean_direction: 1.0, "
                                    "spectrum: pierson_moskowitz, spreading_exponent: 2}"));
   const NodeOptions o = parseNodeOptions(params);
-  EXPECT_EQ(o.method, "drift_correction");
+  EXPECT_EQ(o.method, core::StripMethod::kDriftCorrection);
   EXPECT_EQ(o.heading_source, HeadingSource::kTf);
   EXPECT_EQ(o.base_frame, "ship");
   EXPECT_EQ(o.frame_id, "ship");  // follows base_frame unless given
@@ -264,7 +286,7 @@ TEST(FrequencyRange, IncludesTheEndWithinRoundOff) {
 }
 
 TEST(ValidateSeaState, PrefixesThePath) {
-  SeaStateSpec sea;
+  ::drift_seakeeping::SeaState sea = defaultSeaState();
   sea.mean_direction = std::nan("");
   const std::string message = errorOf<ConfigError>([&] { validateSeaState(sea, "sea_state"); });
   EXPECT_EQ(message.rfind("sea_state.mean_direction: must be a finite angle", 0), 0u) << message;
