@@ -24,6 +24,8 @@
 //                             directly z1_lj += -(i rho / K) int_C n_l d(phi_j)/dy ds,
 //                             d/dy = t_y d/ds + n_y d/dn on the contour (violates Timman-Newman).
 // First-order diffraction: see firstOrderDiffraction(). Not modelled: O(tau^2) terms.
+// This file is the 2D part (one section); drift_correction_synthesis.hpp integrates it along the
+// strips.
 #pragma once
 
 #include "drift_seakeeping/section_database.hpp"
@@ -157,12 +159,6 @@ FirstOrderDiffraction firstOrderDiffraction(const SectionSolver& solver, const S
                                             double wave_heading, double omega, double encounter_frequency,
                                             const Water& water);
 
-/// 3D first-order coefficients and exciting force per unit tau (about the strip origin, ship
-/// axes): the sectional first-order matrices through the same lever matrices, and the first-order
-/// diffraction force above. For omega_e < 0 the first-order data are minus the conjugates of
-/// those at |omega_e| (per unit of the signed tau).
-ShipCoefficients firstOrderCoefficients(const SectionDatabase& database, const std::vector<SectionFrequencyData>& sections,
-                                        const StripSynthesisInput& input, const DriftCorrectionTerms& terms,
-                                        const Water& water);
+// The 3D integration of these sectional terms along the strips: drift_correction_synthesis.hpp.
 
 }  // namespace drift_seakeeping::core

@@ -11,6 +11,7 @@
 #include <stdexcept>
 
 #include "drift_seakeeping/drift_correction.hpp"
+#include "drift_seakeeping/drift_correction_synthesis.hpp"
 #include "drift_seakeeping/drift_method.hpp"
 #include "drift_seakeeping/model_options.hpp"
 #include "drift_seakeeping/oblique_cuts.hpp"
