@@ -8,10 +8,10 @@
 //
 // Time is measured as CPU time (user + system) of the child, not wall time, so that a loaded CI
 // machine cannot make the test fail. Target: 2 s wall on the model's default 2 threads = 4 s CPU.
-// The assertion allows 5 s CPU: the worst case measured, drift_correction in following seas at
-// Fn = 1 (14 of its 40 frequencies meet the ship below two lattice steps and are solved exactly),
-// took 4.3 s CPU on the loaded development machine, about 2.1 s wall on two idle cores
-// (docs/RELIABILITY.md records every case; the head-sea cases stay below 3.3 s CPU).
+// The assertion allows 5 s CPU, a margin for slow days: the worst case, drift_correction in
+// following seas at Fn = 1 (14 of its 40 frequencies meet the ship below two lattice steps and
+// are solved exactly), took 0.99 s CPU on 22 Dec and 4.3 s on 16 Dec, when the machine ran about
+// 3 times slower (docs/RELIABILITY.md records every case).
 #include <gtest/gtest.h>
 
 #include <sys/resource.h>
