@@ -77,7 +77,7 @@ struct CrossFlowSolution {
   Matrix3cd coefficients = Matrix3cd::Zero();  ///< -rho int phi1_j n_l ds
   /// The same coefficients from the reciprocal free-surface form 2 i rho int_FS phi0_l dphi0_j/deta
   /// (Green's identity between phi1_j and phi0_l; needs phi0 on the free surface only): an
-  /// independent check of the body solution.
+  /// independent check of the body solution (zero unless solveCrossFlow was asked for it).
   Matrix3cd reciprocal_coefficients = Matrix3cd::Zero();
 };
 
@@ -100,10 +100,13 @@ Eigen::MatrixXcd crossFlowPotentials(const SectionSolver& solver, const SectionS
                                      const FreeSurfaceQuadratureOptions& quadrature = {});
 
 /// Solves the cross-flow problem at frequency omega for a section whose zeroth-order radiation
-/// solution (same solver, same frequency) is `zeroth`.
+/// solution (same solver, same frequency) is `zeroth`. `reciprocal_check` also computes
+/// `reciprocal_coefficients` (left zero otherwise): it needs phi0 on the free surface, i.e. f + ln Z
+/// at every vertex for every quadrature point, about a fifth of the cost; the lattice nodes
+/// (solveFirstOrderNode) skip it, the tests use it.
 CrossFlowSolution solveCrossFlow(const SectionSolver& solver, const SectionSolver::Factorisation& factorisation,
                                  const SectionHydrodynamics& zeroth, const Water& water,
-                                 const FreeSurfaceQuadratureOptions& quadrature = {});
+                                 const FreeSurfaceQuadratureOptions& quadrature = {}, bool reciprocal_check = true);
 
 /// Convective-pressure coefficients per unit tau: -(i rho/K) int_C n_l d(phi_j)/dy ds.
 /// (Direct integration; DriftCorrectionTerms::lateral_tuck_form replaces it by

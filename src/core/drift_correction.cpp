@@ -182,8 +182,11 @@ struct VertexWaveTerms {
   std::vector<double> side;   // sgn(eta - x_v)
 };
 
+// `with_potential`: also f + ln Z, which only the potential's panel integrals need (the slope
+// needs f, f' and exp(-Z)); without it ln Z is computed only where the power series needs it.
 VertexWaveTerms vertexWaveTerms(const SectionPanels& p, double K,
-                                const std::vector<SeparableExponential>& vertex_exponentials, double eta) {
+                                const std::vector<SeparableExponential>& vertex_exponentials, double eta,
+                                bool with_potential = true) {
   const size_t vertices = p.vertices.size();
   const cd exp_i_k_eta = std::polar(1.0, K * eta);
   VertexWaveTerms out;
@@ -193,7 +196,9 @@ VertexWaveTerms vertexWaveTerms(const SectionPanels& p, double K,
   out.side.resize(vertices);
   for (size_t v = 0; v < vertices; ++v) {
     const cd z(-K * p.vertices[v].y(), K * std::abs(eta - p.vertices[v].x()));
-    out.terms[v] = waveFunctionTermsGiven(z, logFirstQuadrant(z), vertex_exponentials[v].at(eta, exp_i_k_eta));
+    const cd exp_minus_z = vertex_exponentials[v].at(eta, exp_i_k_eta);
+    out.terms[v] = with_potential ? waveFunctionTermsGiven(z, logFirstQuadrant(z), exp_minus_z)
+                                  : waveTermsWithoutLog(z, exp_minus_z);
     out.value[v] = -2.0 * out.terms[v].f.real() + cd(0.0, 2.0 * kPi) * out.terms[v].exp_minus_z;
     out.df[v] = -out.terms[v].f - reciprocal(z);
     out.side[v] = eta - p.vertices[v].x() < 0.0 ? -1.0 : 1.0;
@@ -220,9 +225,10 @@ VertexWaveTerms mirroredWaveTerms(const VertexWaveTerms& at_eta, const std::vect
 // 2 pi phi(P) = sum_p [ q_p int G ds - phi_p int dG/dn ds ], differentiated with respect to y_P
 // through the panel end values: d/dy_P int G ds = -t_y [G]_A^B - n_y int dG/dn ds and
 // d/dy_P int dG/dn ds = -t_y [dG/dn]_A^B + n_y [dG/ds]_A^B (G harmonic in Q). f is evaluated once
-// per vertex (`w`); the Rankine parts vanish for P on z = 0.
+// per vertex (`w`); the Rankine parts vanish for P on z = 0. `potential` may be null (only the
+// slope is wanted: `w` then needs no f + ln Z).
 void freeSurfacePotential(const SectionSolver& solver, double K, const Eigen::MatrixXcd& phi, const Eigen::MatrixXcd& q,
-                          const VertexWaveTerms& w, double eta, Eigen::VectorXcd& potential, Eigen::VectorXcd& slope) {
+                          const VertexWaveTerms& w, double eta, Eigen::VectorXcd* potential, Eigen::VectorXcd& slope) {
   const SectionPanels& p = solver.panels();
   const Vector2d point(eta, 0.0);
   // Derivative along the unit vector e (with respect to Q) of the Green function for the field
@@ -233,7 +239,7 @@ void freeSurfacePotential(const SectionSolver& solver, double K, const Eigen::Ma
     return -2.0 * (w.df[v] * dz).real() - cd(0.0, 2.0 * kPi) * w.terms[v].exp_minus_z * dz;
   };
   const int problems = static_cast<int>(phi.cols());
-  potential = Eigen::VectorXcd::Zero(problems);
+  if (potential) *potential = Eigen::VectorXcd::Zero(problems);
   slope = Eigen::VectorXcd::Zero(problems);
   for (int j = 0; j < p.panelCount(); ++j) {
     const int a = p.start[j], b = p.end[j];
@@ -242,12 +248,11 @@ void freeSurfacePotential(const SectionSolver& solver, double K, const Eigen::Ma
     const PanelIntegral integral = wavePanelIntegral(point, p.vertices[a], p.vertices[b], w.terms[a], w.terms[b], K);
     const cd d_value = -t.x() * (w.value[b] - w.value[a]) - n.x() * integral.normal_derivative;
     const cd d_normal = -t.x() * (along(b, n) - along(a, n)) + n.x() * (along(b, t) - along(a, t));
-    for (int c = 0; c < problems; ++c) {
-      potential(c) += q(j, c) * integral.value - phi(j, c) * integral.normal_derivative;
-      slope(c) += q(j, c) * d_value - phi(j, c) * d_normal;
-    }
+    if (potential)
+      for (int c = 0; c < problems; ++c) (*potential)(c) += q(j, c) * integral.value - phi(j, c) * integral.normal_derivative;
+    for (int c = 0; c < problems; ++c) slope(c) += q(j, c) * d_value - phi(j, c) * d_normal;
   }
-  potential /= 2.0 * kPi;
+  if (potential) *potential /= 2.0 * kPi;
   slope /= 2.0 * kPi;
 }
 
@@ -423,7 +428,7 @@ FreeSurfaceValues freeSurfaceValues(const SectionSolver& solver, const SectionHy
   Eigen::VectorXcd potential, slope;
   const double K = zeroth.wavenumber;
   freeSurfacePotential(solver, K, zeroth.potentials, solver.generalisedNormals().cast<cd>(),
-                       vertexWaveTerms(solver.panels(), K, vertexExponentials(solver.panels(), K), eta), eta, potential,
+                       vertexWaveTerms(solver.panels(), K, vertexExponentials(solver.panels(), K), eta), eta, &potential,
                        slope);
   FreeSurfaceValues out;
   out.potential = potential;
@@ -441,16 +446,19 @@ Eigen::MatrixXcd crossFlowPotentials(const SectionSolver& solver, const SectionS
   const int problems = static_cast<int>(potentials.cols());
   // a symmetric section evaluates f once per mirror pair of points (SectionMirror)
   const SectionMirror mirror = sectionMirror(solver, q.eta, q.weight);
+  // phi0 on the free surface only for the reciprocal product (a check); the forcing needs its slope
+  const bool with_potential = free_surface_product != nullptr;
   std::vector<Eigen::VectorXcd> phi(points), dphi(points);
   const std::vector<SeparableExponential> vertex_exponentials = vertexExponentials(p, K);
   for (int k = 0; k < points; ++k) {
     if (mirror.symmetric() && mirror.point[k] < k) continue;  // done with its partner
-    const VertexWaveTerms w = vertexWaveTerms(p, K, vertex_exponentials, q.eta[k]);
-    freeSurfacePotential(solver, K, potentials, normal_velocities, w, q.eta[k], phi[k], dphi[k]);
+    const VertexWaveTerms w = vertexWaveTerms(p, K, vertex_exponentials, q.eta[k], with_potential);
+    freeSurfacePotential(solver, K, potentials, normal_velocities, w, q.eta[k], with_potential ? &phi[k] : nullptr,
+                         dphi[k]);
     if (!mirror.symmetric() || mirror.point[k] == k) continue;
     const int m = mirror.point[k];
-    freeSurfacePotential(solver, K, potentials, normal_velocities, mirroredWaveTerms(w, mirror.vertex), q.eta[m], phi[m],
-                         dphi[m]);
+    freeSurfacePotential(solver, K, potentials, normal_velocities, mirroredWaveTerms(w, mirror.vertex), q.eta[m],
+                         with_potential ? &phi[m] : nullptr, dphi[m]);
   }
   std::vector<cd> exp_i_k_eta(points);
   for (int k = 0; k < points; ++k) exp_i_k_eta[k] = std::polar(1.0, K * q.eta[k]);
@@ -496,14 +504,14 @@ Eigen::MatrixXcd crossFlowPotentials(const SectionSolver& solver, const SectionS
 
 CrossFlowSolution solveCrossFlow(const SectionSolver& solver, const SectionSolver::Factorisation& factorisation,
                                  const SectionHydrodynamics& zeroth, const Water& water,
-                                 const FreeSurfaceQuadratureOptions& quadrature) {
+                                 const FreeSurfaceQuadratureOptions& quadrature, bool reciprocal_check) {
   Eigen::MatrixXcd free_surface_product;
   CrossFlowSolution out;
   out.potentials = crossFlowPotentials(solver, factorisation, zeroth.potentials, solver.generalisedNormals().cast<cd>(),
-                                       &free_surface_product, quadrature);
+                                       reciprocal_check ? &free_surface_product : nullptr, quadrature);
   out.coefficients = solver.pressureForceCoefficients(out.potentials, water.density);
   // reciprocal form: z1_lj = 2 i rho int_FS phi0_l dphi0_j/deta deta (+ far-field tails)
-  out.reciprocal_coefficients = cd(0.0, 2.0 * water.density) * free_surface_product;
+  if (reciprocal_check) out.reciprocal_coefficients = cd(0.0, 2.0 * water.density) * free_surface_product;
   return out;
 }
 
@@ -551,7 +559,8 @@ SectionFrequencyData solveFirstOrderNode(const SectionSolver& solver, double ome
   out.first_order_potentials = PanelPotentials::Zero(zeroth.potentials.rows(), 3);
   out.diffraction_functionals = diffractionFunctionals(solver, f);
   if (terms.free_surface_cross_flow) {
-    const CrossFlowSolution cross = solveCrossFlow(solver, f, zeroth, water, terms.quadrature);
+    // the lattice node needs the coefficients and potentials, not the reciprocal check
+    const CrossFlowSolution cross = solveCrossFlow(solver, f, zeroth, water, terms.quadrature, false);
     out.first_order_coefficients += cross.coefficients;
     out.first_order_potentials = cross.potentials;
   }
