@@ -5,7 +5,14 @@ Starts its own roscore on a free port and the node (launch/drift_seakeeping.laun
 then measures the time from publishing an input to receiving the prediction on motion_amplitudes:
 
   cold  new drift angles (every one needs a new ASM strip set and new section solves)
-  warm  heading changes only at a fixed drift angle (cached sections, re-assembly only)
+  warm  heading changes only at a fixed drift angle (3.3 deg; cached sections, re-assembly only),
+        cycling through 10 headings, and then to a new heading every time
+
+With --drift-lattice the node runs with ~model/discretisation/asm_drift_lattice/enabled: true
+(docs/MODEL_OPTIONS.md; docs/DRIFT_METHODS.md, "The drift-angle lattice"); after --fill-wait
+seconds for its background fill it measures drift changes within |beta| <= 10 deg instead of the
+cold case: a first pass over the range (the lattice nodes meet this speed and heading for the
+first time) and the warm changes after it.
 
 For each it reports the median and the 99th percentile of the first publication (the RAOs; after
 a slow solve the node publishes them before the sea-state integration) and of the complete one
@@ -13,7 +20,7 @@ a slow solve the node publishes them before the sea-state integration) and of th
 40 frequencies. Every process it starts is stopped by pid.
 
 Run after `source <build>/devel/setup.bash` with `export PATH=/usr/bin:/bin:$PATH`:
-  scripts/latency_benchmark.py [--changes 200] [--json out/latency.json]
+  scripts/latency_benchmark.py [--changes 200] [--drift-lattice [--fill-wait 30]] [--json out/latency.json]
 """
 import argparse
 import json
@@ -177,6 +184,35 @@ def cold_drift_angles(count):
     return [step * k for k in range(-half, count - half + 1) if k != 0][:count]
 
 
+def lattice_drift_angles(count, first=0):
+    """count drift angles [rad] spread over |beta| <= 10 deg (golden-ratio sequence), each more
+    than the 0.2 deg threshold from the previous one."""
+    out, k, previous = [], first, None
+    while len(out) < count:
+        beta = math.radians(10.0 * (2.0 * ((k * 0.6180339887498949) % 1.0) - 1.0))
+        k += 1
+        if previous is None or abs(beta - previous) > math.radians(0.3):
+            out.append(beta)
+            previous = beta
+    return out
+
+
+def node_config_with_lattice(log_dir):
+    """A copy of config/node.yaml with the ~model block that enables the drift lattice, for the
+    launch's node_config."""
+    source = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "config", "node.yaml")
+    path = os.path.join(log_dir, "node_lattice.yaml")
+    with open(source) as f, open(path, "w") as out:
+        out.write(f.read() + "\nmodel: {discretisation: {asm_drift_lattice: {enabled: true}}}\n")
+    return path
+
+
+def new_headings(count):
+    """count heading changes [rad], each to a heading not used before (1.3 deg apart; with the
+    drift lattice, whose node results are memoised per heading, a new heading is its slow case)."""
+    return [math.radians(-170.0 + 1.3 * (k + 1) + 0.05) for k in range(count)]  # within (-pi, pi), as published
+
+
 def warm_headings(count):
     """count heading changes [rad] cycling through 10 headings 2 deg apart (> 1 deg threshold)."""
     cycle = [math.radians(2.0 * k) for k in range(10)]
@@ -205,7 +241,16 @@ def service_times(repeats):
     return out
 
 
-def run(changes, service_repeats):
+def drift_changes(drift, inbox, angles):
+    firsts, completes = [], []
+    for beta in angles:
+        first, complete = measure_change(drift, inbox, beta, lambda m, b=beta: m.drift_angle == b)
+        firsts.append(first)
+        completes.append(complete)
+    return firsts, completes
+
+
+def run(changes, service_repeats, lattice=False, fill_wait=30.0):
     inbox = PredictionInbox()
     if inbox.wait_for(lambda m: m.has_significant, 0, 30.0) is None:
         raise RuntimeError("no start-up prediction")
@@ -213,11 +258,20 @@ def run(changes, service_repeats):
     heading = rospy.Publisher("heading", Float64, queue_size=10, tcp_nodelay=True)
     wait_for_subscriber(drift)
     wait_for_subscriber(heading)
-    cold_first, cold_complete = [], []
-    for beta in cold_drift_angles(changes):
-        first, complete = measure_change(drift, inbox, beta, lambda m, b=beta: m.drift_angle == b)
-        cold_first.append(first)
-        cold_complete.append(complete)
+    results = {}
+    if lattice:
+        time.sleep(fill_wait)  # the background fill of the lattice's cut sets
+        first_pass = drift_changes(drift, inbox, lattice_drift_angles(40))
+        warm = drift_changes(drift, inbox, lattice_drift_angles(changes, first=40))
+        results.update({"lattice_first_pass_first_publication": summary(first_pass[0]),
+                        "lattice_first_pass_complete": summary(first_pass[1]),
+                        "lattice_warm_first_publication": summary(warm[0]),
+                        "lattice_warm_complete": summary(warm[1])})
+    else:
+        cold_first, cold_complete = drift_changes(drift, inbox, cold_drift_angles(changes))
+        results.update({"cold_first_publication": summary(cold_first), "cold_complete": summary(cold_complete)})
+    drift_angle = math.radians(3.3)  # heading changes at a drift angle inside the lattice's range
+    measure_change(drift, inbox, drift_angle, lambda m: m.drift_angle == drift_angle)
     for psi in warm_headings(10):  # warm-up: solve the sections these headings need once
         measure_change(heading, inbox, psi, lambda m, h=psi: m.heading == h)
     warm_first, warm_complete = [], []
@@ -225,13 +279,19 @@ def run(changes, service_repeats):
         first, complete = measure_change(heading, inbox, psi, lambda m, h=psi: m.heading == h)
         warm_first.append(first)
         warm_complete.append(complete)
-    return {
-        "cold_first_publication": summary(cold_first),
-        "cold_complete": summary(cold_complete),
+    new_first, new_complete = [], []
+    for psi in new_headings(changes):
+        first, complete = measure_change(heading, inbox, psi, lambda m, h=psi: m.heading == h)
+        new_first.append(first)
+        new_complete.append(complete)
+    results.update({
         "warm_first_publication": summary(warm_first),
         "warm_complete": summary(warm_complete),
+        "new_heading_first_publication": summary(new_first),
+        "new_heading_complete": summary(new_complete),
         "services": service_times(service_repeats),
-    }
+    })
+    return results
 
 
 def print_report(results):
@@ -239,8 +299,16 @@ def print_report(results):
     print(f"{'input change':44s} {'n':>4s} {'median ms':>10s} {'p99 ms':>9s} {'max ms':>9s}")
     for key, label in (("cold_first_publication", "cold: new drift angle, first publication"),
                        ("cold_complete", "cold: new drift angle, with significant"),
+                       ("lattice_first_pass_first_publication", "lattice: drift change, first pass, first"),
+                       ("lattice_first_pass_complete", "lattice: drift change, first pass, complete"),
+                       ("lattice_warm_first_publication", "lattice: drift change, warm, first publ."),
+                       ("lattice_warm_complete", "lattice: drift change, warm, complete"),
                        ("warm_first_publication", "warm: heading change, first publication"),
-                       ("warm_complete", "warm: heading change, with significant")):
+                       ("warm_complete", "warm: heading change, with significant"),
+                       ("new_heading_first_publication", "new heading each time, first publication"),
+                       ("new_heading_complete", "new heading each time, with significant")):
+        if key not in results:
+            continue
         s = results[key]
         print(f"{label:44s} {s['count']:4d} {s['median_ms']:10.1f} {s['p99_ms']:9.1f} {s['max_ms']:9.1f}")
     for name, s in results["services"].items():
@@ -254,10 +322,16 @@ def main():
     parser.add_argument("--changes", type=int, default=200, help="input changes per case (>= 200 for the report)")
     parser.add_argument("--service-repeats", type=int, default=20, help="warm service calls per service")
     parser.add_argument("--json", help="also write the results to this JSON file")
+    parser.add_argument("--drift-lattice", action="store_true", help="run the node with ~model/discretisation/asm_drift_lattice/enabled: true")
+    parser.add_argument("--fill-wait", type=float, default=30.0, help="seconds for the lattice's background fill")
     args = parser.parse_args()
+    log_dir = tempfile.mkdtemp(prefix="drift_seakeeping_")
+    launch_args = ["output:=log"]
+    if args.drift_lattice:
+        launch_args.append("node_config:=" + node_config_with_lattice(log_dir))
     try:
-        with RosSession(["output:=log"]) as session:
-            results = run(args.changes, args.service_repeats)
+        with RosSession(launch_args, log_dir) as session:
+            results = run(args.changes, args.service_repeats, args.drift_lattice, args.fill_wait)
             print(f"(ROS logs in {session.log_dir})")
     except (RuntimeError, rospy.ROSException) as e:
         print(f"latency_benchmark: {e}", file=sys.stderr)

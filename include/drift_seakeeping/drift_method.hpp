@@ -51,6 +51,12 @@ class DriftMethod {
   /// Extra terms: the O(tau) first-order coefficients and the second set of equations of motion
   /// (FORMULATION.md §4.3). Default: none.
   virtual bool hasFirstOrderTerms() const { return false; }
+  /// Drift lattice (drift_lattice.hpp, options.drift_lattice): whether interpolating between the
+  /// method's exact results at the lattice's drift angles may stand in for new cuts at the
+  /// requested one (the model then evaluates frame(), toShipAxes() and the section database of
+  /// each stencil node at its drift angle). Needs kPerDriftAngle databases and no first-order
+  /// terms. Default: no.
+  virtual bool interpolatesOnDriftLattice() const { return false; }
   /// Validity limits: whether RequestLimits::max_drift_angle applies (request_limits.hpp)...
   virtual bool limitsDriftAngle() const = 0;
   /// ... and the reason code of a result outside the documented validity (kValidity*,
@@ -69,5 +75,7 @@ const DriftMethod& driftCorrectionMethod();
 const std::vector<const DriftMethod*>& driftMethods();
 /// The object of a method.
 const DriftMethod& driftMethod(StripMethod method);
+/// The method whose cut sets the drift lattice holds (interpolatesOnDriftLattice()), or nullptr.
+const DriftMethod* driftLatticeMethod();
 
 }  // namespace drift_seakeeping::core

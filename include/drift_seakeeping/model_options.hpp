@@ -7,7 +7,7 @@
 //                      asm_lateral_speed_squared_added_mass, asm_lateral_speed_squared_damping,
 //                      drift_terms: {free_surface_cross_flow, ...}
 //     discretisation:  strips, panels, frequency_step, free_surface_quadrature: {first_step,
-//                      growth, extent}
+//                      growth, extent}, asm_drift_lattice: {enabled, step}
 //     resources:       threads, cached_drift_angles, section_cache_bytes
 //
 // Every error is a ConfigError whose message starts with the field's path, e.g.

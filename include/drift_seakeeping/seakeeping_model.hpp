@@ -25,6 +25,7 @@
 
 #include "drift_seakeeping/cancellation.hpp"
 #include "drift_seakeeping/drift_correction.hpp"
+#include "drift_seakeeping/drift_lattice.hpp"
 #include "drift_seakeeping/hull.hpp"
 #include "drift_seakeeping/hull_description.hpp"
 #include "drift_seakeeping/hydrostatics.hpp"
@@ -82,6 +83,11 @@ struct SeakeepingOptions {
   int threads = 2;
   /// ASM strip sets kept in memory (one per recent drift angle), 1..kMaxCachedDriftAngles.
   int cached_drift_angles = 4;
+  /// ASM drift-angle lattice (drift_lattice.hpp, docs/DRIFT_METHODS.md): off by default (exact
+  /// cuts at every drift angle); when enabled, drift angles within its range interpolate between
+  /// its cut sets, and those beyond use exact cuts. Only a method that opts in
+  /// (DriftMethod::interpolatesOnDriftLattice: asm) uses it.
+  DriftLatticeOptions drift_lattice;
   /// Persistent section lattice files (section_cache.hpp, docs/CACHE_FORMAT.md); off unless
   /// cache.directory is set.
   SectionCacheOptions cache;
@@ -224,6 +230,15 @@ class SeakeepingModel {
   StripSet strips(StripMethod method, double drift_angle);
   /// Rotation from the method's strip axes to the axes of its results (ASM: track -> ship).
   Matrix6d rotationFor(StripMethod method, double drift_angle) const;
+
+  /// The ASM drift lattice (options.drift_lattice.enabled), or nullptr.
+  const DriftLattice* driftLattice() const;
+  /// Builds every missing lattice node with its section nodes over the resolved encounter
+  /// frequencies (up to maxEncounterFrequency()), without holding the model's lock: the node's
+  /// background fill (shared_model.hpp). Until a stencil's nodes are built, requests at its drift
+  /// angles use exact cuts. No-op without a lattice; a cancelled token ends it with
+  /// ComputationCancelled.
+  void fillDriftLattice(const CancellationToken* cancel = nullptr);
 
  private:
   FrequencyMotions motionsAt(StripMethod method, const ShipCondition& condition, double omega, SectionDatabase& db,

@@ -25,6 +25,12 @@ const DriftMethod& driftMethod(StripMethod method) {
                               std::to_string(static_cast<int>(method)));
 }
 
+const DriftMethod* driftLatticeMethod() {
+  for (const DriftMethod* m : driftMethods())
+    if (m->interpolatesOnDriftLattice()) return m;
+  return nullptr;
+}
+
 std::string methodName(StripMethod method) {
   for (const DriftMethod* m : driftMethods())
     if (m->id() == method) return m->name();

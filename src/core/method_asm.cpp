@@ -49,6 +49,10 @@ class AlternativeStrip : public DriftMethod {
     if (!options.asm_lateral_speed_squared_added_mass) added(kRoll, kRoll) -= factor * track.added_mass(kHeave, kHeave);
     if (!options.asm_lateral_speed_squared_damping) damping(kRoll, kRoll) -= factor * track.damping(kHeave, kHeave);
   }
+  // drift lattice (drift_lattice.hpp): each side of beta = 0 is smooth in beta, no first-order
+  // terms; the model interpolates the exact results of the lattice's cut sets (DRIFT_METHODS.md,
+  // "The drift-angle lattice")
+  bool interpolatesOnDriftLattice() const override { return true; }
   // validity: the documented range of the drift angle (slenderness along the track degrades)
   bool limitsDriftAngle() const override { return true; }
   std::string validityReason(const ShipCondition& c, double, double) const override {

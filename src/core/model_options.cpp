@@ -80,7 +80,7 @@ void parseFormulation(const ConfigNode& node, const std::string& path, Seakeepin
 }
 
 void parseDiscretisation(const ConfigNode& node, const std::string& path, SeakeepingOptions& o) {
-  node.requireOnlyKeys({"strips", "panels", "frequency_step", "free_surface_quadrature"}, path);
+  node.requireOnlyKeys({"strips", "panels", "frequency_step", "free_surface_quadrature", "asm_drift_lattice"}, path);
   long strips = o.strip_count, panels = o.section.panels.panels;
   readInteger(node, "strips", path, strips);
   readInteger(node, "panels", path, panels);
@@ -104,6 +104,12 @@ void parseDiscretisation(const ConfigNode& node, const std::string& path, Seakee
     f.growth = numberOr(*q, "growth", at, f.growth);
     f.extent = numberOr(*q, "extent", at, f.extent);
   }
+  if (const ConfigNode* l = group(node, "asm_drift_lattice", path)) {
+    const std::string at = childPath(path, "asm_drift_lattice");
+    l->requireOnlyKeys({"enabled", "step"}, at);
+    readBool(*l, "enabled", at, o.drift_lattice.enabled);
+    o.drift_lattice.step = numberOr(*l, "step", at, o.drift_lattice.step);
+  }
 }
 
 void parseResources(const ConfigNode& node, const std::string& path, SeakeepingOptions& o) {
@@ -120,6 +126,11 @@ void parseResources(const ConfigNode& node, const std::string& path, SeakeepingO
   o.cached_drift_angles = static_cast<int>(cached);
   o.section_cache_bytes = static_cast<std::size_t>(bytes);
 }
+
+// The schema's range of discretisation.asm_drift_lattice.step [rad]: at least 3 steps over the
+// lattice's 10 deg range and at most DriftLattice::kMaxNodesPerSide (200) on a side, rounded inwards.
+constexpr double kMinDriftLatticeStep = 0.0009;
+constexpr double kMaxDriftLatticeStep = 0.058;
 
 std::string flag(bool value) { return value ? "true" : "false"; }
 
@@ -157,6 +168,8 @@ std::string describeResults(const SeakeepingOptions& o) {
   item("discretisation.free_surface_quadrature.first_step", number(t.quadrature.first_step));
   item("discretisation.free_surface_quadrature.growth", number(t.quadrature.growth));
   item("discretisation.free_surface_quadrature.extent", number(t.quadrature.extent));
+  item("discretisation.asm_drift_lattice.enabled", flag(o.drift_lattice.enabled));
+  item("discretisation.asm_drift_lattice.step", number(o.drift_lattice.step));
   return out;
 }
 
@@ -175,6 +188,12 @@ void validateModelOptions(const SeakeepingOptions& o, const std::string& path) {
     throw ConfigError(childPath(quadrature, "growth") + ": must be a finite number >= 1, got " +
                       numberText(o.drift_terms.quadrature.growth));
   requirePositive(o.drift_terms.quadrature.extent, childPath(quadrature, "extent"), " wave lengths");
+  // at least 3 steps over the lattice's 10 deg range, at most DriftLattice::kMaxNodesPerSide
+  const double step = o.drift_lattice.step;
+  if (!(step >= kMinDriftLatticeStep && step <= kMaxDriftLatticeStep))
+    throw ConfigError(childPath(childPath(discretisation, "asm_drift_lattice"), "step") + ": must be a number in [" +
+                      number(kMinDriftLatticeStep) + ", " + number(kMaxDriftLatticeStep) + "] rad (0.052 to 3.3 deg), got " +
+                      numberText(step));
   requireIntegerIn(o.threads, 1, kMaxThreads, childPath(resources, "threads"));
   requireIntegerIn(o.cached_drift_angles, 1, kMaxCachedDriftAngles, childPath(resources, "cached_drift_angles"));
   if (o.section_cache_bytes < 1)

@@ -60,6 +60,11 @@ struct SeakeepingModel::Impl {
   std::list<std::pair<double, std::unique_ptr<SectionDatabase>>> asm_sets;  // most recent first
   std::unique_ptr<ViscousRollDamping> roll_damping;
   double frequency_step = 0.0;
+  std::unique_ptr<DriftLattice> lattice;  // options.drift_lattice (drift_lattice.hpp)
+  // The lattice stencil of the current call and its condition (empty: exact cuts): set by
+  // prepared() with the mutex held, read by native() and radiationInShipAxes() during the call.
+  std::vector<DriftStencilNode> stencil;
+  ShipCondition stencil_condition;
 
   explicit Impl(SeakeepingModel& m) : model(m) {}
 
@@ -72,10 +77,10 @@ struct SeakeepingModel::Impl {
 
   std::unique_ptr<SectionDatabase> makeDatabase(const StripSet& strips, SectionNodeSolver solver,
                                                 const std::string& solver_tag = radiationNodeSolverTag(),
-                                                bool cacheable = true) {
+                                                bool cacheable = true, std::size_t cache_bytes = 0) {
     auto db = std::make_unique<SectionDatabase>(strips, model.options_.section, model.description_.water,
                                                 frequency_step, model.options_.threads, std::move(solver),
-                                                model.options_.section_cache_bytes);
+                                                cache_bytes > 0 ? cache_bytes : model.options_.section_cache_bytes);
     const SectionCacheOptions& cache = model.options_.cache;
     if (!cache.directory.empty() && frequency_step > 0.0 && cacheable) attachCache(*db, solver_tag);
     return db;
@@ -158,13 +163,7 @@ struct SeakeepingModel::Impl {
         asm_sets.splice(asm_sets.begin(), asm_sets, it);  // most recently used first
         return *asm_sets.front().second;
       }
-    // oblique cuts also solve the two lever modes of the along-track normal (oblique_cuts.hpp)
-    const StripSet cuts = model.strips(method, drift_angle);
-    asm_sets.emplace_front(drift_angle,
-                           drift_angle == 0.0
-                               ? makeDatabase(cuts, solveRadiationNode, radiationNodeSolverTag(), model.options_.cache.asm_sets)
-                               : makeDatabase(cuts, solveObliqueCutNode, obliqueCutNodeSolverTag(),
-                                              model.options_.cache.asm_sets));
+    asm_sets.emplace_front(drift_angle, perDriftAngleDatabase(method, drift_angle, model.options_.cache.asm_sets));
     while (static_cast<int>(asm_sets.size()) > std::max(1, model.options_.cached_drift_angles)) {
       cache_files.erase(asm_sets.back().second.get());
       asm_sets.pop_back();
@@ -172,12 +171,24 @@ struct SeakeepingModel::Impl {
     return *asm_sets.front().second;
   }
 
+  // The kPerDriftAngle database of the method's cuts at a drift angle (also the drift lattice's
+  // nodes): oblique cuts also solve the two lever modes of the along-track normal
+  // (oblique_cuts.hpp). `cache_bytes` 0: options.section_cache_bytes.
+  std::unique_ptr<SectionDatabase> perDriftAngleDatabase(StripMethod method, double drift_angle, bool cacheable,
+                                                         std::size_t cache_bytes = 0) {
+    const StripSet cuts = model.strips(method, drift_angle);
+    return drift_angle == 0.0
+               ? makeDatabase(cuts, solveRadiationNode, radiationNodeSolverTag(), cacheable, cache_bytes)
+               : makeDatabase(cuts, solveObliqueCutNode, obliqueCutNodeSolverTag(), cacheable, cache_bytes);
+  }
+
   // The method's section database with every lattice node these frequencies need solved.
   SectionDatabase& prepared(StripMethod method, const ShipCondition& condition, const std::vector<double>& omegas,
                             const CancellationToken* cancel) {
-    SectionDatabase& db = database(method, condition.drift_angle);
     std::vector<double> section_frequencies;
     for (double omega : omegas) section_frequencies.push_back(sectionFrequency(model.encounterFrequency(method, condition, omega)));
+    if (SectionDatabase* db = preparedStencil(method, condition, omegas, section_frequencies, cancel)) return *db;
+    SectionDatabase& db = database(method, condition.drift_angle);
     db.prepare(section_frequencies, cancel);
     storeNewNodes(db);
     return db;
@@ -192,6 +203,13 @@ struct SeakeepingModel::Impl {
 
   NativeCoefficients native(StripMethod method, const MethodFrame& frame, SectionDatabase& db, double omega,
                             double encounter_frequency) const {
+    if (!stencil.empty()) return latticeNative(method, omega, encounter_frequency);
+    return nativeExact(method, frame, db, omega, encounter_frequency);
+  }
+
+  // native() on the method's own database (no lattice).
+  NativeCoefficients nativeExact(StripMethod method, const MethodFrame& frame, SectionDatabase& db, double omega,
+                                 double encounter_frequency) const {
     const double section_frequency = sectionFrequency(encounter_frequency);
     const double omega_e = encounter_frequency < 0.0 ? -section_frequency : section_frequency;
     const std::vector<SectionFrequencyData> sections = db.at(section_frequency);
@@ -217,17 +235,122 @@ struct SeakeepingModel::Impl {
   ShipCoefficients radiationInShipAxes(StripMethod method, const ShipCondition& condition, const MethodFrame& frame,
                                        SectionDatabase& db, double encounter_frequency, const Matrix6d& rotation) const {
     const double w = sectionFrequency(encounter_frequency);
+    ShipCoefficients track, out;
+    if (!stencil.empty()) {  // drift lattice, as latticeNative
+      out = latticeRadiation(method, w);
+      track.added_mass = rotation.transpose() * out.added_mass * rotation;
+      track.damping = rotation.transpose() * out.damping * rotation;
+    } else {
+      track = stripAxisRadiation(db, frame, w);
+      out = track;
+      out.added_mass = rotation * track.added_mass * rotation.transpose();
+      out.damping = rotation * track.damping * rotation.transpose();
+    }
+    driftMethod(method).addShipAxisTerms(model.options_, condition, w, track, out.added_mass, out.damping);
+    return out;
+  }
+
+  // Radiation-only coefficients in strip axes at a section frequency w.
+  ShipCoefficients stripAxisRadiation(SectionDatabase& db, const MethodFrame& frame, double w) const {
     const std::vector<SectionFrequencyData> sections = db.at(w);
     std::vector<Matrix3cd> z;
     for (const auto& s : sections) z.push_back(s.coefficients);
-    const ShipCoefficients track = radiationCoefficients(
-        integrateRadiation(db, z, w, frame.speed) +
-            leverRadiation(db, sections, w, frame.speed, model.description_.water.density),
-        w);
-    ShipCoefficients out = track;
-    out.added_mass = rotation * track.added_mass * rotation.transpose();
-    out.damping = rotation * track.damping * rotation.transpose();
-    driftMethod(method).addShipAxisTerms(model.options_, condition, w, track, out.added_mass, out.damping);
+    return radiationCoefficients(integrateRadiation(db, z, w, frame.speed) +
+                                     leverRadiation(db, sections, w, frame.speed, model.description_.water.density),
+                                 w);
+  }
+
+  // --- the drift lattice (drift_lattice.hpp) -------------------------------------------------
+  // A method that interpolates on it (DriftMethod::interpolatesOnDriftLattice) at a drift angle
+  // the lattice covers uses the stencil's node databases instead of new cuts. Each node k stands
+  // for the condition at its drift angle, (U, beta_k, mu): the method's frame, encounter
+  // frequency and rotation of that condition.
+  ShipCondition atNode(const DriftStencilNode& n) const {
+    ShipCondition c = stencil_condition;
+    c.drift_angle = n.drift_angle;
+    return c;
+  }
+
+  // Sets `stencil` for this call and prepares every node at the request's and at the node's own
+  // encounter frequencies; nullptr (exact cuts) beyond the lattice's range, for a method that
+  // does not use it, or while the background fill has not built a node of the stencil.
+  SectionDatabase* preparedStencil(StripMethod method, const ShipCondition& condition, const std::vector<double>& omegas,
+                                   const std::vector<double>& section_frequencies, const CancellationToken* cancel) {
+    stencil.clear();
+    if (!lattice || &driftMethod(method) != driftLatticeMethod() || !lattice->covers(condition.drift_angle))
+      return nullptr;
+    std::vector<DriftStencilNode> nodes = lattice->weights(condition.drift_angle);
+    if (!lattice->attach(nodes, !lattice->filling())) return nullptr;
+    stencil_condition = condition;
+    for (const DriftStencilNode& n : nodes) {
+      std::vector<double> node_frequencies = section_frequencies;
+      for (double omega : omegas) node_frequencies.push_back(sectionFrequency(model.encounterFrequency(method, atNode(n), omega)));
+      n.database->prepare(node_frequencies, cancel);
+    }
+    stencil = std::move(nodes);
+    return stencil.front().database;
+  }
+
+  // The drift lattice's coefficients of one frequency: every stencil node's exact coefficients
+  // at the request's U, omega and ship-axis heading mu (relative heading mu - beta_k, the node's
+  // own omega_e), rotated to ship axes and weighted, then expressed in the strip axes of the
+  // requested beta, so that the caller's rotation, roll damping and equations are those of the
+  // exact cuts. The node results depend on (U, mu, omega) only and are memoised: a drift change
+  // at an unchanged speed and heading is the weighted sum. Should a node meet the waves with the
+  // other sign of omega_e (following seas, omega_e -> 0), every node is evaluated at the
+  // request's omega_e instead.
+  NativeCoefficients latticeNative(StripMethod method, double omega, double encounter_frequency) const {
+    const DriftMethod& drift_method = driftMethod(method);
+    const ShipCondition& c = stencil_condition;
+    auto shipAxes = [&](const DriftStencilNode& n, double node_encounter) {
+      const ShipCondition at_node = atNode(n);
+      ShipCoefficients k = nativeExact(method, drift_method.frame(at_node), *n.database, omega, node_encounter).zeroth;
+      const Matrix6d t = drift_method.toShipAxes(n.drift_angle, model.options_);
+      k.added_mass = t * k.added_mass * t.transpose();
+      k.damping = t * k.damping * t.transpose();
+      k.exciting_force = t.cast<cd>() * k.exciting_force;
+      return k;
+    };
+    std::vector<double> node_encounter;
+    bool same_sign = true;
+    for (const DriftStencilNode& n : stencil) {
+      node_encounter.push_back(model.encounterFrequency(method, atNode(n), omega));
+      same_sign = same_sign && (node_encounter.back() < 0.0) == (encounter_frequency < 0.0);
+    }
+    ShipCoefficients ship;
+    for (size_t k = 0; k < stencil.size(); ++k) {
+      const DriftStencilNode& n = stencil[k];
+      ShipCoefficients node;
+      if (!same_sign) {
+        node = shipAxes(n, encounter_frequency);
+      } else if (!lattice->recall(n.index, c.speed, c.wave_heading, omega, node)) {
+        node = shipAxes(n, node_encounter[k]);
+        lattice->remember(n.index, c.speed, c.wave_heading, omega, node);
+      }
+      ship.added_mass += n.weight * node.added_mass;
+      ship.damping += n.weight * node.damping;
+      ship.exciting_force += n.weight * node.exciting_force;
+    }
+    const double section_frequency = sectionFrequency(encounter_frequency);
+    const Matrix6d t = drift_method.toShipAxes(c.drift_angle, model.options_);
+    NativeCoefficients out;
+    out.encounter_frequency = encounter_frequency < 0.0 ? -section_frequency : section_frequency;
+    out.zeroth.added_mass = t.transpose() * ship.added_mass * t;
+    out.zeroth.damping = t.transpose() * ship.damping * t;
+    out.zeroth.exciting_force = t.transpose().cast<cd>() * ship.exciting_force;
+    return out;
+  }
+
+  // The stencil's weighted ship-axis radiation coefficients at a section frequency w.
+  ShipCoefficients latticeRadiation(StripMethod method, double w) const {
+    const DriftMethod& drift_method = driftMethod(method);
+    ShipCoefficients out;
+    for (const DriftStencilNode& n : stencil) {
+      const ShipCoefficients k = stripAxisRadiation(*n.database, drift_method.frame(atNode(n)), w);
+      const Matrix6d t = drift_method.toShipAxes(n.drift_angle, model.options_);
+      out.added_mass += n.weight * (t * k.added_mass * t.transpose());
+      out.damping += n.weight * (t * k.damping * t.transpose());
+    }
     return out;
   }
 };
@@ -254,6 +377,27 @@ SeakeepingModel::SeakeepingModel(const HullDescription& description, const Seake
                               : 0.15 * std::sqrt(description_.water.gravity / hydrostatics_.max_waterline_breadth);
   impl_->roll_damping =
       std::make_unique<ViscousRollDamping>(description_, hydrostatics_, strips(StripMethod::kStrip, 0.0));
+  const DriftMethod* lattice_method = driftLatticeMethod();
+  if (options_.drift_lattice.enabled && lattice_method)
+    impl_->lattice = std::make_unique<DriftLattice>(options_.drift_lattice, [this, lattice_method](double beta) {
+      // the method's cut sets at beta, without cache files (built off the model's lock); each node
+      // keeps its share of drift_lattice.max_bytes
+      const std::size_t nodes = 2 * static_cast<std::size_t>(impl_->lattice->nodesPerSide()) + 1;
+      const std::size_t bytes =
+          std::max<std::size_t>(1, std::min(options_.section_cache_bytes, options_.drift_lattice.max_bytes / nodes));
+      return impl_->perDriftAngleDatabase(lattice_method->id(), beta, false, bytes);
+    });
+}
+
+const DriftLattice* SeakeepingModel::driftLattice() const { return impl_->lattice.get(); }
+
+void SeakeepingModel::fillDriftLattice(const CancellationToken* cancel) {
+  if (!impl_->lattice) return;
+  std::vector<double> frequencies;  // the section lattice's nodes over the resolved range
+  const double step = impl_->frequency_step;
+  if (step > 0.0)
+    for (int n = 2; n * step <= maxEncounterFrequency(); ++n) frequencies.push_back(n * step);
+  impl_->lattice->fill(frequencies, cancel);
 }
 
 SeakeepingModel::~SeakeepingModel() = default;

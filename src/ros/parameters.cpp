@@ -270,6 +270,11 @@ SeakeepingOptions nodeModelOptions() {
   return options;
 }
 
+SeakeepingOptions serviceModelOptions(SeakeepingOptions options) {
+  options.drift_lattice.enabled = false;  // exact cuts; the lattice is the topic model's (shared_model.hpp)
+  return options;
+}
+
 ConfigNode toConfigNode(const XmlRpc::XmlRpcValue& value, const std::string& path) {
   XmlRpc::XmlRpcValue v = value;  // the scalar conversion operators are non-const
   switch (v.getType()) {

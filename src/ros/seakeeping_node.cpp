@@ -250,7 +250,7 @@ std::string describeChanges(const NodeOptions& next, const NodeOptions& started)
 SeakeepingNode::SeakeepingNode(const ros::NodeHandle& nh, const ros::NodeHandle& pnh, NodeOptions options)
     : options_(std::move(options)),
       model_(options_.hull, options_.model),
-      service_model_(options_.hull, options_.model),
+      service_model_(options_.hull, serviceModelOptions(options_.model)),
       nh_(nh),
       pnh_(pnh),
       service_spinner_(2, &service_queue_),
@@ -618,9 +618,10 @@ bool SeakeepingNode::reload(std::string& message) {
 std::string SeakeepingNode::applyOptions(const NodeOptions& next) {
   // A new model (its caches start empty): a hull that cannot be meshed throws in the first
   // replace and the node keeps both models. The worker and the services switch at their next
-  // computation; one that is running finishes on the old model.
+  // computation; one that is running finishes on the old model (whose drift-lattice fill, if
+  // any, is cancelled now and joined when that computation lets the model go).
   model_.replace(next.hull, next.model);
-  service_model_.replace(next.hull, next.model);
+  service_model_.replace(next.hull, serviceModelOptions(next.model));
   applySettings(next, "reload");
   if (reconfigure_) reconfigure_->updateConfig(configOf(next));
   return describeChanges(next, options_);

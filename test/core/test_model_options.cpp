@@ -37,7 +37,8 @@ TEST(ModelOptions, ReadsEveryGroup) {
       " asm_rotate_to_ship_axes: false, asm_lateral_speed_squared_added_mass: true,"
       " asm_lateral_speed_squared_damping: true, drift_terms: {lateral_tuck_form: false}}\n"
       "discretisation: {strips: 40, panels: 32, frequency_step: 0,"
-      " free_surface_quadrature: {first_step: 0.02, growth: 1.5, extent: 6}}\n"
+      " free_surface_quadrature: {first_step: 0.02, growth: 1.5, extent: 6},"
+      " asm_drift_lattice: {enabled: true, step: 0.035}}\n"
       "resources: {threads: 3, cached_drift_angles: 8, section_cache_bytes: 1000000}\n");
   EXPECT_EQ(o.diffraction, DiffractionModel::kEquivalentDepth);
   EXPECT_FALSE(o.longitudinal_froude_krylov);
@@ -52,6 +53,8 @@ TEST(ModelOptions, ReadsEveryGroup) {
   EXPECT_EQ(o.drift_terms.quadrature.first_step, 0.02);
   EXPECT_EQ(o.drift_terms.quadrature.growth, 1.5);
   EXPECT_EQ(o.drift_terms.quadrature.extent, 6.0);
+  EXPECT_TRUE(o.drift_lattice.enabled);
+  EXPECT_EQ(o.drift_lattice.step, 0.035);
   EXPECT_EQ(o.threads, 3);
   EXPECT_EQ(o.cached_drift_angles, 8);
   EXPECT_EQ(o.section_cache_bytes, 1000000u);
@@ -67,6 +70,10 @@ TEST(ModelOptions, ErrorsNameTheFieldAndNothingIsClamped) {
   expectErrorAt("discretisation: {frequency_step: fast}", "model.discretisation.frequency_step");
   expectErrorAt("discretisation: {free_surface_quadrature: {growth: 0.5}}",
                 "model.discretisation.free_surface_quadrature.growth");
+  expectErrorAt("discretisation: {asm_drift_lattice: {step: 0.5}}", "model.discretisation.asm_drift_lattice.step");
+  expectErrorAt("discretisation: {asm_drift_lattice: {step: 0.0001}}", "model.discretisation.asm_drift_lattice.step");
+  expectErrorAt("discretisation: {asm_drift_lattice: {enabled: 3}}", "model.discretisation.asm_drift_lattice.enabled");
+  expectErrorAt("discretisation: {asm_drift_lattice: {range: 0.1}}", "model.discretisation.asm_drift_lattice.range");
   expectErrorAt("resources: {threads: 0}", "model.resources.threads");
   expectErrorAt("resources: {threads: 65}", "model.resources.threads");  // refused, not clamped to 64
   expectErrorAt("resources: {cached_drift_angles: 0}", "model.resources.cached_drift_angles");
@@ -102,6 +109,9 @@ TEST(ModelOptions, HashChangesWithTheNumbersNotWithTheResources) {
   SeakeepingOptions c;
   c.diffraction = DiffractionModel::kEquivalentDepth;
   EXPECT_NE(modelOptionsHash(a), modelOptionsHash(c));
+  SeakeepingOptions lattice;  // interpolated drift angles: other numbers
+  lattice.drift_lattice.enabled = true;
+  EXPECT_NE(modelOptionsHash(a), modelOptionsHash(lattice));
 }
 
 TEST(ModelOptions, ResultsRecordTheOptionsAndTheModelRefusesARollAxis) {

@@ -1,15 +1,20 @@
 // Parameter parsing of drift_seakeeping_node without a master: XmlRpc -> ConfigNode, NodeOptions
-// defaults, the shipped config/node.yaml, and errors that name the parameter.
+// defaults, the shipped config/node.yaml, and errors that name the parameter; the node's
+// SharedModel with the drift lattice's background fill.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
 #include <string>
+#include <thread>
 
 #include <fstream>
 
 #include "drift_seakeeping/mesh_export.hpp"
+#include "drift_seakeeping/model_options.hpp"
 #include "drift_seakeeping/operability.hpp"
 #include "drift_seakeeping/ros/parameters.hpp"
+#include "drift_seakeeping/ros/shared_model.hpp"
 #include "drift_seakeeping/yaml_config.hpp"
 #include "test_helpers.hpp"
 
@@ -167,8 +172,21 @@ TEST(NodeOptions, ModelParameterIsTheCoreSchema) {
   EXPECT_EQ(o.model.section.panels.panels, 32);
   EXPECT_EQ(o.model.diffraction, DiffractionModel::kEquivalentDepth);
   EXPECT_FALSE(o.model.cache.asm_sets);
-  params.set("model", yamlNode("{resources: {threads: 0}}"));
+  // the ASM drift lattice: exact cuts unless asked (DRIFT_METHODS.md), 1 deg step
+  EXPECT_FALSE(defaults.model.drift_lattice.enabled);
+  EXPECT_NEAR(defaults.model.drift_lattice.step, kPi / 180.0, 1e-15);
+  params.set("model", yamlNode("{discretisation: {asm_drift_lattice: {enabled: true, step: 0.035}}}"));
+  EXPECT_TRUE(parseNodeOptions(params).model.drift_lattice.enabled);
+  EXPECT_EQ(parseNodeOptions(params).model.drift_lattice.step, 0.035);
+  params.set("model", yamlNode("{discretisation: {asm_drift_lattice: {step: 0.5}}}"));
   std::string message = errorOf<ConfigError>([&] { parseNodeOptions(params); });
+  EXPECT_EQ(message.rfind("~model.discretisation.asm_drift_lattice.step: must be a number in [0.0009, 0.058] rad", 0), 0u)
+      << message;
+  params.set("model", yamlNode("{discretisation: {asm_drift_lattice: {enabled: 3}}}"));
+  message = errorOf<ConfigError>([&] { parseNodeOptions(params); });
+  EXPECT_EQ(message.rfind("~model.discretisation.asm_drift_lattice.enabled:", 0), 0u) << message;
+  params.set("model", yamlNode("{resources: {threads: 0}}"));
+  message = errorOf<ConfigError>([&] { parseNodeOptions(params); });
   EXPECT_EQ(message.rfind("~model.resources.threads:", 0), 0u) << message;
   params.set("model", yamlNode("{discretisation: {strips: 20}}"));
   params.set("strip_count", yamlNode("30"));  // the short form as well: ambiguous
@@ -393,6 +411,38 @@ TEST(NodeOptions, OperabilityPointsAndCriteria) {
   for (const std::string& key : params.keys())
     if (key != "points" && key != "criteria" && key != "operability") without.set(key, *params.find(key));
   EXPECT_FALSE(parseNodeOptions(without).operability);
+}
+
+// The topic model's drift lattice (docs/DRIFT_METHODS.md, "The drift-angle lattice") is filled on
+// SharedModel's own thread; replace() hands out the new model at once (its fill starts anew) while
+// a holder of the old one keeps using it; the old fill is cancelled and joined with the old model.
+TEST(SharedModel, DriftLatticeFillRunsBesideTheModelAndEndsWithIt) {
+  NodeOptions o = parseNodeOptions(hullOnly());
+  o.model.drift_lattice.enabled = true;
+  o.model.drift_lattice.range = 3.0 * kPi / 180.0;  // 7 cut sets: a short fill
+  SharedModel shared(o.hull, o.model);
+  std::shared_ptr<SeakeepingModel> first = shared.get();
+  ASSERT_NE(first->driftLattice(), nullptr);
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+  while (first->driftLattice()->builtNodes() < 7u && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  EXPECT_EQ(first->driftLattice()->builtNodes(), 7u);  // nobody asked: the background thread built them
+  shared.replace(o.hull, o.model);
+  std::shared_ptr<SeakeepingModel> second = shared.get();
+  EXPECT_NE(second.get(), first.get());
+  ShipCondition c;
+  c.speed = 5.0;
+  c.drift_angle = 1.5 * kPi / 180.0;
+  c.wave_heading = 150.0 * kPi / 180.0;
+  EXPECT_EQ(first->motions(StripMethod::kAlternativeStrip, c, {0.5}).frequencies.size(), 1u);  // still usable
+  first.reset();  // the last holder: the old model and its (finished) fill thread end here
+  shared.replace(o.hull, o.model);  // while the second model's fill may still run: cancelled
+  const auto start = std::chrono::steady_clock::now();
+  second.reset();  // joins the cancelled fill
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 10.0);
+  SharedModel services(o.hull, serviceModelOptions(o.model));  // as the node's services' model
+  EXPECT_EQ(services.get()->driftLattice(), nullptr);
+  EXPECT_EQ(describeModelOptions(serviceModelOptions(nodeModelOptions())), describeModelOptions(nodeModelOptions()));
 }
 
 }  // namespace

@@ -34,6 +34,9 @@ namespace ros_interface {
 /// a continuously changing estimate) and the core's cap on frequencies per request is lifted to
 /// 100000 (the node caps requests itself, ~max_request_frequencies).
 core::SeakeepingOptions nodeModelOptions();
+/// The options of the node's services' model: the topic model's (NodeOptions::model) without the
+/// ASM drift lattice, so that the services always answer with exact cuts.
+core::SeakeepingOptions serviceModelOptions(core::SeakeepingOptions options);
 
 enum class HeadingSource { kTopic, kTf };
 /// Where heading, speed and drift angle come from (docs/ROS_INTERFACE.md, "Wiring into a
@@ -43,8 +46,8 @@ enum class NavigationInput { kTopics, kOdometry, kTwist };
 /// The validated configuration of the node.
 struct NodeOptions {
   core::HullDescription hull;  ///< ~hull, ~mass, ~water (docs/HULL_FORMAT.md)
-  /// The options of both models: ~strip_count, ~threads, ~section_cache_dir (nodeModelOptions);
-  /// the rest at the core's defaults.
+  /// The options of the topic model: ~model, ~strip_count, ~threads, ~section_cache_dir on top
+  /// of nodeModelOptions (the services' model: serviceModelOptions of them).
   core::SeakeepingOptions model = nodeModelOptions();
   core::StripMethod method = core::StripMethod::kAlternativeStrip;  ///< ~method (core::parseMethod)
   std::vector<double> wave_frequencies;  ///< ~wave_frequencies omega [rad/s], increasing, > 0

@@ -3,11 +3,19 @@
 // get() hands out a shared pointer: a computation keeps the model it started with alive while
 // replace() swaps in a new one for the next call. The model itself serialises its computations
 // (seakeeping_model.hpp), so one SharedModel may serve several threads.
+//
+// A model with the ASM drift lattice (options.drift_lattice.enabled, docs/DRIFT_METHODS.md) is
+// filled on a background thread from its creation (SeakeepingModel::fillDriftLattice). replace()
+// cancels the old model's fill at once; the fill thread is joined when the last user of that model
+// lets it go (at the latest in replace() or in the destructor, when no computation holds it).
 #pragma once
 
+#include <exception>
 #include <memory>
 #include <mutex>
+#include <thread>
 
+#include "drift_seakeeping/cancellation.hpp"
 #include "drift_seakeeping/hull_description.hpp"
 #include "drift_seakeeping/seakeeping_model.hpp"
 
@@ -18,25 +26,56 @@ class SharedModel {
  public:
   /// Builds the model; throws std::exception when the hull cannot be meshed.
   SharedModel(const core::HullDescription& description, const core::SeakeepingOptions& options)
-      : model_(std::make_shared<core::SeakeepingModel>(description, options)) {}
+      : current_(std::make_shared<Running>(description, options)) {}
   SharedModel(const SharedModel&) = delete;
   SharedModel& operator=(const SharedModel&) = delete;
+  ~SharedModel() {
+    if (current_) current_->stop_fill.cancel();  // joined by ~Running when the last user is done
+  }
 
   std::shared_ptr<core::SeakeepingModel> get() const {
     std::lock_guard<std::mutex> lock(mutex_);
-    return model_;
+    return std::shared_ptr<core::SeakeepingModel>(current_, &current_->model);  // keeps the fill alive too
   }
   /// Builds a model of `description` and, when that succeeds, uses it from the next get() on;
   /// throws std::exception (and keeps the current model) when the hull cannot be meshed.
   void replace(const core::HullDescription& description, const core::SeakeepingOptions& options) {
-    auto next = std::make_shared<core::SeakeepingModel>(description, options);  // throws before anything changes
-    std::lock_guard<std::mutex> lock(mutex_);
-    model_ = std::move(next);
+    auto next = std::make_shared<Running>(description, options);  // throws before anything changes
+    std::shared_ptr<Running> previous;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      previous = std::move(current_);
+      current_ = std::move(next);
+    }
+    previous->stop_fill.cancel();
   }
 
  private:
-  mutable std::mutex mutex_;  // model_ (the pointer, not the model)
-  std::shared_ptr<core::SeakeepingModel> model_;
+  // A model and its drift-lattice fill thread, cancelled and joined with it.
+  struct Running {
+    core::SeakeepingModel model;
+    core::CancellationToken stop_fill;
+    std::thread fill;
+    Running(const core::HullDescription& description, const core::SeakeepingOptions& options)
+        : model(description, options) {
+      if (model.driftLattice())
+        fill = std::thread([this] {
+          try {
+            model.fillDriftLattice(&stop_fill);
+          } catch (const std::exception&) {  // cancelled, or a node that cannot be cut: exact cuts there
+          }
+        });
+    }
+    Running(const Running&) = delete;
+    Running& operator=(const Running&) = delete;
+    ~Running() {
+      stop_fill.cancel();
+      if (fill.joinable()) fill.join();
+    }
+  };
+
+  mutable std::mutex mutex_;  // current_ (the pointer, not the model)
+  std::shared_ptr<Running> current_;
 };
 
 }  // namespace ros_interface
