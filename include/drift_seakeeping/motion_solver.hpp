@@ -24,4 +24,20 @@ Vector5cd withoutSurge(const Vector6cd& six);
 /// Solves the equations of motion with partial-pivoting LU.
 Vector5cd solveMotions(const Matrix5cd& stiffness, const Vector5cd& force);
 
+/// The equations of motion at one encounter frequency without the viscous roll damping, in ship
+/// axes about G: the data the roll-damping stage (viscous_roll_damping.hpp) solves at each trial
+/// B44_viscous, so that no callback passes between the two stages.
+struct MotionEquations {
+  Matrix6d mass = Matrix6d::Zero(), added_mass = Matrix6d::Zero(), damping = Matrix6d::Zero(),
+           restoring = Matrix6d::Zero();
+  double encounter_frequency = 0.0;  ///< omega_e [rad/s], signed as the coefficients were taken
+  Vector5cd force = Vector5cd::Zero();  ///< sway..yaw exciting force per metre of wave amplitude
+};
+
+/// The dynamic stiffness of `equations` with `roll_viscous_damping` [N m s/rad] added to B44.
+Matrix5cd dynamicStiffness(const MotionEquations& equations, double roll_viscous_damping);
+
+/// The motions (sway..yaw) of `equations` with `roll_viscous_damping` [N m s/rad] added to B44.
+Vector5cd solveMotions(const MotionEquations& equations, double roll_viscous_damping);
+
 }  // namespace drift_seakeeping::core

@@ -23,9 +23,10 @@
 
 namespace drift_seakeeping::core {
 
-/// The viscous roll damping used at one frequency, and whether it is self-consistent.
-struct ViscousRollDampingResult {
-  double damping = 0.0;   ///< B44 viscous [N m s/rad]
+/// The motions at one frequency with the viscous roll damping that goes with them.
+struct RollDampedMotions {
+  Vector5cd motions = Vector5cd::Zero();  ///< sway..yaw, solveMotions(equations, damping)
+  double damping = 0.0;                   ///< B44 viscous [N m s/rad]
   /// ikeda without a fixed roll_amplitude: the roll-amplitude iteration converged. false: it
   /// ran out of its evaluation budget and its last estimate is used. Always true for the other
   /// models.
@@ -45,16 +46,18 @@ class ViscousRollDamping {
 
   /// Constant viscous B44 [N m s/rad] of the fraction-of-critical model (0 for the others).
   double linearDamping(const RollDampingRequest& request) const;
-  /// Solves the motions at one encounter frequency with the viscous roll damping of the model:
-  /// `solve(B44_viscous)` returns the motions; writes them to `motions` and returns the B44 used
-  /// with the convergence of its iteration in one result.
+  /// The motions of `equations` (one encounter frequency, without viscous roll damping) with the
+  /// viscous roll damping of the model, the damping used and whether it is self-consistent: the
+  /// one place where the motion solve and the damping evaluation alternate.
   /// fraction_of_critical and none: B44 = linear_damping, one solve. ikeda: Ikeda's total at
-  /// |encounter_frequency| and the fixed roll_amplitude, or at the roll amplitude found by
-  /// solveRollAmplitude(). If that iteration does not converge within its evaluation budget, the
-  /// damping at its last estimate is used and `converged` is false (the motions carry the flag
+  /// |omega_e| and the fixed roll_amplitude (one solve), or at the roll amplitude phi_a =
+  /// |xi_4(B44(phi_a))| linearization_wave_amplitude that solveRollAmplitude() brackets, each of
+  /// its residuals one Ikeda evaluation and one solve of `equations`, then a final solve at the
+  /// damping found. If that iteration does not converge within its evaluation budget, the damping
+  /// at its last estimate is used and `converged` is false (the motions carry the flag
   /// roll_damping_not_converged, the CLI and the node warn).
-  ViscousRollDampingResult iterate(double linear_damping, double speed, double encounter_frequency,
-                                   const std::function<Vector5cd(double)>& solve, Vector5cd& motions) const;
+  RollDampedMotions solveWithEquivalentRollDamping(const MotionEquations& equations, double linear_damping,
+                                                   double speed) const;
 
  private:
   /// Ikeda's input for the ship at a speed (ordinary strips, bilge keels of the description).

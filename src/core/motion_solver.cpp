@@ -16,4 +16,14 @@ Vector5cd solveMotions(const Matrix5cd& stiffness, const Vector5cd& force) {
   return stiffness.partialPivLu().solve(force);
 }
 
+Matrix5cd dynamicStiffness(const MotionEquations& e, double roll_viscous_damping) {
+  Matrix6d damping = e.damping;
+  damping(kRoll, kRoll) += roll_viscous_damping;
+  return dynamicStiffness(e.mass, e.added_mass, damping, e.restoring, e.encounter_frequency);
+}
+
+Vector5cd solveMotions(const MotionEquations& e, double roll_viscous_damping) {
+  return solveMotions(dynamicStiffness(e, roll_viscous_damping), e.force);
+}
+
 }  // namespace drift_seakeeping::core

@@ -387,8 +387,6 @@ FrequencyMotions SeakeepingModel::motionsAt(StripMethod method, const ShipCondit
   const DriftMethod& drift_method = driftMethod(method);
   const MethodFrame frame = drift_method.frame(condition);
   const Matrix6d rotation = rotationFor(method, condition.drift_angle);
-  const Matrix6d& mass = hydrostatics_.mass_matrix;
-  const Matrix6d& restoring = hydrostatics_.restoring;
   FrequencyMotions m;
   m.omega = omega;
   m.encounter_frequency = encounterFrequency(method, condition, omega);
@@ -397,19 +395,19 @@ FrequencyMotions SeakeepingModel::motionsAt(StripMethod method, const ShipCondit
   m.outside_validity = !m.validity_reason.empty();
   const NativeCoefficients n = impl_->native(method, frame, db, omega, m.encounter_frequency);
   const double omega_e = n.encounter_frequency;
-  Matrix6d added = rotation * n.zeroth.added_mass * rotation.transpose();
-  Matrix6d damping = rotation * n.zeroth.damping * rotation.transpose();
-  drift_method.addShipAxisTerms(options_, condition, omega_e, n.zeroth, added, damping);
-  const Vector6cd force = rotation.cast<cd>() * n.zeroth.exciting_force;
-  dropSurge(added);
-  dropSurge(damping);
-  auto stiffness = [&](double roll_viscous) {
-    Matrix6d total_damping = damping;
-    total_damping(kRoll, kRoll) += roll_viscous;
-    return dynamicStiffness(mass, added, total_damping, restoring, omega_e);
-  };
-  auto solve = [&](double roll_viscous) { return solveMotions(stiffness(roll_viscous), withoutSurge(force)); };
-  const ViscousRollDampingResult roll = impl_->roll_damping->iterate(linear_roll, condition.speed, omega_e, solve, m.amplitude);
+  MotionEquations equations;
+  equations.mass = hydrostatics_.mass_matrix;
+  equations.restoring = hydrostatics_.restoring;
+  equations.encounter_frequency = omega_e;
+  equations.added_mass = rotation * n.zeroth.added_mass * rotation.transpose();
+  equations.damping = rotation * n.zeroth.damping * rotation.transpose();
+  drift_method.addShipAxisTerms(options_, condition, omega_e, n.zeroth, equations.added_mass, equations.damping);
+  equations.force = withoutSurge(rotation.cast<cd>() * n.zeroth.exciting_force);
+  dropSurge(equations.added_mass);
+  dropSurge(equations.damping);
+  const RollDampedMotions roll =
+      impl_->roll_damping->solveWithEquivalentRollDamping(equations, linear_roll, condition.speed);
+  m.amplitude = roll.motions;
   m.roll_viscous_damping = roll.damping;
   m.roll_damping_not_converged = !roll.converged;
   if (drift_method.hasFirstOrderTerms()) {
@@ -419,7 +417,7 @@ FrequencyMotions SeakeepingModel::motionsAt(StripMethod method, const ShipCondit
     dropSurge(b1);
     const Matrix5cd radiation1 = dynamicStiffness(Matrix6d::Zero(), a1, b1, Matrix6d::Zero(), omega_e);
     m.zeroth_order = m.amplitude;
-    m.first_order = solveMotions(stiffness(m.roll_viscous_damping),
+    m.first_order = solveMotions(dynamicStiffness(equations, m.roll_viscous_damping),
                                  withoutSurge(n.first_order.exciting_force) - radiation1 * m.zeroth_order);
     m.tau = n.tau;
     m.amplitude = m.zeroth_order + m.tau * m.first_order;

@@ -86,29 +86,33 @@ double ViscousRollDamping::linearDamping(const RollDampingRequest& request) cons
                                        at_resonance.damping(kRoll, kRoll));
 }
 
-ViscousRollDampingResult ViscousRollDamping::iterate(double linear_damping, double speed, double encounter_frequency,
-                                                     const std::function<Vector5cd(double)>& solve,
-                                                     Vector5cd& motions) const {
+RollDampedMotions ViscousRollDamping::solveWithEquivalentRollDamping(const MotionEquations& equations,
+                                                                     double linear_damping, double speed) const {
+  RollDampedMotions out;
   if (spec_.model != RollDampingModel::kIkeda) {
-    motions = solve(linear_damping);
-    return {linear_damping, true};
+    out.damping = linear_damping;
+    out.motions = solveMotions(equations, out.damping);
+    return out;
   }
   const IkedaInput input = ikedaInput(speed);  // C_R cached: one evaluation is about 1 us
-  const double omega = std::abs(encounter_frequency);
+  const double omega = std::abs(equations.encounter_frequency);
   const std::function<double(double)> damping_at = [&input, omega](double roll_amplitude) {
     return ikedaRollDamping(input, omega, roll_amplitude).total();
   };
   if (spec_.roll_amplitude > 0.0) {
-    const double damping = damping_at(spec_.roll_amplitude);
-    motions = solve(damping);
-    return {damping, true};
+    out.damping = damping_at(spec_.roll_amplitude);
+    out.motions = solveMotions(equations, out.damping);
+    return out;
   }
   const double wave_amplitude = spec_.linearization_wave_amplitude;
-  const RollAmplitudeSolution solution = solveRollAmplitude(
-      damping_at, [&](double damping) { return std::abs(solve(damping)(kMotionRoll)) * wave_amplitude; });
+  const RollAmplitudeSolution solution = solveRollAmplitude(damping_at, [&](double damping) {
+    return std::abs(solveMotions(equations, damping)(kMotionRoll)) * wave_amplitude;
+  });
   // without convergence its damping is still the best estimate found: used, and reported
-  motions = solve(solution.damping);
-  return {solution.damping, solution.converged};
+  out.damping = solution.damping;
+  out.converged = solution.converged;
+  out.motions = solveMotions(equations, out.damping);
+  return out;
 }
 
 }  // namespace drift_seakeeping::core

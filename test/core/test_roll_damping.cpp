@@ -501,26 +501,63 @@ TEST(RollAmplitudeIteration, ResonantOscillatorWithQuadraticDamping) {
   }
 }
 
-// iterate() returns the damping with the convergence of its amplitude iteration (issue 10): a
-// motion solve whose roll grows without bound with any damping gives a fixed point beyond the
-// bracket the 200-evaluation budget can reach, so `converged` must be false; an ordinary solve
-// converges. The model flags the frequency (roll_damping_not_converged) from this result.
+// When the iteration runs out of its evaluation budget, solveRollAmplitude() says so
+// (converged false) and still returns the damping at its last estimate; the model's
+// solveWithEquivalentRollDamping() passes this on as roll_damping_not_converged. Two ways to run
+// out: a response that is unbounded whatever the damping (the bracket never closes: 200 doublings
+// of the amplitude), and a budget too small for an ordinary problem.
+TEST(RollAmplitudeIteration, ReportsAnExhaustedBudget) {
+  const double omega = 0.35, moment = 3.0e6, b2 = 4.0e8;
+  auto damping = [&](double phi) { return equivalentLinearDamping(2.0e6, b2, omega, phi); };
+  const RollAmplitudeSolution unbounded =
+      solveRollAmplitude(damping, [](double) { return std::numeric_limits<double>::infinity(); });
+  EXPECT_FALSE(unbounded.converged);
+  EXPECT_EQ(unbounded.iterations, 200);
+  EXPECT_EQ(unbounded.damping, damping(unbounded.roll_amplitude));
+  auto amplitude = [&](double b) { return moment / (omega * b); };
+  const RollAmplitudeSolution cut_short = solveRollAmplitude(damping, amplitude, 1e-6, 3);
+  EXPECT_FALSE(cut_short.converged);
+  EXPECT_EQ(cut_short.damping, damping(cut_short.roll_amplitude));
+  EXPECT_TRUE(solveRollAmplitude(damping, amplitude).converged);
+}
+
+// solveWithEquivalentRollDamping() takes the equations of one frequency as data and returns the
+// motions, the damping and the convergence of its amplitude iteration in one call (issue 10):
+// the motions are those of the equations at the damping returned, bit for bit, and the damping
+// is self-consistent (Ikeda's at the roll amplitude it gives, checked through a fixed
+// roll_amplitude). The fraction-of-critical model solves once with the linear damping given.
 namespace {
 
-TEST(ViscousRollDamping, IterateReportsConvergence) {
+TEST(ViscousRollDamping, SolveReturnsMotionsDampingAndConvergence) {
   SeakeepingModel& model = drift_seakeeping_test::s175();  // mass.roll_damping.model: ikeda
   ASSERT_EQ(model.description().mass.roll_damping.model, RollDampingModel::kIkeda);
-  const ViscousRollDamping damping(model.description(), model.hydrostatics(), model.strips(StripMethod::kStrip, 0.0));
-  Vector5cd motions;
-  // roll 0.05 rad/m at every damping: the fixed point is phi_a = 0.05 rad (wave amplitude 1 m)
-  const ViscousRollDampingResult ordinary = damping.iterate(
-      0.0, 5.0, 0.4, [](double) { Vector5cd m = Vector5cd::Zero(); m(kMotionRoll) = 0.05; return m; }, motions);
-  EXPECT_TRUE(ordinary.converged);
-  EXPECT_GT(ordinary.damping, 0.0);
-  // roll 1e250 rad/m: unreachable within the budget
-  const ViscousRollDampingResult runaway = damping.iterate(
-      0.0, 5.0, 0.4, [](double) { Vector5cd m = Vector5cd::Zero(); m(kMotionRoll) = 1e250; return m; }, motions);
-  EXPECT_FALSE(runaway.converged);
+  const StripSet strips = model.strips(StripMethod::kStrip, 0.0);
+  const ViscousRollDamping damping(model.description(), model.hydrostatics(), strips);
+  MotionEquations equations;  // mass and restoring only, no wave damping; a roll moment
+  equations.mass = model.hydrostatics().mass_matrix;
+  equations.restoring = model.hydrostatics().restoring;
+  equations.encounter_frequency = 0.3;
+  equations.force(kMotionRoll) = 0.05 * model.hydrostatics().restoring(kRoll, kRoll);  // 0.05 rad of static heel
+  const RollDampedMotions ikeda = damping.solveWithEquivalentRollDamping(equations, 0.0, 5.0);
+  EXPECT_TRUE(ikeda.converged);
+  EXPECT_GT(ikeda.damping, 0.0);
+  EXPECT_EQ(ikeda.motions, solveMotions(equations, ikeda.damping));
+  // the same damping at the amplitude found, given as the fixed roll_amplitude (1 m waves):
+  // within the iteration's relative tolerance 1e-6 on the amplitude
+  HullDescription fixed = model.description();
+  fixed.mass.roll_damping.roll_amplitude = std::abs(ikeda.motions(kMotionRoll));
+  const RollDampedMotions at_fixed =
+      ViscousRollDamping(fixed, model.hydrostatics(), strips).solveWithEquivalentRollDamping(equations, 0.0, 5.0);
+  EXPECT_TRUE(at_fixed.converged);
+  EXPECT_NEAR(at_fixed.damping, ikeda.damping, 1e-5 * ikeda.damping);
+  // fraction_of_critical: one solve at the linear damping
+  HullDescription fraction = model.description();
+  fraction.mass.roll_damping.model = RollDampingModel::kFractionOfCritical;
+  const RollDampedMotions linear = ViscousRollDamping(fraction, model.hydrostatics(), strips)
+                                       .solveWithEquivalentRollDamping(equations, 1.5e8, 5.0);
+  EXPECT_TRUE(linear.converged);
+  EXPECT_EQ(linear.damping, 1.5e8);
+  EXPECT_EQ(linear.motions, solveMotions(equations, 1.5e8));
   // the model's results carry the flag; the S-175 converges everywhere here
   ShipCondition condition;
   condition.speed = 5.0;
