@@ -75,14 +75,12 @@ struct MassProperties {
   RollDampingSpec roll_damping;
 };
 
-/// A complete, validated hull description.
+/// A complete, validated hull description. Its consistency warnings are not part of it: the
+/// model computes them once on its own hull (hullConsistencyWarnings, SeakeepingModel::warnings).
 struct HullDescription {
   HullGeometry hull;
   MassProperties mass;
   Water water;
-  /// Non-fatal findings (mass or LCG inconsistent with the hull, negative GM, dry end sections,
-  /// bilge keels away from the hull surface), one sentence each.
-  std::vector<std::string> warnings;
 };
 
 /// Parses a configuration tree with the keys `hull`, `mass` and (optional) `water`; see
@@ -101,12 +99,29 @@ void validateMassProperties(const MassProperties& mass, const HullGeometry& hull
 /// Checks water properties (path "water"). Throws ConfigError.
 void validateWater(const Water& water);
 
-/// Validates the three parts, fills the displacement with rho V when `mass.displacement_given`
-/// is false, and collects the consistency warnings. The code-side equivalent of
-/// parseHullDescription. Throws ConfigError.
+/// Validates the three parts, builds the hull and its hydrostatics once to refuse a hull that
+/// cannot float (validateFloating) and to fill the displacement with rho V when
+/// `mass.displacement_given` is false. The code-side equivalent of parseHullDescription. Throws
+/// ConfigError.
 HullDescription completeHullDescription(HullGeometry hull, MassProperties mass, Water water);
 
-struct Hydrostatics;  // hydrostatics.hpp
+/// The first half of parseHullDescription: parses `hull`, `mass` and `water` and validates them
+/// against each other (validateHullGeometry, validateWater, validateMassProperties) without
+/// building the hull: no floating check, and the displacement is left at 0 when not given. The
+/// mesh importer (mesh_import.hpp) reads the mass and water of a mesh hull with it, on the mesh's
+/// synthetic sections, before completing the description on the mesh. Throws ConfigError.
+HullDescription parseHullDescriptionParts(const ConfigNode& root);
+
+class Hull;               // hull.hpp
+struct Hydrostatics;      // hydrostatics.hpp
+/// Non-fatal findings of a description against its hull and hydrostatics, one sentence each
+/// naming the field: dry end sections, a given mass more than 1 % from rho V, an LCG more than
+/// 1 % of Lpp from the LCB, a negative GM_T, bilge-keel points away from the hull surface.
+/// SeakeepingModel computes them once on construction (SeakeepingModel::warnings); the CLI
+/// prints them to stderr and the node logs them.
+std::vector<std::string> hullConsistencyWarnings(const HullDescription& description, const Hull& hull,
+                                                 const Hydrostatics& hydrostatics);
+
 /// Refuses a hull that cannot float upright (path "hull" / "mass.kg"): zero displaced volume
 /// (e.g. every half-breadth 0), zero waterplane area (no roll or heave restoring) or GM_T = 0
 /// (|GM_T| < 1e-3 B: neutral in roll, no natural roll frequency). A negative GM_T is only a

@@ -218,6 +218,10 @@ class SeakeepingModel {
   const SeakeepingOptions& options() const { return options_; }
   /// modelOptionsHash(options()): recorded in every result (model_options.hpp).
   const std::string& optionsHash() const { return options_hash_; }
+  /// The hull description's consistency warnings (hullConsistencyWarnings, hull_description.hpp),
+  /// computed once on construction from the model's hull and hydrostatics. The CLI prints them on
+  /// stderr, the node logs them.
+  const std::vector<std::string>& warnings() const { return warnings_; }
   /// Height of G above the waterline [m] (the roll axis of every section).
   double centreOfGravityHeight() const;
   /// The strips a method uses at a drift angle (ordinary strips for strip / drift_correction).
@@ -236,6 +240,7 @@ class SeakeepingModel {
   std::string options_hash_;
   std::unique_ptr<Hull> hull_;
   Hydrostatics hydrostatics_;
+  std::vector<std::string> warnings_;
 };
 
 }  // namespace drift_seakeeping::core

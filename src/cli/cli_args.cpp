@@ -105,9 +105,11 @@ std::vector<double> parseNumberList(const std::string& text, const std::string& 
 }
 
 HullDescription loadHullArgument(const Arguments& args) {
-  HullDescription description = loadHullFile(args.text("hull"));  // offsets or a mesh (mesh_import.hpp)
-  for (const std::string& warning : description.warnings) std::cerr << "warning: " << warning << "\n";
-  return description;
+  return loadHullFile(args.text("hull"));  // offsets or a mesh (mesh_import.hpp)
+}
+
+void printWarnings(const std::vector<std::string>& warnings) {
+  for (const std::string& warning : warnings) std::cerr << "warning: " << warning << "\n";
 }
 
 namespace {

@@ -45,8 +45,12 @@ double parseNumber(const std::string& text, const std::string& what);
 /// Parses "a,b,c" or "start:stop:step".
 std::vector<double> parseNumberList(const std::string& text, const std::string& what);
 
-/// The hull file of --hull (docs/HULL_FORMAT.md), its warnings printed on stderr.
+/// The hull file of --hull (docs/HULL_FORMAT.md). Its consistency warnings come from the model
+/// (SeakeepingModel::warnings) or hullConsistencyWarnings: printWarnings them.
 HullDescription loadHullArgument(const Arguments& args);
+
+/// Prints each warning on stderr as "warning: <text>".
+void printWarnings(const std::vector<std::string>& warnings);
 
 /// The model options of a command (docs/MODEL_OPTIONS.md): the `model:` block of the --hull file,
 /// then the flags mapped onto the same tree (--strips, --panels, --frequency-step, --no-rotation,

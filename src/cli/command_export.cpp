@@ -13,6 +13,7 @@
 
 #include "cli_args.hpp"
 #include "commands.hpp"
+#include "drift_seakeeping/hydrostatics.hpp"
 #include "drift_seakeeping/mesh_export.hpp"
 #include "drift_seakeeping/seakeeping_model.hpp"
 #include "drift_seakeeping/simulator_constants.hpp"
@@ -90,6 +91,7 @@ WamitRequest wamitRequestFrom(const Arguments& args) {
 int exportWamit(const Arguments& args) {
   const std::string out = args.text("out");
   SeakeepingModel model(loadHullArgument(args), optionsFrom(args));
+  printWarnings(model.warnings());
   WamitRequest request = wamitRequestFrom(args);
   const std::vector<double> speeds = args.has("speed") ? args.numberList("speed") : std::vector<double>{0.0};
   const std::vector<double> drifts =
@@ -119,6 +121,7 @@ int exportStl(const Arguments& args) {
   const std::string out = args.text("out");
   const HullDescription description = loadHullArgument(args);
   const Hull hull(description.hull);
+  printWarnings(hullConsistencyWarnings(description, hull, computeHydrostatics(hull, description.mass, description.water)));
   const std::string base = fileSafe(args.text("name", description.hull.name));
   std::error_code error;
   std::filesystem::create_directories(out, error);
@@ -139,6 +142,7 @@ int exportStl(const Arguments& args) {
 int exportGazebo(const Arguments& args) {
   const std::string out = args.text("out");
   SeakeepingModel model(loadHullArgument(args), optionsFrom(args));
+  printWarnings(model.warnings());
   StripMethod method;
   try {
     method = parseMethod(args.text("method", "asm"));

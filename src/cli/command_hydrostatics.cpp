@@ -52,6 +52,7 @@ int runHydrostaticsCommand(int argc, char** argv) {
   const HullDescription description = loadHullArgument(args);
   const Hull hull(description.hull);
   const Hydrostatics h = computeHydrostatics(hull, description.mass, description.water);
+  printWarnings(hullConsistencyWarnings(description, hull, h));
   std::printf("# hull: %s\nname,value,unit\n", hull.name().c_str());
   row("length_between_perpendiculars", hull.lengthBetweenPerpendiculars(), "m");
   row("draft", hull.draft(), "m");

@@ -61,7 +61,9 @@ std::unique_ptr<SeakeepingModel> modelFrom(const Arguments& args) {
   SeakeepingOptions options = modelOptionsArgument(args);  // the hull file's model block and the flags
   if (args.has("cache-dir") && args.has("no-cache")) throw UsageError("--cache-dir and --no-cache exclude each other");
   if (!args.has("no-cache")) options.cache.directory = args.text("cache-dir", defaultSectionCacheDirectory());
-  return std::make_unique<SeakeepingModel>(loadHullArgument(args), options);
+  auto model = std::make_unique<SeakeepingModel>(loadHullArgument(args), options);
+  printWarnings(model->warnings());
+  return model;
 }
 
 Request requestFrom(const Arguments& args) {

@@ -90,6 +90,7 @@ Loaded load(const Arguments& args) {
     throw ConfigError(path + ": " + e.what());
   }
   out.model = std::make_unique<SeakeepingModel>(description, options);
+  printWarnings(out.model->warnings());
   return out;
 }
 

@@ -10,6 +10,7 @@
 #include "cli_args.hpp"
 #include "commands.hpp"
 #include "contour_csv.hpp"
+#include "drift_seakeeping/hydrostatics.hpp"
 #include "drift_seakeeping/strip_sections.hpp"
 #include "drift_seakeeping/yaml_config.hpp"
 
@@ -60,6 +61,7 @@ int runSectionsCommand(int argc, char** argv) {
   if (strip_count < 1 || strip_count > 100000) throw UsageError("--strips must be between 1 and 100000");
   const HullDescription description = loadHullArgument(args);
   const Hull hull(description.hull);
+  printWarnings(hullConsistencyWarnings(description, hull, computeHydrostatics(hull, description.mass, description.water)));
   const double reference_x = args.number("reference-x", description.mass.lcg);
   const double beta = drift_deg * kPi / 180.0;
   const StripSet set = buildStrips(hull, beta, strip_count, reference_x);

@@ -330,8 +330,12 @@ double distanceToPolyline(const Eigen::Vector2d& p, const std::vector<Eigen::Vec
   return best;
 }
 
-std::vector<std::string> consistencyWarnings(const Hull& hull, const Hydrostatics& hs, const MassProperties& mass,
-                                             const Water& water) {
+}  // namespace
+
+std::vector<std::string> hullConsistencyWarnings(const HullDescription& description, const Hull& hull,
+                                                 const Hydrostatics& hs) {
+  const MassProperties& mass = description.mass;
+  const Water& water = description.water;
   std::vector<std::string> warnings;
   for (int i : hull.drySections())
     warnings.push_back(indexPath("hull.sections", i) + " (" + stationText(hull.geometry().sections[i].x) +
@@ -361,8 +365,6 @@ std::vector<std::string> consistencyWarnings(const Hull& hull, const Hydrostatic
   }
   return warnings;
 }
-
-}  // namespace
 
 std::string rollDampingModelName(RollDampingModel model) {
   switch (model) {
@@ -450,14 +452,13 @@ HullDescription completeHullDescription(HullGeometry hull, MassProperties mass, 
   validateFloating(hydrostatics);
   if (!mass.displacement_given) mass.displacement_mass = hydrostatics.displacement_mass;
   HullDescription description;
-  description.warnings = consistencyWarnings(model, hydrostatics, mass, water);
   description.hull = std::move(hull);
   description.mass = mass;
   description.water = water;
   return description;
 }
 
-HullDescription parseHullDescription(const ConfigNode& root) {
+HullDescription parseHullDescriptionParts(const ConfigNode& root) {
   if (!root.isMap())
     throw ConfigError("configuration: expected a map with the keys hull, mass and water, got " + root.typeName());
   // points, criteria and operability belong to the operability stage (operability.hpp), read
@@ -468,7 +469,19 @@ HullDescription parseHullDescription(const ConfigNode& root) {
   MassProperties mass = parseMass(root.at("mass", ""), "mass");
   const ConfigNode* water_node = root.find("water");
   const Water water = water_node && !water_node->isNull() ? parseWater(*water_node, "water") : Water();
-  return completeHullDescription(std::move(hull), mass, water);
+  validateHullGeometry(hull);
+  validateWater(water);
+  validateMassProperties(mass, hull);
+  HullDescription description;
+  description.hull = std::move(hull);
+  description.mass = mass;
+  description.water = water;
+  return description;
+}
+
+HullDescription parseHullDescription(const ConfigNode& root) {
+  HullDescription parts = parseHullDescriptionParts(root);
+  return completeHullDescription(std::move(parts.hull), parts.mass, parts.water);
 }
 
 }  // namespace drift_seakeeping::core

@@ -249,6 +249,7 @@ SeakeepingModel::SeakeepingModel(const HullDescription& description, const Seake
   hull_ = std::make_unique<Hull>(description_.hull);
   hydrostatics_ = computeHydrostatics(*hull_, description_.mass, description_.water);
   validateFloating(hydrostatics_);
+  warnings_ = hullConsistencyWarnings(description_, *hull_, hydrostatics_);
   options_.section.roll_axis = Eigen::Vector2d(0.0, centreOfGravityHeight());
   impl_->frequency_step = options_.frequency_step >= 0.0
                               ? options_.frequency_step

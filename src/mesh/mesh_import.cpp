@@ -140,7 +140,7 @@ HullDescription parseHullDescriptionWithMesh(const ConfigNode& root, const std::
   // mass and water through the offsets parser (same messages), on the mesh's synthetic sections
   ConfigNode substitute = ConfigNode::map();
   for (const std::string& key : root.keys()) substitute.set(key, key == "hull" ? offsetsNode(geometry) : *root.find(key));
-  const HullDescription parsed = parseHullDescription(substitute);
+  const HullDescription parsed = parseHullDescriptionParts(substitute);  // no hull built here
   checkMeshDisplacement(displaced.volumeMoments().volume, parsed.mass, parsed.water, "hull.mesh", "hull.units");
   return completeHullDescription(geometry, parsed.mass, parsed.water);
 }

@@ -260,7 +260,8 @@ SeakeepingNode::SeakeepingNode(const ros::NodeHandle& nh, const ros::NodeHandle&
   clock_.inputPending(monotonicNow());  // the start-up prediction
   ROS_INFO_STREAM("drift_seakeeping_node configuration:\n" << describe(options_));
   for (const std::string& w : options_.warnings) ROS_WARN("%s", w.c_str());
-  for (const std::string& w : options_.hull.warnings) ROS_WARN("hull: %s", w.c_str());
+  const std::shared_ptr<SeakeepingModel> model = model_.get();  // its hull's consistency warnings
+  for (const std::string& w : model->warnings()) ROS_WARN("hull: %s", w.c_str());
   advertise();
   if (options_.operability) {
     ros::NodeHandle service_node(pnh_);
@@ -611,7 +612,8 @@ bool SeakeepingNode::reload(std::string& message) {
     return false;
   }
   for (const std::string& w : next.warnings) ROS_WARN("~reload: %s", w.c_str());
-  for (const std::string& w : next.hull.warnings) ROS_WARN("~reload: hull: %s", w.c_str());
+  const std::shared_ptr<SeakeepingModel> model = model_.get();  // the new model
+  for (const std::string& w : model->warnings()) ROS_WARN("~reload: hull: %s", w.c_str());
   return true;
 }
 
@@ -817,7 +819,7 @@ void SeakeepingNode::diagnoseModel(diagnostic_updater::DiagnosticStatusWrapper& 
   status.add("method", methodName(s->method));
   status.add("strip_count", s->model.strip_count);
   status.add("wave frequencies", s->wave_frequencies.size());
-  status.add("hull warnings", h.warnings.size());
+  status.add("hull warnings", model_.get()->warnings().size());
 }
 
 void SeakeepingNode::diagnosePredictions(diagnostic_updater::DiagnosticStatusWrapper& status) {

@@ -10,6 +10,7 @@
 
 #include "drift_seakeeping/hull.hpp"
 #include "drift_seakeeping/hull_description.hpp"
+#include "drift_seakeeping/seakeeping_model.hpp"
 #include "drift_seakeeping/yaml_config.hpp"
 #include "test_data.hpp"
 #include "test_helpers.hpp"
@@ -42,6 +43,9 @@ const std::string kThreeSections =
     "    - {x: 20.0, y: [0.0, 1.0, 1.5], z: [0.0, 2.0, 3.0]}\n";
 
 ds::HullDescription parse(const std::string& yaml) { return ds::parseHullDescription(ds::parseYamlString(yaml)); }
+
+// The consistency warnings a user sees: the model's, computed once on its hull.
+std::vector<std::string> warningsOf(const ds::HullDescription& d) { return ds::SeakeepingModel(d).warnings(); }
 
 using drift_seakeeping_test::errorOf;
 
@@ -116,14 +120,16 @@ TEST(HullDescription, S175ConfigMassAndRollDamping) {
   EXPECT_DOUBLE_EQ(d.water.kinematic_viscosity, 1.19e-6);
   // consistent with the hull (mass within 1 % of rho V, LCG within 1 % Lpp of the LCB, bilge keels
   // on the hull surface), so no warnings
-  EXPECT_TRUE(d.warnings.empty()) << d.warnings.front();
+  const std::vector<std::string> warnings = warningsOf(d);
+  EXPECT_TRUE(warnings.empty()) << warnings.front();
 }
 
 TEST(HullDescription, ShippedWigleyAndBoxConfigsParseWithoutWarnings) {
   for (const char* name : {"wigley_i.yaml", "wigley_iii.yaml", "box_barge.yaml"}) {
     const ds::HullDescription d = ds::loadHullDescription(kConfigDir + "/" + name);
     EXPECT_FALSE(d.mass.displacement_given) << name;
-    EXPECT_TRUE(d.warnings.empty()) << name << ": " << d.warnings.front();
+    const std::vector<std::string> warnings = warningsOf(d);
+    EXPECT_TRUE(warnings.empty()) << name << ": " << warnings.front();
   }
   const ds::HullDescription wigley = ds::loadHullDescription(kConfigDir + "/wigley_i.yaml");
   EXPECT_DOUBLE_EQ(wigley.water.density, 1000.0);
@@ -320,10 +326,11 @@ TEST(HullDescription, InconsistentMassGivesWarnings) {
   // Lpp); KG 6 m far above the metacentre (KM about 2.5 m)
   const std::string yaml = smallHullYaml(kThreeSections, "  displacement: 1.0e5\n");
   const ds::HullDescription d = parse(replaced(replaced(yaml, "lcg: 10.0", "lcg: 14.0"), "kg: 2.0", "kg: 6.0"));
-  ASSERT_EQ(d.warnings.size(), 3u);
-  EXPECT_TRUE(startsWith(d.warnings[0], "mass.displacement: ")) << d.warnings[0];
-  EXPECT_TRUE(startsWith(d.warnings[1], "mass.lcg: ")) << d.warnings[1];
-  EXPECT_TRUE(startsWith(d.warnings[2], "mass.kg: the transverse metacentric height")) << d.warnings[2];
+  const std::vector<std::string> warnings = warningsOf(d);
+  ASSERT_EQ(warnings.size(), 3u);
+  EXPECT_TRUE(startsWith(warnings[0], "mass.displacement: ")) << warnings[0];
+  EXPECT_TRUE(startsWith(warnings[1], "mass.lcg: ")) << warnings[1];
+  EXPECT_TRUE(startsWith(warnings[2], "mass.kg: the transverse metacentric height")) << warnings[2];
   EXPECT_DOUBLE_EQ(d.mass.displacement_mass, 1.0e5);  // the given mass is kept
   // a bilge keel attached away from the hull surface
   const ds::HullDescription keel = parse(
@@ -331,9 +338,9 @@ TEST(HullDescription, InconsistentMassGivesWarnings) {
                     "  roll_damping: {bilge_keels: {width: 0.2, stations: [{x: 9, y: 1.0, z: 1.0}, {x: 10, y: 3.25, z: "
                     "1.0}]}}\n"));
   std::vector<std::string> keel_warnings;
-  for (const std::string& w : keel.warnings)
+  for (const std::string& w : warningsOf(keel))
     if (startsWith(w, "mass.roll_damping.bilge_keels")) keel_warnings.push_back(w);
-  ASSERT_EQ(keel_warnings.size(), 1u) << keel.warnings.front();
+  ASSERT_EQ(keel_warnings.size(), 1u);
   EXPECT_TRUE(startsWith(keel_warnings[0], "mass.roll_damping.bilge_keels.stations[0]: the attachment point"))
       << keel_warnings[0];
 }

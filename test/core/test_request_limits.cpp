@@ -170,9 +170,9 @@ TEST(RequestLimits, DegenerateHullsAreRefusedAtStartUp) {
   // negative GM: a warning (statically unstable), the model is built
   const HullDescription unstable = box(2.0, km + 0.5);
   bool warned = false;
-  for (const auto& w : unstable.warnings) warned = warned || w.find("unstable in roll") != std::string::npos;
+  const SeakeepingModel model{unstable};  // the model computes the consistency warnings
+  for (const auto& w : model.warnings()) warned = warned || w.find("unstable in roll") != std::string::npos;
   EXPECT_TRUE(warned);
-  EXPECT_NO_THROW(SeakeepingModel{unstable});
   // a stable box is accepted without warnings about GM
   EXPECT_NO_THROW(box(2.0, 1.0));
 }

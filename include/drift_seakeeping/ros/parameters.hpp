@@ -89,7 +89,8 @@ struct NodeOptions {
   /// ~points, ~criteria, ~operability (docs/OPERABILITY.md): null when neither ~points nor
   /// ~criteria is set (then the node has no point_motions, operability or compute_operability).
   std::shared_ptr<const core::SeakeepingSetup> operability;
-  /// Non-fatal findings (unknown top-level parameters); the hull's own are in hull.warnings.
+  /// Non-fatal findings (unknown top-level parameters); the hull's consistency warnings are the
+  /// model's (core::SeakeepingModel::warnings).
   std::vector<std::string> warnings;
 };
 
