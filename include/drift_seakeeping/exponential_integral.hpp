@@ -18,6 +18,7 @@
 //                   (the Stokes term pi e^u is below 1e-17).
 #pragma once
 
+#include <cmath>
 #include <complex>
 
 namespace drift_seakeeping::core {
@@ -29,6 +30,12 @@ struct WaveFunctionTerms {
   std::complex<double> f_plus_log;    ///< f(Z) + ln Z, regular at Z = 0 (-> -gamma + i pi)
   std::complex<double> exp_minus_z;   ///< exp(-Z)
 };
+
+/// ln Z for Z != 0 in the closed first quadrant (every Z of the wave terms), as ln|Z|^2 / 2 +
+/// i arg Z: the principal value of std::log without its hypot and branch-cut handling.
+inline std::complex<double> logFirstQuadrant(std::complex<double> z) {
+  return {0.5 * std::log(std::norm(z)), std::atan2(z.imag(), z.real())};
+}
 
 /// Evaluates f(Z) = exp(-Z) E1(-Z) with f + ln Z and exp(-Z), for Re Z >= 0 and Im Z >= 0, Z != 0
 /// (Z = 0 gives f = inf but a finite f_plus_log).

@@ -56,6 +56,7 @@ struct Request {
   std::vector<ShipCondition> conditions;
   std::vector<double> omegas;
   bool resolved_only = false;  // --resolved-only: drop unresolved frequencies per case
+  std::vector<std::vector<double>> case_omegas;  // the frequencies of each condition (prepare())
 };
 
 double toRadians(double degrees) { return degrees * kPi / 180.0; }
@@ -120,7 +121,7 @@ void warnNearZero(const ShipCondition& c, const std::vector<double>& flagged_ome
 }
 
 // The frequencies of one case: all of them, or with --resolved-only those the sections resolve
-// (the others named on stderr).
+// (the others named on stderr). Called once per case, by prepare().
 std::vector<double> frequenciesOf(const Request& request, const SeakeepingModel& model, const ShipCondition& c) {
   if (!request.resolved_only) return request.omegas;
   const std::vector<double> resolved = model.resolvedFrequencies(request.method, c, request.omegas);
@@ -167,10 +168,10 @@ std::optional<Prepared> prepare(int argc, char** argv, const std::string& comman
       omega = std::sqrt(2.0 * kPi * model->description().water.gravity / (omega * length));
   }
   try {  // the limits that need the hull: Froude number, drift angle of the method, omega_e
-    for (const ShipCondition& c : request.conditions)
-      model->checkRequest(request.method, c,
-                          request.resolved_only ? model->resolvedFrequencies(request.method, c, request.omegas)
-                                                : request.omegas);
+    for (const ShipCondition& c : request.conditions) {
+      request.case_omegas.push_back(frequenciesOf(request, *model, c));
+      model->checkRequest(request.method, c, request.case_omegas.back());
+    }
   } catch (const std::invalid_argument& e) {
     throw UsageError(e.what());
   }
@@ -193,8 +194,9 @@ int runMotions(int argc, char** argv) {
   std::printf(
       "speed,heading_deg,drift_deg,omega,omega_e,wavelength_over_lpp,sway_amp,sway_phase_deg,heave_amp,heave_phase_deg,"
       "roll_amp,roll_phase_deg,pitch_amp,pitch_phase_deg,yaw_amp,yaw_phase_deg,outside_validity,validity_reason\n");
-  for (const ShipCondition& condition : request.conditions) {
-    const MotionSet motions = model->motions(request.method, condition, frequenciesOf(request, *model, condition));
+  for (size_t i = 0; i < request.conditions.size(); ++i) {
+    const ShipCondition& condition = request.conditions[i];
+    const MotionSet motions = model->motions(request.method, condition, request.case_omegas[i]);
     std::vector<double> flagged;
     for (const FrequencyMotions& m : motions.frequencies) {
       const double wavelength = 2.0 * kPi * g / (m.omega * m.omega);
@@ -229,8 +231,9 @@ int runCoefficients(int argc, char** argv) {
   header += ",outside_validity,validity_reason";
   printResultHeader(request.method, *model);
   std::printf("%s\n", header.c_str());
-  for (const ShipCondition& condition : request.conditions) {
-    const CoefficientSet set = model->coefficients(request.method, condition, frequenciesOf(request, *model, condition));
+  for (size_t i = 0; i < request.conditions.size(); ++i) {
+    const ShipCondition& condition = request.conditions[i];
+    const CoefficientSet set = model->coefficients(request.method, condition, request.case_omegas[i]);
     std::vector<double> flagged;
     for (const HydrodynamicsAtFrequency& f : set.frequencies) {
       printCondition(condition);

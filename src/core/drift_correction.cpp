@@ -153,11 +153,6 @@ SeparableExponential separableExponential(const Vector2d& point, double K) {
   return {std::exp(K * point.y()), std::polar(1.0, K * point.x()), point.x()};
 }
 
-// ln Z for Z != 0 in the closed first quadrant (every Z of the free-surface terms), as
-// ln |Z|^2 / 2 + i arg Z: the same principal value as std::log without its hypot and branch
-// handling, which took an eighth of a cross-flow solve.
-inline cd logFirstQuadrant(cd z) { return {0.5 * std::log(std::norm(z)), std::atan2(z.imag(), z.real())}; }
-
 // 1/Z without the library's scaled complex division (|Z| is far from under- or overflow here).
 inline cd reciprocal(cd z) { return std::conj(z) / std::norm(z); }
 

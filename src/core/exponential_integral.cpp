@@ -32,8 +32,6 @@ inline cd expMinus(cd z) {
   return {scale * std::cos(z.imag()), -scale * std::sin(z.imag())};
 }
 
-// ln Z for Z in the closed first quadrant (principal branch, no ambiguity there).
-inline cd logFirstQuadrant(cd z) { return {std::log(std::abs(z)), std::atan2(z.imag(), z.real())}; }
 
 // Asymptotic series of g(u) = e^u E1(u) ~ sum_n (-1)^n n! / u^(n+1), u = -Z, for |u| > 40, summed
 // by Horner's rule in 1/u to a fixed degree N chosen from |u|: the smallest N with N!/|u|^N below

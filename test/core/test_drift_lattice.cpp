@@ -11,7 +11,6 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -213,45 +212,4 @@ TEST(DriftLattice, DISABLED_MeasureSteps) {
     const Worst worst = compareWithExactCuts(lattice, step_deg, false);
     std::printf("step %.2f deg: worst %.4f %% (%s)\n", step_deg, 100.0 * worst.error, worst.where.c_str());
   }
-}
-
-// Timing of a drift change on a filled lattice against the exact cuts' warm heading change (run
-// with --gtest_also_run_disabled_tests; wall time, noisy: docs/PERFORMANCE.md uses the node's
-// latency benchmark).
-TEST(DriftLattice, DISABLED_TimeDriftChanges) {
-  SeakeepingModel lattice(s175Description(), latticeOptions(1.0));
-  lattice.fillDriftLattice();
-  std::vector<double> omegas;
-  for (int i = 0; i <= 40; ++i) omegas.push_back(0.2 + 1.0 * i / 40.0);
-  ShipCondition c;
-  c.speed = 8.0;
-  c.wave_heading = degrees(150.0);
-  auto median = [](std::vector<double> v) {
-    std::sort(v.begin(), v.end());
-    return v[v.size() / 2];
-  };
-  std::vector<double> drift_change, heading_change;
-  double drift_cpu = 0.0, heading_cpu = 0.0;  // process CPU [ms], all threads
-  const int changes = std::getenv("DS_CHANGES") ? std::atoi(std::getenv("DS_CHANGES")) : 40;
-  for (int i = 0; i < changes; ++i) {
-    c.drift_angle = degrees(-10.0 + 20.0 * ((i * 7919) % 400) / 400.0 + 0.013);
-    auto t0 = std::chrono::steady_clock::now();
-    const std::clock_t c0 = std::clock();
-    lattice.motions(StripMethod::kAlternativeStrip, c, omegas);
-    drift_cpu += 1000.0 * double(std::clock() - c0) / CLOCKS_PER_SEC;
-    drift_change.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
-  }
-  c.drift_angle = degrees(3.0);
-  exactModel().motions(StripMethod::kAlternativeStrip, c, omegas);
-  for (int i = 0; i < changes; ++i) {
-    c.wave_heading = degrees(150.0 + 0.01 * i);
-    auto t0 = std::chrono::steady_clock::now();
-    const std::clock_t c0 = std::clock();
-    exactModel().motions(StripMethod::kAlternativeStrip, c, omegas);
-    heading_cpu += 1000.0 * double(std::clock() - c0) / CLOCKS_PER_SEC;
-    heading_change.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
-  }
-  std::printf("41 frequencies, U 8, mu 150, %d changes: lattice drift change median %.2f ms wall, mean %.2f ms CPU; "
-              "exact heading change median %.2f ms wall, mean %.2f ms CPU\n",
-              changes, median(drift_change), drift_cpu / changes, median(heading_change), heading_cpu / changes);
 }
