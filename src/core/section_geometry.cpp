@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 
 #include "drift_seakeeping/conventions.hpp"
@@ -34,6 +35,10 @@ double pieceArea(const ContourPiece& piece) { return std::abs(polygonSignedArea(
 // triangle 1e-9 m thick was accepted and the solver threw "singular").
 constexpr double kMinimumFullness = 1e-7;
 constexpr double kMaxSectionCoordinate = 1e5;  // [m]
+// Below 1e-6 m products of panel lengths (~L^4 in the least-squares normal equations) underflow
+// and the boundary-integral system turns singular (found by fuzz_section_geometry: a closed
+// piece 1e-137 m across passed every relative check, then the solver threw "singular").
+constexpr double kMinSectionSize = 1e-6;  // [m]
 
 double loopLength(const std::vector<Vector2d>& pts) {
   double length = 0.0;
@@ -453,6 +458,11 @@ double SectionContour::lengthScale() const {
 
 SectionContour validatedContour(const SectionContour& contour) {
   if (contour.pieces.empty()) throw GeometryError("section contour has no points");
+  if (!(contour.lengthScale() >= kMinSectionSize)) {
+    char size[32];
+    std::snprintf(size, sizeof size, "%.3g", contour.lengthScale());
+    throw GeometryError(std::string("section contour is ") + size + " m across, smaller than the 1e-06 m the solver resolves");
+  }
   const double tol = 1e-9 * contour.lengthScale();
   SectionContour out;
   for (size_t i = 0; i < contour.pieces.size(); ++i)

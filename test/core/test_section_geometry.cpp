@@ -46,6 +46,10 @@ TEST(SectionGeometry, RejectsBadContoursWithAClearMessage) {
   two.pieces.push_back({{{0.5, 0}, {0.5, -2}, {3, -2}, {3, 0}}, false});
   expectRejected(two, "intersects itself");
   expectRejected(SectionContour(), "no points");
+  // a section far below the solver's resolution (fuzz_section_geometry: 1e-137 m passed every
+  // relative check and made the boundary-integral system singular); 1 mm is accepted
+  expectRejected(SectionContour::singlePiece({{-1e-9, 0}, {0, -1e-9}, {1e-9, 0}}), "smaller than the 1e-06 m");
+  EXPECT_NO_THROW(validatedContour(SectionContour::singlePiece({{-1e-3, 0}, {0, -1e-3}, {1e-3, 0}})));
 }
 
 TEST(SectionGeometry, OrientsFromStarboardToPortAndCountsArea) {
