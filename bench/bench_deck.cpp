@@ -33,6 +33,8 @@ const HullDescription& s175() {
   return hull;
 }
 
+SeakeepingOptions s175Options() { return loadModelOptions(std::string(DS_CONFIG_DIR) + "/s175.yaml"); }
+
 constexpr StripMethod kMethods[] = {StripMethod::kStrip, StripMethod::kAlternativeStrip, StripMethod::kDriftCorrection};
 
 // Wall and CPU (all threads of the process) milliseconds of one run of fn.
@@ -86,7 +88,7 @@ void benchDeck() {
     std::vector<Timing> runs;
     for (int repeat = 0; repeat < 3; ++repeat)
       runs.push_back(timeOf([&] {
-        SeakeepingModel model(s175());
+        SeakeepingModel model(s175(), s175Options());
         for (const ShipCondition& c : conditions) model.motions(method, c, omegas);
       }));
     const Timing t = medianTiming(runs);
@@ -121,7 +123,7 @@ void benchSectionCache() {
     std::vector<Timing> cold, cached;
     for (int repeat = 0; repeat < 3; ++repeat) {
       TemporaryCache dir;
-      SeakeepingOptions options;
+      SeakeepingOptions options = s175Options();
       options.cache.directory = dir.path;
       auto firstUse = [&] {
         SeakeepingModel model(s175(), options);

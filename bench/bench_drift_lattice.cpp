@@ -37,9 +37,10 @@ Timed timeChanges(int changes, const std::function<void(int)>& change, const std
 
 void benchDriftLattice() {
   const HullDescription hull = loadHullDescription(std::string(DS_CONFIG_DIR) + "/s175.yaml");
-  SeakeepingOptions options;
+  const SeakeepingOptions exact_options = loadModelOptions(std::string(DS_CONFIG_DIR) + "/s175.yaml");
+  SeakeepingOptions options = exact_options;
   options.drift_lattice.enabled = true;  // default step, 1 deg
-  SeakeepingModel lattice(hull, options), exact(hull);
+  SeakeepingModel lattice(hull, options), exact(hull, exact_options);
   const double fill = secondsOf([&] { lattice.fillDriftLattice(); });
   std::vector<double> omegas;
   for (int i = 0; i <= 40; ++i) omegas.push_back(0.2 + 1.0 * i / 40.0);

@@ -24,10 +24,11 @@ namespace {
 void benchOperability() {
   const std::string path = std::string(DS_CONFIG_DIR) + "/s175.yaml";
   const HullDescription hull = loadHullDescription(path);
+  const SeakeepingOptions options = loadModelOptions(path);
   std::unique_ptr<SeakeepingModel> model;
   SeakeepingSetup setup;
   const double startup = secondsOf([&] {
-    model = std::make_unique<SeakeepingModel>(hull);
+    model = std::make_unique<SeakeepingModel>(hull, options);
     setup = parseSeakeepingSetup(loadYamlFile(path), model->description());
   });
   OperabilityRequest request;

@@ -28,13 +28,14 @@ double millisecondsOf(const std::function<void()>& fn) { return 1e3 * secondsOf(
 
 void benchStripMethods() {
   const HullDescription hull = loadHullDescription(std::string(DS_CONFIG_DIR) + "/s175.yaml");
+  const SeakeepingOptions options = loadModelOptions(std::string(DS_CONFIG_DIR) + "/s175.yaml");
   const std::vector<double> omegas = fortyFrequencies();
   std::printf("S-175, 40 frequencies 0.2-1.45 rad/s, U = 8 m/s, %d threads\n", SeakeepingOptions().threads);
   std::printf("%-18s %11s %13s %10s %14s %12s\n", "method", "model ms", "first use ms", "cold ms", "warm ms (med)",
               "per freq us");
   for (StripMethod method : {StripMethod::kStrip, StripMethod::kAlternativeStrip, StripMethod::kDriftCorrection}) {
     std::unique_ptr<SeakeepingModel> model;
-    const double startup = millisecondsOf([&] { model = std::make_unique<SeakeepingModel>(hull); });
+    const double startup = millisecondsOf([&] { model = std::make_unique<SeakeepingModel>(hull, options); });
     ShipCondition c;
     c.speed = 8.0;
     c.wave_heading = 150.0 * kPi / 180.0;

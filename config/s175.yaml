@@ -96,30 +96,32 @@ hull:
     - x: 175.0
       y: [0, 0.54, 0.66, 0.91, 1.05, 1.34, 1.32, 1.1, 0.82, 0.56, 0.35, 0.2, 0.1, 0.11, 0.28]
       z: [0.13, 0.25, 0.5, 0.75, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11]
+  bilge_keels:                 # docs/HULL_FORMAT.md; used by Ikeda's roll damping
+    width: 0.35                 # m
+    stations:                   # attachment points: x from AP, y half-breadth, z above base [m]
+      - {x: 61.25, y: 10.14, z: 2.00}
+      - {x: 70.0, y: 11.22, z: 1.54}
+      - {x: 78.75, y: 11.75, z: 1.21}
+      - {x: 87.5, y: 11.74, z: 1.00}
+      - {x: 96.25, y: 10.87, z: 0.91}
+      - {x: 105.0, y: 9.56, z: 0.94}
+      - {x: 113.75, y: 8.13, z: 1.10}
 mass:
   displacement: 24609600.0   # kg (VERES, computed from the sections; plain decimal so that ROS
                              # parameter loading (YAML 1.1) reads a number)
   lcg: 84.95                 # m from the AP
   kg: 9.55                   # m above the base line
   radii_of_gyration: {roll: 8.331, pitch: 42.0, yaw: 42.0}   # m, about G
-  roll_damping:
-    model: ikeda
-    fraction_of_critical: 0.05          # used only with model: fraction_of_critical
-    linearization_wave_amplitude: 1.0   # m
-    bilge_keels:
-      width: 0.35                       # m
-      stations:                         # attachment points: x from AP, y half-breadth, z above base [m]
-        - {x: 61.25, y: 10.14, z: 2.00}
-        - {x: 70.0, y: 11.22, z: 1.54}
-        - {x: 78.75, y: 11.75, z: 1.21}
-        - {x: 87.5, y: 11.74, z: 1.00}
-        - {x: 96.25, y: 10.87, z: 0.91}
-        - {x: 105.0, y: 9.56, z: 0.94}
-        - {x: 113.75, y: 8.13, z: 1.10}
 water:
   density: 1025.0              # kg/m3 (as in the VERES run)
   gravity: 9.81                # m/s2
   kinematic_viscosity: 1.19e-6 # m2/s, sea water at 15 C (roll damping only)
+model:                         # model options (docs/MODEL_OPTIONS.md); the rest are the defaults
+  formulation:
+    roll_damping:              # docs/ROLL_DAMPING.md
+      model: ikeda
+      fraction_of_critical: 0.05          # used only with model: fraction_of_critical
+      linearization_wave_amplitude: 1.0   # m
 points:                      # docs/HULL_FORMAT.md "points": x from the AP, y to port, z above base [m]
   # The sources give no deck or superstructure. Depth 15.4 m is the ITTC S-175 moulded depth
   # (ITTC Seakeeping Committee, S-175 comparative study); bridge height and position assumed for a

@@ -1,5 +1,6 @@
 // libFuzzer target: the hull file parser (YAML text -> ConfigNode -> parseHullDescription, which
-// validates the geometry, the mass properties and the hydrostatics). Any input may be refused
+// validates the geometry, the mass properties and the hydrostatics), and the model options of the
+// same tree (modelOptionsOfHullFile: the model block and a deprecated mass.roll_damping). Any input may be refused
 // with ConfigError / std::invalid_argument; nothing may crash, leak, hang or invoke UB.
 #include <cstddef>
 #include <cstdint>
@@ -7,6 +8,7 @@
 #include <string>
 
 #include "drift_seakeeping/hull_description.hpp"
+#include "drift_seakeeping/model_options.hpp"
 #include "drift_seakeeping/yaml_config.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
@@ -16,6 +18,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     const drift_seakeeping::core::ConfigNode root = drift_seakeeping::core::parseYamlString(text);
     const drift_seakeeping::core::HullDescription hull = drift_seakeeping::core::parseHullDescription(root);
     (void)hull;
+    const drift_seakeeping::core::SeakeepingOptions options = drift_seakeeping::core::modelOptionsOfHullFile(root);
+    (void)options;
+    (void)drift_seakeeping::core::deprecatedHullFileKeys(root);
   } catch (const std::invalid_argument&) {  // ConfigError: a refused input
   }
   return 0;

@@ -23,7 +23,8 @@ namespace ds = drift_seakeeping::core;
 namespace {
 
 ds::SeakeepingModel& model() {
-  static ds::SeakeepingModel instance(ds::loadHullDescription(std::string(DS_CONFIG_DIR) + "/s175.yaml"));
+  static ds::SeakeepingModel instance(ds::loadHullDescription(std::string(DS_CONFIG_DIR) + "/s175.yaml"),
+                                      ds::loadModelOptions(std::string(DS_CONFIG_DIR) + "/s175.yaml"));
   return instance;
 }
 

@@ -38,8 +38,13 @@ inline void expectSameHull(const drift_seakeeping::core::HullDescription& a, con
   EXPECT_EQ(a.mass.displacement_mass, b.mass.displacement_mass);
   EXPECT_EQ(a.mass.kg, b.mass.kg);
   EXPECT_EQ(a.mass.radius_roll, b.mass.radius_roll);
-  EXPECT_EQ(a.mass.roll_damping.model, b.mass.roll_damping.model);
-  EXPECT_EQ(a.mass.roll_damping.bilge_keels.stations.size(), b.mass.roll_damping.bilge_keels.stations.size());
+  EXPECT_EQ(a.hull.bilge_keels.width, b.hull.bilge_keels.width);
+  ASSERT_EQ(a.hull.bilge_keels.stations.size(), b.hull.bilge_keels.stations.size());
+  for (size_t i = 0; i < a.hull.bilge_keels.stations.size(); ++i) {
+    EXPECT_EQ(a.hull.bilge_keels.stations[i].x, b.hull.bilge_keels.stations[i].x) << "bilge keel station " << i;
+    EXPECT_EQ(a.hull.bilge_keels.stations[i].y, b.hull.bilge_keels.stations[i].y) << "bilge keel station " << i;
+    EXPECT_EQ(a.hull.bilge_keels.stations[i].z, b.hull.bilge_keels.stations[i].z) << "bilge keel station " << i;
+  }
   EXPECT_EQ(a.water.density, b.water.density);
 }
 

@@ -1,4 +1,4 @@
-// Hull description: offsets, mass properties, roll-damping options and water, as read from a
+// Hull description: offsets (with the bilge keels), mass properties and water, as read from a
 // configuration tree (YAML file or ROS parameters, see config_node.hpp) or built in code.
 //
 // Input axes (docs/HULL_FORMAT.md): x [m] from the aft perpendicular (AP), forward positive;
@@ -22,6 +22,17 @@ namespace drift_seakeeping::core {
 
 struct HullMesh;  // hull.hpp
 
+/// Bilge-keel attachment point on one section: x from the AP, y half-breadth, z above base [m].
+struct BilgeKeelStation {
+  double x = 0.0, y = 0.0, z = 0.0;
+};
+
+/// Bilge keels (one on each side, mirror images).
+struct BilgeKeels {
+  double width = 0.0;                      ///< breadth normal to the hull [m]; 0 with no stations = none
+  std::vector<BilgeKeelStation> stations;  ///< attachment line, x increasing; empty = no bilge keels
+};
+
 /// One transverse section of the starboard half (the hull is symmetric about its centre plane).
 struct HullSection {
   double x = 0.0;         ///< station [m] from the AP, forward positive
@@ -38,28 +49,8 @@ struct HullGeometry {
   /// Hull from a triangle mesh (mesh_hull.hpp): the displaced-volume mesh in the hull frame, used
   /// by Hull for strips and hydrostatics; `sections` are then cuts of it. Null for offset hulls.
   std::shared_ptr<const HullMesh> mesh;
-};
-
-/// Bilge-keel attachment point on one section: x from the AP, y half-breadth, z above base [m].
-struct BilgeKeelStation {
-  double x = 0.0, y = 0.0, z = 0.0;
-};
-
-/// Bilge keels (one on each side, mirror images).
-struct BilgeKeels {
-  double width = 0.0;                      ///< breadth normal to the hull [m]; 0 with no stations = none
-  std::vector<BilgeKeelStation> stations;  ///< attachment line, x increasing; empty = no bilge keels
-};
-
-enum class RollDampingModel { kFractionOfCritical, kIkeda, kNone };
-
-/// How the viscous roll damping is modelled (FORMULATION.md §5).
-struct RollDampingSpec {
-  RollDampingModel model = RollDampingModel::kFractionOfCritical;
-  double fraction_of_critical = 0.05;         ///< kappa [-] for kFractionOfCritical
-  double linearization_wave_amplitude = 1.0;  ///< [m] regular-wave amplitude for Ikeda's equivalent
-                                              ///< linearisation (iterated on the roll response)
-  double roll_amplitude = 0.0;                ///< [rad] if > 0: fixed roll amplitude for Ikeda, no iteration
+  /// Bilge keels (`hull.bilge_keels`): an appendage of the hull, used by Ikeda's roll damping
+  /// (the model is a model option: formulation.roll_damping, viscous_roll_damping.hpp).
   BilgeKeels bilge_keels;
 };
 
@@ -72,7 +63,6 @@ struct MassProperties {
   double radius_roll = 0.0;         ///< k_xx [m] about G
   double radius_pitch = 0.0;        ///< k_yy [m] about G
   double radius_yaw = 0.0;          ///< k_zz [m] about G
-  RollDampingSpec roll_damping;
 };
 
 /// A complete, validated hull description. Its consistency warnings are not part of it: the
@@ -86,8 +76,21 @@ struct HullDescription {
 /// Parses a configuration tree with the keys `hull`, `mass` and (optional) `water`; see
 /// docs/HULL_FORMAT.md for the schema. The keys of the later stages (`points`, `criteria`,
 /// `operability`: operability.hpp; `model`: model_options.hpp) are left to their parsers; other
-/// keys are errors. Throws ConfigError.
+/// keys are errors. The deprecated `mass.roll_damping` (the layout before 22 Dec 2026) is still
+/// read: its `bilge_keels` become `hull.bilge_keels` (giving both is an error naming both), and
+/// its model fields are read by modelOptionsOfHullFile; deprecatedHullFileKeys says so. Throws
+/// ConfigError.
 HullDescription parseHullDescription(const ConfigNode& root);
+
+/// One deprecation note per key of a hull-file tree that is still read but has moved (today
+/// `mass.roll_damping`), each naming the old and the new field; empty for a current file. The
+/// CLI prints them as warnings and the node logs them.
+std::vector<std::string> deprecatedHullFileKeys(const ConfigNode& root);
+
+/// The deprecated `mass.roll_damping` node of a hull-file tree, checked to be a map of its keys
+/// (model, fraction_of_critical, linearization_wave_amplitude, roll_amplitude, bilge_keels), or
+/// null when there is none. Throws ConfigError.
+const ConfigNode* deprecatedRollDampingNode(const ConfigNode& root);
 
 /// Checks a hull built in code or parsed from a file; the messages use the path "hull"
 /// (e.g. "hull.sections[3].z: ..."). Throws ConfigError.
@@ -127,8 +130,5 @@ std::vector<std::string> hullConsistencyWarnings(const HullDescription& descript
 /// (|GM_T| < 1e-3 B: neutral in roll, no natural roll frequency). A negative GM_T is only a
 /// warning (statically unstable, consistency warnings). Throws ConfigError.
 void validateFloating(const Hydrostatics& hydrostatics);
-
-/// The YAML/parameter spelling of a roll-damping model ("ikeda", "fraction_of_critical", "none").
-std::string rollDampingModelName(RollDampingModel model);
 
 }  // namespace drift_seakeeping::core

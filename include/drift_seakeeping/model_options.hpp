@@ -5,7 +5,9 @@
 //   model:
 //     formulation:     diffraction, longitudinal_froude_krylov, asm_rotate_to_ship_axes,
 //                      asm_lateral_speed_squared_added_mass, asm_lateral_speed_squared_damping,
-//                      drift_terms: {free_surface_cross_flow, ...}
+//                      drift_terms: {free_surface_cross_flow, ...},
+//                      roll_damping: {model, fraction_of_critical, linearization_wave_amplitude,
+//                      roll_amplitude}
 //     discretisation:  strips, panels, frequency_step, free_surface_quadrature: {first_step,
 //                      growth, extent}, asm_drift_lattice: {enabled, step}
 //     resources:       threads, cached_drift_angles, section_cache_bytes
@@ -30,7 +32,10 @@ SeakeepingOptions parseModelOptions(const ConfigNode& tree, const std::string& p
                                     const SeakeepingOptions& defaults = SeakeepingOptions());
 
 /// The `model:` block of a hull-file tree (the root that parseHullDescription reads), parsed with
-/// parseModelOptions (path "model"); `defaults` when the file has none.
+/// parseModelOptions (path "model"); `defaults` when the file has none. The model fields of a
+/// deprecated `mass.roll_damping` (deprecatedHullFileKeys) are read into roll_damping, with errors
+/// under that path; given as well as model.formulation.roll_damping it is an error naming both.
+/// The node calls it on its private parameters (~model, ~mass).
 SeakeepingOptions modelOptionsOfHullFile(const ConfigNode& root,
                                          const SeakeepingOptions& defaults = SeakeepingOptions());
 

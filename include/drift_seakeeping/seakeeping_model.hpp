@@ -35,6 +35,7 @@
 #include "drift_seakeeping/section_database.hpp"
 #include "drift_seakeeping/strip_sections.hpp"
 #include "drift_seakeeping/strip_synthesis.hpp"
+#include "drift_seakeeping/viscous_roll_damping.hpp"
 
 namespace drift_seakeeping::core {
 
@@ -78,6 +79,9 @@ struct SeakeepingOptions {
   /// limits); false reproduces classical STF (and VERES).
   bool longitudinal_froude_krylov = true;
   DriftCorrectionTerms drift_terms;
+  /// Viscous roll damping: the model and its parameters (viscous_roll_damping.hpp,
+  /// docs/ROLL_DAMPING.md); the bilge keels are part of the hull (HullGeometry::bilge_keels).
+  RollDampingOptions roll_damping;
   /// Worker threads for section solves and frequencies, 1..kMaxThreads (request_limits.hpp); a
   /// loop with fewer work items than threads starts one thread per item.
   int threads = 2;

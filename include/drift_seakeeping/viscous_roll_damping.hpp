@@ -1,5 +1,6 @@
-// Viscous roll damping of the ship in the equations of motion: the model chosen in the hull
-// description (mass.roll_damping), applied to the ship-axis roll (4,4) entry.
+// Viscous roll damping of the ship in the equations of motion: the model chosen by the model
+// option formulation.roll_damping (RollDampingOptions, docs/MODEL_OPTIONS.md), with the bilge
+// keels of the hull description (hull.bilge_keels), applied to the ship-axis roll (4,4) entry.
 //   fraction_of_critical  B44_total = 2 kappa sqrt(C44 (I44 + A44)) at the natural roll frequency
 //                         omega_phi = sqrt(C44 / (I44 + A44(omega_phi))) (encounter frequency,
 //                         coefficients of the current method and condition); the viscous part
@@ -14,7 +15,9 @@
 #pragma once
 
 #include <functional>
+#include <string>
 
+#include "drift_seakeeping/config_node.hpp"
 #include "drift_seakeeping/hull_description.hpp"
 #include "drift_seakeeping/hydrostatics.hpp"
 #include "drift_seakeeping/motion_solver.hpp"
@@ -22,6 +25,26 @@
 #include "drift_seakeeping/strip_sections.hpp"
 
 namespace drift_seakeeping::core {
+
+enum class RollDampingModel { kFractionOfCritical, kIkeda, kNone };
+
+/// How the viscous roll damping is modelled (FORMULATION.md §5): the model option group
+/// formulation.roll_damping (SeakeepingOptions::roll_damping, docs/MODEL_OPTIONS.md).
+struct RollDampingOptions {
+  RollDampingModel model = RollDampingModel::kFractionOfCritical;
+  double fraction_of_critical = 0.05;         ///< kappa [-] for kFractionOfCritical, in [0, 1)
+  double linearization_wave_amplitude = 1.0;  ///< [m] regular-wave amplitude for Ikeda's equivalent
+                                              ///< linearisation (iterated on the roll response)
+  double roll_amplitude = 0.0;                ///< [rad] if > 0: fixed roll amplitude for Ikeda, no iteration
+};
+
+/// The YAML/parameter spelling of a roll-damping model ("ikeda", "fraction_of_critical", "none").
+std::string rollDampingModelName(RollDampingModel model);
+
+/// Checks the ranges of `options` (fraction_of_critical in [0, 1), linearization_wave_amplitude
+/// > 0 m, roll_amplitude in [0, pi/2) rad); messages start with `path` (e.g.
+/// "model.formulation.roll_damping.fraction_of_critical: ..."). Throws ConfigError.
+void validateRollDampingOptions(const RollDampingOptions& options, const std::string& path);
 
 /// The motions at one frequency with the viscous roll damping that goes with them.
 struct RollDampedMotions {
@@ -41,8 +64,9 @@ struct RollDampingRequest {
 
 class ViscousRollDamping {
  public:
-  ViscousRollDamping(const HullDescription& description, const Hydrostatics& hydrostatics,
-                     const StripSet& ordinary_strips);
+  /// `options` chooses the model; the bilge keels are the description's (hull.bilge_keels).
+  ViscousRollDamping(const HullDescription& description, const RollDampingOptions& options,
+                     const Hydrostatics& hydrostatics, const StripSet& ordinary_strips);
 
   /// Constant viscous B44 [N m s/rad] of the fraction-of-critical model (0 for the others).
   double linearDamping(const RollDampingRequest& request) const;
@@ -66,7 +90,7 @@ class ViscousRollDamping {
   /// omega^2 = C44 / (I44 + A44(omega)) from the dry estimate. Computed on every call, no state.
   double naturalRollFrequency(const RollDampingRequest& request) const;
 
-  RollDampingSpec spec_;
+  RollDampingOptions options_;
   double c44_ = 0.0, i44_ = 0.0;
   IkedaInput base_;
 };

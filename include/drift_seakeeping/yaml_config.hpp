@@ -11,6 +11,7 @@
 
 #include "drift_seakeeping/config_node.hpp"
 #include "drift_seakeeping/hull_description.hpp"
+#include "drift_seakeeping/seakeeping_model.hpp"
 
 namespace drift_seakeeping::core {
 
@@ -22,5 +23,9 @@ ConfigNode parseYamlString(const std::string& text);
 
 /// loadYamlFile + parseHullDescription; errors are prefixed with the file name.
 HullDescription loadHullDescription(const std::string& path);
+
+/// loadYamlFile + modelOptionsOfHullFile (model_options.hpp): the file's `model:` block (and a
+/// deprecated mass.roll_damping) on top of `defaults`; errors are prefixed with the file name.
+SeakeepingOptions loadModelOptions(const std::string& path, const SeakeepingOptions& defaults = SeakeepingOptions());
 
 }  // namespace drift_seakeeping::core

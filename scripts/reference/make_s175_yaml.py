@@ -71,26 +71,28 @@ hull:
         ys = ", ".join(number(p[1]) for p in points)
         zs = ", ".join(number(p[2]) for p in points)
         out.write("    - x: %s\n      y: [%s]\n      z: [%s]\n" % (repr(x), ys, zs))
+    out.write("""  bilge_keels:                 # docs/HULL_FORMAT.md; used by Ikeda's roll damping
+    width: 0.35                 # m
+    stations:                   # attachment points: x from AP, y half-breadth, z above base [m]
+""")
+    for x, (y, z) in zip(BILGE_KEEL_X, BILGE_KEEL_YZ):
+        out.write("      - {x: %s, y: %.2f, z: %.2f}\n" % (repr(x), y, z))
     out.write("""mass:
   displacement: 24609600.0   # kg (VERES, computed from the sections; plain decimal so that ROS
                              # parameter loading (YAML 1.1) reads a number)
   lcg: 84.95                 # m from the AP
   kg: 9.55                   # m above the base line
   radii_of_gyration: {roll: 8.331, pitch: 42.0, yaw: 42.0}   # m, about G
-  roll_damping:
-    model: ikeda
-    fraction_of_critical: 0.05          # used only with model: fraction_of_critical
-    linearization_wave_amplitude: 1.0   # m
-    bilge_keels:
-      width: 0.35                       # m
-      stations:                         # attachment points: x from AP, y half-breadth, z above base [m]
-""")
-    for x, (y, z) in zip(BILGE_KEEL_X, BILGE_KEEL_YZ):
-        out.write("        - {x: %s, y: %.2f, z: %.2f}\n" % (repr(x), y, z))
-    out.write("""water:
+water:
   density: 1025.0              # kg/m3 (as in the VERES run)
   gravity: 9.81                # m/s2
   kinematic_viscosity: 1.19e-6 # m2/s, sea water at 15 C (roll damping only)
+model:                         # model options (docs/MODEL_OPTIONS.md); the rest are the defaults
+  formulation:
+    roll_damping:              # docs/ROLL_DAMPING.md
+      model: ikeda
+      fraction_of_critical: 0.05          # used only with model: fraction_of_critical
+      linearization_wave_amplitude: 1.0   # m
 """)
     out.write(POINTS)
 

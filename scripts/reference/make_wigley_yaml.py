@@ -112,13 +112,13 @@ hull:
   lcg: 1.5                    # m from the aft end (midship)
   kg: %(kg)g                 # m above the base line (assumed, see above)
   radii_of_gyration: {roll: 0.105, pitch: 0.75, yaw: 0.75}   # m; roll assumed 0.35 B
-  roll_damping:
-    model: fraction_of_critical
-    fraction_of_critical: 0.05
 water:
   density: 1000.0             # kg/m3, fresh water (towing tank)
   gravity: 9.81               # m/s2
   kinematic_viscosity: 1.14e-6  # m2/s, fresh water at 15 C
+model:                        # model options (docs/MODEL_OPTIONS.md); the rest are the defaults
+  formulation:
+    roll_damping: {model: fraction_of_critical, fraction_of_critical: 0.05}   # docs/ROLL_DAMPING.md
 """ % dict(kg=kg))
     out.write(POINTS)
 

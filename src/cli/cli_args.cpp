@@ -105,7 +105,9 @@ std::vector<double> parseNumberList(const std::string& text, const std::string& 
 }
 
 HullDescription loadHullArgument(const Arguments& args) {
-  return loadHullFile(args.text("hull"));  // offsets or a mesh (mesh_import.hpp)
+  HullDescription description = loadHullFile(args.text("hull"));  // offsets or a mesh (mesh_import.hpp)
+  printWarnings(deprecatedHullFileKeys(loadYamlFile(args.text("hull"))));  // moved keys, still read
+  return description;
 }
 
 void printWarnings(const std::vector<std::string>& warnings) {
@@ -118,7 +120,7 @@ namespace {
 const std::pair<const char*, const char*> kOptionFlags[] = {
     {"model.discretisation.strips", "--strips"},           {"model.discretisation.panels", "--panels"},
     {"model.discretisation.frequency_step", "--frequency-step"}, {"model.resources.threads", "--threads"},
-    {"model.formulation.diffraction", "--diffraction"}};
+    {"model.formulation.diffraction", "--diffraction"}, {"model.formulation.roll_damping.model", "--roll-damping"}};
 
 }  // namespace
 
@@ -149,6 +151,11 @@ SeakeepingOptions modelOptionsArgument(const Arguments& args) {
     formulation.set("asm_lateral_speed_squared_damping", ConfigNode::boolean(true));
   }
   if (args.has("diffraction")) formulation.set("diffraction", ConfigNode::string(args.text("diffraction")));
+  if (args.has("roll-damping")) {
+    ConfigNode roll_damping = ConfigNode::map();
+    roll_damping.set("model", ConfigNode::string(args.text("roll-damping")));
+    formulation.set("roll_damping", roll_damping);
+  }
   if (args.has("threads")) resources.set("threads", ConfigNode::integer(args.integer("threads", 0)));
   ConfigNode tree = ConfigNode::map();
   tree.set("formulation", formulation);

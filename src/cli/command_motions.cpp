@@ -40,6 +40,8 @@ std::string optionsHelp() {
          "  --lateral-speed-squared ASM: keep (v/omega_e)^2 A33 in A44 and (v/omega_e)^2 B33 in B44\n"
          "                          (default: left out, docs/DRIFT_METHODS.md)\n"
          "  --diffraction D         exact (default) or equivalent_depth (Yasukawa's NSM shortcut)\n"
+         "  --roll-damping M        viscous roll damping: ikeda, fraction_of_critical or none (default: the\n"
+         "                          hull file's model.formulation.roll_damping, else fraction_of_critical)\n"
          "  --threads N             worker threads (default " + std::to_string(defaults.threads) + ")\n"
          "  --cache-dir DIR         section lattice cache directory (default $XDG_CACHE_HOME/drift_seakeeping,\n"
          "                          else ~/.cache/drift_seakeeping; docs/CACHE_FORMAT.md)\n"
@@ -48,7 +50,7 @@ std::string optionsHelp() {
 
 const std::set<std::string> kKnown = {"hull", "speed", "heading-deg", "drift-deg", "method", "omega", "strips",
                                       "panels", "frequency-step", "no-rotation", "lateral-speed-squared", "diffraction",
-                                      "threads", "help", "wavelength-lpp", "cache-dir", "no-cache", "resolved-only"};
+                                      "roll-damping", "threads", "help", "wavelength-lpp", "cache-dir", "no-cache", "resolved-only"};
 
 // One call: a deck of conditions (every speed x heading x drift angle) at the same frequencies.
 struct Request {

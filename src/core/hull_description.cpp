@@ -185,39 +185,6 @@ std::vector<HullSection> parseOffsetsTable(const ConfigNode& node, const std::st
   return sections;
 }
 
-HullGeometry parseHullGeometry(const ConfigNode& node, const std::string& path) {
-  requireMap(node, path);
-  node.requireOnlyKeys({"name", "length_between_perpendiculars", "draft", "sections", "offsets_table"}, path);
-  HullGeometry hull;
-  const ConfigNode* name = node.find("name");
-  hull.name = name && !name->isNull() ? name->asString(path + ".name") : "hull";
-  hull.length_between_perpendiculars = numberAt(node, "length_between_perpendiculars", path);
-  hull.draft = numberAt(node, "draft", path);
-  const ConfigNode* sections = node.find("sections");
-  const ConfigNode* table = node.find("offsets_table");
-  if (sections && table) throw ConfigError(path + ": give either sections or offsets_table, not both");
-  if (!sections && !table) throw ConfigError(path + ".sections: missing (or give hull.offsets_table)");
-  if (table) {
-    hull.sections = parseOffsetsTable(*table, path + ".offsets_table");
-  } else {
-    requireList(*sections, path + ".sections");
-    for (size_t i = 0; i < sections->size(); ++i)
-      hull.sections.push_back(parseSection((*sections)[i], indexPath(path + ".sections", i)));
-  }
-  return hull;
-}
-
-// ---------------------------------------------------------------------------------------------
-// mass, roll damping, water
-
-RollDampingModel parseRollDampingModel(const ConfigNode& node, const std::string& path) {
-  const std::string name = node.asString(path);
-  for (RollDampingModel model :
-       {RollDampingModel::kIkeda, RollDampingModel::kFractionOfCritical, RollDampingModel::kNone})
-    if (name == rollDampingModelName(model)) return model;
-  throw ConfigError(path + ": unknown model '" + name + "' (allowed: ikeda, fraction_of_critical, none)");
-}
-
 BilgeKeels parseBilgeKeels(const ConfigNode& node, const std::string& path) {
   requireMap(node, path);
   node.requireOnlyKeys({"width", "stations"}, path);
@@ -235,20 +202,33 @@ BilgeKeels parseBilgeKeels(const ConfigNode& node, const std::string& path) {
   return keels;
 }
 
-RollDampingSpec parseRollDamping(const ConfigNode& node, const std::string& path) {
+HullGeometry parseHullGeometry(const ConfigNode& node, const std::string& path) {
   requireMap(node, path);
-  node.requireOnlyKeys(
-      {"model", "fraction_of_critical", "linearization_wave_amplitude", "roll_amplitude", "bilge_keels"}, path);
-  RollDampingSpec spec;
-  if (const ConfigNode* model = node.find("model")) spec.model = parseRollDampingModel(*model, path + ".model");
-  spec.fraction_of_critical = numberOr(node, "fraction_of_critical", path, spec.fraction_of_critical);
-  spec.linearization_wave_amplitude =
-      numberOr(node, "linearization_wave_amplitude", path, spec.linearization_wave_amplitude);
-  spec.roll_amplitude = numberOr(node, "roll_amplitude", path, spec.roll_amplitude);
+  node.requireOnlyKeys({"name", "length_between_perpendiculars", "draft", "sections", "offsets_table", "bilge_keels"},
+                       path);
+  HullGeometry hull;
+  const ConfigNode* name = node.find("name");
+  hull.name = name && !name->isNull() ? name->asString(path + ".name") : "hull";
+  hull.length_between_perpendiculars = numberAt(node, "length_between_perpendiculars", path);
+  hull.draft = numberAt(node, "draft", path);
+  const ConfigNode* sections = node.find("sections");
+  const ConfigNode* table = node.find("offsets_table");
   if (const ConfigNode* keels = node.find("bilge_keels"))
-    if (!keels->isNull()) spec.bilge_keels = parseBilgeKeels(*keels, path + ".bilge_keels");
-  return spec;
+    if (!keels->isNull()) hull.bilge_keels = parseBilgeKeels(*keels, path + ".bilge_keels");
+  if (sections && table) throw ConfigError(path + ": give either sections or offsets_table, not both");
+  if (!sections && !table) throw ConfigError(path + ".sections: missing (or give hull.offsets_table)");
+  if (table) {
+    hull.sections = parseOffsetsTable(*table, path + ".offsets_table");
+  } else {
+    requireList(*sections, path + ".sections");
+    for (size_t i = 0; i < sections->size(); ++i)
+      hull.sections.push_back(parseSection((*sections)[i], indexPath(path + ".sections", i)));
+  }
+  return hull;
 }
+
+// ---------------------------------------------------------------------------------------------
+// mass, bilge keels, water
 
 MassProperties parseMass(const ConfigNode& node, const std::string& path) {
   requireMap(node, path);
@@ -266,9 +246,7 @@ MassProperties parseMass(const ConfigNode& node, const std::string& path) {
   mass.radius_roll = numberAt(radii, "roll", radii_path);
   mass.radius_pitch = numberAt(radii, "pitch", radii_path);
   mass.radius_yaw = numberAt(radii, "yaw", radii_path);
-  if (const ConfigNode* damping = node.find("roll_damping"))
-    if (!damping->isNull()) mass.roll_damping = parseRollDamping(*damping, path + ".roll_damping");
-  return mass;
+  return mass;  // a deprecated roll_damping is read by deprecatedRollDampingNode
 }
 
 Water parseWater(const ConfigNode& node, const std::string& path) {
@@ -309,14 +287,10 @@ void validateBilgeKeels(const BilgeKeels& keels, const HullGeometry& hull, const
   }
 }
 
-void validateRollDamping(const RollDampingSpec& spec, const HullGeometry& hull, const std::string& path) {
-  if (!(spec.fraction_of_critical >= 0.0 && spec.fraction_of_critical < 1.0))
-    throw ConfigError(path + ".fraction_of_critical: must be in [0, 1), got " + numberText(spec.fraction_of_critical));
-  requirePositive(spec.linearization_wave_amplitude, path + ".linearization_wave_amplitude", " m");
-  if (!(spec.roll_amplitude >= 0.0 && spec.roll_amplitude < 0.5 * kPi))
-    throw ConfigError(path + ".roll_amplitude: must be in [0, pi/2) rad, got " + numberText(spec.roll_amplitude));
-  validateBilgeKeels(spec.bilge_keels, hull, path + ".bilge_keels");
-}
+// The keys of the deprecated mass.roll_damping (deprecatedHullFileKeys): the model fields, read by
+// modelOptionsOfHullFile, and the bilge keels, read here.
+const std::vector<std::string> kLegacyRollDampingKeys = {"model", "fraction_of_critical", "linearization_wave_amplitude",
+                                                         "roll_amplitude", "bilge_keels"};
 
 // Distance [m] from the point (y, z) (half-breadth, height above base) to a half-section polyline.
 double distanceToPolyline(const Eigen::Vector2d& p, const std::vector<Eigen::Vector2d>& line) {
@@ -355,27 +329,15 @@ std::vector<std::string> hullConsistencyWarnings(const HullDescription& descript
     warnings.push_back("mass.kg: the transverse metacentric height GM_T = " + numberText(hs.gm_transverse) +
                        " m is not positive (KM_T = " + numberText(hs.km_transverse) +
                        " m): the hull is unstable in roll");
-  const auto& keels = mass.roll_damping.bilge_keels.stations;
+  const auto& keels = description.hull.bilge_keels.stations;
   for (size_t i = 0; i < keels.size(); ++i) {
     const double distance = distanceToPolyline({keels[i].y, keels[i].z}, hull.halfSection(keels[i].x));
     if (distance > kBilgeKeelDistanceFraction * hs.max_waterline_breadth)
-      warnings.push_back(indexPath("mass.roll_damping.bilge_keels.stations", i) + ": the attachment point (y = " +
+      warnings.push_back(indexPath("hull.bilge_keels.stations", i) + ": the attachment point (y = " +
                          numberText(keels[i].y) + ", z = " + numberText(keels[i].z) + " m) is " + numberText(distance) +
                          " m from the hull surface at x = " + numberText(keels[i].x) + " m");
   }
   return warnings;
-}
-
-std::string rollDampingModelName(RollDampingModel model) {
-  switch (model) {
-    case RollDampingModel::kIkeda:
-      return "ikeda";
-    case RollDampingModel::kFractionOfCritical:
-      return "fraction_of_critical";
-    case RollDampingModel::kNone:
-      return "none";
-  }
-  return "unknown";
 }
 
 void validateHullGeometry(const HullGeometry& hull) {
@@ -398,6 +360,7 @@ void validateHullGeometry(const HullGeometry& hull) {
                         " m is not greater than the previous " + numberText(hull.sections[i - 1].x) + " m)");
   }
   checkDraftAgainstSections(hull);
+  validateBilgeKeels(hull.bilge_keels, hull, "hull.bilge_keels");
 }
 
 void validateWater(const Water& water) {
@@ -427,7 +390,6 @@ void validateMassProperties(const MassProperties& mass, const HullGeometry& hull
       throw ConfigError(path + ": " + numberText(radius.second) + " m is impossible: larger than the hull length (" +
                         numberText(length) + " m)");
   }
-  validateRollDamping(mass.roll_damping, hull, "mass.roll_damping");
 }
 
 void validateFloating(const Hydrostatics& hs) {
@@ -458,6 +420,42 @@ HullDescription completeHullDescription(HullGeometry hull, MassProperties mass, 
   return description;
 }
 
+namespace {
+
+// The bilge keels of a deprecated mass.roll_damping, checked under the name the file gives them
+// and moved to the hull (validated `hull`); both places given is an error naming both.
+void moveLegacyBilgeKeels(const ConfigNode& root, HullGeometry& hull) {
+  const ConfigNode* damping = deprecatedRollDampingNode(root);
+  const ConfigNode* keels = damping ? damping->find("bilge_keels") : nullptr;
+  if (!keels || keels->isNull()) return;
+  const ConfigNode* hull_keels = root.at("hull", "").find("bilge_keels");
+  if (hull_keels && !hull_keels->isNull())
+    throw ConfigError("hull.bilge_keels: also given as mass.roll_damping.bilge_keels (deprecated); give them once, "
+                      "under hull.bilge_keels");
+  hull.bilge_keels = parseBilgeKeels(*keels, "mass.roll_damping.bilge_keels");
+  validateBilgeKeels(hull.bilge_keels, hull, "mass.roll_damping.bilge_keels");
+}
+
+}  // namespace
+
+const ConfigNode* deprecatedRollDampingNode(const ConfigNode& root) {
+  const ConfigNode* mass = root.isMap() ? root.find("mass") : nullptr;
+  const ConfigNode* damping = mass && mass->isMap() ? mass->find("roll_damping") : nullptr;
+  if (!damping || damping->isNull()) return nullptr;
+  requireMap(*damping, "mass.roll_damping");
+  damping->requireOnlyKeys(kLegacyRollDampingKeys, "mass.roll_damping");
+  return damping;
+}
+
+std::vector<std::string> deprecatedHullFileKeys(const ConfigNode& root) {
+  std::vector<std::string> notes;
+  if (deprecatedRollDampingNode(root))
+    notes.push_back("mass.roll_damping: deprecated, still read; move model, fraction_of_critical, "
+                    "linearization_wave_amplitude and roll_amplitude to model.formulation.roll_damping and "
+                    "bilge_keels to hull.bilge_keels (docs/MODEL_OPTIONS.md, docs/HULL_FORMAT.md)");
+  return notes;
+}
+
 HullDescription parseHullDescriptionParts(const ConfigNode& root) {
   if (!root.isMap())
     throw ConfigError("configuration: expected a map with the keys hull, mass and water, got " + root.typeName());
@@ -470,6 +468,7 @@ HullDescription parseHullDescriptionParts(const ConfigNode& root) {
   const ConfigNode* water_node = root.find("water");
   const Water water = water_node && !water_node->isNull() ? parseWater(*water_node, "water") : Water();
   validateHullGeometry(hull);
+  moveLegacyBilgeKeels(root, hull);
   validateWater(water);
   validateMassProperties(mass, hull);
   HullDescription description;

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include "drift_seakeeping/hull_description.hpp"
 #include "drift_seakeeping/request_limits.hpp"
 
 namespace drift_seakeeping::core {
@@ -44,10 +45,35 @@ const ConfigNode* group(const ConfigNode& tree, const std::string& key, const st
   return node;
 }
 
+// The roll-damping fields of `node` (formulation.roll_damping, or the deprecated mass.roll_damping,
+// whose bilge_keels the hull parser reads) into `options`.
+void readRollDamping(const ConfigNode& node, const std::string& path, RollDampingOptions& options) {
+  if (const ConfigNode* model = node.find("model")) {
+    const std::string at = childPath(path, "model"), name = model->asString(at);
+    bool known = false;
+    for (RollDampingModel m : {RollDampingModel::kIkeda, RollDampingModel::kFractionOfCritical, RollDampingModel::kNone})
+      if (name == rollDampingModelName(m)) {
+        options.model = m;
+        known = true;
+      }
+    if (!known) throw ConfigError(at + ": unknown model '" + name + "' (allowed: ikeda, fraction_of_critical, none)");
+  }
+  options.fraction_of_critical = numberOr(node, "fraction_of_critical", path, options.fraction_of_critical);
+  options.linearization_wave_amplitude =
+      numberOr(node, "linearization_wave_amplitude", path, options.linearization_wave_amplitude);
+  options.roll_amplitude = numberOr(node, "roll_amplitude", path, options.roll_amplitude);
+}
+
 void parseFormulation(const ConfigNode& node, const std::string& path, SeakeepingOptions& o) {
   node.requireOnlyKeys({"diffraction", "longitudinal_froude_krylov", "asm_rotate_to_ship_axes",
-                        "asm_lateral_speed_squared_added_mass", "asm_lateral_speed_squared_damping", "drift_terms"},
+                        "asm_lateral_speed_squared_added_mass", "asm_lateral_speed_squared_damping", "drift_terms",
+                        "roll_damping"},
                        path);
+  if (const ConfigNode* damping = group(node, "roll_damping", path)) {
+    const std::string at = childPath(path, "roll_damping");
+    damping->requireOnlyKeys({"model", "fraction_of_critical", "linearization_wave_amplitude", "roll_amplitude"}, at);
+    readRollDamping(*damping, at, o.roll_damping);
+  }
   if (const ConfigNode* d = node.find("diffraction")) {
     const std::string name = d->asString(childPath(path, "diffraction"));
     if (name == "exact") {
@@ -162,6 +188,10 @@ std::string describeResults(const SeakeepingOptions& o) {
   item("formulation.drift_terms.lateral_tuck_line_terms", flag(t.lateral_tuck_line_terms));
   item("formulation.drift_terms.first_order_diffraction", flag(t.first_order_diffraction));
   item("formulation.drift_terms.diffraction_stream_pressure", flag(t.diffraction_stream_pressure));
+  item("formulation.roll_damping.model", rollDampingModelName(o.roll_damping.model));
+  item("formulation.roll_damping.fraction_of_critical", number(o.roll_damping.fraction_of_critical));
+  item("formulation.roll_damping.linearization_wave_amplitude", number(o.roll_damping.linearization_wave_amplitude));
+  item("formulation.roll_damping.roll_amplitude", number(o.roll_damping.roll_amplitude));
   item("discretisation.strips", std::to_string(o.strip_count));
   item("discretisation.panels", std::to_string(o.section.panels.panels));
   item("discretisation.frequency_step", o.frequency_step < 0.0 ? "auto" : number(o.frequency_step));
@@ -176,6 +206,7 @@ std::string describeResults(const SeakeepingOptions& o) {
 }  // namespace
 
 void validateModelOptions(const SeakeepingOptions& o, const std::string& path) {
+  validateRollDampingOptions(o.roll_damping, childPath(childPath(path, "formulation"), "roll_damping"));
   const std::string discretisation = childPath(path, "discretisation");
   const std::string resources = childPath(path, "resources");
   requireIntegerIn(o.strip_count, kMinStripCount, kMaxStripCount, childPath(discretisation, "strips"));
@@ -223,7 +254,17 @@ SeakeepingOptions parseModelOptions(const ConfigNode& tree, const std::string& p
 
 SeakeepingOptions modelOptionsOfHullFile(const ConfigNode& root, const SeakeepingOptions& defaults) {
   const ConfigNode* model = root.isMap() ? root.find("model") : nullptr;
-  return parseModelOptions(model ? *model : ConfigNode(), "model", defaults);
+  SeakeepingOptions o = parseModelOptions(model ? *model : ConfigNode(), "model", defaults);
+  const ConfigNode* legacy = deprecatedRollDampingNode(root);  // mass.roll_damping (deprecatedHullFileKeys)
+  if (!legacy) return o;
+  const ConfigNode* formulation = model && model->isMap() ? model->find("formulation") : nullptr;
+  const ConfigNode* current = formulation && formulation->isMap() ? formulation->find("roll_damping") : nullptr;
+  if (current && !current->isNull())
+    throw ConfigError("model.formulation.roll_damping: also given as mass.roll_damping (deprecated); give it once, "
+                      "under model.formulation.roll_damping");
+  readRollDamping(*legacy, "mass.roll_damping", o.roll_damping);
+  validateRollDampingOptions(o.roll_damping, "mass.roll_damping");
+  return o;
 }
 
 std::string describeModelOptions(const SeakeepingOptions& o) {

@@ -378,7 +378,8 @@ SeakeepingModel::SeakeepingModel(const HullDescription& description, const Seake
                               ? options_.frequency_step
                               : 0.15 * std::sqrt(description_.water.gravity / hydrostatics_.max_waterline_breadth);
   impl_->roll_damping =
-      std::make_unique<ViscousRollDamping>(description_, hydrostatics_, strips(StripMethod::kStrip, 0.0));
+      std::make_unique<ViscousRollDamping>(description_, options_.roll_damping, hydrostatics_,
+                                           strips(StripMethod::kStrip, 0.0));
   const DriftMethod* lattice_method = driftLatticeMethod();
   if (options_.drift_lattice.enabled && lattice_method)
     impl_->lattice = std::make_unique<DriftLattice>(options_.drift_lattice, [this, lattice_method](double beta) {

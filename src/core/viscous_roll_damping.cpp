@@ -31,9 +31,32 @@ void bilgeKeelAt(const BilgeKeels& keels, double x_from_ap, double draft, double
 
 }  // namespace
 
-ViscousRollDamping::ViscousRollDamping(const HullDescription& description, const Hydrostatics& hydrostatics,
-                                       const StripSet& strips)
-    : spec_(description.mass.roll_damping) {
+std::string rollDampingModelName(RollDampingModel model) {
+  switch (model) {
+    case RollDampingModel::kIkeda:
+      return "ikeda";
+    case RollDampingModel::kFractionOfCritical:
+      return "fraction_of_critical";
+    case RollDampingModel::kNone:
+      return "none";
+  }
+  return "unknown";
+}
+
+void validateRollDampingOptions(const RollDampingOptions& options, const std::string& path) {
+  if (!(options.fraction_of_critical >= 0.0 && options.fraction_of_critical < 1.0))
+    throw ConfigError(childPath(path, "fraction_of_critical") + ": must be in [0, 1), got " +
+                      numberText(options.fraction_of_critical));
+  requirePositive(options.linearization_wave_amplitude, childPath(path, "linearization_wave_amplitude"), " m");
+  if (!(options.roll_amplitude >= 0.0 && options.roll_amplitude < 0.5 * kPi))
+    throw ConfigError(childPath(path, "roll_amplitude") + ": must be in [0, pi/2) rad, got " +
+                      numberText(options.roll_amplitude));
+}
+
+ViscousRollDamping::ViscousRollDamping(const HullDescription& description, const RollDampingOptions& options,
+                                       const Hydrostatics& hydrostatics, const StripSet& strips)
+    : options_(options) {
+  validateRollDampingOptions(options_, "roll_damping");
   c44_ = hydrostatics.restoring(kRoll, kRoll);
   i44_ = hydrostatics.mass_matrix(kRoll, kRoll);
   const double draft = description.hull.draft;
@@ -53,7 +76,7 @@ ViscousRollDamping::ViscousRollDamping(const HullDescription& description, const
     s.waterline_breadth = strip.waterline_breadth;
     s.draft = strip.contour.draft();
     s.area = strip.area;
-    bilgeKeelAt(spec_.bilge_keels, strip.position + strips.reference_x, draft, roll_axis_height, s);
+    bilgeKeelAt(description.hull.bilge_keels, strip.position + strips.reference_x, draft, roll_axis_height, s);
     base_.sections.push_back(s);
   }
   base_ = withEddyCoefficients(base_);  // C_R once: the sections and the roll axis are fixed
@@ -78,10 +101,10 @@ double ViscousRollDamping::naturalRollFrequency(const RollDampingRequest& reques
 }
 
 double ViscousRollDamping::linearDamping(const RollDampingRequest& request) const {
-  if (spec_.model != RollDampingModel::kFractionOfCritical || c44_ <= 0.0) return 0.0;
+  if (options_.model != RollDampingModel::kFractionOfCritical || c44_ <= 0.0) return 0.0;
   const double omega = naturalRollFrequency(request);
   const ShipCoefficients at_resonance = request.radiation_at(omega);
-  return fractionOfCriticalRollDamping(spec_.fraction_of_critical, c44_,
+  return fractionOfCriticalRollDamping(options_.fraction_of_critical, c44_,
                                        i44_ + at_resonance.added_mass(kRoll, kRoll),
                                        at_resonance.damping(kRoll, kRoll));
 }
@@ -89,7 +112,7 @@ double ViscousRollDamping::linearDamping(const RollDampingRequest& request) cons
 RollDampedMotions ViscousRollDamping::solveWithEquivalentRollDamping(const MotionEquations& equations,
                                                                      double linear_damping, double speed) const {
   RollDampedMotions out;
-  if (spec_.model != RollDampingModel::kIkeda) {
+  if (options_.model != RollDampingModel::kIkeda) {
     out.damping = linear_damping;
     out.motions = solveMotions(equations, out.damping);
     return out;
@@ -99,12 +122,12 @@ RollDampedMotions ViscousRollDamping::solveWithEquivalentRollDamping(const Motio
   const std::function<double(double)> damping_at = [&input, omega](double roll_amplitude) {
     return ikedaRollDamping(input, omega, roll_amplitude).total();
   };
-  if (spec_.roll_amplitude > 0.0) {
-    out.damping = damping_at(spec_.roll_amplitude);
+  if (options_.roll_amplitude > 0.0) {
+    out.damping = damping_at(options_.roll_amplitude);
     out.motions = solveMotions(equations, out.damping);
     return out;
   }
-  const double wave_amplitude = spec_.linearization_wave_amplitude;
+  const double wave_amplitude = options_.linearization_wave_amplitude;
   const RollAmplitudeSolution solution = solveRollAmplitude(damping_at, [&](double damping) {
     return std::abs(solveMotions(equations, damping)(kMotionRoll)) * wave_amplitude;
   });

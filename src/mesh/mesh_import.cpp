@@ -127,7 +127,9 @@ HullDescription parseHullDescriptionWithMesh(const ConfigNode& root, const std::
   const ConfigNode* hull = root.isMap() ? root.find("hull") : nullptr;
   if (!hull || !hull->isMap() || !hull->has("mesh")) return parseHullDescription(root);
   hull->requireOnlyKeys(
-      {"name", "mesh", "units", "forward_axis", "up_axis", "origin", "draft", "length_between_perpendiculars"}, "hull");
+      {"name", "mesh", "units", "forward_axis", "up_axis", "origin", "draft", "length_between_perpendiculars",
+       "bilge_keels"},
+      "hull");
   std::filesystem::path file = hull->at("mesh", "hull").asString("hull.mesh");
   if (file.is_relative() && !base_directory.empty()) file = std::filesystem::path(base_directory) / file;
   const TriangleMesh placed = placeMesh(importTriangleMesh(file.string(), "hull.mesh"), placementOf(*hull), "hull");
@@ -137,12 +139,17 @@ HullDescription parseHullDescriptionWithMesh(const ConfigNode& root, const std::
   const HullGeometry geometry =
       meshHullGeometry(displaced, textAt(*hull, "name", "hull", file.stem().string()),
                        lpp ? lpp->asNumber("hull.length_between_perpendiculars") : 0.0);
-  // mass and water through the offsets parser (same messages), on the mesh's synthetic sections
+  // bilge keels, mass and water through the offsets parser (same messages), on the mesh's
+  // synthetic sections
+  ConfigNode offsets = offsetsNode(geometry);
+  if (const ConfigNode* keels = hull->find("bilge_keels")) offsets.set("bilge_keels", *keels);
   ConfigNode substitute = ConfigNode::map();
-  for (const std::string& key : root.keys()) substitute.set(key, key == "hull" ? offsetsNode(geometry) : *root.find(key));
+  for (const std::string& key : root.keys()) substitute.set(key, key == "hull" ? offsets : *root.find(key));
   const HullDescription parsed = parseHullDescriptionParts(substitute);  // no hull built here
   checkMeshDisplacement(displaced.volumeMoments().volume, parsed.mass, parsed.water, "hull.mesh", "hull.units");
-  return completeHullDescription(geometry, parsed.mass, parsed.water);
+  HullGeometry with_keels = geometry;
+  with_keels.bilge_keels = parsed.hull.bilge_keels;
+  return completeHullDescription(std::move(with_keels), parsed.mass, parsed.water);
 }
 
 HullDescription loadHullFile(const std::string& path) {

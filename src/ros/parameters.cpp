@@ -218,10 +218,12 @@ NodeOptions parseUnprefixed(const ConfigNode& params) {
   if (!params.isMap()) throw ConfigError("parameters: expected a map of private parameters, got " + params.typeName());
   NodeOptions o;
   o.hull = parseHull(params);
-  // ~model: the core's options schema (docs/MODEL_OPTIONS.md); ~strip_count and ~threads are
-  // the short forms of ~model/discretisation/strips and ~model/resources/threads
+  // ~model: the core's options schema (docs/MODEL_OPTIONS.md), with the roll-damping model of a
+  // deprecated ~mass/roll_damping; ~strip_count and ~threads are the short forms of
+  // ~model/discretisation/strips and ~model/resources/threads
   const ConfigNode* model = params.find("model");
-  o.model = parseModelOptions(model ? *model : ConfigNode(), "model", o.model);
+  o.model = modelOptionsOfHullFile(params, o.model);
+  for (const std::string& note : deprecatedHullFileKeys(params)) o.warnings.push_back("~" + note);
   auto inModel = [model](const char* group, const char* key) {
     const ConfigNode* g = model && model->isMap() ? model->find(group) : nullptr;
     return g && g->isMap() && g->has(key);
@@ -365,7 +367,7 @@ std::string describe(const NodeOptions& o) {
   const auto& h = o.hull;
   out << "hull: " << h.hull.name << " (Lpp " << h.hull.length_between_perpendiculars << " m, draft " << h.hull.draft
       << " m, " << h.hull.sections.size() << " sections, displacement " << h.mass.displacement_mass / 1000.0
-      << " t, KG " << h.mass.kg << " m, roll damping " << rollDampingModelName(h.mass.roll_damping.model) << ")\n"
+      << " t, KG " << h.mass.kg << " m, roll damping " << rollDampingModelName(o.model.roll_damping.model) << ")\n"
       << "water: density " << h.water.density << " kg/m^3, gravity " << h.water.gravity << " m/s^2\n"
       << "method: " << methodName(o.method) << ", strip_count " << o.model.strip_count << ", threads " << o.model.threads << "\n"
       << "model options (hash " << modelOptionsHash(o.model) << "): " << describeModelOptions(o.model) << "\n"

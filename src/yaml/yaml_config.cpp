@@ -1,6 +1,8 @@
 // YAML documents -> ConfigNode trees (see yaml_config.hpp).
 #include "drift_seakeeping/yaml_config.hpp"
 
+#include "drift_seakeeping/model_options.hpp"
+
 #include <yaml-cpp/yaml.h>
 
 #include <cerrno>
@@ -103,6 +105,15 @@ HullDescription loadHullDescription(const std::string& path) {
   const ConfigNode root = loadYamlFile(path);
   try {
     return parseHullDescription(root);
+  } catch (const ConfigError& e) {
+    throw ConfigError(path + ": " + e.what());
+  }
+}
+
+SeakeepingOptions loadModelOptions(const std::string& path, const SeakeepingOptions& defaults) {
+  const ConfigNode root = loadYamlFile(path);
+  try {
+    return modelOptionsOfHullFile(root, defaults);
   } catch (const ConfigError& e) {
     throw ConfigError(path + ": " + e.what());
   }

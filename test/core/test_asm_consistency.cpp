@@ -131,7 +131,7 @@ TEST(AsmConsistency, LateralSpeedSquaredSwitchesDoWhatTheySay) {
   // coefficients stay at their straight-ahead values up to the O(beta^2) cut geometry (measured
   // <= 2 % of A44, <= 0.9 % of the kept increment in B44). The drift-free strip result is the
   // reference; the switches change nothing else.
-  SeakeepingOptions keep;
+  SeakeepingOptions keep = drift_seakeeping_test::s175Options();
   keep.asm_lateral_speed_squared_added_mass = true;
   keep.asm_lateral_speed_squared_damping = true;
   SeakeepingModel kept(s175Description(), keep);

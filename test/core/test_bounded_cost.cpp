@@ -26,6 +26,7 @@
 
 #include "drift_seakeeping/seakeeping_model.hpp"
 #include "drift_seakeeping/yaml_config.hpp"
+#include "test_models.hpp"
 
 namespace drift_seakeeping::core {
 namespace {
@@ -87,7 +88,7 @@ Measured runInChild(const Case& k) {
     close(pipe_fd[0]);
     Measured m;
     try {
-      SeakeepingModel model(s175());
+      SeakeepingModel model(s175(), drift_seakeeping_test::s175Options());
       ShipCondition c;
       c.speed = k.froude * std::sqrt(s175().water.gravity * s175().hull.length_between_perpendiculars);
       c.wave_heading = k.heading_deg * kPi / 180.0;

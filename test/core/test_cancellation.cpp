@@ -15,6 +15,7 @@
 #include "drift_seakeeping/drift_correction.hpp"
 #include "drift_seakeeping/seakeeping_model.hpp"
 #include "drift_seakeeping/yaml_config.hpp"
+#include "test_models.hpp"
 
 namespace drift_seakeeping::core {
 namespace {
@@ -44,7 +45,7 @@ double relativeDifference(const MotionSet& a, const MotionSet& b) {
 
 TEST(Cancellation, CancelledBeforeTheCallThrowsAndTheModelStaysCorrect) {
   const std::vector<double> omegas = {0.3, 0.5, 0.7, 0.9};
-  SeakeepingModel model(s175());
+  SeakeepingModel model(s175(), drift_seakeeping_test::s175Options());
   CancellationToken token;
   token.cancel();
   for (StripMethod m : {StripMethod::kStrip, StripMethod::kAlternativeStrip, StripMethod::kDriftCorrection}) {
@@ -52,7 +53,7 @@ TEST(Cancellation, CancelledBeforeTheCallThrowsAndTheModelStaysCorrect) {
     EXPECT_THROW(model.coefficients(m, drifting(), omegas, &token), ComputationCancelled);
   }
   token.reset();
-  SeakeepingModel fresh(s175());
+  SeakeepingModel fresh(s175(), drift_seakeeping_test::s175Options());
   // the lattice makes results independent of the order of requests: equal to rounding
   for (StripMethod m : {StripMethod::kStrip, StripMethod::kAlternativeStrip, StripMethod::kDriftCorrection})
     EXPECT_LT(relativeDifference(model.motions(m, drifting(), omegas, &token), fresh.motions(m, drifting(), omegas)),
@@ -85,7 +86,7 @@ struct GatedSolver {
 };
 
 TEST(Cancellation, CancelFromAnotherThreadEndsALongDriftCorrectionPrepare) {
-  SeakeepingModel model(s175());
+  SeakeepingModel model(s175(), drift_seakeeping_test::s175Options());
   const StripSet strips = model.strips(StripMethod::kDriftCorrection, 0.0);
   const SectionSolverOptions options = model.options().section;
   const double step = 0.093;
@@ -131,7 +132,7 @@ TEST(Cancellation, CancelFromAnotherThreadEndsALongDriftCorrectionPrepare) {
 }
 
 TEST(SectionCache, NodesBeyondTheBudgetAreEvictedAndResolvedIdentically) {
-  SeakeepingModel model(s175());
+  SeakeepingModel model(s175(), drift_seakeeping_test::s175Options());
   const StripSet strips = model.strips(StripMethod::kStrip, 0.0);
   const SectionSolverOptions options = model.options().section;
   const double step = 0.1;

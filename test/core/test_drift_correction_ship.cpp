@@ -13,6 +13,7 @@
 
 #include "drift_seakeeping/seakeeping_model.hpp"
 #include "drift_seakeeping/yaml_config.hpp"
+#include "test_models.hpp"
 
 using namespace drift_seakeeping::core;
 
@@ -26,7 +27,7 @@ const HullDescription& s175() {
 }  // namespace
 
 TEST(DriftCorrectionShip, OppositeEncounterFrequenciesGiveTheSameCoefficients) {
-  SeakeepingModel model(s175());
+  SeakeepingModel model(s175(), drift_seakeeping_test::s175Options());
   ShipCondition c;
   c.speed = 7.0;
   c.drift_angle = 5.0 * kPi / 180.0;
@@ -51,8 +52,8 @@ TEST(DriftCorrectionShip, OppositeEncounterFrequenciesGiveTheSameCoefficients) {
 }
 
 TEST(DriftCorrectionShip, LatticeInterpolatesTheFirstOrderTerms) {
-  SeakeepingModel lattice(s175());
-  SeakeepingOptions exact_options;
+  SeakeepingModel lattice(s175(), drift_seakeeping_test::s175Options());
+  SeakeepingOptions exact_options = drift_seakeeping_test::s175Options();
   exact_options.frequency_step = 0.0;
   SeakeepingModel exact(s175(), exact_options);
   ShipCondition c;
@@ -79,7 +80,7 @@ TEST(DriftCorrectionShip, LatticeInterpolatesTheFirstOrderTerms) {
 TEST(DriftCorrectionShip, FirstOrderDiffractionNeedsTheCrossFlow) {
   // the reciprocal first-order diffraction is built from the cross-flow potentials phi1: without
   // them only its waterline half would remain, so the combination is refused by name
-  SeakeepingOptions options;
+  SeakeepingOptions options = drift_seakeeping_test::s175Options();
   options.drift_terms.free_surface_cross_flow = false;
   try {
     SeakeepingModel model(s175(), options);

@@ -24,6 +24,7 @@
 
 using namespace drift_seakeeping::core;
 using drift_seakeeping_test::s175Description;
+using drift_seakeeping_test::s175Options;
 
 namespace {
 
@@ -36,12 +37,12 @@ std::vector<double> frequencyGrid() {
 }
 
 SeakeepingModel& exactModel() {
-  static std::unique_ptr<SeakeepingModel> model = std::make_unique<SeakeepingModel>(s175Description());
+  static std::unique_ptr<SeakeepingModel> model = std::make_unique<SeakeepingModel>(s175Description(), s175Options());
   return *model;
 }
 
 SeakeepingOptions latticeOptions(double step_deg) {
-  SeakeepingOptions options;
+  SeakeepingOptions options = s175Options();
   options.drift_lattice.enabled = true;
   options.drift_lattice.step = degrees(step_deg);
   return options;

@@ -16,6 +16,7 @@
 #include "drift_seakeeping/drift_correction.hpp"
 #include "drift_seakeeping/seakeeping_model.hpp"
 #include "drift_seakeeping/yaml_config.hpp"
+#include "test_models.hpp"
 #include "test_sections.hpp"
 
 using namespace drift_seakeeping::core;
@@ -41,7 +42,7 @@ ShipCondition drifting() {
 // only the body-condition and pressure terms (no free-surface cross flow): the O(v/(omega_e B))
 // terms that ASM has as well
 SeakeepingOptions pressureAndBodyOnly(bool tuck_form, bool line_terms = false) {
-  SeakeepingOptions o;
+  SeakeepingOptions o = drift_seakeeping_test::s175Options();
   o.drift_terms.free_surface_cross_flow = false;
   o.drift_terms.first_order_diffraction = false;
   o.drift_terms.lateral_tuck_form = tuck_form;
@@ -112,7 +113,7 @@ TEST(DriftTimmanNewman, HeaveRollCouplingsAgreeWithAsm) {
   // (omega = 0.7), 0.3 % (0.4): tolerance 2 %. The default adds the free-surface cross flow
   // (O(tau), which ASM has no counterpart of): <= 2.0 % (B43 at 0.7): tolerance 4 %.
   // Before the Tuck form: A43 = +3.7e5 against ASM's -2.72e7, B43 1.0e6 against 8.67e6.
-  SeakeepingModel defaults(s175Description());
+  SeakeepingModel defaults(s175Description(), drift_seakeeping_test::s175Options());
   SeakeepingModel pressure_body(s175Description(), pressureAndBodyOnly(true));
   for (double omega : {0.4, 0.7}) {
     const auto a = defaults.coefficients(StripMethod::kAlternativeStrip, drifting(), {omega}).frequencies[0];
@@ -178,7 +179,7 @@ TEST(DriftTimmanNewman, FreeSurfaceCrossFlowLeavesOnlyItsWaterlineFlux) {
   // The sway-heave pair is the cross flow's own coupling and carries the flux in full
   // (A23 + A32 = 1.4e6 at both frequencies; printed, not asserted); without the cross flow it
   // vanishes exactly (LateralTuckFormIsReciprocalAndTheDirectFormIsNot).
-  SeakeepingModel defaults(s175Description());
+  SeakeepingModel defaults(s175Description(), drift_seakeeping_test::s175Options());
   ShipCondition still = drifting();
   still.speed = 0.0;
   for (double omega : {0.4, 0.7}) {
@@ -207,7 +208,7 @@ TEST(DriftTimmanNewman, RollExcitationAgreesWithAsm) {
   c.speed = 15.0 * 1852.0 / 3600.0;
   c.drift_angle = degrees(10.0);
   c.wave_heading = degrees(135.0);
-  SeakeepingModel defaults(s175Description());
+  SeakeepingModel defaults(s175Description(), drift_seakeeping_test::s175Options());
   const auto d = defaults.coefficients(StripMethod::kDriftCorrection, c, {0.4}).frequencies[0];
   const auto a = defaults.coefficients(StripMethod::kAlternativeStrip, c, {0.4}).frequencies[0];
   ShipCondition straight = c;

@@ -10,6 +10,7 @@
 
 #include "drift_seakeeping/hull.hpp"
 #include "drift_seakeeping/hull_description.hpp"
+#include "drift_seakeeping/model_options.hpp"
 #include "drift_seakeeping/seakeeping_model.hpp"
 #include "drift_seakeeping/yaml_config.hpp"
 #include "test_data.hpp"
@@ -50,8 +51,13 @@ std::vector<std::string> warningsOf(const ds::HullDescription& d) { return ds::S
 using drift_seakeeping_test::errorOf;
 
 // The message of the ConfigError thrown by parsing `yaml` ("" when nothing is thrown).
+// The first error of a hull file as the CLI and the node read it: the description, then the
+// model options of the same tree (model block and a deprecated mass.roll_damping).
 std::string parseError(const std::string& yaml) {
-  return errorOf<ds::ConfigError>([&] { parse(yaml); });
+  return errorOf<ds::ConfigError>([&] {
+    parse(yaml);
+    ds::modelOptionsOfHullFile(ds::parseYamlString(yaml));
+  });
 }
 
 bool startsWith(const std::string& text, const std::string& prefix) { return text.rfind(prefix, 0) == 0; }
@@ -102,6 +108,7 @@ TEST(HullDescription, S175ConfigHoldsTheSharedOffsets) {
 // Mass, roll damping and bilge keels of config/s175.yaml: s175_particulars.md, section A.
 TEST(HullDescription, S175ConfigMassAndRollDamping) {
   const ds::HullDescription d = ds::loadHullDescription(kConfigDir + "/s175.yaml");
+  const ds::SeakeepingOptions options = ds::loadModelOptions(kConfigDir + "/s175.yaml");
   EXPECT_TRUE(d.mass.displacement_given);
   EXPECT_DOUBLE_EQ(d.mass.displacement_mass, 24609.6e3);
   EXPECT_DOUBLE_EQ(d.mass.lcg, 84.95);
@@ -109,13 +116,15 @@ TEST(HullDescription, S175ConfigMassAndRollDamping) {
   EXPECT_DOUBLE_EQ(d.mass.radius_roll, 8.331);
   EXPECT_DOUBLE_EQ(d.mass.radius_pitch, 42.0);
   EXPECT_DOUBLE_EQ(d.mass.radius_yaw, 42.0);
-  EXPECT_EQ(d.mass.roll_damping.model, ds::RollDampingModel::kIkeda);
-  EXPECT_DOUBLE_EQ(d.mass.roll_damping.bilge_keels.width, 0.35);
-  ASSERT_EQ(d.mass.roll_damping.bilge_keels.stations.size(), 7u);
-  EXPECT_DOUBLE_EQ(d.mass.roll_damping.bilge_keels.stations.front().x, 61.25);
-  EXPECT_DOUBLE_EQ(d.mass.roll_damping.bilge_keels.stations.front().y, 10.14);
-  EXPECT_DOUBLE_EQ(d.mass.roll_damping.bilge_keels.stations.back().x, 113.75);
-  EXPECT_DOUBLE_EQ(d.mass.roll_damping.bilge_keels.stations.back().z, 1.10);
+  EXPECT_EQ(options.roll_damping.model, ds::RollDampingModel::kIkeda);
+  EXPECT_DOUBLE_EQ(options.roll_damping.linearization_wave_amplitude, 1.0);
+  EXPECT_DOUBLE_EQ(d.hull.bilge_keels.width, 0.35);
+  ASSERT_EQ(d.hull.bilge_keels.stations.size(), 7u);
+  EXPECT_DOUBLE_EQ(d.hull.bilge_keels.stations.front().x, 61.25);
+  EXPECT_DOUBLE_EQ(d.hull.bilge_keels.stations.front().y, 10.14);
+  EXPECT_DOUBLE_EQ(d.hull.bilge_keels.stations.back().x, 113.75);
+  EXPECT_DOUBLE_EQ(d.hull.bilge_keels.stations.back().z, 1.10);
+  EXPECT_TRUE(ds::deprecatedHullFileKeys(ds::loadYamlFile(kConfigDir + "/s175.yaml")).empty());
   EXPECT_DOUBLE_EQ(d.water.density, 1025.0);
   EXPECT_DOUBLE_EQ(d.water.kinematic_viscosity, 1.19e-6);
   // consistent with the hull (mass within 1 % of rho V, LCG within 1 % Lpp of the LCB, bilge keels
@@ -184,26 +193,17 @@ TEST(HullDescription, OffsetsTableEqualsSectionList) {
   EXPECT_EQ(a.mass.displacement_mass, b.mass.displacement_mass);  // rho V of identical hulls
 }
 
-TEST(HullDescription, RollDampingBlock) {
-  const ds::HullDescription d = parse(
-      smallHullYaml(kThreeSections,
-                    "  roll_damping:\n"
-                    "    model: ikeda\n"
-                    "    linearization_wave_amplitude: 0.5\n"
-                    "    roll_amplitude: 0.1\n"
-                    "    bilge_keels: {width: 0.2, stations: [{x: 8, y: 3.0, z: 0.0}, {x: 12, y: 3.0, z: 0.0}]}\n"));
-  EXPECT_EQ(d.mass.roll_damping.model, ds::RollDampingModel::kIkeda);
-  EXPECT_DOUBLE_EQ(d.mass.roll_damping.linearization_wave_amplitude, 0.5);
-  EXPECT_DOUBLE_EQ(d.mass.roll_damping.roll_amplitude, 0.1);
-  EXPECT_DOUBLE_EQ(d.mass.roll_damping.fraction_of_critical, 0.05);  // default kept
-  ASSERT_EQ(d.mass.roll_damping.bilge_keels.stations.size(), 2u);
-  EXPECT_DOUBLE_EQ(d.mass.roll_damping.bilge_keels.stations[1].x, 12.0);
-  const ds::HullDescription none = parse(smallHullYaml(kThreeSections, "  roll_damping: {model: none}\n"));
-  EXPECT_EQ(none.mass.roll_damping.model, ds::RollDampingModel::kNone);
-  // defaults: fraction of critical, no bilge keels; water defaults with the sea-water viscosity
+// The bilge keels are part of the hull (hull.bilge_keels); the roll-damping model is a model
+// option (model.formulation.roll_damping, test_model_options).
+TEST(HullDescription, BilgeKeelsBlock) {
+  const ds::HullDescription d = parse(smallHullYaml(
+      kThreeSections, "", "  bilge_keels: {width: 0.2, stations: [{x: 8, y: 3.0, z: 0.0}, {x: 12, y: 3.0, z: 0.0}]}\n"));
+  EXPECT_DOUBLE_EQ(d.hull.bilge_keels.width, 0.2);
+  ASSERT_EQ(d.hull.bilge_keels.stations.size(), 2u);
+  EXPECT_DOUBLE_EQ(d.hull.bilge_keels.stations[1].x, 12.0);
+  // defaults: no bilge keels; water defaults with the sea-water viscosity
   const ds::HullDescription defaults = parse(smallHullYaml(kThreeSections));
-  EXPECT_EQ(defaults.mass.roll_damping.model, ds::RollDampingModel::kFractionOfCritical);
-  EXPECT_TRUE(defaults.mass.roll_damping.bilge_keels.stations.empty());
+  EXPECT_TRUE(defaults.hull.bilge_keels.stations.empty());
   EXPECT_DOUBLE_EQ(defaults.water.density, 1025.0);
   EXPECT_DOUBLE_EQ(defaults.water.kinematic_viscosity, 1.19e-6);
 }
@@ -256,6 +256,15 @@ TEST(HullDescription, ErrorsNameTheFieldAndStation) {
       {replaced(base, "kg: 2.0", "kg: 10"), "mass.kg: 10.0 m is impossible: more than 3 times the hull depth (3.0 m)"},
       {replaced(base, "lcg: 10.0", "lcg: 12.5"),
        "mass.lcg: 12.5 m is outside the hull (sections from x = 0.0 to 10.0 m from the AP)"},
+      {smallHullYaml(two_sections, "", "  bilge_keels: {width: 0.3, stations: [{x: 2, y: 1, z: 0.5}, {x: 6, y: 1, z: 2.5}]}\n"),
+       "hull.bilge_keels.stations[1].z: 2.5 m is not below the draft 2.0 m"},
+      {smallHullYaml(two_sections, "", "  bilge_keels: {width: 0.3, stations: [{x: 2, y: 1, z: 0.5}]}\n"),
+       "hull.bilge_keels.stations: at least two stations are needed, got 1"},
+      {smallHullYaml(two_sections) + "model: {formulation: {roll_damping: {model: ikedaa}}}\n",
+       "model.formulation.roll_damping.model: unknown model 'ikedaa' (allowed: ikeda, fraction_of_critical, none)"},
+      {smallHullYaml(two_sections) + "model: {formulation: {roll_damping: {bilge_keels: {width: 1}}}}\n",
+       "model.formulation.roll_damping.bilge_keels: unknown field (allowed: model, fraction_of_critical, "},
+      // the deprecated mass.roll_damping: still read, errors under its own names
       {smallHullYaml(two_sections, "  roll_damping: {model: ikedaa}\n"),
        "mass.roll_damping.model: unknown model 'ikedaa' (allowed: ikeda, fraction_of_critical, none)"},
       {smallHullYaml(two_sections, "  roll_damping: {fraction_of_critical: 1.5}\n"),
@@ -333,15 +342,14 @@ TEST(HullDescription, InconsistentMassGivesWarnings) {
   EXPECT_TRUE(startsWith(warnings[2], "mass.kg: the transverse metacentric height")) << warnings[2];
   EXPECT_DOUBLE_EQ(d.mass.displacement_mass, 1.0e5);  // the given mass is kept
   // a bilge keel attached away from the hull surface
-  const ds::HullDescription keel = parse(
-      smallHullYaml(kThreeSections,
-                    "  roll_damping: {bilge_keels: {width: 0.2, stations: [{x: 9, y: 1.0, z: 1.0}, {x: 10, y: 3.25, z: "
-                    "1.0}]}}\n"));
+  const ds::HullDescription keel = parse(smallHullYaml(
+      kThreeSections, "",
+      "  bilge_keels: {width: 0.2, stations: [{x: 9, y: 1.0, z: 1.0}, {x: 10, y: 3.25, z: 1.0}]}\n"));
   std::vector<std::string> keel_warnings;
   for (const std::string& w : warningsOf(keel))
-    if (startsWith(w, "mass.roll_damping.bilge_keels")) keel_warnings.push_back(w);
+    if (startsWith(w, "hull.bilge_keels")) keel_warnings.push_back(w);
   ASSERT_EQ(keel_warnings.size(), 1u);
-  EXPECT_TRUE(startsWith(keel_warnings[0], "mass.roll_damping.bilge_keels.stations[0]: the attachment point"))
+  EXPECT_TRUE(startsWith(keel_warnings[0], "hull.bilge_keels.stations[0]: the attachment point"))
       << keel_warnings[0];
 }
 

@@ -24,7 +24,7 @@ namespace {
 // against that integral with the same model on both sides, so its limits are relaxed (2001
 // frequencies, 0.25 panels per encounter wave length) to keep both sides computing every component.
 SeakeepingOptions denseReferenceOptions() {
-  SeakeepingOptions options;
+  SeakeepingOptions options = loadModelOptions(std::string(DS_CONFIG_DIR) + "/s175.yaml");
   options.limits.max_frequencies = 2001;
   options.limits.min_panels_per_wave_length = 0.25;
   return options;

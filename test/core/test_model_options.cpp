@@ -90,12 +90,80 @@ TEST(ModelOptions, ErrorsNameTheFieldAndNothingIsClamped) {
 
 TEST(ModelOptions, HullFileModelBlock) {
   const ConfigNode root = loadYamlFile(std::string(DS_CONFIG_DIR) + "/s175.yaml");
-  EXPECT_EQ(describeModelOptions(modelOptionsOfHullFile(root)), describeModelOptions(SeakeepingOptions()));
+  // the S-175's block sets only its roll damping (Ikeda, the bilge keels are in hull.bilge_keels)
+  SeakeepingOptions ikeda;
+  ikeda.roll_damping.model = RollDampingModel::kIkeda;
+  EXPECT_EQ(describeModelOptions(modelOptionsOfHullFile(root)), describeModelOptions(ikeda));
   ConfigNode with_model = root;
   with_model.set("model", parseYamlString("discretisation: {strips: 20}"));
   EXPECT_EQ(modelOptionsOfHullFile(with_model).strip_count, 20);
+  EXPECT_EQ(modelOptionsOfHullFile(with_model).roll_damping.model, RollDampingModel::kFractionOfCritical);
   // the hull parser leaves the block to parseModelOptions
   drift_seakeeping_test::expectSameHull(parseHullDescription(with_model), parseHullDescription(root));
+}
+
+TEST(ModelOptions, RollDampingGroup) {
+  const SeakeepingOptions o = parse(
+      "formulation: {roll_damping: {model: ikeda, linearization_wave_amplitude: 0.5, roll_amplitude: 0.1}}");
+  EXPECT_EQ(o.roll_damping.model, RollDampingModel::kIkeda);
+  EXPECT_EQ(o.roll_damping.linearization_wave_amplitude, 0.5);
+  EXPECT_EQ(o.roll_damping.roll_amplitude, 0.1);
+  EXPECT_EQ(o.roll_damping.fraction_of_critical, 0.05);  // not given: the default
+  EXPECT_EQ(parse("formulation: {roll_damping: {model: none}}").roll_damping.model, RollDampingModel::kNone);
+  EXPECT_EQ(SeakeepingOptions().roll_damping.model, RollDampingModel::kFractionOfCritical);
+  expectErrorAt("formulation: {roll_damping: {model: ikedaa}}", "model.formulation.roll_damping.model");
+  expectErrorAt("formulation: {roll_damping: {fraction_of_critical: 1.0}}",
+                "model.formulation.roll_damping.fraction_of_critical");
+  expectErrorAt("formulation: {roll_damping: {linearization_wave_amplitude: 0}}",
+                "model.formulation.roll_damping.linearization_wave_amplitude");
+  expectErrorAt("formulation: {roll_damping: {roll_amplitude: 2.0}}", "model.formulation.roll_damping.roll_amplitude");
+  expectErrorAt("formulation: {roll_damping: {bilge_keels: {width: 1}}}", "model.formulation.roll_damping.bilge_keels");
+  // options built in code are checked by the model too
+  SeakeepingOptions bad = drift_seakeeping_test::s175Options();
+  bad.roll_damping.fraction_of_critical = -0.1;
+  const std::string message = errorOf([&] { SeakeepingModel m(drift_seakeeping_test::s175Description(), bad); });
+  EXPECT_EQ(message.rfind("roll_damping.fraction_of_critical:", 0), 0u) << message;
+}
+
+// The layout before 22 Dec 2026, mass.roll_damping with its bilge keels, is still read: the
+// model fields become formulation.roll_damping, the keels hull.bilge_keels, with a deprecation
+// note; given in both places it is an error naming both.
+TEST(ModelOptions, DeprecatedMassRollDampingIsStillRead) {
+  const ConfigNode current = loadYamlFile(std::string(DS_CONFIG_DIR) + "/s175.yaml");
+  ConfigNode legacy = current;
+  legacy.set("model", ConfigNode());
+  ConfigNode hull = *current.find("hull"), mass = *current.find("mass");
+  ConfigNode damping = parseYamlString("{model: ikeda, fraction_of_critical: 0.05, linearization_wave_amplitude: 1.0}");
+  damping.set("bilge_keels", *hull.find("bilge_keels"));
+  hull.set("bilge_keels", ConfigNode());
+  mass.set("roll_damping", damping);
+  legacy.set("hull", hull);
+  legacy.set("mass", mass);
+  EXPECT_EQ(describeModelOptions(modelOptionsOfHullFile(legacy)), describeModelOptions(modelOptionsOfHullFile(current)));
+  drift_seakeeping_test::expectSameHull(parseHullDescription(legacy), parseHullDescription(current));
+  ASSERT_EQ(deprecatedHullFileKeys(legacy).size(), 1u);
+  EXPECT_EQ(deprecatedHullFileKeys(legacy)[0].rfind("mass.roll_damping: deprecated", 0), 0u);
+  EXPECT_TRUE(deprecatedHullFileKeys(current).empty());
+  // the same numbers
+  ShipCondition beam;
+  beam.speed = 5.0;
+  beam.wave_heading = 0.5 * kPi;
+  const MotionSet a = SeakeepingModel(parseHullDescription(legacy), modelOptionsOfHullFile(legacy))
+                          .motions(StripMethod::kStrip, beam, {0.4, 0.45});
+  const MotionSet b = drift_seakeeping_test::s175().motions(StripMethod::kStrip, beam, {0.4, 0.45});
+  for (size_t i = 0; i < a.frequencies.size(); ++i)
+    EXPECT_EQ(a.frequencies[i].amplitude, b.frequencies[i].amplitude) << a.frequencies[i].omega;
+  // both places: an error naming both
+  ConfigNode both_models = legacy;
+  both_models.set("model", parseYamlString("formulation: {roll_damping: {model: none}}"));
+  const std::string models = errorOf<ConfigError>([&] { modelOptionsOfHullFile(both_models); });
+  EXPECT_EQ(models.rfind("model.formulation.roll_damping: also given as mass.roll_damping", 0), 0u) << models;
+  ConfigNode both_keels = legacy;
+  ConfigNode keeled_hull = *legacy.find("hull");
+  keeled_hull.set("bilge_keels", *current.find("hull")->find("bilge_keels"));
+  both_keels.set("hull", keeled_hull);
+  const std::string keels = errorOf<ConfigError>([&] { parseHullDescription(both_keels); });
+  EXPECT_EQ(keels.rfind("hull.bilge_keels: also given as mass.roll_damping.bilge_keels", 0), 0u) << keels;
 }
 
 TEST(ModelOptions, HashChangesWithTheNumbersNotWithTheResources) {
@@ -112,6 +180,9 @@ TEST(ModelOptions, HashChangesWithTheNumbersNotWithTheResources) {
   SeakeepingOptions lattice;  // interpolated drift angles: other numbers
   lattice.drift_lattice.enabled = true;
   EXPECT_NE(modelOptionsHash(a), modelOptionsHash(lattice));
+  SeakeepingOptions ikeda;  // the roll-damping model is part of the formulation
+  ikeda.roll_damping.model = RollDampingModel::kIkeda;
+  EXPECT_NE(modelOptionsHash(a), modelOptionsHash(ikeda));
 }
 
 TEST(ModelOptions, ResultsRecordTheOptionsAndTheModelRefusesARollAxis) {

@@ -39,7 +39,7 @@ constexpr double kLength = 175.0;
 // (request_limits.hpp). The comparisons use only the long waves (lambda/L >= 0.5,
 // omega <= 1.6), so the limit is relaxed here to compute the tables' frequencies as before.
 SeakeepingOptions veresTableOptions() {
-  SeakeepingOptions options;
+  SeakeepingOptions options = loadModelOptions(std::string(DS_CONFIG_DIR) + "/s175.yaml");
   options.limits.min_panels_per_wave_length = 0.1;
   return options;
 }

@@ -35,7 +35,8 @@ constexpr double kLength = 3.0, kGravity = 9.81, kDensity = 1000.0;
 SeakeepingModel& wigley(const std::string& name) {
   static std::map<std::string, std::unique_ptr<SeakeepingModel>> models;
   auto& model = models[name];
-  if (!model) model = std::make_unique<SeakeepingModel>(loadHullDescription(std::string(DS_CONFIG_DIR) + "/" + name));
+  if (!model) model = std::make_unique<SeakeepingModel>(loadHullDescription(std::string(DS_CONFIG_DIR) + "/" + name),
+                                              loadModelOptions(std::string(DS_CONFIG_DIR) + "/" + name));
   return *model;
 }
 

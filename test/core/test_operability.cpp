@@ -22,7 +22,7 @@ namespace {
 const std::string kS175 = std::string(DS_CONFIG_DIR) + "/s175.yaml";
 
 SeakeepingModel& s175() {
-  static std::unique_ptr<SeakeepingModel> model = std::make_unique<SeakeepingModel>(loadHullDescription(kS175));
+  static std::unique_ptr<SeakeepingModel> model = std::make_unique<SeakeepingModel>(loadHullDescription(kS175), loadModelOptions(kS175));
   return *model;
 }
 

@@ -21,7 +21,7 @@ namespace {
 
 SeakeepingModel& s175() {
   static std::unique_ptr<SeakeepingModel> model =
-      std::make_unique<SeakeepingModel>(loadHullDescription(std::string(DS_CONFIG_DIR) + "/s175.yaml"));
+      std::make_unique<SeakeepingModel>(loadHullDescription(std::string(DS_CONFIG_DIR) + "/s175.yaml"), loadModelOptions(std::string(DS_CONFIG_DIR) + "/s175.yaml"));
   return *model;
 }
 

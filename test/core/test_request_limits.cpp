@@ -12,6 +12,7 @@
 #include "drift_seakeeping/seakeeping_model.hpp"
 #include "drift_seakeeping/wave_spectrum.hpp"
 #include "drift_seakeeping/yaml_config.hpp"
+#include "test_models.hpp"
 #include "test_helpers.hpp"
 
 namespace drift_seakeeping::core {
@@ -25,7 +26,7 @@ const HullDescription& s175() {
 }
 
 SeakeepingModel& model() {
-  static SeakeepingModel m(s175());
+  static SeakeepingModel m(s175(), drift_seakeeping_test::s175Options());
   return m;
 }
 
@@ -80,7 +81,7 @@ TEST(RequestLimits, FrequenciesAreUniqueAndCounted) {
   error = refusal(StripMethod::kStrip, c, many);
   EXPECT_EQ(error, "wave_frequencies has 1001 values, at most 1000 are allowed per request");
   // the cap is an option of the model
-  SeakeepingOptions options;
+  SeakeepingOptions options = drift_seakeeping_test::s175Options();
   options.limits.max_frequencies = 2000;
   const SeakeepingModel relaxed(s175(), options);
   EXPECT_EQ(errorOf([&] { relaxed.checkRequest(StripMethod::kStrip, c, many); }), "");

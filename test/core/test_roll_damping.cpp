@@ -529,10 +529,10 @@ TEST(RollAmplitudeIteration, ReportsAnExhaustedBudget) {
 namespace {
 
 TEST(ViscousRollDamping, SolveReturnsMotionsDampingAndConvergence) {
-  SeakeepingModel& model = drift_seakeeping_test::s175();  // mass.roll_damping.model: ikeda
-  ASSERT_EQ(model.description().mass.roll_damping.model, RollDampingModel::kIkeda);
+  SeakeepingModel& model = drift_seakeeping_test::s175();  // model.formulation.roll_damping.model: ikeda
+  ASSERT_EQ(model.options().roll_damping.model, RollDampingModel::kIkeda);
   const StripSet strips = model.strips(StripMethod::kStrip, 0.0);
-  const ViscousRollDamping damping(model.description(), model.hydrostatics(), strips);
+  const ViscousRollDamping damping(model.description(), model.options().roll_damping, model.hydrostatics(), strips);
   MotionEquations equations;  // mass and restoring only, no wave damping; a roll moment
   equations.mass = model.hydrostatics().mass_matrix;
   equations.restoring = model.hydrostatics().restoring;
@@ -544,16 +544,16 @@ TEST(ViscousRollDamping, SolveReturnsMotionsDampingAndConvergence) {
   EXPECT_EQ(ikeda.motions, solveMotions(equations, ikeda.damping));
   // the same damping at the amplitude found, given as the fixed roll_amplitude (1 m waves):
   // within the iteration's relative tolerance 1e-6 on the amplitude
-  HullDescription fixed = model.description();
-  fixed.mass.roll_damping.roll_amplitude = std::abs(ikeda.motions(kMotionRoll));
-  const RollDampedMotions at_fixed =
-      ViscousRollDamping(fixed, model.hydrostatics(), strips).solveWithEquivalentRollDamping(equations, 0.0, 5.0);
+  RollDampingOptions fixed = model.options().roll_damping;
+  fixed.roll_amplitude = std::abs(ikeda.motions(kMotionRoll));
+  const RollDampedMotions at_fixed = ViscousRollDamping(model.description(), fixed, model.hydrostatics(), strips)
+                                         .solveWithEquivalentRollDamping(equations, 0.0, 5.0);
   EXPECT_TRUE(at_fixed.converged);
   EXPECT_NEAR(at_fixed.damping, ikeda.damping, 1e-5 * ikeda.damping);
   // fraction_of_critical: one solve at the linear damping
-  HullDescription fraction = model.description();
-  fraction.mass.roll_damping.model = RollDampingModel::kFractionOfCritical;
-  const RollDampedMotions linear = ViscousRollDamping(fraction, model.hydrostatics(), strips)
+  RollDampingOptions fraction = model.options().roll_damping;
+  fraction.model = RollDampingModel::kFractionOfCritical;
+  const RollDampedMotions linear = ViscousRollDamping(model.description(), fraction, model.hydrostatics(), strips)
                                        .solveWithEquivalentRollDamping(equations, 1.5e8, 5.0);
   EXPECT_TRUE(linear.converged);
   EXPECT_EQ(linear.damping, 1.5e8);

@@ -76,7 +76,7 @@ void writeFile(const std::string& path, const std::string& bytes) {
 // A small model (10 strips, lattice as in production) with the cache in `directory` ("" = none);
 // warnings are collected in `warnings`.
 SeakeepingOptions options(const std::string& directory, std::vector<std::string>* warnings) {
-  SeakeepingOptions o;
+  SeakeepingOptions o = loadModelOptions(std::string(DS_CONFIG_DIR) + "/s175.yaml");
   o.strip_count = 10;
   o.cache.directory = directory;
   if (warnings) o.cache.warn = [warnings](const std::string& m) { warnings->push_back(m); };

@@ -19,7 +19,7 @@ namespace {
 
 SeakeepingModel& model() {
   static SeakeepingModel m = [] {
-    SeakeepingOptions o;
+    SeakeepingOptions o = loadModelOptions(std::string(DS_CONFIG_DIR) + "/s175.yaml");
     o.strip_count = 20;
     o.frequency_step = 0.0;  // exact solves: the natural-frequency residual is not lattice error
     return SeakeepingModel(loadHullDescription(std::string(DS_CONFIG_DIR) + "/s175.yaml"), o);

@@ -32,7 +32,7 @@ std::vector<double> sweep() {
 }
 
 SeakeepingOptions discretisation(int strips, int panels) {
-  SeakeepingOptions options;
+  SeakeepingOptions options = loadModelOptions(std::string(DS_CONFIG_DIR) + "/s175.yaml");
   options.strip_count = strips;
   options.section.panels.panels = panels;
   return options;
@@ -64,7 +64,7 @@ std::vector<double> errorsOfPeak(const MotionSet& reference, const MotionSet& tr
 
 void checkConvergence(StripMethod method, double drift_deg, double heading_deg) {
   const MotionSet reference = motions(discretisation(60, 40), method, drift_deg, heading_deg);
-  const MotionSet defaults = motions(SeakeepingOptions{}, method, drift_deg, heading_deg);
+  const MotionSet defaults = motions(loadModelOptions(std::string(DS_CONFIG_DIR) + "/s175.yaml"), method, drift_deg, heading_deg);
   const MotionSet coarse = motions(discretisation(16, 12), method, drift_deg, heading_deg);
   const std::vector<double> error = errorsOfPeak(reference, defaults);
   const std::vector<double> coarse_error = errorsOfPeak(reference, coarse);

@@ -101,7 +101,7 @@ TEST(StripMethods, ClassicalStripPitchTendsToBmOverGm) {
   // rho g V (z_B - z_G); solving the static heave-pitch system gives pitch / (k zeta) -> I_LF /
   // (I_LF + V (z_B - z_G)) = BM_L / GM_L (1.0214 for the S-175; VERES, which drops them, tends to
   // 1.023). The hydrodynamic terms, O(omega^2 ln omega), leave 0.5 % at lambda/L = 35.
-  SeakeepingOptions classical;
+  SeakeepingOptions classical = drift_seakeeping_test::s175Options();
   classical.longitudinal_froude_krylov = false;
   SeakeepingModel model(s175Description(), classical);
   const double limit = model.hydrostatics().bm_longitudinal / model.hydrostatics().gm_longitudinal;
@@ -121,7 +121,7 @@ TEST(StripMethods, EquivalentDepthDiffractionApproachesTheExactSectionalForce) {
   // peaks (measured 0.9-2.4 %); in bow seas (137.5 deg) the neglected lateral phase costs more,
   // within 10 % (measured 1.1-9.0 %); in beam seas heave differs by tens of per cent (28 %
   // measured), which the test also asserts so that the shortcut is not mistaken for the default.
-  SeakeepingOptions shortcut;
+  SeakeepingOptions shortcut = drift_seakeeping_test::s175Options();
   shortcut.diffraction = DiffractionModel::kEquivalentDepth;
   SeakeepingModel equivalent(s175Description(), shortcut);
   const std::vector<double> omegas = frequencies(0.25, 1.12, 30);
@@ -272,7 +272,7 @@ TEST(StripMethods, EncounterFrequencyWithDriftAndNearZeroFlag) {
 }
 
 TEST(StripMethods, LatticeInterpolationMatchesExactSectionSolves) {
-  SeakeepingOptions exact;
+  SeakeepingOptions exact = drift_seakeeping_test::s175Options();
   exact.frequency_step = 0.0;
   SeakeepingModel reference(s175Description(), exact);
   const std::vector<double> omegas = frequencies(0.25, 1.4, 24);
@@ -303,7 +303,7 @@ TEST(StripMethods, AsmRotationCancelsTheTrackAxisRollInertia) {
   const double a44_straight = s175().coefficients(StripMethod::kStrip, c, omega).frequencies[0].added_mass(kRoll, kRoll);
   const double a44_rotated =
       s175().coefficients(StripMethod::kAlternativeStrip, c, omega).frequencies[0].added_mass(kRoll, kRoll);
-  SeakeepingOptions no_rotation;
+  SeakeepingOptions no_rotation = drift_seakeeping_test::s175Options();
   no_rotation.asm_rotate_to_ship_axes = false;
   SeakeepingModel track(s175Description(), no_rotation);
   const double a44_track =
@@ -335,7 +335,7 @@ TEST(StripMethods, AsmRollDampingGainsTheLateralSpeedTerm) {
   // correction's roll body condition carries at O(tau) in the couplings. The remainder of the
   // change (asymmetric cuts, O(b^2) geometry) stays below 6 % of it. The term is kept only when
   // asked for (asm_lateral_speed_squared_damping, default off: docs/DRIFT_METHODS.md).
-  SeakeepingOptions keep;
+  SeakeepingOptions keep = drift_seakeeping_test::s175Options();
   keep.asm_lateral_speed_squared_damping = true;
   SeakeepingModel kept(s175Description(), keep);
   for (double beta_deg : {2.0, 5.0, 10.0}) {

@@ -85,7 +85,7 @@ const HullDescription& s175() {
 }
 
 SeakeepingOptions quickOptions() {
-  SeakeepingOptions o;
+  SeakeepingOptions o = loadModelOptions(std::string(DS_CONFIG_DIR) + "/s175.yaml");
   o.strip_count = 20;
   o.frequency_step = 0.0;  // every frequency solved exactly: the heading-independence check is exact
   return o;

@@ -24,10 +24,11 @@ std::string tempPath(const std::string& name) {
 }
 
 // The S-175 hull file with its hull replaced by `mesh: file` (origin: the AP on the waterline,
-// where the exported hull frame has its origin), mass block and water unchanged.
+// where the exported hull frame has its origin), its bilge keels, mass block and water unchanged.
 ConfigNode meshHullRoot(const std::string& file) {
   const ConfigNode offsets = loadYamlFile(kS175);
   ConfigNode hull = ConfigNode::map();
+  hull.set("bilge_keels", *offsets.at("hull", "").find("bilge_keels"));
   hull.set("name", ConfigNode::string("S-175 mesh"));
   hull.set("mesh", ConfigNode::string(file));
   hull.set("units", ConfigNode::string("m"));
@@ -94,7 +95,7 @@ TEST(MeshImport, S175StlRoundTripHydrostatics) {
 // RAOs of strip and asm at beta = 0 and 5 deg agree within 0.5 % of each mode's peak.
 TEST(MeshImport, S175StlRoundTripRaos) {
   const RoundTrip& r = roundTrip();
-  SeakeepingOptions options;
+  SeakeepingOptions options = loadModelOptions(kS175);
   options.strip_count = 24;
   SeakeepingModel a(r.offsets, options), b(r.ascii, options);
   std::vector<double> omegas;

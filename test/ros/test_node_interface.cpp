@@ -59,7 +59,7 @@ std::vector<double> nodeFrequencies() {
 // the node's conversions.
 core::SeakeepingModel& reference() {
   static core::SeakeepingModel model = [] {
-    core::SeakeepingOptions options;
+    core::SeakeepingOptions options = core::loadModelOptions(std::string(DS_CONFIG_DIR) + "/s175.yaml");
     options.strip_count = nodeParam("strip_count", 30);
     options.threads = nodeParam("threads", 2);
     return core::SeakeepingModel(core::loadHullDescription(std::string(DS_CONFIG_DIR) + "/s175.yaml"), options);

@@ -79,8 +79,8 @@ TEST_F(NodeOperability, ServiceEqualsTheCoreAndIsMirrorSymmetric) {
   const size_t nc = p.criterion_names.size();
   ASSERT_EQ(nc, 6u);
   ASSERT_EQ(p.ratios.size(), 12u * 2u * nc);
-  // The core on its own model of the same file, default options as the node's.
-  core::SeakeepingModel model(core::loadHullDescription(kHull));
+  // The core on its own model of the same file, with the file's model options as the node's.
+  core::SeakeepingModel model(core::loadHullDescription(kHull), core::loadModelOptions(kHull));
   const core::SeakeepingSetup setup = core::parseSeakeepingSetup(core::loadYamlFile(kHull), model.description());
   core::OperabilityRequest request;
   request.sea.significant_wave_height = 3.0;

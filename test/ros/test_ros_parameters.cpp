@@ -120,6 +120,32 @@ TEST(NodeOptions, HullFromParametersEqualsHullFromYaml) {
                                         loadHullDescription(kConfigDir + "/s175.yaml"));
 }
 
+// The roll-damping model comes from ~model (the hull file's model block, loaded with it); the
+// layout before 22 Dec 2026 (~mass/roll_damping with the bilge keels) is still read, with a WARN.
+TEST(NodeOptions, RollDampingFromTheModelBlockAndTheDeprecatedMassBlock) {
+  const NodeOptions current = parseNodeOptions(hullOnly());
+  EXPECT_EQ(current.model.roll_damping.model, RollDampingModel::kIkeda);
+  EXPECT_EQ(current.hull.hull.bilge_keels.stations.size(), 7u);
+  ConfigNode legacy = hullOnly();
+  ConfigNode hull = *legacy.find("hull"), mass = *legacy.find("mass");
+  ConfigNode damping = parseYamlString("{model: ikeda, linearization_wave_amplitude: 1.0}");
+  damping.set("bilge_keels", *hull.find("bilge_keels"));
+  hull.set("bilge_keels", ConfigNode());
+  mass.set("roll_damping", damping);
+  legacy.set("hull", hull);
+  legacy.set("mass", mass);
+  legacy.set("model", ConfigNode());
+  const NodeOptions read = parseNodeOptions(legacy);
+  EXPECT_EQ(modelOptionsHash(read.model), modelOptionsHash(current.model));
+  drift_seakeeping_test::expectSameHull(read.hull, current.hull);
+  bool warned = false;
+  for (const std::string& w : read.warnings) warned = warned || w.rfind("~mass.roll_damping: deprecated", 0) == 0;
+  EXPECT_TRUE(warned);
+  legacy.set("model", parseYamlString("formulation: {roll_damping: {model: none}}"));
+  const std::string both = errorOf<ConfigError>([&] { parseNodeOptions(legacy); });
+  EXPECT_NE(both.find("model.formulation.roll_damping: also given as mass.roll_damping"), std::string::npos) << both;
+}
+
 TEST(NodeOptions, DefaultsWithOnlyTheHull) {
   const NodeOptions o = parseNodeOptions(hullOnly());
   EXPECT_EQ(o.method, core::StripMethod::kAlternativeStrip);

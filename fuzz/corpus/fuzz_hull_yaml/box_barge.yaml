@@ -15,9 +15,18 @@ mass:
   lcg: 50.0                  # m from the aft end
   kg: 5.0                    # m above the base line: GM_T = 2.5 + 6.667 - 5 = 4.167 m
   radii_of_gyration: {roll: 7.0, pitch: 25.0, yaw: 26.0}   # m, about G (0.35 B, 0.25 L, 0.26 L)
-  roll_damping:
-    model: fraction_of_critical
-    fraction_of_critical: 0.05
 water:
   density: 1025.0
   gravity: 9.81
+model:                       # model options (docs/MODEL_OPTIONS.md); the rest are the defaults
+  formulation:
+    roll_damping: {model: fraction_of_critical, fraction_of_critical: 0.05}   # docs/ROLL_DAMPING.md
+points:                      # docs/HULL_FORMAT.md "points": x from the AP, y to port, z above base [m]
+  # Deck at the 10 m depth of the box; a deckhouse top 8 m above it at 0.1 L assumed.
+  - {name: bridge, x: 10.0, y: 0.0, z: 18.0, assumed: true}
+  - {name: bow, x: 100.0, y: 0.0, z: 10.0, assumed: true}        # FP, deck
+  - {name: stern, x: 0.0, y: 0.0, z: 10.0, assumed: true}  # AP, deck
+  - {name: forefoot, x: 90.0, y: 0.0, z: 0.0, assumed: true}  # keel 0.1 L aft of the FP: slamming
+criteria: nordforsk_1987       # NORDFORSK (1987) merchant-ship set (seakeeping_criteria.hpp)
+operability:
+  service_speed: 2.0   # m/s (a towed barge, assumed)

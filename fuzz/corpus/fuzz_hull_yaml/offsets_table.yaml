@@ -1,3 +1,4 @@
+# Seed in the deprecated layout (mass.roll_damping, still read: deprecatedHullFileKeys).
 hull:
   name: table barge
   length_between_perpendiculars: 40
