@@ -22,9 +22,26 @@ std::string errorOf(const std::function<void()>& fn) {
   return "";
 }
 
+/// The S-175 hull-file tree `current` (config/s175.yaml: hull.bilge_keels and
+/// model.formulation.roll_damping: ikeda) rewritten in the deprecated layout before 22 Dec 2026:
+/// no model block, the Ikeda model and the keels under mass.roll_damping.
+inline drift_seakeeping::core::ConfigNode inDeprecatedRollDampingLayout(const drift_seakeeping::core::ConfigNode& current) {
+  using drift_seakeeping::core::ConfigNode;
+  ConfigNode legacy = current, hull = *current.find("hull"), mass = *current.find("mass");
+  ConfigNode damping = ConfigNode::map();
+  damping.set("model", ConfigNode::string("ikeda"));
+  damping.set("linearization_wave_amplitude", ConfigNode::number(1.0));
+  damping.set("bilge_keels", *hull.find("bilge_keels"));
+  hull.set("bilge_keels", ConfigNode());
+  mass.set("roll_damping", damping);
+  legacy.set("hull", hull);
+  legacy.set("mass", mass);
+  legacy.set("model", ConfigNode());
+  return legacy;
+}
+
 /// Expects two hull descriptions (e.g. from two front ends or two spellings) to be equal: name,
-/// Lpp, draft, every section, mass, KG, roll radius, roll-damping model, bilge-keel stations and
-/// water density.
+/// Lpp, draft, every section, mass, KG, roll radius, bilge-keel stations and water density.
 inline void expectSameHull(const drift_seakeeping::core::HullDescription& a, const drift_seakeeping::core::HullDescription& b) {
   EXPECT_EQ(a.hull.name, b.hull.name);
   EXPECT_EQ(a.hull.length_between_perpendiculars, b.hull.length_between_perpendiculars);

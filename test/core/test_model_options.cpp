@@ -130,15 +130,7 @@ TEST(ModelOptions, RollDampingGroup) {
 // note; given in both places it is an error naming both.
 TEST(ModelOptions, DeprecatedMassRollDampingIsStillRead) {
   const ConfigNode current = loadYamlFile(std::string(DS_CONFIG_DIR) + "/s175.yaml");
-  ConfigNode legacy = current;
-  legacy.set("model", ConfigNode());
-  ConfigNode hull = *current.find("hull"), mass = *current.find("mass");
-  ConfigNode damping = parseYamlString("{model: ikeda, fraction_of_critical: 0.05, linearization_wave_amplitude: 1.0}");
-  damping.set("bilge_keels", *hull.find("bilge_keels"));
-  hull.set("bilge_keels", ConfigNode());
-  mass.set("roll_damping", damping);
-  legacy.set("hull", hull);
-  legacy.set("mass", mass);
+  const ConfigNode legacy = drift_seakeeping_test::inDeprecatedRollDampingLayout(current);
   EXPECT_EQ(describeModelOptions(modelOptionsOfHullFile(legacy)), describeModelOptions(modelOptionsOfHullFile(current)));
   drift_seakeeping_test::expectSameHull(parseHullDescription(legacy), parseHullDescription(current));
   ASSERT_EQ(deprecatedHullFileKeys(legacy).size(), 1u);

@@ -126,15 +126,7 @@ TEST(NodeOptions, RollDampingFromTheModelBlockAndTheDeprecatedMassBlock) {
   const NodeOptions current = parseNodeOptions(hullOnly());
   EXPECT_EQ(current.model.roll_damping.model, RollDampingModel::kIkeda);
   EXPECT_EQ(current.hull.hull.bilge_keels.stations.size(), 7u);
-  ConfigNode legacy = hullOnly();
-  ConfigNode hull = *legacy.find("hull"), mass = *legacy.find("mass");
-  ConfigNode damping = parseYamlString("{model: ikeda, linearization_wave_amplitude: 1.0}");
-  damping.set("bilge_keels", *hull.find("bilge_keels"));
-  hull.set("bilge_keels", ConfigNode());
-  mass.set("roll_damping", damping);
-  legacy.set("hull", hull);
-  legacy.set("mass", mass);
-  legacy.set("model", ConfigNode());
+  ConfigNode legacy = drift_seakeeping_test::inDeprecatedRollDampingLayout(hullOnly());
   const NodeOptions read = parseNodeOptions(legacy);
   EXPECT_EQ(modelOptionsHash(read.model), modelOptionsHash(current.model));
   drift_seakeeping_test::expectSameHull(read.hull, current.hull);
