@@ -19,6 +19,8 @@
 //  4. the mesh joins consecutive stations by triangles on both sides, closes the ends with flat
 //     faces where the end sections have area (transom, bow or bulb faces) and the top with the
 //     waterplane ("lid"). The port vertex is the exact mirror image of the starboard vertex.
+// The hydrostatics integrate the mesh; the strips cut the smooth surface of step 3 along its girth
+// rows (rowHalfBreadth, rowHeight; strip_sections.hpp).
 #pragma once
 
 #include <Eigen/Core>
@@ -75,6 +77,16 @@ class SurfaceRow {
  public:
   SurfaceRow(std::vector<double> x, std::vector<double> y);
   double operator()(double x) const;
+  /// Value at x on the data interval i (x_i <= x <= x_i+1; the ends give the data exactly, as
+  /// operator() does), and the x-derivative there (one-sided at the ends) when `slope` is given.
+  double evaluate(std::size_t i, double x, double* slope = nullptr) const;
+  /// Largest |x-derivative| over the data interval i.
+  double maxAbsSlope(std::size_t i) const;
+  /// The data interval containing x (clamped to the first and last).
+  std::size_t interval(double x) const;
+  /// The cubic on data interval i in Hermite form: end values y0, y1 and end slopes d0, d1 (a
+  /// straight interval has both slopes equal to its chord's).
+  void hermite(std::size_t i, double& y0, double& y1, double& d0, double& d1) const;
 
  private:
   MonotoneCubic cubic_;
@@ -109,6 +121,21 @@ class Hull {
   std::vector<Eigen::Vector2d> halfSection(double x) const;
   /// Half-breadth of the interpolated waterline at x [m]; 0 outside the hull.
   double waterlineHalfBreadth(double x) const;
+
+  /// The smooth surface along one girth row (the curves the plane cuts of strip_sections.hpp
+  /// intersect, docs/SECTIONS.md section 3). For xAft() <= x <= xFore():
+  /// rowHalfBreadth(m, x) and rowHeight(m, x) are bitwise halfSection(x)[m] (half-breadth,
+  /// height above the base line), `slope` receives d(half-breadth)/dx. `interval` is
+  /// surfaceInterval(x), the interval between input sections that contains x.
+  std::size_t surfaceInterval(double x) const { return row_breadth_.front().interval(x); }
+  double rowHalfBreadth(std::size_t m, double x, std::size_t interval, double* slope = nullptr) const;
+  double rowHeight(std::size_t m, double x, std::size_t interval) const;
+  /// Largest |d(half-breadth)/dx| of any girth row anywhere on the hull: a plane cut at drift
+  /// angle beta meets each row exactly once when |tan beta| times this is below 1.
+  double maxRowSlope() const { return max_row_slope_; }
+  /// True for hulls given by offsets (the smooth rows above define the surface); false for a
+  /// mesh hull (mesh_hull.hpp), whose surface is its triangles.
+  bool hasSmoothSurface() const { return !geometry_.mesh; }
   /// Largest transverse section area of the mesh stations [m^2]: the reference for "negligible"
   /// strip pieces (strip_sections.hpp).
   double maxSectionArea() const { return max_section_area_; }
@@ -126,6 +153,12 @@ class Hull {
   std::vector<double> girth_;               // common girth fractions u
   std::vector<SurfaceRow> row_breadth_;  // half-breadth along x, one per girth fraction
   std::vector<SurfaceRow> row_height_;   // height above base along x, one per girth fraction
+  // per girth row m and input interval i, the rows below m whose height cubic can reach row m's
+  // there (competitors_[competitor_begin_[m][i] .. competitor_begin_[m][i + 1]]): the clamp of
+  // halfSection() makes a row's height the largest of its own and of these
+  std::vector<std::vector<int>> competitor_begin_;
+  std::vector<int> competitors_;
+  double max_row_slope_ = 0.0;
   std::vector<double> stations_;            // mesh stations [m from the AP]
   HullMesh mesh_;
   double max_section_area_ = 0.0;

@@ -18,6 +18,13 @@ class MonotoneCubic {
   double operator()(double x) const;
   /// First derivative at x.
   double derivative(double x) const;
+  /// Value at x on the data interval i (x_i <= x <= x_i+1, no extrapolation), and the first
+  /// derivative there when `derivative` is given; operator() gives bitwise the same value.
+  double evaluate(std::size_t i, double x, double* derivative = nullptr) const;
+  /// Largest |first derivative| over the data interval [x_i, x_i+1].
+  double maxAbsDerivative(std::size_t i) const;
+  /// The slope at the data point i (the Hermite data of the intervals next to it).
+  double knotSlope(std::size_t i) const { return slope_[i]; }
   bool empty() const { return x_.empty(); }
   const std::vector<double>& abscissae() const { return x_; }
 

@@ -76,11 +76,13 @@ struct PanelOptions {
   /// Interior waterline ("lid") points per surface-piercing piece where the interior relation is
   /// imposed to remove irregular frequencies (FORMULATION.md §2.4); 0 switches the remedy off.
   int lid_points_per_piece = 5;
-  /// Resample along the input polygon itself (every segment kept straight, no straight-segment
-  /// detection, no cubic through the points). For contours that are plane cuts of a faceted hull
-  /// mesh, where the polygon is the exact geometry of the mesh and its segment lengths and turning
-  /// angles change with the cut's position and drift angle: following it keeps the panels, and
-  /// with them the coefficients, continuous in both (docs/SECTION_SOLVER.md, "Hull cuts").
+  /// Resample along a C1 cubic through the input points (Hermite in arc length, the tangent at
+  /// a point the chord between its neighbours; no straight-segment detection, no slope limiter).
+  /// For contours that are plane cuts of a hull, whose points slide along the hull and whose
+  /// segment lengths and turning angles change with the cut's position and drift angle: the
+  /// panels, and with them the coefficients, then move smoothly with both (along the straight
+  /// segments a vertex's path kinks wherever it passes a point; docs/SECTION_SOLVER.md, "Hull
+  /// cuts"). Only hard corners (corner_angle_deg, measured over a window) stay vertices.
   bool follow_polyline = false;
 };
 

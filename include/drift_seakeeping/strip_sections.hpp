@@ -1,7 +1,7 @@
 // Strip sections of a hull: ordinary transverse strips (drift angle 0) and the drift-angle cuts
 // of the Alternative Strip Method (FORMULATION.md §3.5, docs/SECTIONS.md).
 //
-// The hull mesh (hull.hpp) is cut by the vertical planes
+// The hull surface (hull.hpp) is cut by the vertical planes
 //     xi' = (x - x_ref) cos(beta) + y sin(beta) = const,
 // perpendicular to the track t = (cos beta, sin beta, 0), beta = atan2(v, u) > 0 when the ship
 // moves towards port (conventions.hpp). In each plane the section coordinates are
@@ -13,7 +13,11 @@
 // (midpoint rule) spanning the wetted hull's [min, max] of xi': equal strips, except that at a
 // drift angle the xi' extremes of a significant flat end face (transom, barge bow) are strip
 // boundaries too, with each interval between boundaries split into equal strips
-// (docs/SECTIONS.md section 2).
+// (docs/SECTIONS.md section 2). A hull given by offsets is cut on its smooth surface, one point
+// per girth row and side found by a 1D root search, so the cuts move smoothly with the plane and
+// with beta (section 3); a mesh hull (mesh_hull.hpp), or an offsets hull at |tan beta| times
+// Hull::maxRowSlope() >= 1 (where a row could meet a plane twice), is cut on its triangle mesh
+// (section 4).
 #pragma once
 
 #include <vector>

@@ -182,6 +182,31 @@ GirthGrid commonGirthGrid(const std::vector<GirthCurve>& sections) {
   return grid;
 }
 
+// Largest value over [0, 1] of the cubic Hermite polynomial with end values y0, y1 and end
+// slopes d0, d1 per unit x over an interval of length h (at an end or where its derivative
+// vanishes).
+double hermiteMaximum(double y0, double y1, double d0, double d1, double h) {
+  // p(t) = y0 + h d0 t + (3 (y1 - y0) - h (2 d0 + d1)) t^2 + (2 (y0 - y1) + h (d0 + d1)) t^3
+  const double b = h * d0, c = 3.0 * (y1 - y0) - h * (2.0 * d0 + d1), d = 2.0 * (y0 - y1) + h * (d0 + d1);
+  auto p = [&](double t) { return ((d * t + c) * t + b) * t + y0; };
+  double largest = std::max(y0, y1);
+  // p'(t) = b + 2 c t + 3 d t^2
+  const double qa = 3.0 * d, qb = 2.0 * c, qc = b;
+  if (qa == 0.0) {
+    if (qb != 0.0) {
+      const double t = -qc / qb;
+      if (t > 0.0 && t < 1.0) largest = std::max(largest, p(t));
+    }
+    return largest;
+  }
+  const double discriminant = qb * qb - 4.0 * qa * qc;
+  if (discriminant < 0.0) return largest;
+  const double root = std::sqrt(discriminant);
+  for (double t : {(-qb + root) / (2.0 * qa), (-qb - root) / (2.0 * qa)})
+    if (t > 0.0 && t < 1.0) largest = std::max(largest, p(t));
+  return largest;
+}
+
 // Area of a half-section closed along the centre plane.
 double halfSectionArea(const std::vector<Vector2d>& half) {
   std::vector<Vector2d> loop = {Vector2d(0.0, half.front().y())};
@@ -342,13 +367,45 @@ void addEndFace(MeshBuilder& builder, double x, const std::vector<Vector2d>& hal
 SurfaceRow::SurfaceRow(std::vector<double> x, std::vector<double> y)
     : cubic_(x, y), x_(std::move(x)), y_(std::move(y)), straight_(straightIntervals(x_, y_)) {}
 
+size_t SurfaceRow::interval(double x) const {
+  if (x <= x_.front()) return 0;
+  if (x >= x_.back()) return x_.size() - 2;
+  return static_cast<size_t>(std::upper_bound(x_.begin(), x_.end(), x) - x_.begin()) - 1;
+}
+
 double SurfaceRow::operator()(double x) const {
   if (x <= x_.front()) return y_.front();
   if (x >= x_.back()) return y_.back();
-  const size_t i = static_cast<size_t>(std::upper_bound(x_.begin(), x_.end(), x) - x_.begin()) - 1;
-  if (!straight_[i]) return cubic_(x);
-  const double t = (x - x_[i]) / (x_[i + 1] - x_[i]);
-  return y_[i] + t * (y_[i + 1] - y_[i]);
+  return evaluate(interval(x), x);
+}
+
+double SurfaceRow::evaluate(size_t i, double x, double* slope) const {
+  if (straight_[i]) {
+    if (slope) *slope = (y_[i + 1] - y_[i]) / (x_[i + 1] - x_[i]);
+    if (x <= x_.front()) return y_.front();
+    if (x >= x_.back()) return y_.back();
+    const double t = (x - x_[i]) / (x_[i + 1] - x_[i]);
+    return y_[i] + t * (y_[i + 1] - y_[i]);
+  }
+  const double value = cubic_.evaluate(i, std::clamp(x, x_[i], x_[i + 1]), slope);
+  if (x <= x_.front()) return y_.front();
+  if (x >= x_.back()) return y_.back();
+  return value;
+}
+
+void SurfaceRow::hermite(size_t i, double& y0, double& y1, double& d0, double& d1) const {
+  y0 = y_[i];
+  y1 = y_[i + 1];
+  if (straight_[i]) {
+    d0 = d1 = (y_[i + 1] - y_[i]) / (x_[i + 1] - x_[i]);
+  } else {
+    d0 = cubic_.knotSlope(i);
+    d1 = cubic_.knotSlope(i + 1);
+  }
+}
+
+double SurfaceRow::maxAbsSlope(size_t i) const {
+  return straight_[i] ? std::abs((y_[i + 1] - y_[i]) / (x_[i + 1] - x_[i])) : cubic_.maxAbsDerivative(i);
 }
 
 std::vector<Vector2d> wettedHalfSection(const HullSection& section, double draft) {
@@ -424,6 +481,31 @@ Hull::Hull(const HullGeometry& geometry) : geometry_(geometry) {
     row_breadth_.emplace_back(wet_x, std::move(breadth));
     row_height_.emplace_back(wet_x, std::move(height));
   }
+  // halfSection() keeps the heights non-decreasing along the girth: a row's height is the largest
+  // of its own cubic and those of the rows below it. Which lower rows can reach a row's cubic on
+  // an interval is found once here (exactly, on the cubics, with a margin of 1e-9 m for the
+  // round-off of evaluating them), so that rowHeight() evaluates only those and is still bitwise
+  // halfSection()'s height.
+  const size_t intervals = wet_x.size() - 1;
+  competitor_begin_.assign(girth_.size(), std::vector<int>(intervals + 1, 0));
+  for (size_t m = 0; m < girth_.size(); ++m) {
+    for (size_t i = 0; i < intervals; ++i) {
+      competitor_begin_[m][i] = static_cast<int>(competitors_.size());
+      if (m == 0 || m + 1 == girth_.size()) continue;  // the keel row has none; the waterline row is the draft
+      double y0, y1, d0, d1;
+      row_height_[m].hermite(i, y0, y1, d0, d1);
+      for (size_t k = 0; k < m; ++k) {
+        double a0, a1, c0, c1;
+        row_height_[k].hermite(i, a0, a1, c0, c1);
+        if (std::max(a0, a1) < std::min(y0, y1) - 1e-9) continue;  // each cubic stays within its data
+        if (hermiteMaximum(a0 - y0, a1 - y1, c0 - d0, c1 - d1, wet_x[i + 1] - wet_x[i]) > -1e-9)
+          competitors_.push_back(static_cast<int>(k));
+      }
+    }
+    competitor_begin_[m][intervals] = static_cast<int>(competitors_.size());
+  }
+  for (size_t m = 1; m < girth_.size(); ++m)
+    for (size_t i = 0; i + 1 < wet_x.size(); ++i) max_row_slope_ = std::max(max_row_slope_, row_breadth_[m].maxAbsSlope(i));
   for (size_t i = 0; i + 1 < wet_x.size(); ++i)
     for (int r = 0; r < kStationRefinement; ++r)
       stations_.push_back(wet_x[i] + (wet_x[i + 1] - wet_x[i]) * r / kStationRefinement);
@@ -456,6 +538,25 @@ std::vector<Vector2d> Hull::halfSection(double x) const {
     previous_height = height;
   }
   return half;
+}
+
+double Hull::rowHalfBreadth(size_t m, double x, size_t interval, double* slope) const {
+  if (m == 0) {
+    if (slope) *slope = 0.0;
+    return 0.0;
+  }
+  const double raw = row_breadth_[m].evaluate(interval, x, slope);
+  if (raw < 0.0 && slope) *slope = 0.0;
+  return std::max(0.0, raw);
+}
+
+double Hull::rowHeight(size_t m, double x, size_t interval) const {
+  if (m + 1 == girth_.size()) return geometry_.draft;
+  // as halfSection(): the largest height of this row and the rows below it that can reach it
+  double height = row_height_[m].evaluate(interval, x);
+  for (int c = competitor_begin_[m][interval]; c < competitor_begin_[m][interval + 1]; ++c)
+    height = std::max(height, row_height_[competitors_[c]].evaluate(interval, x));
+  return std::min(geometry_.draft, height);
 }
 
 double Hull::waterlineHalfBreadth(double x) const {

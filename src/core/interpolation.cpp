@@ -53,10 +53,16 @@ size_t MonotoneCubic::interval(double x) const {
 double MonotoneCubic::operator()(double x) const {
   if (x <= x_.front()) return y_.front() + slope_.front() * (x - x_.front());
   if (x >= x_.back()) return y_.back() + slope_.back() * (x - x_.back());
-  const size_t i = interval(x);
+  return evaluate(interval(x), x);
+}
+
+double MonotoneCubic::evaluate(std::size_t i, double x, double* derivative) const {
   const double h = x_[i + 1] - x_[i];
   const double t = (x - x_[i]) / h;
   const double t2 = t * t, t3 = t2 * t;
+  if (derivative)
+    *derivative = (6 * t2 - 6 * t) / h * y_[i] + (3 * t2 - 4 * t + 1) * slope_[i] + (-6 * t2 + 6 * t) / h * y_[i + 1] +
+                  (3 * t2 - 2 * t) * slope_[i + 1];
   return (2 * t3 - 3 * t2 + 1) * y_[i] + (t3 - 2 * t2 + t) * h * slope_[i] + (-2 * t3 + 3 * t2) * y_[i + 1] +
          (t3 - t2) * h * slope_[i + 1];
 }
@@ -64,12 +70,22 @@ double MonotoneCubic::operator()(double x) const {
 double MonotoneCubic::derivative(double x) const {
   if (x <= x_.front()) return slope_.front();
   if (x >= x_.back()) return slope_.back();
-  const size_t i = interval(x);
-  const double h = x_[i + 1] - x_[i];
-  const double t = (x - x_[i]) / h;
-  const double t2 = t * t;
-  return (6 * t2 - 6 * t) / h * y_[i] + (3 * t2 - 4 * t + 1) * slope_[i] + (-6 * t2 + 6 * t) / h * y_[i + 1] +
-         (3 * t2 - 2 * t) * slope_[i + 1];
+  double d = 0.0;
+  evaluate(interval(x), x, &d);
+  return d;
+}
+
+double MonotoneCubic::maxAbsDerivative(std::size_t i) const {
+  // the derivative on the interval is the quadratic p(t) = a t^2 + b t + d_i, t in [0, 1]
+  const double delta = (y_[i + 1] - y_[i]) / (x_[i + 1] - x_[i]);
+  const double a = -6.0 * delta + 3.0 * slope_[i] + 3.0 * slope_[i + 1];
+  const double b = 6.0 * delta - 4.0 * slope_[i] - 2.0 * slope_[i + 1];
+  double largest = std::max(std::abs(slope_[i]), std::abs(slope_[i + 1]));
+  if (a != 0.0) {
+    const double t = -b / (2.0 * a);
+    if (t > 0.0 && t < 1.0) largest = std::max(largest, std::abs((a * t + b) * t + slope_[i]));
+  }
+  return largest;
 }
 
 double interpolateLinear(const std::vector<double>& x, const std::vector<double>& y, double xq) {

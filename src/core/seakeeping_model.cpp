@@ -43,10 +43,11 @@ struct NativeCoefficients {
 SectionSolverOptions SeakeepingOptions::defaultStripSectionOptions() {
   SectionSolverOptions options;
   options.panels.panels = 24;
-  // Strips are plane cuts of the hull mesh: follow the cut polygon, and keep only hard corners
-  // (chines, a keel's V, a box's bilge). The S-175's mesh cuts turn by up to 23-31 deg at one
-  // point of a smooth bilge or end section, so the 25 deg default for user-drawn sections would
-  // switch corners on and off with the drift angle (docs/SECTION_SOLVER.md, "Hull cuts").
+  // Strips are plane cuts of the hull surface: follow a C1 cubic through the cut's points, and
+  // keep only hard corners (chines, a keel's V, a box's bilge). The S-175's mesh cuts turned by
+  // up to 23-31 deg at one point of a smooth bilge or end section, so the 25 deg default for
+  // user-drawn sections would switch corners on and off with the drift angle
+  // (docs/SECTION_SOLVER.md, "Hull cuts").
   options.panels.follow_polyline = true;
   options.panels.corner_angle_deg = kHullCutCornerAngleDeg;
   return options;

@@ -266,6 +266,56 @@ class ContourRun {
   std::vector<Curve> curves_;
 };
 
+// A run of polygon points between two fixed points followed by a C1 cubic through them
+// (PanelOptions::follow_polyline): on each segment the cubic Hermite interpolant in arc length
+// with the tangent at each interior point the chord between its two neighbours (divided by the
+// arc length between them) and at the run's ends the slope of the parabola through the end's
+// three points. It passes through every
+// point, is linear in the points (no thresholds, no slope limiter), and its tangent is
+// continuous, so a vertex placed at a given arc length moves smoothly as the points move: along
+// the polygon itself the vertices' paths kink wherever they pass a polygon point, which made the
+// coefficients of oblique hull cuts kinked in the drift angle. The chord over two segments keeps a
+// sliver segment (where a plane passes a mesh vertex) from setting a tangent.
+class PolylineRun {
+ public:
+  PolylineRun(const std::vector<Vector2d>& points, const std::vector<double>& arc, size_t first, size_t last)
+      : points_(points), arc_(arc), first_(first), last_(last) {}
+
+  Vector2d at(double arc_length) const {
+    const double s = std::clamp(arc_length, arc_[first_], arc_[last_]);
+    const auto upper = std::upper_bound(arc_.begin() + static_cast<long>(first_), arc_.begin() + static_cast<long>(last_), s);
+    const size_t k = std::min(last_ - 1, std::max(first_, static_cast<size_t>(upper - arc_.begin()) - 1));
+    const double h = arc_[k + 1] - arc_[k];
+    if (!(h > 0.0)) return points_[k];
+    const double t = (s - arc_[k]) / h, t2 = t * t, t3 = t2 * t;
+    return (2 * t3 - 3 * t2 + 1) * points_[k] + (t3 - 2 * t2 + t) * h * tangent(k) + (-2 * t3 + 3 * t2) * points_[k + 1] +
+           (t3 - t2) * h * tangent(k + 1);
+  }
+
+ private:
+  Vector2d tangent(size_t i) const {
+    if (last_ - first_ < 2) return chord(first_, last_);
+    if (i == first_) return endTangent(first_, first_ + 1, first_ + 2);
+    if (i == last_) return endTangent(last_, last_ - 1, last_ - 2);
+    return chord(i - 1, i + 1);
+  }
+  // (points[b] - points[a]) / (arc[b] - arc[a])
+  Vector2d chord(size_t a, size_t b) const {
+    const double length = arc_[b] - arc_[a];
+    return length != 0.0 ? Vector2d((points_[b] - points_[a]) / length) : Vector2d::Zero();
+  }
+  // The derivative at point a of the parabola through a, b and c (a an end of the run).
+  Vector2d endTangent(size_t a, size_t b, size_t c) const {
+    const double h0 = std::abs(arc_[b] - arc_[a]), h1 = std::abs(arc_[c] - arc_[b]);
+    if (!(h0 + h1 > 0.0)) return Vector2d::Zero();
+    return ((2.0 * h0 + h1) * chord(a, b) - h0 * chord(b, c)) / (h0 + h1);
+  }
+
+  const std::vector<Vector2d>& points_;
+  const std::vector<double>& arc_;
+  size_t first_, last_;
+};
+
 // Drops corners that lie within 0.75 of a panel of a neighbouring fixed point (end or sharper
 // corner), so that each kept corner gets its own vertex without pushing its neighbours around.
 // All corners are judged at once against their original neighbours, which keeps the result
@@ -392,10 +442,14 @@ std::vector<Vector2d> resamplePiece(const ContourPiece& piece, int panels, const
   std::vector<Vector2d> vertices;
   for (int r = 0; r < runs; ++r) {
     const ContourRun run(pts, arc, straight, fixed[r], fixed[r + 1]);
+    const PolylineRun polyline(pts, arc, fixed[r], fixed[r + 1]);
     const int count = index[r + 1] - index[r];
     for (int i = 0; i < count; ++i) {
       const double sigma = clusteredArcLength(static_cast<double>(i) / count, run_clustering);
-      vertices.push_back(i == 0 ? pts[fixed[r]] : run.at(arc[fixed[r]] + sigma * (arc[fixed[r + 1]] - arc[fixed[r]])));
+      const double at = arc[fixed[r]] + sigma * (arc[fixed[r + 1]] - arc[fixed[r]]);
+      Vector2d vertex = i == 0 ? pts[fixed[r]] : (options.follow_polyline ? polyline.at(at) : run.at(at));
+      if (!piece.closed) vertex.y() = std::min(vertex.y(), 0.0);  // never above the waterline
+      vertices.push_back(vertex);
     }
   }
   if (!piece.closed) vertices.push_back(pts.back());

@@ -4,10 +4,11 @@
 // at the requested drift angle) at drift angles between the lattice nodes, never on them. The
 // error of each mode is the largest complex-amplitude difference over the frequencies divided
 // by the peak |RAO| of that mode in the exact result (the "0.3 % of each RAO peak").
-// S-175, the resolved frequencies of 0.2-1.6 rad/s (40), headings 90, 150, 180 deg, U = 0 and
-// 8 m/s, drift angles next to zero (where the exact ASM has its |beta| kink), mid-range and
-// near the end of the range, on both sides. The 0.3 % holds except for the lateral modes
-// in head seas at U = 0 (bound() below; docs/DRIFT_METHODS.md, "The drift-angle lattice").
+// S-175, the resolved frequencies of 0.2-1.6 rad/s (40), headings 90, 150, 180 deg at U = 0 and
+// 8 m/s and head seas at 0.5, 1 and 4 m/s (where the cuts of the hull mesh erred most), drift
+// angles next to zero (where the exact ASM has its |beta| kink), mid-range and
+// near the end of the range, on both sides. The 0.3 % holds in every case (kBound
+// below; docs/DRIFT_METHODS.md, "The drift-angle lattice").
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -63,59 +64,72 @@ struct Worst {
   std::string where;
 };
 
-// The bound, 0.3 % of each peak, except for the lateral modes in head seas at zero speed:
-// there the exact ASM's sway, roll and yaw are artefacts of the oblique cuts (zero for the exact
-// 3D problem; ~1e-4 of the heave RAO, with the sharp undamped roll resonance), and the cuts of the
-// piecewise-linear hull mesh make them kinked in beta (docs/DRIFT_METHODS.md): measured up to
-// 2.8 % with a 1 deg step, 6.9 % with 0.5 deg. Not met; bounded here so that it cannot grow.
-double bound(double speed, double heading, int mode) {
-  const bool lateral = mode == 0 || mode == 2 || mode == 4;
-  return speed == 0.0 && heading == 180.0 && lateral ? 0.04 : 3e-3;
-}
+// The bound, 0.3 % of each peak, for every mode, heading and speed. Measured with the 1
+// deg step: largest 0.14 % (sway, U = 0, head seas, 0.3 deg), the head-sea lateral modes
+// (drift-induced, about 1e-4 of the heave RAO at U = 0) 0.03-0.14 % at U <= 1 m/s and below 0.03 %
+// at 4 and 8 m/s, everything else below 0.025 %. With the cuts of the hull mesh (before the
+// smooth cuts, docs/DRIFT_METHODS.md) the head-sea lateral modes were 2.5-2.8 % at U = 0, 11-22 %
+// at 0.5 m/s, 1.8-2.2 % at 1 m/s and 0.28-0.31 % at 4 m/s.
+constexpr double kBound = 3e-3;
 
-// Every case of the grid; prints the errors, returns the worst.
+// Every case of the grid; prints the errors and each case's largest per mode, returns the worst.
 Worst compareWithExactCuts(SeakeepingModel& lattice, double step_deg, bool check = true) {
   const char* names[5] = {"sway", "heave", "roll", "pitch", "yaw"};
+  struct Case {
+    double speed, heading;
+  };
+  const std::vector<Case> cases = {{0.0, 180.0}, {0.0, 150.0}, {0.0, 90.0}, {8.0, 180.0}, {8.0, 150.0},
+                                   {8.0, 90.0},  {0.5, 180.0}, {1.0, 180.0}, {4.0, 180.0}};
   Worst worst;
-  for (double speed : {0.0, 8.0})
-    for (double heading : {180.0, 150.0, 90.0})
-      for (double beta : {0.3, -0.6, 0.8, 1.3, 3.4, -6.3, 9.8}) {
-        ShipCondition c;
-        c.speed = speed;
-        c.drift_angle = degrees(beta);
-        c.wave_heading = degrees(heading);
-        // between nodes, as the reference must be
-        const double x = beta / step_deg;
-        EXPECT_GT(std::abs(x - std::round(x)), 0.05) << beta << " deg lies on a node";
-        const std::vector<double> omegas = exactModel().resolvedFrequencies(StripMethod::kAlternativeStrip, c, frequencyGrid());
-        const MotionSet exact = exactModel().motions(StripMethod::kAlternativeStrip, c, omegas);
-        const MotionSet interpolated = lattice.motions(StripMethod::kAlternativeStrip, c, omegas);
-        const Eigen::Matrix<double, 5, 1> e = relativeErrors(exact, interpolated);
-        std::printf("step %.2f U %.0f mu %3.0f beta %5.1f:", step_deg, speed, heading, beta);
-        for (int m = 0; m < 5; ++m) std::printf(" %s %.4f%%", names[m], 100.0 * e(m));
-        std::printf("\n");
-        for (int m = 0; m < 5 && check; ++m) EXPECT_LT(e(m), bound(speed, heading, m)) << names[m] << " U " << speed << " mu " << heading << " beta " << beta;
-        for (int m = 0; m < 5; ++m)
-          if (e(m) > worst.error && bound(speed, heading, m) == 3e-3) {
-            worst.error = e(m);
-            char buffer[160];
-            std::snprintf(buffer, sizeof buffer, "%s at U %.0f, mu %.0f, beta %.1f deg", names[m], speed, heading, beta);
-            worst.where = buffer;
-          }
-      }
+  std::vector<Eigen::Matrix<double, 5, 1>> largest(cases.size(), Eigen::Matrix<double, 5, 1>::Zero());
+  for (size_t i = 0; i < cases.size(); ++i) {
+    const double speed = cases[i].speed, heading = cases[i].heading;
+    for (double beta : {0.3, -0.6, 0.8, 1.3, 3.4, -6.3, 9.8}) {
+      ShipCondition c;
+      c.speed = speed;
+      c.drift_angle = degrees(beta);
+      c.wave_heading = degrees(heading);
+      // between nodes, as the reference must be
+      const double x = beta / step_deg;
+      EXPECT_GT(std::abs(x - std::round(x)), 0.05) << beta << " deg lies on a node";
+      const std::vector<double> omegas = exactModel().resolvedFrequencies(StripMethod::kAlternativeStrip, c, frequencyGrid());
+      const MotionSet exact = exactModel().motions(StripMethod::kAlternativeStrip, c, omegas);
+      const MotionSet interpolated = lattice.motions(StripMethod::kAlternativeStrip, c, omegas);
+      const Eigen::Matrix<double, 5, 1> e = relativeErrors(exact, interpolated);
+      largest[i] = largest[i].cwiseMax(e);
+      std::printf("step %.2f U %.1f mu %3.0f beta %5.1f:", step_deg, speed, heading, beta);
+      for (int m = 0; m < 5; ++m) std::printf(" %s %.4f%%", names[m], 100.0 * e(m));
+      std::printf("\n");
+      for (int m = 0; m < 5 && check; ++m)
+        EXPECT_LT(e(m), kBound) << names[m] << " U " << speed << " mu " << heading << " beta " << beta;
+      for (int m = 0; m < 5; ++m)
+        if (e(m) > worst.error) {
+          worst.error = e(m);
+          char buffer[160];
+          std::snprintf(buffer, sizeof buffer, "%s at U %.1f, mu %.0f, beta %.1f deg", names[m], speed, heading, beta);
+          worst.where = buffer;
+        }
+    }
+  }
+  std::printf("largest over the drift angles [%% of the peak], step %.2f deg:\n", step_deg);
+  for (size_t i = 0; i < cases.size(); ++i) {
+    std::printf("  U %.1f m/s, mu %3.0f:", cases[i].speed, cases[i].heading);
+    for (int m = 0; m < 5; ++m) std::printf(" %s %.4f", names[m], 100.0 * largest[i](m));
+    std::printf("\n");
+  }
   return worst;
 }
 
 }  // namespace
 
 // The default step (DriftLatticeOptions::step, 1 deg) against exact cuts: within 0.3 % of each
-// peak except the zero-speed head-sea lateral modes (bound() above). Measured (S-175): see
+// peak for every mode and case (kBound above). Measured (S-175): see
 // docs/PERFORMANCE.md, "Drift changes at interpolation cost".
 TEST(DriftLattice, InterpolatedRaosAgainstExactCutsBetweenTheNodes) {
   const double step_deg = DriftLatticeOptions{}.step * 180.0 / kPi;
   SeakeepingModel lattice(s175Description(), latticeOptions(step_deg));
   const Worst worst = compareWithExactCuts(lattice, step_deg);
-  std::printf("worst of the 0.3 %% cases %.4f %% (%s)\n", 100.0 * worst.error, worst.where.c_str());
+  std::printf("worst %.4f %% (%s)\n", 100.0 * worst.error, worst.where.c_str());
 }
 
 // On a node the lattice is the exact cut (weight 1, same heading relative to the cuts).

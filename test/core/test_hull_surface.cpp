@@ -3,12 +3,16 @@
 // by the girth parametrisation.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <string>
 #include <vector>
 
 #include "drift_seakeeping/hull.hpp"
 #include "drift_seakeeping/hydrostatics.hpp"
 #include "drift_seakeeping/strip_sections.hpp"
+#include "drift_seakeeping/yaml_config.hpp"
 
 namespace ds = drift_seakeeping::core;
 using Eigen::Vector2d;
@@ -80,5 +84,44 @@ TEST(HullSurface, TaperedBoxVolumeIsExact) {
     const ds::StripSet set = ds::buildStrips(hull, drift_deg * ds::kPi / 180.0, ds::kDefaultStripCount, 50.0);
     EXPECT_NEAR(set.integratedVolume(), 9200.0, 1e-3 * 9200.0) << "beta " << drift_deg;
     EXPECT_NEAR(set.integratedWaterplaneArea(), 1840.0, 1e-3 * 1840.0) << "beta " << drift_deg;
+  }
+}
+
+// The girth rows the smooth plane cuts intersect (strip_sections.hpp, docs/SECTIONS.md section
+// 3) are the half-sections: bitwise halfSection(x)[m] at every x (the height clamp included), on
+// the shipped hulls and the hard-chine hull; their slope is the x-derivative of the half-breadth
+// (against central differences of 1e-4 m, whose truncation error is below 1e-7 for these cubics)
+// and never exceeds maxRowSlope().
+TEST(HullSurface, GirthRowsAreTheHalfSections) {
+  std::vector<ds::HullGeometry> hulls = {hardChineGeometry()};
+  for (const char* file : {"s175.yaml", "wigley_iii.yaml", "box_barge.yaml"})
+    hulls.push_back(ds::loadHullDescription(std::string(DS_CONFIG_DIR) + "/" + file).hull);
+  for (const ds::HullGeometry& geometry : hulls) {
+    const ds::Hull hull(geometry);
+    ASSERT_TRUE(hull.hasSmoothSurface());
+    std::vector<double> xs = hull.meshStations();
+    const double length = hull.xFore() - hull.xAft();
+    for (int i = 0; i <= 997; ++i) xs.push_back(hull.xAft() + length * i / 997.0);
+    double largest_slope = 0.0;
+    for (double x : xs) {
+      const std::vector<Vector2d> half = hull.halfSection(x);
+      const size_t interval = hull.surfaceInterval(x);
+      for (size_t m = 0; m < half.size(); ++m) {
+        double slope = 0.0;
+        EXPECT_EQ(hull.rowHalfBreadth(m, x, interval, &slope), half[m].x()) << geometry.name << " x " << x << " row " << m;
+        EXPECT_EQ(hull.rowHeight(m, x, interval), half[m].y()) << geometry.name << " x " << x << " row " << m;
+        largest_slope = std::max(largest_slope, std::abs(slope));
+        const double d = 1e-4;
+        if (x - d < hull.xAft() || x + d > hull.xFore() || hull.surfaceInterval(x - d) != interval ||
+            hull.surfaceInterval(x + d) != interval)
+          continue;
+        const double central = (hull.rowHalfBreadth(m, x + d, interval) - hull.rowHalfBreadth(m, x - d, interval)) / (2 * d);
+        EXPECT_NEAR(slope, central, 1e-6 * (1.0 + std::abs(slope))) << geometry.name << " x " << x << " row " << m;
+      }
+    }
+    std::printf("%s: %zu girth rows, largest row slope %.4f (sampled %.4f)\n", geometry.name.c_str(),
+                hull.girthFractions().size(), hull.maxRowSlope(), largest_slope);
+    EXPECT_LE(largest_slope, hull.maxRowSlope() * (1.0 + 1e-12));
+    EXPECT_GE(largest_slope, 0.9 * hull.maxRowSlope());  // a bound, but not a loose one
   }
 }

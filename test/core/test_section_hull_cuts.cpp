@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "drift_seakeeping/conventions.hpp"
 #include "drift_seakeeping/section_geometry.hpp"
@@ -59,20 +60,72 @@ TEST(SectionHullCuts, SliverSegmentDoesNotMakeACorner) {
   }
 }
 
-// With follow_polyline every vertex lies on the input polygon (to round-off); the monotone cubic
-// of the default rounds a coarse polygon outwards by its sagitta, here 5 m (1 - cos(pi/24)) ~ 4 cm.
-TEST(SectionHullCuts, FollowPolylineKeepsVerticesOnThePolygon) {
+// With follow_polyline the vertices lie on a C1 cubic through the input points (Hermite in arc
+// length, tangents from the chords over two segments): on a coarse polygon of a half circle (12
+// segments, sagitta 5 m (1 - cos(pi/24)) ~ 4 cm) they are within 5 mm of the circle itself
+// (measured 0.7 mm), and panel ends at the input points' arc lengths are the input points.
+TEST(SectionHullCuts, FollowPolylineVerticesLieOnACurveThroughThePoints) {
   const std::vector<Vector2d> coarse = halfCircle(12);
   PanelOptions options;
   options.panels = 40;
   options.follow_polyline = true;
   const SectionPanels on = makePanels(validatedContour(SectionContour::singlePiece(coarse)), options);
-  double off = 0.0;
-  for (const Vector2d& v : on.vertices) off = std::max(off, distanceToPolygon(v, coarse));
-  EXPECT_LT(off, 1e-12);
-  options.follow_polyline = false;
-  const SectionPanels curved = makePanels(validatedContour(SectionContour::singlePiece(coarse)), options);
-  double curved_off = 0.0;
-  for (const Vector2d& v : curved.vertices) curved_off = std::max(curved_off, distanceToPolygon(v, coarse));
-  EXPECT_GT(curved_off, 1e-3);  // the default does round the polygon (so the first check can fail)
+  double off_circle = 0.0, off_polygon = 0.0;
+  for (const Vector2d& v : on.vertices) {
+    off_circle = std::max(off_circle, std::abs(v.norm() - 5.0));
+    off_polygon = std::max(off_polygon, distanceToPolygon(v, coarse));
+  }
+  std::printf("follow_polyline on a 12-segment half circle: %.2e m from the circle, %.2e m from the polygon\n", off_circle,
+              off_polygon);
+  EXPECT_LT(off_circle, 5e-3);
+  EXPECT_GT(off_polygon, 1e-2);  // it does not follow the polygon's straight segments
+  for (const Vector2d& v : on.vertices) EXPECT_LE(v.y(), 0.0);
+  // 12 panels, uniform (no clustering) on a uniform polygon: every vertex is an input point
+  options.panels = 12;
+  options.waterline_clustering = 0.0;
+  const SectionPanels same = makePanels(validatedContour(SectionContour::singlePiece(coarse)), options);
+  ASSERT_EQ(same.vertices.size(), coarse.size());
+  for (size_t i = 0; i < coarse.size(); ++i) EXPECT_LT((same.vertices[i] - coarse[i]).norm(), 1e-12) << i;
+}
+
+// The vertices move smoothly when the input points slide along the section (as the points of a
+// plane cut slide along the hull's girth rows when the drift angle changes): points on a half
+// circle at angles pi g(k/n), g(u) = u + tau u (1 - u), tau in [0, 0.2]. Along the polygon itself
+// a vertex's path turns by a segment's turning angle (15 deg here) whenever it passes an input
+// point: second differences of about 0.26 times the first differences, at any step. On the C1
+// cubic a path is smooth between such passages and its second differences fall with the step
+// (a passage changes only its curvature). Measured ratio second / first difference: 1.3e-2 at
+// a step of 1e-3 and 1.3e-3 at 1e-4.
+TEST(SectionHullCuts, FollowPolylineVerticesMoveSmoothlyWithThePoints) {
+  PanelOptions options;
+  options.panels = 24;
+  options.follow_polyline = true;
+  const int n = 12;
+  auto vertices = [&](double tau) {
+    std::vector<Vector2d> points;
+    for (int k = 0; k <= n; ++k) {
+      const double u = static_cast<double>(k) / n, t = kPi * (u + tau * u * (1.0 - u));
+      points.emplace_back(-5.0 * std::cos(t), -5.0 * std::sin(t));
+    }
+    return makePanels(validatedContour(SectionContour::singlePiece(points)), options).vertices;
+  };
+  double ratio[2] = {0.0, 0.0};
+  const double steps[2] = {1e-3, 1e-4};
+  for (int s = 0; s < 2; ++s) {
+    std::vector<std::vector<Vector2d>> path;
+    const int count = static_cast<int>(std::lround(0.2 / steps[s]));
+    for (int j = 0; j <= count; ++j) path.push_back(vertices(j * steps[s]));
+    double first = 0.0, second = 0.0;
+    for (size_t j = 1; j + 1 < path.size(); ++j)
+      for (size_t i = 0; i < path[j].size(); ++i) {
+        first = std::max(first, (path[j + 1][i] - path[j][i]).norm());
+        second = std::max(second, (path[j + 1][i] - 2.0 * path[j][i] + path[j - 1][i]).norm());
+      }
+    ratio[s] = second / first;
+    std::printf("step %.0e: largest first difference %.3e m, second %.3e m (ratio %.2e)\n", steps[s], first, second,
+                ratio[s]);
+    EXPECT_GT(first, 0.03 * steps[s]);  // the vertices do move (about 0.067 m per unit tau)
+  }
+  EXPECT_LT(ratio[0], 0.05);             // far from a kink's 0.26
+  EXPECT_LT(ratio[1], 0.2 * ratio[0]);  // and falling with the step
 }

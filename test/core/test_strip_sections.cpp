@@ -165,10 +165,11 @@ TEST(StripSections, OppositeDriftAnglesGiveMirrorImages) {
 
 // beta = 0 gives the ordinary transverse strips: planes x = x_ref + position at the centres of
 // equal intervals over the wetted length, crossing the centre plane at s = 0, and each section
-// the interpolated hull section at that station.
+// the interpolated hull section at that station (Hull::halfSection, the smooth surface, mirrored:
+// one point per girth row and side).
 TEST(StripSections, ZeroDriftGivesOrdinaryStrips) {
   const LoadedHull& h = s175();
-  const double xr = h.description.mass.lcg;
+  const double xr = h.description.mass.lcg, draft = h.hull.draft();
   const ds::StripSet set = ds::buildStrips(h.hull, 0.0, 25, xr);
   const double length = h.hull.xFore() - h.hull.xAft();
   EXPECT_DOUBLE_EQ(h.hull.xAft(), -1.6625);  // first and last section of s175_offsets.csv
@@ -181,14 +182,16 @@ TEST(StripSections, ZeroDriftGivesOrdinaryStrips) {
     ASSERT_EQ(strip.contour.pieces.size(), 1u);
     const ds::ContourPiece& piece = strip.contour.pieces[0];
     EXPECT_TRUE(samePiece(mirrored(piece), piece)) << "strip " << i << " not symmetric";
-    // the waterline breadth is twice the interpolated waterline half-breadth, taken linearly
-    // between the two mesh stations around the strip (the mesh is flat between them)
     const double x = xr + strip.position;
-    const auto& stations = h.hull.meshStations();
-    const size_t k = static_cast<size_t>(std::upper_bound(stations.begin(), stations.end(), x) - stations.begin());
-    const double x0 = stations[k - 1], x1 = stations[k], t = (x - x0) / (x1 - x0);
-    const double expected = 2 * ((1 - t) * h.hull.waterlineHalfBreadth(x0) + t * h.hull.waterlineHalfBreadth(x1));
-    EXPECT_NEAR(strip.waterline_breadth, expected, 1e-9) << i;
+    EXPECT_NEAR(strip.waterline_breadth, 2.0 * h.hull.waterlineHalfBreadth(x), 1e-12 * length) << i;
+    // the half-section at x, starboard waterline -> keel -> port waterline (z = 0 on the waterline)
+    const std::vector<Eigen::Vector2d> half = h.hull.halfSection(x);
+    std::vector<Eigen::Vector2d> expected;
+    for (size_t m = half.size(); m-- > 0;) expected.emplace_back(-half[m].x(), m + 1 == half.size() ? 0.0 : half[m].y() - draft);
+    for (size_t m = 1; m < half.size(); ++m) expected.emplace_back(half[m].x(), m + 1 == half.size() ? 0.0 : half[m].y() - draft);
+    ASSERT_EQ(piece.points.size(), expected.size()) << "strip " << i;
+    for (size_t k = 0; k < expected.size(); ++k)
+      EXPECT_LT((piece.points[k] - expected[k]).norm(), 1e-12 * length) << "strip " << i << " point " << k;
   }
   // cutHull at the same plane gives the same section
   const ds::StripSection single = ds::cutHull(h.hull, 0.0, xr, set.strips[7].position);
@@ -343,14 +346,29 @@ ds::HullGeometry transomGeometry() {
   return hull;
 }
 
-// Waterplane area by the trapezoid rule of 2 b_wl(x) over the mesh stations: exact for the mesh
-// (its waterline is straight between stations) and independent of the mesh lid and of the cuts.
-double trapezoidWaterplaneArea(const ds::Hull& hull) {
-  const auto& x = hull.meshStations();
-  double area = 0.0;
-  for (size_t k = 0; k + 1 < x.size(); ++k)
-    area += (x[k + 1] - x[k]) * (hull.waterlineHalfBreadth(x[k]) + hull.waterlineHalfBreadth(x[k + 1]));
-  return area;
+// Volume and waterplane area of the smooth hull surface (the surface the strips cut): Simpson's
+// rule of the section area 2 int b dz (Hull::halfSection) and of 2 b_wl(x) with 400 steps
+// between consecutive mesh stations (each inside one interval between input sections, where the
+// surface is a smooth cubic in x). Independent of the cuts and of the mesh.
+std::pair<double, double> smoothVolumeAndWaterplane(const ds::Hull& hull) {
+  auto area = [&](double x) {
+    const std::vector<Eigen::Vector2d> half = hull.halfSection(x);
+    double a = 0.0;
+    for (size_t k = 0; k + 1 < half.size(); ++k) a += (half[k].x() + half[k + 1].x()) * (half[k + 1].y() - half[k].y());
+    return a;  // 2 x the trapezoid integral of the half-breadth over the height
+  };
+  const std::vector<double>& stations = hull.meshStations();
+  double volume = 0.0, waterplane = 0.0;
+  const int steps = 400;  // even
+  for (size_t k = 0; k + 1 < stations.size(); ++k) {
+    const double h = (stations[k + 1] - stations[k]) / steps;
+    for (int j = 0; j <= steps; ++j) {
+      const double x = stations[k] + j * h, weight = (j == 0 || j == steps) ? 1.0 : (j % 2 ? 4.0 : 2.0);
+      volume += weight * h / 3.0 * area(x);
+      waterplane += weight * h / 3.0 * 2.0 * hull.waterlineHalfBreadth(x);
+    }
+  }
+  return {volume, waterplane};
 }
 
 }  // namespace
@@ -360,15 +378,16 @@ double trapezoidWaterplaneArea(const ds::Hull& hull) {
 // the midpoint rule is second-order on every interval. With 30 strips volume and waterplane area
 // are then within 0.1 % for |beta| <= 10 deg: the box barge against its exact L B T and L B (its
 // sectional area is linear on the ramps and constant between them, so the only error is
-// round-off), the transom hull against the mesh's divergence-theorem volume and the trapezoid
-// waterplane integral above. Before, a 3.4 m strip straddling the 1.7 m ramp of the box at 5 deg
+// round-off), the transom hull against the smooth surface's volume and waterplane area
+// (smoothVolumeAndWaterplane above). Before, a 3.4 m strip straddling the 1.7 m ramp of the box at 5 deg
 // took its midpoint value for the whole strip: +1.5 %.
 TEST(StripSections, FlatEndsIntegrateExactlyAtDriftAngles) {
   const LoadedHull box("box_barge.yaml");
   const ds::Hull transom(transomGeometry());
-  const double transom_volume = transom.mesh().volumeMoments().volume;
-  const double transom_area = trapezoidWaterplaneArea(transom);
+  const auto [transom_volume, transom_area] = smoothVolumeAndWaterplane(transom);
   ASSERT_GT(transom_volume, 0.5 * 100 * 20 * 5);
+  std::printf("transom hull: smooth surface volume %.3f m3, its mesh %+.4f %%; waterplane %.3f m2\n", transom_volume,
+              100 * (transom.mesh().volumeMoments().volume / transom_volume - 1.0), transom_area);
   for (double drift_deg : {-10.0, -7.0, -5.0, -2.0, -0.5, 0.0, 0.5, 1.0, 2.0, 3.0, 5.0, 7.5, 10.0}) {
     const double beta = degrees(drift_deg);
     const ds::StripSet b = ds::buildStrips(box.hull, beta, ds::kDefaultStripCount, 50.0);
