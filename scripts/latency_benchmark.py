@@ -8,8 +8,10 @@ then measures the time from publishing an input to receiving the prediction on m
   warm  heading changes only at a fixed drift angle (3.3 deg; cached sections, re-assembly only),
         cycling through 10 headings, and then to a new heading every time
 
-With --drift-lattice the node runs with ~model/discretisation/asm_drift_lattice/enabled: true
-(docs/MODEL_OPTIONS.md; docs/DRIFT_METHODS.md, "The drift-angle lattice"); after --fill-wait
+The node's topic model interpolates ASM drift changes on its drift lattice by default; for the
+cold case the script runs it with ~model/discretisation/asm_drift_lattice/enabled: false (exact
+cuts). With --drift-lattice it keeps the lattice (docs/MODEL_OPTIONS.md; docs/DRIFT_METHODS.md,
+"The drift-angle lattice") and, after --fill-wait
 seconds for its background fill it measures drift changes within |beta| <= 10 deg instead of the
 cold case: a first pass over the range (the lattice nodes meet this speed and heading for the
 first time) and the warm changes after it.
@@ -197,13 +199,13 @@ def lattice_drift_angles(count, first=0):
     return out
 
 
-def node_config_with_lattice(log_dir):
-    """A copy of config/node.yaml with the ~model block that enables the drift lattice, for the
-    launch's node_config."""
+def node_config_with_lattice(log_dir, enabled):
+    """A copy of config/node.yaml with a ~model block that switches the drift lattice on or off,
+    for the launch's node_config."""
     source = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "config", "node.yaml")
     path = os.path.join(log_dir, "node_lattice.yaml")
     with open(source) as f, open(path, "w") as out:
-        out.write(f.read() + "\nmodel: {discretisation: {asm_drift_lattice: {enabled: true}}}\n")
+        out.write(f.read() + "\nmodel: {discretisation: {asm_drift_lattice: {enabled: %s}}}\n" % ("true" if enabled else "false"))
     return path
 
 
@@ -322,13 +324,12 @@ def main():
     parser.add_argument("--changes", type=int, default=200, help="input changes per case (>= 200 for the report)")
     parser.add_argument("--service-repeats", type=int, default=20, help="warm service calls per service")
     parser.add_argument("--json", help="also write the results to this JSON file")
-    parser.add_argument("--drift-lattice", action="store_true", help="run the node with ~model/discretisation/asm_drift_lattice/enabled: true")
+    parser.add_argument("--drift-lattice", action="store_true", help="keep the node's drift lattice (without: ~model/discretisation/asm_drift_lattice/enabled: false)")
     parser.add_argument("--fill-wait", type=float, default=30.0, help="seconds for the lattice's background fill")
     args = parser.parse_args()
     log_dir = tempfile.mkdtemp(prefix="drift_seakeeping_")
     launch_args = ["output:=log"]
-    if args.drift_lattice:
-        launch_args.append("node_config:=" + node_config_with_lattice(log_dir))
+    launch_args.append("node_config:=" + node_config_with_lattice(log_dir, args.drift_lattice))
     try:
         with RosSession(launch_args, log_dir) as session:
             results = run(args.changes, args.service_repeats, args.drift_lattice, args.fill_wait)

@@ -264,6 +264,10 @@ NodeOptions parseUnprefixed(const ConfigNode& params) {
 SeakeepingOptions nodeModelOptions() {
   SeakeepingOptions options;
   options.cache.asm_sets = false;  // one file per drift angle: not for a continuously changing estimate
+  // the topic model interpolates ASM drift changes on the drift lattice, filled in the background
+  // from start-up (shared_model.hpp; within 0.3 % of exact cuts, docs/DRIFT_METHODS.md); the
+  // services' model keeps exact cuts (serviceModelOptions)
+  options.drift_lattice.enabled = true;
   // the node caps frequencies per request itself (~max_request_frequencies, runtime-changeable up
   // to 100000); the core's own cap must not be the lower one
   options.limits.max_frequencies = 100000;

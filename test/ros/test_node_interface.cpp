@@ -6,7 +6,9 @@
 #include <array>
 #include <cmath>
 #include <complex>
+#include <cstdio>
 #include <limits>
+#include <memory>
 #include <string>
 
 #include <diagnostic_msgs/DiagnosticArray.h>
@@ -67,6 +69,24 @@ core::SeakeepingModel& reference() {
   return model;
 }
 
+// The node's topic model interpolates ASM drift changes on its drift lattice (on by default,
+// nodeModelOptions) once the background fill has built the stencil's cut sets, and takes exact
+// cuts before that (docs/DRIFT_METHODS.md, "The drift-angle lattice"): a topic prediction is
+// either reference()'s or this filled lattice model's, to round-off.
+core::SeakeepingModel& latticeReference() {
+  static std::unique_ptr<core::SeakeepingModel> model = [] {
+    core::SeakeepingOptions options;
+    options.strip_count = nodeParam("strip_count", 30);
+    options.threads = nodeParam("threads", 2);
+    options.drift_lattice.enabled = true;
+    auto m = std::make_unique<core::SeakeepingModel>(core::loadHullDescription(std::string(DS_CONFIG_DIR) + "/s175.yaml"),
+                                                     options);
+    m->fillDriftLattice();
+    return m;
+  }();
+  return *model;
+}
+
 struct ReferenceCondition {
   std::string method;
   double speed, drift_angle, wave_heading;  // [m/s], [rad], mu [rad]
@@ -112,8 +132,24 @@ std::vector<cd> modeRaos(const Msg& msg, int mode) {
 }
 
 template <class Msg>
-void expectRaosEqual(const Msg& msg, const ReferenceCondition& c) {
-  const core::MotionSet ref = reference().motions(core::parseMethod(c.method), conditionOf(c), c.omegas);
+bool raosEqual(const Msg& msg, const ReferenceCondition& c, core::SeakeepingModel& model) {
+  const core::MotionSet ref = model.motions(core::parseMethod(c.method), conditionOf(c), c.omegas);
+  if (msg.encounter_frequencies.size() != ref.frequencies.size()) return false;
+  for (int mode = 0; mode < 5; ++mode) {
+    const std::vector<cd> raos = modeRaos(msg, mode);
+    double scale = 0.0;
+    for (const auto& r : ref.frequencies) scale = std::max(scale, std::abs(r.amplitude(mode)));
+    for (size_t i = 0; i < raos.size(); ++i) {
+      const cd want = ref.frequencies[i].amplitude(mode);
+      if (std::abs(raos[i] - want) > 1e-9 * (std::abs(want) + 1e-6 * scale)) return false;
+    }
+  }
+  return true;
+}
+
+template <class Msg>
+void expectRaosEqual(const Msg& msg, const ReferenceCondition& c, core::SeakeepingModel& model = reference()) {
+  const core::MotionSet ref = model.motions(core::parseMethod(c.method), conditionOf(c), c.omegas);
   ASSERT_EQ(msg.encounter_frequencies.size(), ref.frequencies.size());
   for (size_t i = 0; i < ref.frequencies.size(); ++i)
     expectClose(msg.encounter_frequencies[i], ref.frequencies[i].encounter_frequency, 1.0, "omega_e");
@@ -262,12 +298,16 @@ TEST_F(NodeInterface, DriftMessageGivesPredictionWithinOneSecond) {
   EXPECT_EQ(msg.method, "asm");
   EXPECT_NEAR(msg.wave_heading, wrapAngle(msg.sea_state.mean_direction - msg.heading), 1e-12);
   const ReferenceCondition c{"asm", msg.speed, beta, msg.wave_heading, nodeFrequencies()};
-  expectRaosEqual(msg, c);
+  // exact cuts, or the drift lattice once its fill has reached this drift angle (latticeReference)
+  const bool exact = raosEqual(msg, c, reference());
+  std::printf("drift %.2f rad: the topic prediction is %s\n", beta, exact ? "from exact cuts" : "from the drift lattice");
+  core::SeakeepingModel& model = exact ? reference() : latticeReference();
+  expectRaosEqual(msg, c, model);
   core::SeaSpectrum sea{msg.sea_state.significant_wave_height, msg.sea_state.peak_period, msg.wave_heading};
   sea.gamma = msg.sea_state.jonswap_gamma;
   sea.spreading_exponent = msg.sea_state.spreading_exponent;
   const Eigen::VectorXd significant =
-      core::irregularSeaResponse(reference(), core::StripMethod::kAlternativeStrip, conditionOf(c), sea,
+      core::irregularSeaResponse(model, core::StripMethod::kAlternativeStrip, conditionOf(c), sea,
                                  nodeParam("spectral_frequencies", 60), nodeParam("spectral_directions", 9))
           .statistics.significant_amplitude;
   const double got[5] = {msg.significant_sway, msg.significant_heave, msg.significant_roll, msg.significant_pitch,

@@ -172,12 +172,19 @@ TEST(NodeOptions, ModelParameterIsTheCoreSchema) {
   EXPECT_EQ(o.model.section.panels.panels, 32);
   EXPECT_EQ(o.model.diffraction, DiffractionModel::kEquivalentDepth);
   EXPECT_FALSE(o.model.cache.asm_sets);
-  // the ASM drift lattice: exact cuts unless asked (DRIFT_METHODS.md), 1 deg step
-  EXPECT_FALSE(defaults.model.drift_lattice.enabled);
+  // the ASM drift lattice: on for the topic model unless switched off (nodeModelOptions,
+  // DRIFT_METHODS.md), 1 deg step; never for the services' model; the core's default is off
+  EXPECT_TRUE(defaults.model.drift_lattice.enabled);
   EXPECT_NEAR(defaults.model.drift_lattice.step, kPi / 180.0, 1e-15);
+  EXPECT_FALSE(serviceModelOptions(defaults.model).drift_lattice.enabled);
+  EXPECT_FALSE(SeakeepingOptions{}.drift_lattice.enabled);
+  params.set("model", yamlNode("{discretisation: {asm_drift_lattice: {enabled: false}}}"));
+  EXPECT_FALSE(parseNodeOptions(params).model.drift_lattice.enabled);
   params.set("model", yamlNode("{discretisation: {asm_drift_lattice: {enabled: true, step: 0.035}}}"));
   EXPECT_TRUE(parseNodeOptions(params).model.drift_lattice.enabled);
   EXPECT_EQ(parseNodeOptions(params).model.drift_lattice.step, 0.035);
+  params.set("model", yamlNode("{discretisation: {asm_drift_lattice: {step: 0.035}}}"));
+  EXPECT_TRUE(parseNodeOptions(params).model.drift_lattice.enabled);  // the node's default kept
   params.set("model", yamlNode("{discretisation: {asm_drift_lattice: {step: 0.5}}}"));
   std::string message = errorOf<ConfigError>([&] { parseNodeOptions(params); });
   EXPECT_EQ(message.rfind("~model.discretisation.asm_drift_lattice.step: must be a number in [0.0009, 0.058] rad", 0), 0u)
@@ -442,7 +449,11 @@ TEST(SharedModel, DriftLatticeFillRunsBesideTheModelAndEndsWithIt) {
   EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 10.0);
   SharedModel services(o.hull, serviceModelOptions(o.model));  // as the node's services' model
   EXPECT_EQ(services.get()->driftLattice(), nullptr);
-  EXPECT_EQ(describeModelOptions(serviceModelOptions(nodeModelOptions())), describeModelOptions(nodeModelOptions()));
+  // the services' options are the topic model's without the lattice (on by default for the topics)
+  SeakeepingOptions exact_cuts = nodeModelOptions();
+  EXPECT_TRUE(exact_cuts.drift_lattice.enabled);
+  exact_cuts.drift_lattice.enabled = false;
+  EXPECT_EQ(describeModelOptions(serviceModelOptions(nodeModelOptions())), describeModelOptions(exact_cuts));
 }
 
 }  // namespace

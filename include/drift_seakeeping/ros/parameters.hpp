@@ -31,8 +31,10 @@ namespace ros_interface {
 
 /// The core options of the node's models before the parameters: the core's defaults, except that
 /// the per-drift-angle ASM lattices are not cached on disk (one file per drift angle does not suit
-/// a continuously changing estimate) and the core's cap on frequencies per request is lifted to
-/// 100000 (the node caps requests itself, ~max_request_frequencies).
+/// a continuously changing estimate), the core's cap on frequencies per request is lifted to
+/// 100000 (the node caps requests itself, ~max_request_frequencies) and the ASM drift lattice is
+/// enabled (the topic model interpolates drift changes, docs/DRIFT_METHODS.md; the services'
+/// model has it off, serviceModelOptions).
 core::SeakeepingOptions nodeModelOptions();
 /// The options of the node's services' model: the topic model's (NodeOptions::model) without the
 /// ASM drift lattice, so that the services always answer with exact cuts.
