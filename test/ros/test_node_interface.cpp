@@ -75,7 +75,7 @@ core::SeakeepingModel& reference() {
 // either reference()'s or this filled lattice model's, to round-off.
 core::SeakeepingModel& latticeReference() {
   static std::unique_ptr<core::SeakeepingModel> model = [] {
-    core::SeakeepingOptions options;
+    core::SeakeepingOptions options = core::loadModelOptions(std::string(DS_CONFIG_DIR) + "/s175.yaml");
     options.strip_count = nodeParam("strip_count", 30);
     options.threads = nodeParam("threads", 2);
     options.drift_lattice.enabled = true;
