@@ -60,9 +60,12 @@ double polygonSignedArea(const std::vector<Eigen::Vector2d>& loop);
 
 /// How the solver discretises a section.
 struct PanelOptions {
-  /// Total number of panels over all pieces (shared in proportion to their lengths, at least 4 per
-  /// piece). 48 keeps every semicircle coefficient within 0.35 % of the multipole solution over
-  /// omega^2 R/g = 0.05-3.5 (40 panels: 0.49 %), see test_section_solver_semicircle.
+  /// Base number of panels over all pieces (shared in proportion to their lengths, at least 4 per
+  /// piece); the adaptive refinement below adds panels to user-drawn pieces where this base
+  /// distribution is too coarse, so a section may get more. 48 keeps every semicircle coefficient
+  /// (no refinement there) within 0.35 % of the multipole solution over omega^2 R/g = 0.05-3.5
+  /// (40 panels: 0.49 %), see test_section_solver_semicircle; with the refinement a heeled
+  /// rectangle with 1 m bilges meets 0.5 % too (89 panels, test_section_straight_segments).
   int panels = 48;
   /// Clustering towards the ends of each run between fixed vertices (waterline ends and
   /// corners; a smooth closed piece stays uniform): 0 uniform in arc length, 1 cosine spacing.
@@ -82,6 +85,17 @@ struct PanelOptions {
   /// angles change with the cut's position and drift angle: following it keeps the panels, and
   /// with them the coefficients, continuous in both (docs/SECTION_SOLVER.md, "Hull cuts").
   bool follow_polyline = false;
+  /// Adaptive refinement of user-drawn pieces (not of hull cuts, follow_polyline; at most 3 times
+  /// the base count per piece; docs/SECTION_SOLVER.md, "Panels"): where a base panel turns by more
+  /// than this angle [deg] (a small bilge radius), its length is reduced so that it turns by at
+  /// most this much; 0 switches the curvature refinement off.
+  double max_turn_per_panel_deg = 10.0;
+  /// Straight stretches longer than two base panels (long sides, flat bottoms) get this many
+  /// times the base density (1: none). With both off the base distribution is used as it is.
+  double straight_density = 1.5;
+  /// Away from refined stretches the target panel length grows by at most this fraction of the
+  /// distance (neighbouring panels differ by up to about 20 %).
+  double panel_growth = 0.2;
 };
 
 /// The solver's panels of one section.

@@ -19,6 +19,8 @@ std::string sectionUsage() {
   return "usage: drift_seakeeping_cli section --contour FILE.csv --omega LIST|START:STOP:STEP\n"
          "         [--rho 1025] [--g 9.81] [--panels " + std::to_string(defaults.panels) + "] [--lid-points " +
          std::to_string(defaults.lid_points_per_piece) + "] [--roll-axis Y,Z]\n"
+         "--panels N: base panel count; panels are added on small bilge radii and along straight\n"
+         "sides (adaptive refinement, docs/SECTION_SOLVER.md), so the solver uses N or more.\n"
          "FILE.csv: header 'y,z', points in m, y to port, z up, z <= 0 in the water, from one\n"
          "waterline point to the other. Output: CSV per frequency, per unit length, roll about the\n"
          "roll axis; fp* = exciting force for waves travelling towards +y, fm* towards -y, per m of\n"

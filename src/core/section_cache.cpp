@@ -182,6 +182,9 @@ std::string sectionCacheKey(const StripSet& strips, const SectionSolverOptions& 
   w.put(options.panels.corner_angle_deg);
   w.put<std::int32_t>(options.panels.lid_points_per_piece);
   w.put<std::uint8_t>(options.panels.follow_polyline ? 1 : 0);
+  w.put(options.panels.max_turn_per_panel_deg);
+  w.put(options.panels.straight_density);
+  w.put(options.panels.panel_growth);
   w.put(options.roll_axis.x());
   w.put(options.roll_axis.y());
   w.put(strips.drift_angle);

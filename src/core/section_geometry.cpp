@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <sstream>
 
 #include "drift_seakeeping/conventions.hpp"
@@ -330,6 +331,148 @@ Vector2d pointAlong(const std::vector<Vector2d>& pts, bool closed, size_t i, dou
   return pts[current];
 }
 
+// Adaptive refinement of user-drawn pieces (PanelOptions::max_turn_per_panel_deg, straight_density,
+// panel_growth; docs/SECTION_SOLVER.md, "Panels"). `base` holds the arc-length positions of the
+// base vertices of each run (first and last: the run's fixed points) and is replaced, run by run,
+// where the target panel length falls below the base panel's:
+//   * curved stretches: a base panel that turns by tau > theta_max (the net turning of the input
+//     polygon at its points within the panel's length around it, or within the input segment's
+//     length, scaled to the panel's, where the points are sparser than the panels) is shortened
+//     to theta_max/tau of its length;
+//   * straight input segments (in a straight stretch longer than two base panels): the base
+//     length divided by straight_density;
+//   * the targets spread with a slope of panel_growth (h(s) <= h(s') + growth |s - s'|), so the
+//     panels next to a refined bilge grow gradually along the side instead of jumping back to
+//     the base length;
+// and each touched run gets max(base count, round(integral ds / h)) panels placed by
+// equidistributing ds / h. Untouched runs keep their base vertices exactly (a semicircle at the
+// default panels turns by at most 5 deg per panel and is not touched). Everything is evaluated on
+// a uniform grid of the arc length plus the base vertices, and the turning is counted per input
+// point, so collinear points along a side change nothing. At most kMaxRefinement times the base
+// count per piece (the targets are relaxed uniformly beyond it: a fuzzed zigzag cannot ask for
+// thousands of panels).
+constexpr double kMaxRefinement = 3.0;
+
+void refinePanelPositions(const std::vector<Vector2d>& pts, const std::vector<double>& arc,
+                          const std::vector<bool>& straight, const std::vector<size_t>& fixed, bool closed,
+                          bool smooth_loop, int panels, const PanelOptions& options, std::vector<std::vector<double>>& base) {
+  const size_t n = pts.size();  // closed pieces: the last point repeats the first
+  const double total = arc.back();
+  std::vector<bool> kept(n, false);
+  for (size_t f : fixed) kept[f] = true;
+  // signed turning of the input polygon at each point (kept corners and ends excluded: they are
+  // vertices); a window's turning is the net change of direction across it, so a sliver segment
+  // that zigzags out and back (a cut passing a mesh vertex) adds nothing
+  std::vector<double> turn(n, 0.0);
+  for (size_t i = 0; i + 1 < n; ++i) {
+    if (kept[i] && !(smooth_loop && i == 0)) continue;  // a smooth loop's start is no corner
+    if (i == 0 && !closed) continue;
+    const Vector2d before = pts[i] - pts[i > 0 ? i - 1 : n - 2], after = pts[i + 1] - pts[i];
+    turn[i] = std::atan2(cross(before, after), before.dot(after));
+  }
+  if (closed) std::swap(turn[0], turn[n - 1]);  // the loop's first point counts at arc length `total`
+  std::vector<double> cumulative(n + 1, 0.0);  // turning of the points before index k
+  for (size_t i = 0; i < n; ++i) cumulative[i + 1] = cumulative[i] + turn[i];
+  // net turning of the points with arc length in (from, to]; open pieces clamp at the ends, closed wrap
+  auto turning = [&](double from, double to) {
+    auto upto = [&](double s) {  // turning of the points at arc length <= s, s in [0, total]
+      return cumulative[static_cast<size_t>(std::upper_bound(arc.begin(), arc.end(), s) - arc.begin())];
+    };
+    if (!closed) return upto(std::min(to, total)) - upto(std::max(from, 0.0));
+    double sum = 0.0;
+    if (from < 0.0) sum += upto(total) - upto(from + total), from = 0.0;
+    if (to > total) sum += upto(to - total) - upto(0.0), to = total;
+    return sum + upto(to) - upto(from);
+  };
+  // length of the straight stretch (consecutive straight segments) each segment belongs to
+  std::vector<double> stretch(n - 1, 0.0);
+  for (size_t i = 0; i + 1 < n;) {
+    size_t k = i;
+    double length = 0.0;
+    while (k + 1 < n && straight[k] == straight[i]) length += arc[k + 1] - arc[k], ++k;
+    for (size_t q = i; q < k; ++q) stretch[q] = straight[i] ? length : 0.0;
+    i = k;
+  }
+  // sample intervals: a uniform grid and the base vertices
+  std::vector<double> all_base;
+  for (const auto& run : base) all_base.insert(all_base.end(), run.begin(), run.end() - 1);
+  all_base.push_back(total);
+  std::vector<double> x(all_base);
+  const int grid = 16 * panels;
+  for (int k = 0; k <= grid; ++k) x.push_back(total * k / grid);
+  std::sort(x.begin(), x.end());
+  std::vector<double> xs;
+  for (double v : x)
+    if (xs.empty() || v - xs.back() > 1e-9 * total) xs.push_back(v);
+  xs.back() = total;
+  const size_t m = xs.size() - 1;
+  std::vector<double> mid(m), len(m), h_base(m), h_target(m, std::numeric_limits<double>::infinity());
+  const double theta = options.max_turn_per_panel_deg * kPi / 180.0;
+  for (size_t j = 0; j < m; ++j) {
+    mid[j] = 0.5 * (xs[j] + xs[j + 1]);
+    len[j] = xs[j + 1] - xs[j];
+    const size_t p = static_cast<size_t>(std::upper_bound(all_base.begin(), all_base.end(), mid[j]) - all_base.begin()) - 1;
+    h_base[j] = all_base[p + 1] - all_base[p];
+    const size_t segment = std::min(n - 2, static_cast<size_t>(std::upper_bound(arc.begin(), arc.end(), mid[j]) - arc.begin()) - 1);
+    if (theta > 0.0) {
+      // turning per base panel: the turning of the points within a window of the panel's length,
+      // or of the input segment's where a curve is given by fewer points than panels (the
+      // monotone cubic spreads a point's turning over its segments)
+      const double window = std::max(h_base[j], straight[segment] ? 0.0 : arc[segment + 1] - arc[segment]);
+      const double tau = std::abs(turning(mid[j] - 0.5 * window, mid[j] + 0.5 * window)) * h_base[j] / window;
+      if (tau > theta) h_target[j] = h_base[j] * theta / tau;
+    }
+    // (a straight stretch shorter than two base panels, e.g. a chord read as straight next to a
+    // sliver, is left alone)
+    if (stretch[segment] > 2.0 * h_base[j] && options.straight_density > 1.0)
+      h_target[j] = std::min(h_target[j], h_base[j] / options.straight_density);
+  }
+  // spread the targets (a 1D distance transform, two passes; closed pieces wrap around)
+  auto graded = [&](double scale) {
+    std::vector<double> h(m);
+    for (size_t j = 0; j < m; ++j) h[j] = scale * h_target[j];
+    const double growth = std::max(options.panel_growth, 0.0);
+    for (int round = 0; round < (closed ? 2 : 1); ++round) {
+      for (size_t j = 1; j < m; ++j) h[j] = std::min(h[j], h[j - 1] + growth * (mid[j] - mid[j - 1]));
+      if (closed) h[0] = std::min(h[0], h[m - 1] + growth * (mid[0] + total - mid[m - 1]));
+      for (size_t j = m - 1; j-- > 0;) h[j] = std::min(h[j], h[j + 1] + growth * (mid[j + 1] - mid[j]));
+      if (closed) h[m - 1] = std::min(h[m - 1], h[0] + growth * (mid[0] + total - mid[m - 1]));
+    }
+    for (size_t j = 0; j < m; ++j) h[j] = std::min(h[j], h_base[j]);
+    return h;
+  };
+  std::vector<double> h = graded(1.0);
+  for (int attempt = 0; attempt < 30; ++attempt) {
+    double count = 0.0;
+    for (size_t j = 0; j < m; ++j) count += len[j] / h[j];
+    if (count <= kMaxRefinement * panels) break;
+    h = graded(std::pow(1.25, attempt + 1));
+  }
+  size_t j = 0;
+  for (size_t r = 0; r < base.size(); ++r) {
+    const double s0 = arc[fixed[r]], s1 = arc[fixed[r + 1]];
+    std::vector<double> cum{0.0}, at{s0};
+    bool touched = false;
+    for (; j < m && mid[j] < s1; ++j) {
+      if (h[j] < h_base[j] * (1.0 - 1e-9)) touched = true;
+      cum.push_back(cum.back() + len[j] / h[j]);
+      at.push_back(xs[j + 1]);
+    }
+    if (!touched) continue;
+    const int count = std::max(static_cast<int>(base[r].size()) - 1, static_cast<int>(std::lround(cum.back())));
+    std::vector<double> positions{s0};
+    size_t k = 1;
+    for (int i = 1; i < count; ++i) {
+      const double target = cum.back() * i / count;
+      while (k + 1 < cum.size() && cum[k] < target) ++k;
+      const double t = (target - cum[k - 1]) / (cum[k] - cum[k - 1]);
+      positions.push_back(at[k - 1] + t * (at[k] - at[k - 1]));
+    }
+    positions.push_back(s1);
+    base[r] = std::move(positions);
+  }
+}
+
 // Vertices of one piece resampled into `panels` panels (closed pieces: the first vertex is not
 // repeated at the end).
 std::vector<Vector2d> resamplePiece(const ContourPiece& piece, int panels, const PanelOptions& options) {
@@ -389,14 +532,23 @@ std::vector<Vector2d> resamplePiece(const ContourPiece& piece, int panels, const
   // Within each run the vertices are clustered towards its ends where these are waterline ends
   // or corners (the potential varies fastest there); a smooth closed loop stays uniform.
   const double run_clustering = closed_without_corners ? 0.0 : std::clamp(options.waterline_clustering, 0.0, 1.0);
+  // base vertex positions (arc length) of each run
+  std::vector<std::vector<double>> base(runs);
+  for (int r = 0; r < runs; ++r) {
+    const int count = index[r + 1] - index[r];
+    for (int i = 0; i <= count; ++i) {
+      const double sigma = clusteredArcLength(static_cast<double>(i) / count, run_clustering);
+      base[r].push_back(i == count ? arc[fixed[r + 1]] : arc[fixed[r]] + sigma * (arc[fixed[r + 1]] - arc[fixed[r]]));
+    }
+  }
+  // user-drawn pieces only: a hull cut keeps the validated strip discretisation (see PanelOptions)
+  if (!options.follow_polyline && (options.max_turn_per_panel_deg > 0.0 || options.straight_density > 1.0))
+    refinePanelPositions(pts, arc, straight, fixed, piece.closed, closed_without_corners, panels, options, base);
   std::vector<Vector2d> vertices;
   for (int r = 0; r < runs; ++r) {
     const ContourRun run(pts, arc, straight, fixed[r], fixed[r + 1]);
-    const int count = index[r + 1] - index[r];
-    for (int i = 0; i < count; ++i) {
-      const double sigma = clusteredArcLength(static_cast<double>(i) / count, run_clustering);
-      vertices.push_back(i == 0 ? pts[fixed[r]] : run.at(arc[fixed[r]] + sigma * (arc[fixed[r + 1]] - arc[fixed[r]])));
-    }
+    const int count = static_cast<int>(base[r].size()) - 1;
+    for (int i = 0; i < count; ++i) vertices.push_back(i == 0 ? pts[fixed[r]] : run.at(base[r][i]));
   }
   if (!piece.closed) vertices.push_back(pts.back());
   return vertices;

@@ -64,19 +64,61 @@ ds::SectionSolverOptions withPanels(int panels) {
   return options;
 }
 
+const std::vector<double> kOmegas = {0.5, 1.0, 1.72};  // rad/s: lambda 250, 62 and 21 m
+
+// The exact-polyline reference: the section given with a point every 5 cm along the sides and the
+// bottom and every 2.5 cm along the bilges (the shape itself, to 3e-4 m of sagitta), solved with
+// 192 and 384 panels of the plain base distribution (no adaptive refinement, so that the two
+// distributions are similar and the error falls as h^2: the 192 -> 384 -> 768 steps of a44 at
+// omega = 1.72 are 3070 and 798 kg m, ratio 3.8) and Richardson-extrapolated. It agrees with the
+// extrapolation of 768 and 1536 panels to 0.01 % (a44 at omega = 1.72: 0.008 %).
+struct Reference {
+  Eigen::Matrix3d added_mass, damping;
+};
+const std::vector<Reference>& references() {
+  static const std::vector<Reference> refs = [] {
+    ds::SectionSolverOptions plain;
+    plain.panels.max_turn_per_panel_deg = 0.0;
+    plain.panels.straight_density = 1.0;
+    ds::SectionSolverOptions fine_options = plain, medium_options = plain;
+    fine_options.panels.panels = 384;
+    medium_options.panels.panels = 192;
+    const ds::SectionSolver fine(contour(0.05, 0.025), fine_options), medium(contour(0.05, 0.025), medium_options);
+    std::vector<Reference> out;
+    for (double omega : kOmegas) {
+      const ds::SectionHydrodynamics f = fine.solve(omega, kWater), m = medium.solve(omega, kWater);
+      out.push_back({f.added_mass + (f.added_mass - m.added_mass) / 3.0, f.damping + (f.damping - m.damping) / 3.0});
+    }
+    return out;
+  }();
+  return refs;
+}
+
 }  // namespace
 
 // The heeled sides are exact straight lines: the polyline's first point, the bilge start and the
 // panel vertices between them lie on one line, whether the side was given by 2 points or by one
-// every 5 cm (or every 1.3 m); the panels, and so the coefficients, agree to round-off.
+// every 5 cm (or every 1.3 m); the panels, and so the coefficients, agree to round-off. The
+// adaptive refinement counts the turning per input point on a grid of its own, so it sees the
+// same bilges in all three and adds the same panels. One reading of the input differs: next to
+// the two-point bottom the bilge's end chord (2.5 cm, 0.7 deg off the bottom's line) passes the
+// collinearity test, whose tolerance scales with the 18 m chord to the bottom's far end, and
+// counts as straight; next to a sampled bottom it belongs to the bilge's cubic. The cubic's end
+// slope differs accordingly, and a refined vertex on the following chord moves by 4.7e-7 m (the
+// chord's sagitta is 8e-5 m; the base vertices happen to miss these chords). Hence 1e-6 m between
+// the two-point input and the others, 1e-9 m between the 5 cm and the 1.3 m ones.
 TEST(StraightSegments, PanelsDoNotDependOnThePointDensityAlongStraightSides) {
   const ds::SectionContour sparse = contour(0.0, 0.025);
   const ds::SectionPanels reference = ds::makePanels(sparse, {});
+  const ds::SectionPanels every_5cm = ds::makePanels(contour(0.05, 0.025), {});
+  EXPECT_GT(reference.panelCount(), ds::PanelOptions().panels);  // refined (89 panels)
   for (double step : {0.05, 1.3}) {
     const ds::SectionPanels dense = ds::makePanels(contour(step, 0.025), {});
     ASSERT_EQ(dense.vertices.size(), reference.vertices.size()) << "step " << step;
-    for (size_t i = 0; i < dense.vertices.size(); ++i)
-      EXPECT_LT((dense.vertices[i] - reference.vertices[i]).norm(), 1e-9) << "step " << step << " vertex " << i;
+    for (size_t i = 0; i < dense.vertices.size(); ++i) {
+      EXPECT_LT((dense.vertices[i] - reference.vertices[i]).norm(), 1e-6) << "step " << step << " vertex " << i;
+      EXPECT_LT((dense.vertices[i] - every_5cm.vertices[i]).norm(), 1e-9) << "step " << step << " vertex " << i;
+    }
   }
   // every panel vertex on the starboard side lies on the side's line (distance below 1e-12 m)
   const Vector2d w = sparse.pieces[0].points[0], a = sparse.pieces[0].points[1];
@@ -99,25 +141,23 @@ TEST(StraightSegments, PanelsDoNotDependOnThePointDensityAlongStraightSides) {
                   1e-8 * std::abs(h_dense.added_mass(j, j)) + 1e-8 * std::abs(h_dense.added_mass(l, l)));
 }
 
-// Long straight sides and small bilge radii against the exact polyline: the reference is the same
-// section given with a point every 5 cm along the sides and the bottom and every 2.5 cm along the
-// bilges (the shape itself, to 3e-4 m of sagitta), solved with 192 and 384 panels and
-// Richardson-extrapolated (the constant-panel error falls as h^2: the 192 -> 384 -> 768 steps of a44
-// at omega = 1.72 are 3070 and 798 kg m, ratio 3.8). The sparse input (sides and bottom by their two
-// end points) must converge to it at the same rate: within 0.6 % at 96 panels, 0.2 % at 192 and
-// 0.05 % at 384, for a22, a33, a44, b22, b33, b44 at omega = 0.5, 1.0, 1.72 rad/s (lambda 250, 62
-// and 21 m). Before straight segments were kept straight, the sparse input converged to a bent
-// shape instead: a22 0.8 %, a24 3.3 % and a44 2.0 % low at 384 panels (omega = 1.72).
+// Long straight sides and small bilge radii against the exact polyline (references() above): the
+// sparse input (sides and bottom by their two end points) must converge to it at the same rate:
+// within 0.6 % at 96 panels, 0.2 % at 192 and 0.05 % at 384, for a22, a33, a44, b22, b33, b44 at
+// omega = 0.5, 1.0, 1.72 rad/s. Before straight segments were kept straight, the sparse input
+// converged to a bent shape instead: a22 0.8 %, a24 3.3 % and a44 2.0 % low at 384 panels
+// (omega = 1.72). The base distribution is checked here (refinement off); the default one below.
 TEST(StraightSegments, SparseSidesConvergeToTheExactPolyline) {
-  const std::vector<double> omegas = {0.5, 1.0, 1.72};
-  const ds::SectionSolver fine(contour(0.05, 0.025), withPanels(384)), medium(contour(0.05, 0.025), withPanels(192));
   const std::vector<std::pair<int, double>> steps = {{96, 6e-3}, {192, 2e-3}, {384, 5e-4}};
-  for (double omega : omegas) {
-    const ds::SectionHydrodynamics f = fine.solve(omega, kWater), m = medium.solve(omega, kWater);
-    const Eigen::Matrix3d a_ref = f.added_mass + (f.added_mass - m.added_mass) / 3.0;
-    const Eigen::Matrix3d b_ref = f.damping + (f.damping - m.damping) / 3.0;
+  for (size_t w = 0; w < kOmegas.size(); ++w) {
+    const double omega = kOmegas[w];
+    const Eigen::Matrix3d& a_ref = references()[w].added_mass;
+    const Eigen::Matrix3d& b_ref = references()[w].damping;
     for (const auto& [panels, tolerance] : steps) {
-      const ds::SectionSolver sparse(contour(0.0, 0.025), withPanels(panels));
+      ds::SectionSolverOptions options = withPanels(panels);
+      options.panels.max_turn_per_panel_deg = 0.0;
+      options.panels.straight_density = 1.0;
+      const ds::SectionSolver sparse(contour(0.0, 0.025), options);
       const ds::SectionHydrodynamics h = sparse.solve(omega, kWater);
       for (int j = 0; j < 3; ++j) {
         EXPECT_NEAR(h.added_mass(j, j), a_ref(j, j), tolerance * std::abs(a_ref(j, j)))
@@ -126,5 +166,40 @@ TEST(StraightSegments, SparseSidesConvergeToTheExactPolyline) {
             << "b" << j + 2 << j + 2 << " omega " << omega << " panels " << panels;
       }
     }
+  }
+}
+
+// Issue 8 item 5(c): the DEFAULT discretisation (what `section` uses without --panels) meets
+// 0.5 % on this section, as it does on the semicircle. The old default (48 panels, two of them
+// on each 1 m bilge at 44 deg each) left a44 2.0 % low at omega = 1.72 and b44 1.0 % at 0.5; the
+// adaptive refinement (max_turn_per_panel_deg, straight_density, panel_growth; SECTION_SOLVER.md)
+// puts 89 panels on it with the worst diagonal error 0.29 % (b44 at omega = 0.5). Tolerance: the
+// issue's 0.5 %, against a reference good to 0.01 %. The off-diagonal a24, b24 are held to 0.5 %
+// of sqrt(a22 a44) (measured: 0.2 %), where their own value passes through small numbers.
+// And the cost stays bounded: fewer than 2 x 48 panels.
+TEST(StraightSegments, DefaultDiscretisationMeetsHalfAPercent) {
+  const ds::SectionSolver solver(contour(0.0, 0.025));
+  const int panels = solver.panels().panelCount();
+  EXPECT_GT(panels, ds::PanelOptions().panels);
+  EXPECT_LT(panels, 2 * ds::PanelOptions().panels);
+  const char* names[3] = {"22", "33", "44"};
+  for (size_t w = 0; w < kOmegas.size(); ++w) {
+    const double omega = kOmegas[w];
+    const Eigen::Matrix3d& a_ref = references()[w].added_mass;
+    const Eigen::Matrix3d& b_ref = references()[w].damping;
+    const ds::SectionHydrodynamics h = solver.solve(omega, kWater);
+    std::printf("default (%d panels), omega %.2f:", panels, omega);
+    for (int j = 0; j < 3; ++j) {
+      EXPECT_NEAR(h.added_mass(j, j), a_ref(j, j), 5e-3 * std::abs(a_ref(j, j))) << "a" << names[j] << " omega " << omega;
+      EXPECT_NEAR(h.damping(j, j), b_ref(j, j), 5e-3 * std::abs(b_ref(j, j))) << "b" << names[j] << " omega " << omega;
+      std::printf(" a%s %+.2f %% b%s %+.2f %%", names[j], 100 * (h.added_mass(j, j) / a_ref(j, j) - 1), names[j],
+                  100 * (h.damping(j, j) / b_ref(j, j) - 1));
+    }
+    const double a_scale = std::sqrt(std::abs(a_ref(0, 0) * a_ref(2, 2)));
+    const double b_scale = std::sqrt(std::abs(b_ref(0, 0) * b_ref(2, 2)));
+    EXPECT_NEAR(h.added_mass(0, 2), a_ref(0, 2), 5e-3 * a_scale) << "a24 omega " << omega;
+    EXPECT_NEAR(h.damping(0, 2), b_ref(0, 2), 5e-3 * b_scale) << "b24 omega " << omega;
+    std::printf(" a24 %+.2f %% b24 %+.2f %%\n", 100 * (h.added_mass(0, 2) / a_ref(0, 2) - 1),
+                100 * (h.damping(0, 2) / b_ref(0, 2) - 1));
   }
 }
