@@ -85,8 +85,8 @@ struct PanelOptions {
   /// angles change with the cut's position and drift angle: following it keeps the panels, and
   /// with them the coefficients, continuous in both (docs/SECTION_SOLVER.md, "Hull cuts").
   bool follow_polyline = false;
-  /// Adaptive refinement of user-drawn pieces (not of hull cuts, follow_polyline; at most 3 times
-  /// the base count per piece; docs/SECTION_SOLVER.md, "Panels"): where a base panel turns by more
+  /// Adaptive refinement of user-drawn pieces (not of hull cuts, follow_polyline; at most about
+  /// 3 times the base count per piece; docs/SECTION_SOLVER.md, "Panels"): where a base panel turns by more
   /// than this angle [deg] (a small bilge radius), its length is reduced so that it turns by at
   /// most this much; 0 switches the curvature refinement off.
   double max_turn_per_panel_deg = 10.0;

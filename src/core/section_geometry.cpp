@@ -349,8 +349,9 @@ Vector2d pointAlong(const std::vector<Vector2d>& pts, bool closed, size_t i, dou
 // default panels turns by at most 5 deg per panel and is not touched). Everything is evaluated on
 // a uniform grid of the arc length plus the base vertices, and the turning is counted per input
 // point, so collinear points along a side change nothing. At most kMaxRefinement times the base
-// count per piece (the targets are relaxed uniformly beyond it: a fuzzed zigzag cannot ask for
-// thousands of panels).
+// count per piece, plus the rounding of each run (3.25 at worst in 20 000 random contours and
+// options): beyond it the targets are relaxed by a common factor found by bisection, so a zigzag
+// or a tiny max_turn_per_panel_deg cannot ask for thousands of panels.
 constexpr double kMaxRefinement = 3.0;
 
 void refinePanelPositions(const std::vector<Vector2d>& pts, const std::vector<double>& arc,
@@ -441,12 +442,22 @@ void refinePanelPositions(const std::vector<Vector2d>& pts, const std::vector<do
     for (size_t j = 0; j < m; ++j) h[j] = std::min(h[j], h_base[j]);
     return h;
   };
-  std::vector<double> h = graded(1.0);
-  for (int attempt = 0; attempt < 30; ++attempt) {
+  auto count_of = [&](const std::vector<double>& lengths) {
     double count = 0.0;
-    for (size_t j = 0; j < m; ++j) count += len[j] / h[j];
-    if (count <= kMaxRefinement * panels) break;
-    h = graded(std::pow(1.25, attempt + 1));
+    for (size_t j = 0; j < m; ++j) count += len[j] / lengths[j];
+    return count;
+  };
+  std::vector<double> h = graded(1.0);
+  if (count_of(h) > kMaxRefinement * panels) {
+    // relax the targets uniformly: bisection on their scale, up to the scale at which none binds
+    double lo = 1.0, hi = 1.0;
+    for (size_t j = 0; j < m; ++j)
+      if (std::isfinite(h_target[j])) hi = std::max(hi, h_base[j] / h_target[j]);
+    for (int step = 0; step < 50; ++step) {
+      const double scale = std::sqrt(lo * hi);
+      (count_of(graded(scale)) > kMaxRefinement * panels ? lo : hi) = scale;
+    }
+    h = graded(hi);
   }
   size_t j = 0;
   for (size_t r = 0; r < base.size(); ++r) {
