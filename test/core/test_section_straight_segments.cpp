@@ -71,7 +71,7 @@ const std::vector<double> kOmegas = {0.5, 1.0, 1.72};  // rad/s: lambda 250, 62 
 // 192 and 384 panels of the plain base distribution (no adaptive refinement, so that the two
 // distributions are similar and the error falls as h^2: the 192 -> 384 -> 768 steps of a44 at
 // omega = 1.72 are 3070 and 798 kg m, ratio 3.8) and Richardson-extrapolated. It agrees with the
-// extrapolation of 768 and 1536 panels to 0.01 % (a44 at omega = 1.72: 0.008 %).
+// extrapolation of 768 and 1536 panels to 0.004 % (a22-b44, a24, b24 at the three frequencies).
 struct Reference {
   Eigen::Matrix3d added_mass, damping;
 };
@@ -174,7 +174,7 @@ TEST(StraightSegments, SparseSidesConvergeToTheExactPolyline) {
 // on each 1 m bilge at 44 deg each) left a44 2.0 % low at omega = 1.72 and b44 1.0 % at 0.5; the
 // adaptive refinement (max_turn_per_panel_deg, straight_density, panel_growth; SECTION_SOLVER.md)
 // puts 89 panels on it with the worst diagonal error 0.29 % (b44 at omega = 0.5). Tolerance: the
-// issue's 0.5 %, against a reference good to 0.01 %. The off-diagonal a24, b24 are held to 0.5 %
+// issue's 0.5 %, against a reference good to 0.004 %. The off-diagonal a24, b24 are held to 0.5 %
 // of sqrt(a22 a44) (measured: 0.2 %), where their own value passes through small numbers.
 // And the cost stays bounded: fewer than 2 x 48 panels.
 TEST(StraightSegments, DefaultDiscretisationMeetsHalfAPercent) {
