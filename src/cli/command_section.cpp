@@ -7,6 +7,7 @@
 #include "commands.hpp"
 #include "contour_csv.hpp"
 #include "drift_seakeeping/section_solver.hpp"
+#include "drift_seakeeping/request_limits.hpp"
 
 namespace drift_seakeeping {
 namespace cli {
@@ -19,6 +20,8 @@ std::string sectionUsage() {
   return "usage: drift_seakeeping_cli section --contour FILE.csv --omega LIST|START:STOP:STEP\n"
          "         [--rho 1025] [--g 9.81] [--panels " + std::to_string(defaults.panels) + "] [--lid-points " +
          std::to_string(defaults.lid_points_per_piece) + "] [--roll-axis Y,Z]\n"
+         "--panels N: base panel count; panels are added on small bilge radii and along straight\n"
+         "sides (adaptive refinement, docs/SECTION_SOLVER.md), so the solver uses N or more.\n"
          "FILE.csv: header 'y,z', points in m, y to port, z up, z <= 0 in the water, from one\n"
          "waterline point to the other. Output: CSV per frequency, per unit length, roll about the\n"
          "roll axis; fp* = exciting force for waves travelling towards +y, fm* towards -y, per m of\n"
@@ -36,6 +39,10 @@ void printRow(const SectionHydrodynamics& h) {
 }
 
 
+// Interior lid points per surface-piercing piece: 5 by default; beyond 100 the least-squares
+// system only grows (the irregular frequencies are removed with a few).
+constexpr int kMaxLidPoints = 100;
+
 int runSectionCommand(int argc, char** argv) {
   const Arguments args(argc, argv, 2, {"contour", "omega", "rho", "g", "panels", "lid-points", "roll-axis", "help"},
                        {"help"});
@@ -50,8 +57,14 @@ int runSectionCommand(int argc, char** argv) {
   if (water.gravity <= 0.0) throw UsageError("--g must be > 0");
   SectionSolverOptions options;
   options.panels.panels = args.integer("panels", options.panels.panels);
+  // the model's panel range (request_limits.hpp); the refinement adds at most about 3 times as many
+  if (options.panels.panels < kMinPanels || options.panels.panels > kMaxPanels)
+    throw UsageError("--panels must be an integer in [" + std::to_string(kMinPanels) + ", " +
+                     std::to_string(kMaxPanels) + "], got " + std::to_string(options.panels.panels));
   options.panels.lid_points_per_piece = args.integer("lid-points", options.panels.lid_points_per_piece);
-  if (options.panels.lid_points_per_piece < 0) throw UsageError("--lid-points must be >= 0");
+  if (options.panels.lid_points_per_piece < 0 || options.panels.lid_points_per_piece > kMaxLidPoints)
+    throw UsageError("--lid-points must be an integer in [0, " + std::to_string(kMaxLidPoints) + "], got " +
+                     std::to_string(options.panels.lid_points_per_piece));
   if (args.has("roll-axis")) {
     const std::vector<double> axis = parseNumberList(args.text("roll-axis"), "--roll-axis");
     if (axis.size() != 2) throw UsageError("--roll-axis must be Y,Z");

@@ -61,8 +61,12 @@ TEST(Cancellation, CancelledBeforeTheCallThrowsAndTheModelStaysCorrect) {
         << methodName(m);
 }
 
-// A drift-correction node solver that, at its `stop_at`-th call, lets the test thread cancel and
-// waits until it has: the cancel arrives from another thread in the middle of prepare().
+// A drift-correction node solver that, from its `stop_at`-th call on, lets the test thread cancel
+// and holds every call until it has: the cancel arrives from another thread in the middle of
+// prepare(). Holding every later call (not only the stop_at-th) makes the count independent of
+// scheduling: before the cancel at most stop_at - 1 calls run and one per thread waits; after it
+// each thread may start one more call (it passed its poll before the cancel), so at most
+// stop_at - 1 + 2 threads calls in all.
 struct GatedSolver {
   std::atomic<int> calls{0}, calls_after_cancel{0};
   int stop_at = 3;
@@ -75,7 +79,7 @@ struct GatedSolver {
     {
       std::unique_lock<std::mutex> lock(mutex);
       if (cancelled) ++calls_after_cancel;
-      if (call == stop_at) {
+      if (call >= stop_at && !cancelled) {
         reached = true;
         cv.notify_all();
         cv.wait(lock, [&] { return cancelled; });
