@@ -131,18 +131,26 @@ std::vector<cd> modeRaos(const Msg& msg, int mode) {
   return out;
 }
 
+// The largest |RAO| of one mode of a reference result: the floor of the tolerance below.
+double modeScale(const core::MotionSet& ref, int mode) {
+  double scale = 0.0;
+  for (const auto& r : ref.frequencies) scale = std::max(scale, std::abs(r.amplitude(mode)));
+  return scale;
+}
+
+// Equal to round-off: |got - want| <= 1e-9 (|want| + 1e-6 scale), relative with a floor for ~0.
+bool withinRoundOff(cd got, cd want, double scale) {
+  return std::abs(got - want) <= 1e-9 * (std::abs(want) + 1e-6 * scale);
+}
+
 template <class Msg>
 bool raosEqual(const Msg& msg, const ReferenceCondition& c, core::SeakeepingModel& model) {
   const core::MotionSet ref = model.motions(core::parseMethod(c.method), conditionOf(c), c.omegas);
   if (msg.encounter_frequencies.size() != ref.frequencies.size()) return false;
   for (int mode = 0; mode < 5; ++mode) {
     const std::vector<cd> raos = modeRaos(msg, mode);
-    double scale = 0.0;
-    for (const auto& r : ref.frequencies) scale = std::max(scale, std::abs(r.amplitude(mode)));
-    for (size_t i = 0; i < raos.size(); ++i) {
-      const cd want = ref.frequencies[i].amplitude(mode);
-      if (std::abs(raos[i] - want) > 1e-9 * (std::abs(want) + 1e-6 * scale)) return false;
-    }
+    for (size_t i = 0; i < raos.size(); ++i)
+      if (!withinRoundOff(raos[i], ref.frequencies[i].amplitude(mode), modeScale(ref, mode))) return false;
   }
   return true;
 }
@@ -155,13 +163,10 @@ void expectRaosEqual(const Msg& msg, const ReferenceCondition& c, core::Seakeepi
     expectClose(msg.encounter_frequencies[i], ref.frequencies[i].encounter_frequency, 1.0, "omega_e");
   for (int mode = 0; mode < 5; ++mode) {
     const std::vector<cd> raos = modeRaos(msg, mode);
-    double scale = 0.0;
-    for (const auto& r : ref.frequencies) scale = std::max(scale, std::abs(r.amplitude(mode)));
-    for (size_t i = 0; i < raos.size(); ++i) {
-      const cd want = ref.frequencies[i].amplitude(mode);
-      EXPECT_LE(std::abs(raos[i] - want), 1e-9 * (std::abs(want) + 1e-6 * scale))
-          << c.method << " mode " << mode << " frequency " << i;
-    }
+    for (size_t i = 0; i < raos.size(); ++i)
+      EXPECT_TRUE(withinRoundOff(raos[i], ref.frequencies[i].amplitude(mode), modeScale(ref, mode)))
+          << c.method << " mode " << mode << " frequency " << i << ": " << raos[i] << " vs "
+          << ref.frequencies[i].amplitude(mode);
   }
 }
 
