@@ -60,10 +60,11 @@ TEST(AsmConsistency, ZeroSpeedResultsDoNotDependOnTheDriftAngle) {
   // tapers, the 2D heave pressure of an oblique cut is not symmetric about the ship's centre plane,
   // which leaves a ship-axis roll-pitch coupling (B45 = -4.6e7 kg m^2/s at 5 deg, converged in
   // strips) and a roll moment F4 ~ 4e-4 of the pitch moment. At U = 0 the roll damping is only
-  // 0.5 % of critical, so at the roll resonance (omega = 0.35) this gives roll/(k zeta) = 1.0 at
-  // 5 deg (6.8 % of the peak), 1.5 at 10 deg (10 %), and yaw through the roll-yaw coupling (3.2 %,
-  // 5 %). Away from the resonance head-sea roll stays below 0.08 k zeta. The tolerances are the
-  // measured values rounded up; the brief's 1 % holds at 5 deg except this head-sea roll/yaw.
+  // 0.5 % of critical, so at the roll resonance (omega = 0.35) this gives roll/(k zeta) = 0.9 at
+  // 5 deg (6.1 % of the peak; 6.8 % with the mesh cuts before issue 11), 1.5 at 10 deg (10.3 %),
+  // and yaw through the roll-yaw coupling (2.9 %, 5.1 %). Away from the resonance head-sea roll
+  // stays below 0.08 k zeta. The tolerances are the measured values rounded up; the brief's 1 %
+  // holds at 5 deg except this head-sea roll/yaw.
   struct Case {
     double beta_deg;
     double tolerance[5];       // mu = 90, 120, 150
