@@ -38,6 +38,23 @@ struct NativeCoefficients {
   double encounter_frequency = 0.0;  // signed, as solved (|omega_e| floored)
 };
 
+// `k` in the axes that `t` maps its axes to: t A t^T, t B t^T and t F (the rotations between
+// strip, track and ship axes of DriftMethod::toShipAxes and rotationFor).
+ShipCoefficients transformed(const ShipCoefficients& k, const Matrix6d& t) {
+  ShipCoefficients out;
+  out.added_mass = t * k.added_mass * t.transpose();
+  out.damping = t * k.damping * t.transpose();
+  out.exciting_force = t.cast<cd>() * k.exciting_force;
+  return out;
+}
+
+// sum += weight k (the drift lattice's interpolation of its stencil nodes).
+void addWeighted(ShipCoefficients& sum, double weight, const ShipCoefficients& k) {
+  sum.added_mass += weight * k.added_mass;
+  sum.damping += weight * k.damping;
+  sum.exciting_force += weight * k.exciting_force;
+}
+
 }  // namespace
 
 SectionSolverOptions SeakeepingOptions::defaultStripSectionOptions() {
@@ -237,16 +254,13 @@ struct SeakeepingModel::Impl {
   ShipCoefficients radiationInShipAxes(StripMethod method, const ShipCondition& condition, const MethodFrame& frame,
                                        SectionDatabase& db, double encounter_frequency, const Matrix6d& rotation) const {
     const double w = sectionFrequency(encounter_frequency);
-    ShipCoefficients track, out;
+    ShipCoefficients track, out;  // radiation only: no exciting force
     if (!stencil.empty()) {  // drift lattice, as latticeNative
       out = latticeRadiation(method, w);
-      track.added_mass = rotation.transpose() * out.added_mass * rotation;
-      track.damping = rotation.transpose() * out.damping * rotation;
+      track = transformed(out, rotation.transpose());
     } else {
       track = stripAxisRadiation(db, frame, w);
-      out = track;
-      out.added_mass = rotation * track.added_mass * rotation.transpose();
-      out.damping = rotation * track.damping * rotation.transpose();
+      out = transformed(track, rotation);
     }
     driftMethod(method).addShipAxisTerms(model.options_, condition, w, track, out.added_mass, out.damping);
     return out;
@@ -306,12 +320,8 @@ struct SeakeepingModel::Impl {
     const ShipCondition& c = stencil_condition;
     auto shipAxes = [&](const DriftStencilNode& n, double node_encounter) {
       const ShipCondition at_node = atNode(n);
-      ShipCoefficients k = nativeExact(method, drift_method.frame(at_node), *n.database, omega, node_encounter).zeroth;
-      const Matrix6d t = drift_method.toShipAxes(n.drift_angle, model.options_);
-      k.added_mass = t * k.added_mass * t.transpose();
-      k.damping = t * k.damping * t.transpose();
-      k.exciting_force = t.cast<cd>() * k.exciting_force;
-      return k;
+      return transformed(nativeExact(method, drift_method.frame(at_node), *n.database, omega, node_encounter).zeroth,
+                         drift_method.toShipAxes(n.drift_angle, model.options_));
     };
     std::vector<double> node_encounter;
     bool same_sign = true;
@@ -329,17 +339,12 @@ struct SeakeepingModel::Impl {
         node = shipAxes(n, node_encounter[k]);
         lattice->remember(n.index, c.speed, c.wave_heading, omega, node);
       }
-      ship.added_mass += n.weight * node.added_mass;
-      ship.damping += n.weight * node.damping;
-      ship.exciting_force += n.weight * node.exciting_force;
+      addWeighted(ship, n.weight, node);
     }
     const double section_frequency = sectionFrequency(encounter_frequency);
-    const Matrix6d t = drift_method.toShipAxes(c.drift_angle, model.options_);
     NativeCoefficients out;
     out.encounter_frequency = encounter_frequency < 0.0 ? -section_frequency : section_frequency;
-    out.zeroth.added_mass = t.transpose() * ship.added_mass * t;
-    out.zeroth.damping = t.transpose() * ship.damping * t;
-    out.zeroth.exciting_force = t.transpose().cast<cd>() * ship.exciting_force;
+    out.zeroth = transformed(ship, drift_method.toShipAxes(c.drift_angle, model.options_).transpose());
     return out;
   }
 
@@ -347,12 +352,10 @@ struct SeakeepingModel::Impl {
   ShipCoefficients latticeRadiation(StripMethod method, double w) const {
     const DriftMethod& drift_method = driftMethod(method);
     ShipCoefficients out;
-    for (const DriftStencilNode& n : stencil) {
-      const ShipCoefficients k = stripAxisRadiation(*n.database, drift_method.frame(atNode(n)), w);
-      const Matrix6d t = drift_method.toShipAxes(n.drift_angle, model.options_);
-      out.added_mass += n.weight * (t * k.added_mass * t.transpose());
-      out.damping += n.weight * (t * k.damping * t.transpose());
-    }
+    for (const DriftStencilNode& n : stencil)
+      addWeighted(out, n.weight,
+                  transformed(stripAxisRadiation(*n.database, drift_method.frame(atNode(n)), w),
+                              drift_method.toShipAxes(n.drift_angle, model.options_)));
     return out;
   }
 };

@@ -404,6 +404,23 @@ Vector2d pointAlong(const std::vector<Vector2d>& pts, bool closed, size_t i, dou
 // or a tiny max_turn_per_panel_deg cannot ask for thousands of panels.
 constexpr double kMaxRefinement = 3.0;
 
+// `count` panels from at.front() to `end` with equal shares of the integral of ds / h, given as
+// its running sum `cum` at the arc lengths `at` (cum.front() = 0; at.back() is `end` up to the
+// sampling's merge tolerance): the vertex positions, both ends included.
+std::vector<double> equidistributed(const std::vector<double>& at, const std::vector<double>& cum, int count,
+                                    double end) {
+  std::vector<double> positions{at.front()};
+  size_t k = 1;
+  for (int i = 1; i < count; ++i) {
+    const double target = cum.back() * i / count;
+    while (k + 1 < cum.size() && cum[k] < target) ++k;
+    const double t = (target - cum[k - 1]) / (cum[k] - cum[k - 1]);
+    positions.push_back(at[k - 1] + t * (at[k] - at[k - 1]));
+  }
+  positions.push_back(end);
+  return positions;
+}
+
 void refinePanelPositions(const std::vector<Vector2d>& pts, const std::vector<double>& arc,
                           const std::vector<bool>& straight, const std::vector<size_t>& fixed, bool closed,
                           bool smooth_loop, int panels, const PanelOptions& options, std::vector<std::vector<double>>& base) {
@@ -521,16 +538,7 @@ void refinePanelPositions(const std::vector<Vector2d>& pts, const std::vector<do
     }
     if (!touched) continue;
     const int count = std::max(static_cast<int>(base[r].size()) - 1, static_cast<int>(std::lround(cum.back())));
-    std::vector<double> positions{s0};
-    size_t k = 1;
-    for (int i = 1; i < count; ++i) {
-      const double target = cum.back() * i / count;
-      while (k + 1 < cum.size() && cum[k] < target) ++k;
-      const double t = (target - cum[k - 1]) / (cum[k] - cum[k - 1]);
-      positions.push_back(at[k - 1] + t * (at[k] - at[k - 1]));
-    }
-    positions.push_back(s1);
-    base[r] = std::move(positions);
+    base[r] = equidistributed(at, cum, count, s1);
   }
 }
 
