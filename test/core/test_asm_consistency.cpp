@@ -64,7 +64,9 @@ TEST(AsmConsistency, ZeroSpeedResultsDoNotDependOnTheDriftAngle) {
   // 5 deg (6.1 % of the peak; 6.8 % with the mesh cuts before issue 11), 1.5 at 10 deg (10.3 %),
   // and yaw through the roll-yaw coupling (2.9 %, 5.1 %). Away from the resonance head-sea roll
   // stays below 0.08 k zeta. The tolerances are the measured values rounded up; the brief's 1 %
-  // holds at 5 deg except this head-sea roll/yaw.
+  // holds at 5 deg except this head-sea roll/yaw. test_asm_oblique_cut_flow shows both mechanisms
+  // against closed forms (a prism's cut carries 1/cos(beta) of its heave added mass per unit ship
+  // length; a sheared flat cut pi/4 of the transverse heave-roll moment).
   struct Case {
     double beta_deg;
     double tolerance[5];       // mu = 90, 120, 150
