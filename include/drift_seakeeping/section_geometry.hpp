@@ -98,6 +98,16 @@ struct PanelOptions {
   /// Away from refined stretches the target panel length grows by at most this fraction of the
   /// distance (neighbouring panels differ by up to about 20 %).
   double panel_growth = 0.2;
+  /// Wave-length refinement of user-drawn pieces: the largest wave number K = omega^2/g [1/m] the
+  /// panels must resolve (the shortest wave of a request; 0: none, the default, so a solver's
+  /// panels do not depend on frequency unless asked). Near the free surface the potential varies
+  /// over 1/K (its wave part as exp(K z)), so the panel length is limited to
+  /// wave_resolution / K * exp(K |z| / 2) [m], which relaxes with depth as the wave part fades.
+  double shortest_wave_number = 0.0;
+  /// K h at the waterline under the wave-length refinement (0.06: a semicircle at the default 48
+  /// base panels within 0.33 % of the multipole solution at omega^2 R/g = 5 and 10, where the
+  /// plain 48 panels are 1.1-1.3 % off; test_section_solver_semicircle).
+  double wave_resolution = 0.06;
 };
 
 /// The solver's panels of one section.

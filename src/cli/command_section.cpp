@@ -1,5 +1,7 @@
 // `drift_seakeeping_cli section`: 2D added mass, damping and beam-sea exciting forces of one
 // section (per unit length, SI, section axes y port / z up, indices 2 sway, 3 heave, 4 roll).
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 
@@ -20,8 +22,9 @@ std::string sectionUsage() {
   return "usage: drift_seakeeping_cli section --contour FILE.csv --omega LIST|START:STOP:STEP\n"
          "         [--rho 1025] [--g 9.81] [--panels " + std::to_string(defaults.panels) + "] [--lid-points " +
          std::to_string(defaults.lid_points_per_piece) + "] [--roll-axis Y,Z]\n"
-         "--panels N: base panel count; panels are added on small bilge radii and along straight\n"
-         "sides (adaptive refinement, docs/SECTION_SOLVER.md), so the solver uses N or more.\n"
+         "--panels N: base panel count; panels are added on small bilge radii, along straight\n"
+         "sides and near the waterline for the shortest wave of --omega (adaptive refinement,\n"
+         "docs/SECTION_SOLVER.md), so the solver uses N or more, the same for every frequency.\n"
          "FILE.csv: header 'y,z', points in m, y to port, z up, z <= 0 in the water, from one\n"
          "waterline point to the other. Output: CSV per frequency, per unit length, roll about the\n"
          "roll axis; fp* = exciting force for waves travelling towards +y, fm* towards -y, per m of\n"
@@ -73,6 +76,16 @@ int runSectionCommand(int argc, char** argv) {
   const std::vector<double> omegas = args.numberList("omega");
   for (double omega : omegas)
     if (omega <= 0.0) throw UsageError("--omega: frequencies must be > 0 rad/s, got " + std::to_string(omega));
+  // panels fine enough for the shortest wave of the request (PanelOptions::shortest_wave_number)
+  for (double omega : omegas) {
+    const double wavenumber = deepWaterWavenumber(omega, water.gravity);
+    if (!std::isfinite(wavenumber)) {
+      char value[32];
+      std::snprintf(value, sizeof(value), "%.6g", omega);
+      throw UsageError(std::string("--omega: ") + value + " rad/s is too large (omega^2/g overflows)");
+    }
+    options.panels.shortest_wave_number = std::max(options.panels.shortest_wave_number, wavenumber);
+  }
   const SectionSolver solver(readContourCsv(args.text("contour")), options);
   std::printf(
       "omega,a22,a23,a24,a32,a33,a34,a42,a43,a44,b22,b23,b24,b32,b33,b34,b42,b43,b44,"

@@ -185,6 +185,8 @@ std::string sectionCacheKey(const StripSet& strips, const SectionSolverOptions& 
   w.put(options.panels.max_turn_per_panel_deg);
   w.put(options.panels.straight_density);
   w.put(options.panels.panel_growth);
+  w.put(options.panels.shortest_wave_number);
+  w.put(options.panels.wave_resolution);
   w.put(options.roll_axis.x());
   w.put(options.roll_axis.y());
   w.put(strips.drift_angle);

@@ -391,6 +391,9 @@ Vector2d pointAlong(const std::vector<Vector2d>& pts, bool closed, size_t i, dou
 //     to theta_max/tau of its length;
 //   * straight input segments (in a straight stretch longer than two base panels): the base
 //     length divided by straight_density;
+//   * short waves (shortest_wave_number K > 0): wave_resolution / K * exp(K |z| / 2), z the depth
+//     of the input polygon at that arc length (the wave part of the potential, exp(K z), varies
+//     over 1/K near the surface and fades below);
 //   * the targets spread with a slope of panel_growth (h(s) <= h(s') + growth |s - s'|), so the
 //     panels next to a refined bilge grow gradually along the side instead of jumping back to
 //     the base length;
@@ -476,6 +479,10 @@ void refinePanelPositions(const std::vector<Vector2d>& pts, const std::vector<do
   const size_t m = xs.size() - 1;
   std::vector<double> mid(m), len(m), h_base(m), h_target(m, std::numeric_limits<double>::infinity());
   const double theta = options.max_turn_per_panel_deg * kPi / 180.0;
+  // (NaN and negative: none; infinite or absurdly large: clamped, the floor below binds anyway)
+  const bool wave_refinement = options.shortest_wave_number > 0.0 && options.wave_resolution > 0.0 &&
+                               std::isfinite(options.wave_resolution);
+  const double wavenumber = wave_refinement ? std::min(options.shortest_wave_number, 1e6 / total) : 0.0;
   for (size_t j = 0; j < m; ++j) {
     mid[j] = 0.5 * (xs[j] + xs[j + 1]);
     len[j] = xs[j + 1] - xs[j];
@@ -494,6 +501,14 @@ void refinePanelPositions(const std::vector<Vector2d>& pts, const std::vector<do
     // sliver, is left alone)
     if (stretch[segment] > 2.0 * h_base[j] && options.straight_density > 1.0)
       h_target[j] = std::min(h_target[j], h_base[j] / options.straight_density);
+    if (wavenumber > 0.0) {
+      const double t = std::clamp((mid[j] - arc[segment]) / (arc[segment + 1] - arc[segment]), 0.0, 1.0);
+      const double depth = -((1.0 - t) * pts[segment].y() + t * pts[segment + 1].y());
+      // exp(K |z| / 2), capped where it no longer binds (h_base is the upper bound anyway)
+      const double relax = std::exp(std::min(0.5 * wavenumber * std::max(depth, 0.0), 50.0));
+      // (floored at 1e-6 of the base panel: a wave number of 1e300 must not make it zero)
+      h_target[j] = std::min(h_target[j], std::max(options.wave_resolution / wavenumber * relax, 1e-6 * h_base[j]));
+    }
   }
   // spread the targets (a 1D distance transform, two passes; closed pieces wrap around)
   auto graded = [&](double scale) {
@@ -611,7 +626,8 @@ std::vector<Vector2d> resamplePiece(const ContourPiece& piece, int panels, const
     }
   }
   // user-drawn pieces only: a hull cut keeps the validated strip discretisation (see PanelOptions)
-  if (!options.follow_polyline && (options.max_turn_per_panel_deg > 0.0 || options.straight_density > 1.0))
+  if (!options.follow_polyline && (options.max_turn_per_panel_deg > 0.0 || options.straight_density > 1.0 ||
+                                   (options.shortest_wave_number > 0.0 && options.wave_resolution > 0.0)))
     refinePanelPositions(pts, arc, straight, fixed, piece.closed, closed_without_corners, panels, options, base);
   std::vector<Vector2d> vertices;
   for (int r = 0; r < runs; ++r) {

@@ -130,6 +130,10 @@ Eigen::MatrixXcd SectionSolver::influenceMatrices(double wavenumber, Eigen::Matr
 }
 
 SectionSolver::Factorisation SectionSolver::factorise(double wavenumber) const {
+  // (omega = 1e200 rad/s passes the frequency check but K = omega^2/g overflows)
+  if (!std::isfinite(wavenumber) || wavenumber <= 0.0)
+    throw std::invalid_argument("wave number K = omega^2/g must be a finite number > 0 1/m, got " +
+                                std::to_string(wavenumber));
   Factorisation f;
   f.wavenumber = wavenumber;
   f.dipole = influenceMatrices(wavenumber, f.source);

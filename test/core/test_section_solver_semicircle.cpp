@@ -12,6 +12,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "drift_seakeeping/section_solver.hpp"
@@ -218,4 +221,67 @@ TEST(SemicircleSection, RejectsBadFrequencies) {
   EXPECT_THROW(defaultSolver().solve(0.0, unitWater()), std::invalid_argument);
   EXPECT_THROW(defaultSolver().solve(-1.0, unitWater()), std::invalid_argument);
   EXPECT_THROW(defaultSolver().solve(std::nan(""), unitWater()), std::invalid_argument);
+}
+
+// Short waves (issue 8 item 5: panels distributed by wave length). Beyond xi = 3.5 the waterline
+// region, where the potential varies over 1/K, needs shorter panels than the default 48 give:
+// plain 48 panels leave N33 1.1 % and 1.3 % off at xi = 5 and 10 (N22 1.2 % at 10; N33 is 1e-3 of
+// its peak there, so its relative error is the strictest measure). With the request's shortest
+// wave (PanelOptions::shortest_wave_number, set by the `section` command from its --omega list)
+// the panels near the surface are limited to wave_resolution / K exp(K |z|), and every
+// coefficient is back within the 0.5 % of the range below xi = 3.5.
+TEST(SemicircleSection, WaveLengthRefinementResolvesShortWaves) {
+  const auto table = readCsv(dataPath("semicircle_multipole_reference.csv"));
+  int compared = 0;
+  for (size_t i = 0; i < table.rows.size(); ++i) {
+    const double xi = table.number(i, "xi");
+    if (xi < 4.0) continue;
+    SectionSolverOptions options;
+    options.panels.shortest_wave_number = xi;  // K = omega^2/g = xi with R = g = 1
+    const SectionSolver refined(semicircle(400), options);
+    const Coefficients plain = nondimensional(defaultSolver(), xi), got = nondimensional(refined, xi);
+    const double plain_values[6] = {plain.c33, plain.n33, plain.a3, plain.c22, plain.n22, plain.a2};
+    const double values[6] = {got.c33, got.n33, got.a3, got.c22, got.n22, got.a2};
+    const char* names[6] = {"C33", "N33", "A3", "C22", "N22", "A2"};
+    double worst_plain = 0.0;
+    for (int k = 0; k < 6; ++k) {
+      const double ref = table.number(i, names[k]);
+      const double error = std::abs(values[k] - ref) / std::abs(ref);
+      worst_plain = std::max(worst_plain, std::abs(plain_values[k] - ref) / std::abs(ref));
+      std::printf("xi %4.1f %s: plain 48 %+.3f %%, %d panels %+.3f %%\n", xi, names[k],
+                  100 * (plain_values[k] - ref) / ref, refined.panels().panelCount(), 100 * (values[k] - ref) / ref);
+      EXPECT_LT(error, 0.005) << names[k] << " at xi " << xi;
+    }
+    EXPECT_GT(worst_plain, 0.01) << "the plain default is what needs the rule at xi " << xi;
+    EXPECT_LE(refined.panels().panelCount(), 3 * 48 + 4) << "within the refinement's bound";
+    ++compared;
+  }
+  EXPECT_EQ(compared, 2);  // xi = 5 and 10
+  // a long wave asks for nothing: the panels are the default ones to the bit
+  SectionSolverOptions long_wave;
+  long_wave.panels.shortest_wave_number = 0.05;
+  const SectionSolver untouched(semicircle(400), long_wave);
+  ASSERT_EQ(untouched.panels().panelCount(), defaultSolver().panels().panelCount());
+  for (int p = 0; p < untouched.panels().panelCount(); ++p)
+    EXPECT_EQ(untouched.panels().midpoints[p], defaultSolver().panels().midpoints[p]);
+}
+
+// Bad or absurd wave numbers neither crash nor hang: the wave-length refinement stays bounded and
+// finite (infinite, 1e300 and NaN wave numbers), and a frequency whose omega^2/g overflows is
+// refused by name (it used to reach the Green function as K = inf and crash).
+TEST(SemicircleSection, AbsurdWaveNumbersAreBoundedOrRefused) {
+  for (double wavenumber : {std::numeric_limits<double>::infinity(), 1e300, std::nan(""), -1.0}) {
+    SectionSolverOptions options;
+    options.panels.shortest_wave_number = wavenumber;
+    const SectionSolver solver(semicircle(400), options);
+    EXPECT_LE(solver.panels().panelCount(), 3 * 48 + 4) << wavenumber;
+    for (const Eigen::Vector2d& m : solver.panels().midpoints) ASSERT_TRUE(m.allFinite()) << wavenumber;
+    for (double length : solver.panels().lengths) ASSERT_GT(length, 0.0) << wavenumber;
+  }
+  try {
+    defaultSolver().solve(1e200, unitWater());
+    ADD_FAILURE() << "omega = 1e200 rad/s was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("wave number"), std::string::npos) << e.what();
+  }
 }
