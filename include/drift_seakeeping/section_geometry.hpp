@@ -104,10 +104,10 @@ struct PanelOptions {
   /// over 1/K (its wave part as exp(K z)), so the panel length is limited to
   /// wave_resolution / K * exp(K |z| / 2) [m], which relaxes with depth as the wave part fades.
   double shortest_wave_number = 0.0;
-  /// K h at the waterline under the wave-length refinement (0.06: a semicircle at the default 48
-  /// base panels within 0.33 % of the multipole solution at omega^2 R/g = 5 and 10, where the
+  /// K h at the waterline under the wave-length refinement (0.05: a semicircle at the default 48
+  /// base panels within 0.25 % of the multipole solution at omega^2 R/g = 5 and 10, where the
   /// plain 48 panels are 1.1-1.3 % off; test_section_solver_semicircle).
-  double wave_resolution = 0.06;
+  double wave_resolution = 0.05;
 };
 
 /// The solver's panels of one section.

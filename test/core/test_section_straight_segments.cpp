@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
 #include <cstdio>
 #include <vector>
 
@@ -23,8 +24,8 @@ const ds::Water kWater{1025.0, 9.81};
 // bottom are sampled every `straight_step` metres (<= 0: only their end points), the quarter-circle
 // bilges every `bilge_step` metres of arc. Points run from the starboard waterline under the body
 // to the port waterline.
-std::vector<Vector2d> heeledRectangle(double straight_step, double bilge_step) {
-  const double half = 10.0, depth = 10.0, radius = 1.0, heel = 10.0 * ds::kPi / 180.0;
+std::vector<Vector2d> heeledRectangle(double straight_step, double bilge_step, double heel_deg = 10.0) {
+  const double half = 10.0, depth = 10.0, radius = 1.0, heel = heel_deg * ds::kPi / 180.0;
   const double c = std::cos(heel), s = std::sin(heel);
   auto heeled = [&](const Vector2d& p) { return Vector2d(p.x() * c - p.y() * s, p.x() * s + p.y() * c); };
   // the upright side y = -+half crosses the heeled waterline at z = -+half tan(heel)... solved below
@@ -54,8 +55,8 @@ std::vector<Vector2d> heeledRectangle(double straight_step, double bilge_step) {
   return points;
 }
 
-ds::SectionContour contour(double straight_step, double bilge_step) {
-  return ds::validatedContour(ds::SectionContour::singlePiece(heeledRectangle(straight_step, bilge_step)));
+ds::SectionContour contour(double straight_step, double bilge_step, double heel_deg = 10.0) {
+  return ds::validatedContour(ds::SectionContour::singlePiece(heeledRectangle(straight_step, bilge_step, heel_deg)));
 }
 
 ds::SectionSolverOptions withPanels(int panels) {
@@ -75,23 +76,24 @@ const std::vector<double> kOmegas = {0.5, 1.0, 1.72};  // rad/s: lambda 250, 62 
 struct Reference {
   Eigen::Matrix3d added_mass, damping;
 };
-const std::vector<Reference>& references() {
-  static const std::vector<Reference> refs = [] {
-    ds::SectionSolverOptions plain;
-    plain.panels.max_turn_per_panel_deg = 0.0;
-    plain.panels.straight_density = 1.0;
-    ds::SectionSolverOptions fine_options = plain, medium_options = plain;
-    fine_options.panels.panels = 384;
-    medium_options.panels.panels = 192;
-    const ds::SectionSolver fine(contour(0.05, 0.025), fine_options), medium(contour(0.05, 0.025), medium_options);
-    std::vector<Reference> out;
-    for (double omega : kOmegas) {
-      const ds::SectionHydrodynamics f = fine.solve(omega, kWater), m = medium.solve(omega, kWater);
-      out.push_back({f.added_mass + (f.added_mass - m.added_mass) / 3.0, f.damping + (f.damping - m.damping) / 3.0});
-    }
-    return out;
-  }();
-  return refs;
+const std::vector<Reference>& references(double heel_deg = 10.0) {
+  static std::map<double, std::vector<Reference>> cache;
+  auto found = cache.find(heel_deg);
+  if (found != cache.end()) return found->second;
+  ds::SectionSolverOptions plain;
+  plain.panels.max_turn_per_panel_deg = 0.0;
+  plain.panels.straight_density = 1.0;
+  ds::SectionSolverOptions fine_options = plain, medium_options = plain;
+  fine_options.panels.panels = 384;
+  medium_options.panels.panels = 192;
+  const ds::SectionSolver fine(contour(0.05, 0.025, heel_deg), fine_options),
+      medium(contour(0.05, 0.025, heel_deg), medium_options);
+  std::vector<Reference> out;
+  for (double omega : kOmegas) {
+    const ds::SectionHydrodynamics f = fine.solve(omega, kWater), m = medium.solve(omega, kWater);
+    out.push_back({f.added_mass + (f.added_mass - m.added_mass) / 3.0, f.damping + (f.damping - m.damping) / 3.0});
+  }
+  return cache.emplace(heel_deg, std::move(out)).first->second;
 }
 
 }  // namespace
@@ -201,5 +203,39 @@ TEST(StraightSegments, DefaultDiscretisationMeetsHalfAPercent) {
     EXPECT_NEAR(h.damping(0, 2), b_ref(0, 2), 5e-3 * b_scale) << "b24 omega " << omega;
     std::printf(" a24 %+.2f %% b24 %+.2f %%\n", 100 * (h.added_mass(0, 2) / a_ref(0, 2) - 1),
                 100 * (h.damping(0, 2) / b_ref(0, 2) - 1));
+  }
+}
+
+// The upright variant (heel 0) of the same section. With the library's default panels (89) b33 at
+// omega = 1.72 is 0.62 % low: there b33 is 1/300 of its value at omega = 0.5 (the flat bottom,
+// 10 m down, barely radiates a 21 m wave), and the error sits in the waterline region, where the
+// wave part of the potential varies over 1/K = 3.3 m. The `section` command names the request's
+// shortest wave (PanelOptions::shortest_wave_number), which refines there (docs/SECTION_SOLVER.md):
+// then every diagonal is within the 0.5 % at the three frequencies (measured: 0.42 %),
+// against the same kind of reference as above (good to 0.004 %); the heeled section too.
+TEST(StraightSegments, ShortestWaveRefinementMeetsHalfAPercentUprightAndHeeled) {
+  for (double heel : {0.0, 10.0}) {
+    ds::SectionSolverOptions options;
+    options.panels.shortest_wave_number = 1.72 * 1.72 / kWater.gravity;
+    const ds::SectionSolver plain(contour(0.0, 0.025, heel)), solver(contour(0.0, 0.025, heel), options);
+    const char* names[3] = {"22", "33", "44"};
+    for (size_t w = 0; w < kOmegas.size(); ++w) {
+      const double omega = kOmegas[w];
+      const Reference& ref = references(heel)[w];
+      const ds::SectionHydrodynamics h = solver.solve(omega, kWater), p = plain.solve(omega, kWater);
+      std::printf("heel %2.0f deg, omega %.2f: default %d panels / with the shortest wave %d panels:", heel, omega,
+                  plain.panels().panelCount(), solver.panels().panelCount());
+      for (int j = 0; j < 3; ++j) {
+        EXPECT_NEAR(h.added_mass(j, j), ref.added_mass(j, j), 5e-3 * std::abs(ref.added_mass(j, j)))
+            << "a" << names[j] << " omega " << omega << " heel " << heel;
+        EXPECT_NEAR(h.damping(j, j), ref.damping(j, j), 5e-3 * std::abs(ref.damping(j, j)))
+            << "b" << names[j] << " omega " << omega << " heel " << heel;
+        std::printf(" a%s %+.2f/%+.2f %% b%s %+.2f/%+.2f %%", names[j],
+                    100 * (p.added_mass(j, j) / ref.added_mass(j, j) - 1),
+                    100 * (h.added_mass(j, j) / ref.added_mass(j, j) - 1), names[j],
+                    100 * (p.damping(j, j) / ref.damping(j, j) - 1), 100 * (h.damping(j, j) / ref.damping(j, j) - 1));
+      }
+      std::printf("\n");
+    }
   }
 }
