@@ -74,10 +74,9 @@ int runSectionCommand(int argc, char** argv) {
     options.roll_axis = Eigen::Vector2d(axis[0], axis[1]);
   }
   const std::vector<double> omegas = args.numberList("omega");
-  for (double omega : omegas)
-    if (omega <= 0.0) throw UsageError("--omega: frequencies must be > 0 rad/s, got " + std::to_string(omega));
   // panels fine enough for the shortest wave of the request (PanelOptions::shortest_wave_number)
   for (double omega : omegas) {
+    if (omega <= 0.0) throw UsageError("--omega: frequencies must be > 0 rad/s, got " + std::to_string(omega));
     const double wavenumber = deepWaterWavenumber(omega, water.gravity);
     if (!std::isfinite(wavenumber)) {
       char value[32];

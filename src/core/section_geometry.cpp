@@ -407,6 +407,11 @@ Vector2d pointAlong(const std::vector<Vector2d>& pts, bool closed, size_t i, dou
 // or a tiny max_turn_per_panel_deg cannot ask for thousands of panels.
 constexpr double kMaxRefinement = 3.0;
 
+// Whether the options ask for the wave-length refinement (NaN, negative or zero: no).
+bool wantsWaveRefinement(const PanelOptions& options) {
+  return options.shortest_wave_number > 0.0 && options.wave_resolution > 0.0 && std::isfinite(options.wave_resolution);
+}
+
 // `count` panels from at.front() to `end` with equal shares of the integral of ds / h, given as
 // its running sum `cum` at the arc lengths `at` (cum.front() = 0; at.back() is `end` up to the
 // sampling's merge tolerance): the vertex positions, both ends included.
@@ -479,10 +484,8 @@ void refinePanelPositions(const std::vector<Vector2d>& pts, const std::vector<do
   const size_t m = xs.size() - 1;
   std::vector<double> mid(m), len(m), h_base(m), h_target(m, std::numeric_limits<double>::infinity());
   const double theta = options.max_turn_per_panel_deg * kPi / 180.0;
-  // (NaN and negative: none; infinite or absurdly large: clamped, the floor below binds anyway)
-  const bool wave_refinement = options.shortest_wave_number > 0.0 && options.wave_resolution > 0.0 &&
-                               std::isfinite(options.wave_resolution);
-  const double wavenumber = wave_refinement ? std::min(options.shortest_wave_number, 1e6 / total) : 0.0;
+  // (an infinite or absurdly large wave number is clamped; the floor below binds anyway)
+  const double wavenumber = wantsWaveRefinement(options) ? std::min(options.shortest_wave_number, 1e6 / total) : 0.0;
   for (size_t j = 0; j < m; ++j) {
     mid[j] = 0.5 * (xs[j] + xs[j + 1]);
     len[j] = xs[j + 1] - xs[j];
@@ -626,8 +629,8 @@ std::vector<Vector2d> resamplePiece(const ContourPiece& piece, int panels, const
     }
   }
   // user-drawn pieces only: a hull cut keeps the validated strip discretisation (see PanelOptions)
-  if (!options.follow_polyline && (options.max_turn_per_panel_deg > 0.0 || options.straight_density > 1.0 ||
-                                   (options.shortest_wave_number > 0.0 && options.wave_resolution > 0.0)))
+  if (!options.follow_polyline &&
+      (options.max_turn_per_panel_deg > 0.0 || options.straight_density > 1.0 || wantsWaveRefinement(options)))
     refinePanelPositions(pts, arc, straight, fixed, piece.closed, closed_without_corners, panels, options, base);
   std::vector<Vector2d> vertices;
   for (int r = 0; r < runs; ++r) {

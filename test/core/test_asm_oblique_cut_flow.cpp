@@ -21,21 +21,15 @@
 #include "test_sections.hpp"
 
 using namespace drift_seakeeping::core;
+using drift_seakeeping_test::quarterEllipses;
 using drift_seakeeping_test::unitWater;
 
 namespace {
 
 double degrees(double d) { return d * kPi / 180.0; }
 
-/// Semi-ellipse of half-breadth `half_breadth` and draft `draft`, starboard waterline end first.
-SectionContour semiEllipse(double half_breadth, double draft, int points = 400) {
-  std::vector<Eigen::Vector2d> pts;
-  for (int i = 0; i <= points; ++i) {
-    const double angle = kPi * i / points;
-    pts.emplace_back(-half_breadth * std::cos(angle), -draft * std::sin(angle));
-  }
-  return SectionContour::singlePiece(pts);
-}
+/// Semi-ellipse of half-breadth `half_breadth` and draft 1 (two equal quarter-ellipses).
+SectionContour semiEllipse(double half_breadth) { return quarterEllipses(half_breadth, half_breadth, 200); }
 
 /// Rectangle from y = -starboard to y = port, draft `draft` (starboard waterline end first).
 SectionContour rectangle(double starboard, double port, double draft) {
@@ -49,15 +43,13 @@ SectionSolver solverFor(const SectionContour& contour, int panels) {
 }
 
 /// Roll moment about y = z = 0 of the infinite-frequency heave pressure on the panels with
-/// side * y > 0 (side = +1 port, -1 starboard): -rho int phi_3 n_4 ds over that half [rho m^3].
+/// side * y > 0 (side = +1 port, -1 starboard): -rho int phi_3 n_4 ds over that half [rho m^3],
+/// the solver's own pressure integral of the heave potential with the other half set to zero.
 double halfRollMomentOfHeave(const SectionSolver& solver, const SectionHydrodynamics& h, int side) {
-  const SectionPanels& panels = solver.panels();
-  double moment = 0.0;
-  for (int p = 0; p < panels.panelCount(); ++p) {
-    if (side * panels.midpoints[p].x() <= 0.0) continue;
-    moment -= h.potentials(p, kSectionHeave).real() * solver.generalisedNormals()(p, kSectionRoll) * panels.lengths[p];
-  }
-  return moment;  // rho = 1
+  Eigen::MatrixXcd half = h.potentials.col(kSectionHeave);
+  for (int p = 0; p < solver.panels().panelCount(); ++p)
+    if (side * solver.panels().midpoints[p].x() <= 0.0) half(p, 0) = 0.0;
+  return solver.pressureForceCoefficients(half, 1.0)(kSectionRoll, 0).real();  // rho = 1
 }
 
 }  // namespace
@@ -76,14 +68,14 @@ double halfRollMomentOfHeave(const SectionSolver& solver, const SectionHydrodyna
 // the oblique plane, which neglects d2/dxi2 = sin^2(beta) d2/dy2 of the transverse flow.
 TEST(AsmObliqueCutFlow, CutOfAPrismCarriesSecantBetaOfTheSectionsHeaveAddedMass) {
   const double radius = 1.0;
-  const SectionSolver section = solverFor(semiEllipse(radius, radius), 192);
+  const SectionSolver section = solverFor(semiEllipse(radius), 192);
   const SectionHydrodynamics transverse = section.solveInfiniteFrequency(unitWater());
   // the section itself against rho pi R^2 / 2 (192 constant panels: the semicircle test's 48
   // panels give 0.1 %, this is 16 times finer in panel area)
   EXPECT_NEAR(transverse.added_mass(kSectionHeave, kSectionHeave) / (kPi / 2.0), 1.0, 1e-3);
   for (double beta_deg : {5.0, 10.0}) {
     const double beta = degrees(beta_deg);
-    const SectionSolver cut = solverFor(semiEllipse(radius / std::cos(beta), radius), 192);
+    const SectionSolver cut = solverFor(semiEllipse(radius / std::cos(beta)), 192);
     const double cut_heave = cut.solveInfiniteFrequency(unitWater()).added_mass(kSectionHeave, kSectionHeave);
     // the cut against the closed form rho pi (R / cos b)^2 / 2: same discretisation error as above
     EXPECT_NEAR(cut_heave / (kPi / 2.0 / std::pow(std::cos(beta), 2)), 1.0, 1e-3) << beta_deg;
@@ -101,7 +93,7 @@ TEST(AsmObliqueCutFlow, CutOfAPrismCarriesSecantBetaOfTheSectionsHeaveAddedMass)
 TEST(AsmObliqueCutFlow, CutOfAPrismCarriesSecantBetaOfTheSectionsLongWaveHeaveDamping) {
   const double radius = 1.0;
   const double omega = std::sqrt(0.001);  // K R = 0.001 (g = 1)
-  const SectionSolver section = solverFor(semiEllipse(radius, radius), 96);
+  const SectionSolver section = solverFor(semiEllipse(radius), 96);
   const double transverse = section.solve(omega, unitWater()).damping(kSectionHeave, kSectionHeave);
   // the long-wave limit b33 -> rho omega B_wl^2 of the section (Haskind with the Froude-Krylov
   // force rho g B_wl); at K R = 0.001 the correction, O(K R ln K R), is allowed for by 3 %
@@ -109,7 +101,7 @@ TEST(AsmObliqueCutFlow, CutOfAPrismCarriesSecantBetaOfTheSectionsLongWaveHeaveDa
   std::printf("section: b33 / (rho omega B_wl^2) = %.4f at K R = 0.001\n", transverse / (omega * 4.0 * radius * radius));
   for (double beta_deg : {5.0, 10.0}) {
     const double beta = degrees(beta_deg);
-    const SectionSolver cut = solverFor(semiEllipse(radius / std::cos(beta), radius), 96);
+    const SectionSolver cut = solverFor(semiEllipse(radius / std::cos(beta)), 96);
     const double cut_damping = cut.solve(omega, unitWater()).damping(kSectionHeave, kSectionHeave);
     const double per_ship_length = std::cos(beta) * cut_damping / transverse;
     std::printf("beta %4.1f deg: ASM long-wave heave damping per ship length / section's = %.5f (1/cos beta = %.5f)\n",
