@@ -167,9 +167,13 @@ if(CATKIN_ENABLE_TESTING)
   # build-fuzz/; each fuzz target then runs DS_FUZZ_SECONDS under ASan/UBSan. A crash, leak, hang
   # or UB report fails the test. The same build holds every core gtest under ASan/UBSan: each runs
   # again as asan_<name> (a memory error, leak or UB report aborts it).
+  # ctest fuzzes with a fixed seed, so that CI repeats the runs made before a commit (a random
+  # seed let CI find new inputs at random: RELIABILITY.md); explore with run_fuzz.sh fuzz TARGET.
   set(DS_FUZZ_SECONDS 30 CACHE STRING "seconds per fuzz target in ctest")
+  set(DS_FUZZ_SEED 1 CACHE STRING "libFuzzer seed of the ctest fuzz runs")
   foreach(fuzz_target fuzz_hull_yaml fuzz_contour_csv fuzz_section_geometry fuzz_request_validation)
-    add_test(NAME ${fuzz_target} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/run_fuzz.sh fuzz ${fuzz_target} ${DS_FUZZ_SECONDS})
+    add_test(NAME ${fuzz_target}
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/run_fuzz.sh fuzz ${fuzz_target} ${DS_FUZZ_SECONDS} ${DS_FUZZ_SEED})
     set_tests_properties(${fuzz_target} PROPERTIES TIMEOUT 300)
   endforeach()
   foreach(core_test_file ${CORE_TESTS})

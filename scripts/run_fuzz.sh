@@ -3,7 +3,9 @@
 # under ASan + UBSan (-fno-sanitize-recover, so any UB report aborts), and runs them. A crash, a
 # leak, an UB report, a hang or a failing gtest gives a non-zero exit status.
 #   run_fuzz.sh build                    configure and build the fuzz targets in build-fuzz/
-#   run_fuzz.sh fuzz TARGET [SECONDS]    run one fuzz target (default 30 s) from its seed corpus
+#   run_fuzz.sh fuzz TARGET [SECONDS] [SEED]
+#                                        run one fuzz target (default 30 s) from its seed corpus,
+#                                        with libFuzzer's random seed or the SEED given
 #   run_fuzz.sh gtest NAME               run one core gtest (test/core/NAME.cpp) built under ASan + UBSan
 #   run_fuzz.sh all [SECONDS]            build, then every target
 # scripts/run_tests.sh builds it and ctest runs the fuzz_* tests and every core gtest a second time
@@ -31,21 +33,30 @@ build() {
 }
 
 fuzz() {
-  local target="$1" seconds="${2:-30}"
+  local target="$1" seconds="${2:-30}" seed="${3:-}"
   local work="$BUILD/corpus/$target" artifacts="$BUILD/artifacts/$target/"
   mkdir -p "$work" "$artifacts"
+  local options=(-max_total_time="$seconds" -timeout=10 -rss_limit_mb=1024 -max_len=4096 -print_final_stats=1
+                 -artifact_prefix="$artifacts")
+  local run=()
+  if [ -n "$seed" ]; then
+    # A given seed makes the run repeatable (ctest passes one: docs/RELIABILITY.md). libFuzzer's
+    # mutations then still depend on the address layout, so it runs with address-space
+    # randomisation off where the kernel allows it (setarch -R; containers may refuse it).
+    options+=(-seed="$seed")
+    if setarch "$(uname -m)" -R true > /dev/null 2>&1; then run=(setarch "$(uname -m)" -R); fi
+  fi
   # -timeout: one input taking over 10 s is a hang; -rss_limit_mb: one input over 1 GB is a bug
-  "$BUILD/$target" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=1024 -max_len=4096 \
-    -print_final_stats=1 -artifact_prefix="$artifacts" "$work" "$ROOT/fuzz/corpus/$target"
+  "${run[@]}" "$BUILD/$target" "${options[@]}" "$work" "$ROOT/fuzz/corpus/$target"
 }
 
 case "${1:-all}" in
   build) build ;;
-  fuzz) fuzz "${2:?target}" "${3:-30}" ;;
+  fuzz) fuzz "${2:?target}" "${3:-30}" "${4:-}" ;;
   gtest) cd "$BUILD" && exec "$BUILD/${2:?test name}" ;;
   all)
     build
     for t in "${TARGETS[@]}"; do fuzz "$t" "${2:-30}"; done
     ;;
-  *) echo "usage: $0 build | fuzz TARGET [SECONDS] | gtest NAME | all [SECONDS]" >&2; exit 2 ;;
+  *) echo "usage: $0 build | fuzz TARGET [SECONDS] [SEED] | gtest NAME | all [SECONDS]" >&2; exit 2 ;;
 esac

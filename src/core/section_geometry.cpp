@@ -40,6 +40,20 @@ constexpr double kMaxSectionCoordinate = 1e5;  // [m]
 // and the boundary-integral system turns singular (found by fuzz_section_geometry: a closed
 // piece 1e-137 m across passed every relative check, then the solver threw "singular").
 constexpr double kMinSectionSize = 1e-6;  // [m]
+// Faces that the panels cannot tell apart. Two faces of the contour closer than kMinClearance of
+// the section's size make the boundary-integral system singular: cond(D) grows as
+// 2 / (gap / size) for a slot or the gap between twin hulls (1.6-2.2, measured with 32 and 200
+// panels), the least-squares normal equations square it (FORMULATION.md §2.3), and at
+// cond(D) ~ 1e8 their Cholesky factorisation fails; 1e-5 keeps cond(D) under ~2e5 (1e-5 of a
+// 20 m section is 0.2 mm). Two faces meeting at a vertex at a small angle (a spike, a knife-edge
+// fin) fail earlier, on accuracy: on a 2 m box with a 0.5 m keel fin the energy identity (damping
+// against radiated energy) is off by 0.2 % at 1 deg, 0.8 % at 0.3 deg, 7 % at 0.1 deg and 44 % at 0.03 deg
+// with 60 panels, where the sway added mass turns negative; 200 panels hold 0.4 % to 0.1 deg.
+// Below kMinFaceAngle (0.57 deg, no hull section or drift cut comes near it) a spike is refused.
+// Found by fuzz_section_geometry (22 Dec, eight crashes in a 15 min campaign): contours folding
+// back on themselves at a vertex passed every check, then the solver threw "singular".
+constexpr double kMinClearance = 1e-5;  // smallest gap between faces, as a fraction of the section size
+constexpr double kMinFaceAngle = 1e-2;  // [rad] smallest angle between the two faces at a vertex (0.57 deg)
 
 double loopLength(const std::vector<Vector2d>& pts) {
   double length = 0.0;
@@ -76,43 +90,106 @@ bool segmentsIntersect(const Vector2d& a, const Vector2d& b, const Vector2d& c, 
   return on_segment(c, a, b) || on_segment(d, a, b) || on_segment(a, c, d) || on_segment(b, c, d);
 }
 
+double pointSegmentDistance(const Vector2d& p, const Vector2d& s0, const Vector2d& s1) {
+  const Vector2d e = s1 - s0;
+  const double len2 = e.squaredNorm();
+  const double t = len2 > 0.0 ? std::clamp((p - s0).dot(e) / len2, 0.0, 1.0) : 0.0;
+  return (s0 + t * e - p).norm();
+}
+
+// Distance between segments [a, b] and [c, d] that do not intersect.
+double segmentGap(const Vector2d& a, const Vector2d& b, const Vector2d& c, const Vector2d& d) {
+  return std::min({pointSegmentDistance(a, c, d), pointSegmentDistance(b, c, d), pointSegmentDistance(c, a, b),
+                   pointSegmentDistance(d, a, b)});
+}
+
 struct Segment {
   size_t piece, index;
   Vector2d a, b;
 };
 
-void checkSelfIntersections(const SectionContour& contour, double tol) {
+std::string segmentName(const Segment& s, size_t piece_count) {
+  return "segment " + std::to_string(s.index) + " of " + pieceName(s.piece, piece_count) + " " + describe(s.a) +
+         "-" + describe(s.b);
+}
+
+// Refuses a contour that crosses or touches itself (within tol), or whose faces that do not share
+// a vertex come closer than `clearance` (kMinClearance of its size). A crossing is reported in
+// preference to a narrow gap.
+void checkSelfIntersections(const SectionContour& contour, double tol, double clearance) {
   std::vector<Segment> segments;
   for (size_t p = 0; p < contour.pieces.size(); ++p) {
     const auto& pts = contour.pieces[p].points;
     const size_t count = contour.pieces[p].closed ? pts.size() : pts.size() - 1;
     for (size_t i = 0; i < count; ++i) segments.push_back({p, i, pts[i], pts[(i + 1) % pts.size()]});
   }
-  // sweep along y: only segments whose y-ranges overlap can intersect
+  // sweep along y: only segments whose y-ranges overlap (widened by the clearance) can meet
   std::sort(segments.begin(), segments.end(), [](const Segment& a, const Segment& b) {
     return std::min(a.a.x(), a.b.x()) < std::min(b.a.x(), b.b.x());
   });
+  const size_t pieces = contour.pieces.size();
+  // running girth at each segment's start, to tell a gap from a short run of the same face
+  std::vector<std::vector<double>> girth_at(pieces);
+  for (size_t p = 0; p < pieces; ++p) {
+    const auto& pts = contour.pieces[p].points;
+    girth_at[p].push_back(0.0);
+    for (size_t i = 0; i < pts.size(); ++i) girth_at[p].push_back(girth_at[p].back() + (pts[(i + 1) % pts.size()] - pts[i]).norm());
+  }
+  // contour length between two segments of one piece (the shorter way round a closed piece)
+  auto between = [&](const Segment& a, const Segment& b) {
+    const auto& g = girth_at[a.piece];
+    const size_t lo = std::min(a.index, b.index), hi = std::max(a.index, b.index);
+    const double inner = g[hi] - g[lo + 1];
+    return contour.pieces[a.piece].closed ? std::min(inner, g.back() - g[hi + 1] + g[lo]) : inner;
+  };
+  std::string narrow_gap;  // the first pair closer than the clearance, reported if nothing crosses
   for (size_t i = 0; i < segments.size(); ++i) {
     const Segment& s = segments[i];
-    const double s_end = std::max(s.a.x(), s.b.x()) + tol;
+    const double s_end = std::max(s.a.x(), s.b.x()) + std::max(tol, clearance);
     for (size_t j = i + 1; j < segments.size() && std::min(segments[j].a.x(), segments[j].b.x()) <= s_end; ++j) {
       const Segment& t = segments[j];
       if (s.piece == t.piece) {
         const size_t n = contour.pieces[s.piece].closed ? contour.pieces[s.piece].points.size() : 0;
         const size_t lo = std::min(s.index, t.index), hi = std::max(s.index, t.index);
         const bool adjacent = (hi == lo + 1) || (n > 0 && lo == 0 && hi == n - 1);
-        if (adjacent) continue;
+        if (adjacent) continue;  // they share a vertex: checkFaceAngles looks at the angle there
       }
-      if (segmentsIntersect(s.a, s.b, t.a, t.b, tol)) {
-        const Segment& first = s.piece < t.piece || (s.piece == t.piece && s.index < t.index) ? s : t;
-        const Segment& second = &first == &s ? t : s;
+      const bool s_first = s.piece < t.piece || (s.piece == t.piece && s.index < t.index);
+      const Segment& first = s_first ? s : t;
+      const Segment& second = s_first ? t : s;
+      if (segmentsIntersect(s.a, s.b, t.a, t.b, tol))
+        throw GeometryError("section contour intersects itself: " + segmentName(first, pieces) + " meets " +
+                            segmentName(second, pieces));
+      // a gap has fluid between the faces: the contour from one to the other runs out and back,
+      // longer than twice the clearance (segments joined by a run shorter than that are one face)
+      const double gap = segmentGap(s.a, s.b, t.a, t.b);
+      if (narrow_gap.empty() && gap < clearance && (s.piece != t.piece || between(s, t) > 2.0 * clearance)) {
         std::ostringstream msg;
-        msg << "section contour intersects itself: segment " << first.index << " of "
-            << pieceName(first.piece, contour.pieces.size()) << " " << describe(first.a) << "-" << describe(first.b)
-            << " meets segment " << second.index << " of " << pieceName(second.piece, contour.pieces.size()) << " "
-            << describe(second.a) << "-" << describe(second.b);
-        throw GeometryError(msg.str());
+        msg << "section contour nearly touches itself: " << segmentName(first, pieces) << " comes within " << gap
+            << " m of " << segmentName(second, pieces) << "; faces closer than 1e-5 of the section's size ("
+            << clearance << " m) cannot be told apart by the panels";
+        narrow_gap = msg.str();
       }
+    }
+  }
+  if (!narrow_gap.empty()) throw GeometryError(narrow_gap);
+}
+
+// Refuses a piece that folds back on itself: at a vertex the faces on either side meet at less
+// than kMinFaceAngle, a spike or slit of no thickness (their panels coincide).
+void checkFaceAngles(const ContourPiece& piece, const std::string& name) {
+  const auto& pts = piece.points;
+  const size_t n = pts.size();
+  const size_t first = piece.closed ? 0 : 1, last = piece.closed ? n : n - 1;
+  for (size_t i = first; i < last; ++i) {
+    const Vector2d back = pts[(i + n - 1) % n] - pts[i], ahead = pts[(i + 1) % n] - pts[i];
+    const double angle = std::atan2(std::abs(cross(back, ahead)), back.dot(ahead));
+    if (angle < kMinFaceAngle) {
+      std::ostringstream msg;
+      msg << "the " << name << " folds back on itself at point " << i << " " << describe(pts[i])
+          << ": the faces either side of it meet at " << angle * 180.0 / kPi
+          << " deg, a spike too thin for the panels (at least 0.57 deg is needed)";
+      throw GeometryError(msg.str());
     }
   }
 }
@@ -147,6 +224,7 @@ ContourPiece validatedPiece(const ContourPiece& input, size_t index, size_t coun
     const double area = polygonSignedArea(pts);
     if (std::abs(area) <= tol * tol) throw GeometryError("closed " + name + " encloses no area");
     if (area < 0.0) std::reverse(pts.begin(), pts.end());
+    checkFaceAngles(piece, "closed " + name);
     return piece;
   }
   if (std::abs(pts.front().y()) > tol)
@@ -167,6 +245,7 @@ ContourPiece validatedPiece(const ContourPiece& input, size_t index, size_t coun
     throw GeometryError("the two waterline points of the " + name + " coincide at y = " +
                         std::to_string(pts.front().x()));
   if (pts.front().x() > pts.back().x()) std::reverse(pts.begin(), pts.end());
+  checkFaceAngles(piece, name);
   return piece;
 }
 
@@ -713,7 +792,7 @@ SectionContour validatedContour(const SectionContour& contour) {
   SectionContour out;
   for (size_t i = 0; i < contour.pieces.size(); ++i)
     out.pieces.push_back(validatedPiece(contour.pieces[i], i, contour.pieces.size(), tol));
-  checkSelfIntersections(out, tol);
+  checkSelfIntersections(out, tol, kMinClearance * contour.lengthScale());
   // waterline intervals of surface-piercing pieces must be disjoint (no piece inside another)
   std::vector<std::pair<double, double>> intervals;
   for (const auto& piece : out.pieces)

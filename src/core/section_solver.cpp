@@ -17,6 +17,9 @@ namespace {
 using cd = std::complex<double>;
 using Eigen::Vector2d;
 
+// smallest accepted 1 / cond(D^H D) of the least-squares normal equations (cond(D) <= ~3e6)
+constexpr double kMinNormalEquationsRcond = 1e-13;
+
 void checkFrequency(double omega) {
   if (!std::isfinite(omega) || omega <= 0.0)
     throw std::invalid_argument("wave frequency must be a finite number > 0 rad/s, got " + std::to_string(omega));
@@ -141,8 +144,16 @@ SectionSolver::Factorisation SectionSolver::factorise(double wavenumber) const {
   // with the conjugate transpose (FORMULATION.md §2.3). The lid rows keep D^H D well conditioned at
   // the irregular frequencies; the normal equations are 3x faster than Householder QR here.
   f.normal_equations.compute(f.dipole.adjoint() * f.dipole);
-  if (f.normal_equations.info() != Eigen::Success)
-    throw std::runtime_error("section solver: the boundary-integral system is singular (degenerate panels?)");
+  // The normal equations square the condition number of D, so they lose accuracy long before the
+  // Cholesky factorisation fails. LLT::rcond estimates 1 / cond(D^H D) = 1 / cond(D)^2 (1-norm
+  // estimate, O(n^2) after the O(n^3) factorisation). Hull sections have cond(D) ~ 5-100 and a
+  // 1 deg keel fin ~600; below kMinNormalEquationsRcond (cond(D) above ~3e6) the answer would
+  // carry errors up to cond(D)^2 * 1e-16 ~ 1e-3 and more, so the section is refused by name
+  // instead (found by fuzz_section_geometry: slivers and spikes that passed validatedContour).
+  if (f.normal_equations.info() != Eigen::Success || !(f.normal_equations.rcond() > kMinNormalEquationsRcond))
+    throw GeometryError(
+        "section solver: the boundary-integral system is singular: the section has faces that its panels cannot "
+        "tell apart (a sliver, spike or slit much thinner than its panels); thicken or remove that part");
   return f;
 }
 

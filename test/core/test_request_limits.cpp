@@ -210,7 +210,8 @@ TEST(RequestLimits, FuzzFoundSectionsAreRefusedByTheGeometryCheck) {
   sliver.pieces.push_back({{{-2.0, 0.0}, {2.0, -1.0}, {2.0, 0.0}}, false});
   sliver.pieces.push_back({{{0.0, -3.0}, {1.0, -4.000000002852175}, {-1.0, -2.0000000000000853}}, true});
   std::string error = errorOf<GeometryError>([&] { validatedContour(sliver); });
-  EXPECT_EQ(error.rfind("closed contour piece 1 encloses (almost) no area", 0), 0u) << error;
+  // a collinear triangle folds back on itself at a vertex (checked before its fullness)
+  EXPECT_EQ(error.rfind("the closed contour piece 1 folds back on itself at point", 0), 0u) << error;
   const SectionContour huge = SectionContour::singlePiece({{-2.0, 0.0}, {2.0, -2.0}, {-4.5e100, -4.5e100}, {-4.5e100, 0.0}});
   error = errorOf<GeometryError>([&] { validatedContour(huge); });
   EXPECT_NE(error.find("is more than 1e5 m from the origin"), std::string::npos) << error;
