@@ -113,6 +113,40 @@ std::string segmentName(const Segment& s, size_t piece_count) {
          "-" + describe(s.b);
 }
 
+// Contour length along each piece, to tell a gap between two faces (the contour runs out and back
+// between them) from a short run of one face.
+class ContourRuns {
+ public:
+  explicit ContourRuns(const SectionContour& contour) : contour_(contour), girth_at_(contour.pieces.size()) {
+    for (size_t p = 0; p < contour.pieces.size(); ++p) {
+      const auto& pts = contour.pieces[p].points;
+      auto& g = girth_at_[p];  // g[i]: contour length from point 0 to point i (g[n]: the closed loop)
+      g.push_back(0.0);
+      for (size_t i = 0; i < pts.size(); ++i) g.push_back(g.back() + (pts[(i + 1) % pts.size()] - pts[i]).norm());
+    }
+  }
+  // contour length strictly between two segments of one piece (the shorter way round a closed one)
+  double between(const Segment& a, const Segment& b) const {
+    const auto& g = girth_at_[a.piece];
+    const size_t lo = std::min(a.index, b.index), hi = std::max(a.index, b.index);
+    const double inner = g[hi] - g[lo + 1];
+    return contour_.pieces[a.piece].closed ? std::min(inner, g.back() - g[hi + 1] + g[lo]) : inner;
+  }
+
+ private:
+  const SectionContour& contour_;
+  std::vector<std::vector<double>> girth_at_;
+};
+
+std::string narrowGapMessage(const Segment& first, const Segment& second, size_t pieces, double gap,
+                             double clearance) {
+  std::ostringstream msg;
+  msg << "section contour nearly touches itself: " << segmentName(first, pieces) << " comes within " << gap
+      << " m of " << segmentName(second, pieces) << "; faces closer than 1e-5 of the section's size (" << clearance
+      << " m) cannot be told apart by the panels";
+  return msg.str();
+}
+
 // Refuses a contour that crosses or touches itself (within tol), or whose faces that do not share
 // a vertex come closer than `clearance` (kMinClearance of its size). A crossing is reported in
 // preference to a narrow gap.
@@ -128,20 +162,7 @@ void checkSelfIntersections(const SectionContour& contour, double tol, double cl
     return std::min(a.a.x(), a.b.x()) < std::min(b.a.x(), b.b.x());
   });
   const size_t pieces = contour.pieces.size();
-  // running girth at each segment's start, to tell a gap from a short run of the same face
-  std::vector<std::vector<double>> girth_at(pieces);
-  for (size_t p = 0; p < pieces; ++p) {
-    const auto& pts = contour.pieces[p].points;
-    girth_at[p].push_back(0.0);
-    for (size_t i = 0; i < pts.size(); ++i) girth_at[p].push_back(girth_at[p].back() + (pts[(i + 1) % pts.size()] - pts[i]).norm());
-  }
-  // contour length between two segments of one piece (the shorter way round a closed piece)
-  auto between = [&](const Segment& a, const Segment& b) {
-    const auto& g = girth_at[a.piece];
-    const size_t lo = std::min(a.index, b.index), hi = std::max(a.index, b.index);
-    const double inner = g[hi] - g[lo + 1];
-    return contour.pieces[a.piece].closed ? std::min(inner, g.back() - g[hi + 1] + g[lo]) : inner;
-  };
+  const ContourRuns runs(contour);
   std::string narrow_gap;  // the first pair closer than the clearance, reported if nothing crosses
   for (size_t i = 0; i < segments.size(); ++i) {
     const Segment& s = segments[i];
@@ -163,13 +184,8 @@ void checkSelfIntersections(const SectionContour& contour, double tol, double cl
       // a gap has fluid between the faces: the contour from one to the other runs out and back,
       // longer than twice the clearance (segments joined by a run shorter than that are one face)
       const double gap = segmentGap(s.a, s.b, t.a, t.b);
-      if (narrow_gap.empty() && gap < clearance && (s.piece != t.piece || between(s, t) > 2.0 * clearance)) {
-        std::ostringstream msg;
-        msg << "section contour nearly touches itself: " << segmentName(first, pieces) << " comes within " << gap
-            << " m of " << segmentName(second, pieces) << "; faces closer than 1e-5 of the section's size ("
-            << clearance << " m) cannot be told apart by the panels";
-        narrow_gap = msg.str();
-      }
+      if (narrow_gap.empty() && gap < clearance && (s.piece != t.piece || runs.between(s, t) > 2.0 * clearance))
+        narrow_gap = narrowGapMessage(first, second, pieces, gap, clearance);
     }
   }
   if (!narrow_gap.empty()) throw GeometryError(narrow_gap);
