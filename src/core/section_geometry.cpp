@@ -69,6 +69,19 @@ void requireFullness(const std::vector<Vector2d>& pts, const std::string& name) 
                         std::to_string(girth) + " m (a plate, not a section)");
 }
 
+double pointSegmentDistance(const Vector2d& p, const Vector2d& s0, const Vector2d& s1) {
+  const Vector2d e = s1 - s0;
+  const double len2 = e.squaredNorm();
+  const double t = len2 > 0.0 ? std::clamp((p - s0).dot(e) / len2, 0.0, 1.0) : 0.0;
+  return (s0 + t * e - p).norm();
+}
+
+// Distance between segments [a, b] and [c, d] that do not intersect.
+double segmentGap(const Vector2d& a, const Vector2d& b, const Vector2d& c, const Vector2d& d) {
+  return std::min({pointSegmentDistance(a, c, d), pointSegmentDistance(b, c, d), pointSegmentDistance(c, a, b),
+                   pointSegmentDistance(d, a, b)});
+}
+
 // True when segments [a, b] and [c, d] intersect (touching counts), with tolerance tol.
 bool segmentsIntersect(const Vector2d& a, const Vector2d& b, const Vector2d& c, const Vector2d& d, double tol) {
   if (std::max(a.x(), b.x()) < std::min(c.x(), d.x()) - tol || std::max(c.x(), d.x()) < std::min(a.x(), b.x()) - tol ||
@@ -81,26 +94,7 @@ bool segmentsIntersect(const Vector2d& a, const Vector2d& b, const Vector2d& c, 
   const bool cd_straddles = (d3 > tol * scale_cd && d4 < -tol * scale_cd) || (d3 < -tol * scale_cd && d4 > tol * scale_cd);
   if (ab_straddles && cd_straddles) return true;
   // touching or collinear overlap: a point of one segment lies on the other
-  auto on_segment = [tol](const Vector2d& p, const Vector2d& s0, const Vector2d& s1) {
-    const Vector2d e = s1 - s0;
-    const double len2 = e.squaredNorm();
-    const double t = std::clamp((p - s0).dot(e) / len2, 0.0, 1.0);
-    return (s0 + t * e - p).norm() <= tol;
-  };
-  return on_segment(c, a, b) || on_segment(d, a, b) || on_segment(a, c, d) || on_segment(b, c, d);
-}
-
-double pointSegmentDistance(const Vector2d& p, const Vector2d& s0, const Vector2d& s1) {
-  const Vector2d e = s1 - s0;
-  const double len2 = e.squaredNorm();
-  const double t = len2 > 0.0 ? std::clamp((p - s0).dot(e) / len2, 0.0, 1.0) : 0.0;
-  return (s0 + t * e - p).norm();
-}
-
-// Distance between segments [a, b] and [c, d] that do not intersect.
-double segmentGap(const Vector2d& a, const Vector2d& b, const Vector2d& c, const Vector2d& d) {
-  return std::min({pointSegmentDistance(a, c, d), pointSegmentDistance(b, c, d), pointSegmentDistance(c, a, b),
-                   pointSegmentDistance(d, a, b)});
+  return segmentGap(a, b, c, d) <= tol;
 }
 
 struct Segment {

@@ -228,7 +228,7 @@ TEST(SemicircleSection, RejectsBadFrequencies) {
 // plain 48 panels leave N33 1.1 % and 1.3 % off at xi = 5 and 10 (N22 1.2 % at 10; N33 is 1e-3 of
 // its peak there, so its relative error is the strictest measure). With the request's shortest
 // wave (PanelOptions::shortest_wave_number, set by the `section` command from its --omega list)
-// the panels near the surface are limited to wave_resolution / K exp(K |z|), and every
+// the panels near the surface are limited to wave_resolution / K exp(K |z| / 2), and every
 // coefficient is back within the 0.5 % of the range below xi = 3.5.
 TEST(SemicircleSection, WaveLengthRefinementResolvesShortWaves) {
   const auto table = readCsv(dataPath("semicircle_multipole_reference.csv"));
