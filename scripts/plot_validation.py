@@ -110,6 +110,36 @@ def plot_methods_side_by_side(cli, out, drift, heading_deg, speed, name):
     return plot_rao_family(cli, out, curves, title, name)
 
 
+def plot_spread(cli, out, drift, heading_deg, speed, name):
+    """The default method with the model's uncertainty band (motions --spread) and the published
+    variants (seed ASM, perturbation drift correction) for comparison."""
+    common = dict(speed=speed, heading_deg=heading_deg, drift_deg=drift)
+    args = [cli, "motions", "--hull", os.path.join(ROOT, "config", "s175.yaml"), "--resolved-only", "--spread",
+            "--omega", "0.15:1.6:0.01"]
+    for key, value in common.items():
+        args += ["--" + key.replace("_", "-"), str(value)]
+    text = subprocess.run(args, check=True, capture_output=True, text=True).stdout
+    band = list(csv.DictReader(line for line in io.StringIO(text) if not line.startswith("#")))
+    fig, axes = plt.subplots(1, 5, figsize=(20, 3.4))
+    x = [float(r["omega"]) for r in band]
+    for ax, mode in zip(axes, MODES):
+        low = [nondimensional(mode, float(r[mode + "_min"]), float(r["omega"])) for r in band]
+        high = [nondimensional(mode, float(r[mode + "_max"]), float(r["omega"])) for r in band]
+        ax.fill_between(x, low, high, color="0.8", label="band (--spread)")
+        ax.plot(x, [nondimensional(mode, float(r[mode + "_amp"]), float(r["omega"])) for r in band], "k-",
+                label="asm (default: consistent)")
+    for label, style, options in (("asm seed", "b--", dict(method="asm", asm_variant="seed")),
+                                  ("drift_correction perturbation", "r-.",
+                                   dict(method="drift_correction", drift_correction_solution="perturbation"))):
+        rows = run_cli(cli, "motions", omega="0.15:1.6:0.01", **common, **options)
+        for ax, mode in zip(axes, MODES):
+            ax.plot([float(r["omega"]) for r in rows],
+                    [nondimensional(mode, float(r[mode + "_amp"]), float(r["omega"])) for r in rows], style, label=label)
+    title = "S-175, drift %g deg, U = %.1f m/s, wave heading %g deg: default, band and published variants" % (
+        drift, speed, heading_deg)
+    return save_rao_figure(fig, axes, MODES, "omega [rad/s]", title, out, name)
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--cli", default=os.path.join(ROOT, "build", "devel", "lib", "drift_seakeeping",
@@ -131,6 +161,7 @@ def main():
         written.append(plot_drift_effect(args.cli, args.out, method, 150, 15 * KNOT, "drift_effect_%s.png" % method))
     written.append(plot_methods_side_by_side(args.cli, args.out, 5, 150, 15 * KNOT, "methods_drift5.png"))
     written.append(plot_methods_side_by_side(args.cli, args.out, 10, 120, 15 * KNOT, "methods_drift10_beam_bow.png"))
+    written.append(plot_spread(args.cli, args.out, 10, 150, 15 * KNOT, "spread_drift10.png"))
     for path in written:
         print("wrote", os.path.relpath(path, ROOT))
 

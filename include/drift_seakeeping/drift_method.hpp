@@ -48,8 +48,14 @@ class DriftMethod {
   /// coefficients in strip axes. Default: none.
   virtual void addShipAxisTerms(const SeakeepingOptions& options, const ShipCondition& condition, double omega_e,
                                 const ShipCoefficients& strip_axes, Matrix6d& added_mass, Matrix6d& damping) const;
-  /// Extra terms: the O(tau) first-order coefficients and the second set of equations of motion
-  /// (FORMULATION.md §4.3). Default: none.
+  /// Zero-speed residue (options.asm_variant, docs/DRIFT_METHODS.md "The consistent ASM"): whether
+  /// the model subtracts, at each frequency, the method's own coefficients and forces at U = 0
+  /// (same omega, omega_e and heading) and adds those of the ordinary strips, so that what the
+  /// cuts change at U = 0 is removed and only their speed-dependent part remains. Default: no.
+  virtual bool removesZeroSpeedResidue(const SeakeepingOptions&) const { return false; }
+  /// Extra terms: the O(tau) first-order coefficients, in the coupled equations of motion or the
+  /// second set of the perturbation solution (options.drift_correction_solution, FORMULATION.md
+  /// §4.3). Default: none.
   virtual bool hasFirstOrderTerms() const { return false; }
   /// Drift lattice (drift_lattice.hpp, options.drift_lattice): whether interpolating between the
   /// method's exact results at the lattice's drift angles may stand in for new cuts at the

@@ -13,6 +13,7 @@
 // cell only re-assembles the strips at its encounter frequencies (docs/PERFORMANCE.md).
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -51,6 +52,11 @@ struct OperabilityRequest {
   std::vector<double> drift_per_heading;  ///< optional beta [rad] per grid heading (overrides drift_angle)
   OperabilityGrid grid;
   PointSeaOptions sea_options;
+  /// Optional: the method's formulation choice (SeakeepingModel::motions).
+  std::optional<FormulationChoice> formulation;
+  /// Also evaluate the polar of every model variant of the uncertainty band (motion_spread.hpp)
+  /// and mark the cells whose verdict differs between them (OperabilityPolar::uncertain).
+  bool mark_uncertain = false;
 };
 
 /// Throws std::invalid_argument naming the field: empty or non-finite grid.headings, grid.speeds
@@ -69,6 +75,9 @@ struct OperabilityPolar {
   std::vector<double> worst_ratio;           ///< per cell h * speeds + s
   std::vector<int> worst_criterion;          ///< index of the criterion that sets it
   std::vector<bool> operable;                ///< worst ratio <= 1
+  /// Per cell, with OperabilityRequest::mark_uncertain: the verdict flips inside the band (some
+  /// variant of spreadVariants() finds the cell operable and another not); empty otherwise.
+  std::vector<bool> uncertain;
 
   size_t cell(size_t heading, size_t speed) const { return heading * speeds.size() + speed; }
   double ratio(size_t heading, size_t speed, size_t criterion) const {

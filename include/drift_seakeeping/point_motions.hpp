@@ -121,8 +121,10 @@ struct PointSeaResponse {
 /// heading mu; the condition's wave_heading is ignored), by the quadrature of wave_spectrum.hpp
 /// over absolute frequency and direction (docs/SPECTRA.md section 3). Throws std::invalid_argument
 /// (bad sea or condition) like irregularSeaResponse.
+/// `formulation` (optional) as in SeakeepingModel::motions.
 PointSeaResponse pointSeaResponse(SeakeepingModel& model, StripMethod method, const ShipCondition& condition,
                                   const SeaSpectrum& sea, const std::vector<ResponsePoint>& points,
-                                  const PointSeaOptions& options = {}, const CancellationToken* cancel = nullptr);
+                                  const PointSeaOptions& options = {}, const CancellationToken* cancel = nullptr,
+                                  const FormulationChoice* formulation = nullptr);
 
 }  // namespace drift_seakeeping::core

@@ -7,10 +7,12 @@
 //   asm               Alternative Strip Method: cuts perpendicular to the track at the drift angle,
 //                     speed U along the track, heading mu - beta relative to the track, exact
 //                     sectional exciting forces, coefficients rotated back to ship axes (default)
-//                     or, optionally, equations solved in track axes ("no rotation").
+//                     or, optionally, equations solved in track axes ("no rotation"); by default
+//                     without the cuts' zero-speed residue (AsmVariant::kConsistent).
 //   drift_correction  Adnan & Yasukawa's first-order lateral-drift method: ordinary strips at the
 //                     exact omega_e (with drift), speed u = U cos beta along x, plus tau = v omega_e/g
-//                     times the O(tau) cross-flow terms; total motion xi0 + tau xi1.
+//                     times the O(tau) cross-flow terms, solved as coupled equations (or as
+//                     Adnan and Yasukawa's perturbation xi0 + tau xi1).
 // At zero drift all three are identical (same strips, same lattice, T = I, tau = 0).
 //
 // Conventions: conventions.hpp. All 6x6 matrices and 6-vectors are about the centre of gravity G
@@ -49,6 +51,19 @@ std::string methodName(StripMethod method);
 /// Parses a method name; throws std::invalid_argument naming the unknown value.
 StripMethod parseMethod(const std::string& name);
 
+/// ASM variants (docs/DRIFT_METHODS.md, "The consistent ASM"): `seed` is the method as the
+/// dissertation defines it; `consistent` removes the oblique cuts' zero-speed residue from the
+/// coefficients and forces together, so that at U = 0 it equals the ordinary strip method.
+enum class AsmVariant { kSeed, kConsistent };
+/// How the drift correction's equations are solved (docs/DRIFT_METHODS.md): `coupled` solves
+/// [-w^2 (M + A0 + tau A1) + i w (B0 + tau B1 + B_v) + C] xi = F0 + tau F1 in one set; `perturbation`
+/// is Adnan and Yasukawa's expansion of the solution, xi = xi0 + tau xi1.
+enum class DriftCorrectionSolution { kCoupled, kPerturbation };
+
+/// "seed"/"consistent", "coupled"/"perturbation".
+const char* asmVariantName(AsmVariant variant);
+const char* driftCorrectionSolutionName(DriftCorrectionSolution solution);
+
 /// The model's options. As a file, parameter or flag tree they are read and validated by
 /// parseModelOptions (model_options.hpp, docs/MODEL_OPTIONS.md).
 struct SeakeepingOptions {
@@ -74,6 +89,10 @@ struct SeakeepingOptions {
   /// parts stay.
   bool asm_lateral_speed_squared_added_mass = false;
   bool asm_lateral_speed_squared_damping = false;
+  /// ASM: the oblique cuts as defined (seed) or without their zero-speed residue (consistent).
+  AsmVariant asm_variant = AsmVariant::kConsistent;
+  /// drift_correction: coupled equations (default) or the first-order perturbation solution.
+  DriftCorrectionSolution drift_correction_solution = DriftCorrectionSolution::kCoupled;
   DiffractionModel diffraction = DiffractionModel::kExactSectional;
   /// Froude-Krylov pitch/yaw moments of the longitudinal pressure components (exact long-wave
   /// limits); false reproduces classical STF (and VERES).
@@ -108,6 +127,17 @@ struct SeakeepingOptions {
   static SectionSolverOptions defaultStripSectionOptions();
 };
 
+/// The formulation choices a single request may make without other section solves than the
+/// model's (the members of SeakeepingOptions of the same names): the variants of the motion
+/// spread (motion_spread.hpp) are requests with such a choice.
+struct FormulationChoice {
+  AsmVariant asm_variant = AsmVariant::kConsistent;
+  bool asm_lateral_speed_squared = false;  ///< both speed-squared terms of the ASM
+  DriftCorrectionSolution drift_correction_solution = DriftCorrectionSolution::kCoupled;
+};
+/// `options` with the choice's members replaced.
+SeakeepingOptions withFormulation(const SeakeepingOptions& options, const FormulationChoice& choice);
+
 /// Operating condition.
 struct ShipCondition {
   double speed = 0.0;         ///< U [m/s] through the water along the track, >= 0
@@ -121,6 +151,13 @@ struct ShipCondition {
 /// this ratio the O(tau) correction is no longer small (yaw grows without bound in long waves).
 constexpr double kDriftCorrectionLateralRatioLimit = 0.15;  ///< v / (|omega_e| B) [-]
 constexpr const char* kValidityLowEncounter = "drift_correction_low_encounter";
+/// drift_correction, perturbation solution: xi0 + tau xi1 are the first two terms of the Neumann
+/// series of (K0 + tau Z1)^-1 F, which is not uniform where the next term, tau^2 xi2 with
+/// K0 xi2 = -Z1 xi1, is not small against tau xi1 (near the roll resonance, where K0^-1 is large:
+/// the O(v) couplings detune the resonance instead). Flagged where |tau xi2| > this fraction of
+/// |xi1|, both in units of the wave (translations m/m, rotations over k).
+constexpr double kPerturbationSolutionLimit = 0.3;  ///< |tau xi2| / |xi1| [-]
+constexpr const char* kValidityPerturbation = "drift_correction_perturbation";
 /// asm: the documented range of the drift angle (slenderness along the track degrades).
 constexpr double kAsmDriftAngleLimit = 10.0 * kPi / 180.0;  ///< |beta| [rad]
 constexpr const char* kValidityDriftAngle = "asm_drift_angle";
@@ -167,7 +204,8 @@ struct FrequencyMotions {
   /// with the time factor exp(+i |omega_e| t), so a positive phase always means the motion leads.
   Vector5cd amplitude = Vector5cd::Zero();
   double roll_viscous_damping = 0.0;  ///< B44 viscous part used [N m s/rad]
-  /// drift_correction only: zeroth-order motion and first-order part (total = zeroth + tau first)
+  /// drift_correction with the perturbation solution only: zeroth-order motion and first-order
+  /// part (total = zeroth + tau first); zero for the coupled solution
   Vector5cd zeroth_order = Vector5cd::Zero();
   Vector5cd first_order = Vector5cd::Zero();
   double tau = 0.0;  ///< lateral speed parameter v omega_e / g
@@ -189,8 +227,10 @@ class SeakeepingModel {
   /// ends the call with ComputationCancelled (cancellation.hpp).
   CoefficientSet coefficients(StripMethod method, const ShipCondition& condition, const std::vector<double>& omegas,
                               const CancellationToken* cancel = nullptr);
+  /// `formulation` (optional) replaces the model options' formulation choices for this call only
+  /// (the result's model_options is then the hash of the options with that choice).
   MotionSet motions(StripMethod method, const ShipCondition& condition, const std::vector<double>& omegas,
-                    const CancellationToken* cancel = nullptr);
+                    const CancellationToken* cancel = nullptr, const FormulationChoice* formulation = nullptr);
 
   /// Checks a request without the hull (finite values, |beta| < pi/2, strictly increasing
   /// frequencies, at most limits.max_frequencies of them); throws std::invalid_argument whose
@@ -250,7 +290,7 @@ class SeakeepingModel {
 
  private:
   FrequencyMotions motionsAt(StripMethod method, const ShipCondition& condition, double omega, SectionDatabase& db,
-                             double linear_roll) const;
+                             double linear_roll, const SeakeepingOptions& options) const;
 
   struct Impl;
   std::unique_ptr<Impl> impl_;

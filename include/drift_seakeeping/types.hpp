@@ -25,6 +25,7 @@ using Matrix6cd = Eigen::Matrix<std::complex<double>, 6, 6>;
 /// 5-DOF motions and dynamic stiffness (sway..yaw).
 using Vector5cd = Eigen::Matrix<std::complex<double>, 5, 1>;
 using Matrix5cd = Eigen::Matrix<std::complex<double>, 5, 5>;
+using Vector5d = Eigen::Matrix<double, 5, 1>;  ///< 5-DOF real quantities (amplitudes)
 /// 3-mode section quantities (sway, heave, roll) and 3-component point motions.
 using Matrix3cd = Eigen::Matrix<std::complex<double>, 3, 3>;
 using Vector3cd = Eigen::Matrix<std::complex<double>, 3, 1>;

@@ -120,7 +120,9 @@ namespace {
 const std::pair<const char*, const char*> kOptionFlags[] = {
     {"model.discretisation.strips", "--strips"},           {"model.discretisation.panels", "--panels"},
     {"model.discretisation.frequency_step", "--frequency-step"}, {"model.resources.threads", "--threads"},
-    {"model.formulation.diffraction", "--diffraction"}, {"model.formulation.roll_damping.model", "--roll-damping"}};
+    {"model.formulation.diffraction", "--diffraction"}, {"model.formulation.roll_damping.model", "--roll-damping"},
+    {"model.formulation.asm_variant", "--asm-variant"},
+    {"model.formulation.drift_correction_solution", "--drift-correction-solution"}};
 
 }  // namespace
 
@@ -150,6 +152,9 @@ SeakeepingOptions modelOptionsArgument(const Arguments& args) {
     formulation.set("asm_lateral_speed_squared_added_mass", ConfigNode::boolean(true));
     formulation.set("asm_lateral_speed_squared_damping", ConfigNode::boolean(true));
   }
+  if (args.has("asm-variant")) formulation.set("asm_variant", ConfigNode::string(args.text("asm-variant")));
+  if (args.has("drift-correction-solution"))
+    formulation.set("drift_correction_solution", ConfigNode::string(args.text("drift-correction-solution")));
   if (args.has("diffraction")) formulation.set("diffraction", ConfigNode::string(args.text("diffraction")));
   if (args.has("roll-damping")) {
     ConfigNode roll_damping = ConfigNode::map();

@@ -10,6 +10,7 @@
 
 #include "cli_args.hpp"
 #include "commands.hpp"
+#include "drift_seakeeping/motion_spread.hpp"
 #include "drift_seakeeping/seakeeping_model.hpp"
 
 namespace drift_seakeeping {
@@ -32,6 +33,8 @@ std::string optionsHelp() {
          "  --wavelength-lpp LIST   wave lengths lambda/Lpp instead of --omega (deep water)\n"
          "  --resolved-only         leave out, per case, the frequencies whose encounter frequency the\n"
          "                          sections cannot resolve (named on stderr) instead of refusing them\n"
+         "  --spread                motions: add <mode>_min and <mode>_max amplitude columns, the envelope\n"
+         "                          over the model variants of docs/DRIFT_METHODS.md (\"The uncertainty band\")\n"
          "  --strips N              number of strips (default " + std::to_string(defaults.strip_count) + ")\n"
          "  --panels N              panels per section (default " + std::to_string(defaults.section.panels.panels) + ")\n"
          "  --frequency-step W      section lattice spacing [rad/s] (default 0.15 sqrt(g/B));\n"
@@ -39,6 +42,12 @@ std::string optionsHelp() {
          "  --no-rotation           ASM: solve in track axes instead of rotating to ship axes\n"
          "  --lateral-speed-squared ASM: keep (v/omega_e)^2 A33 in A44 and (v/omega_e)^2 B33 in B44\n"
          "                          (default: left out, docs/DRIFT_METHODS.md)\n"
+         "  --asm-variant V         ASM: consistent (the oblique cuts' zero-speed residue removed) or seed\n"
+         "                          (the method as defined) (default: the hull file's model block, else " +
+         std::string(asmVariantName(defaults.asm_variant)) + ")\n"
+         "  --drift-correction-solution S  drift_correction: coupled (one set of equations with the\n"
+         "                          O(tau) terms) or perturbation (xi0 + tau xi1) (default " +
+         std::string(driftCorrectionSolutionName(defaults.drift_correction_solution)) + ")\n"
          "  --diffraction D         exact (default) or equivalent_depth (Yasukawa's NSM shortcut)\n"
          "  --roll-damping M        viscous roll damping: ikeda, fraction_of_critical or none (default: the\n"
          "                          hull file's model.formulation.roll_damping, else fraction_of_critical)\n"
@@ -50,7 +59,7 @@ std::string optionsHelp() {
 
 const std::set<std::string> kKnown = {"hull", "speed", "heading-deg", "drift-deg", "method", "omega", "strips",
                                       "panels", "frequency-step", "no-rotation", "lateral-speed-squared", "diffraction",
-                                      "roll-damping", "threads", "help", "wavelength-lpp", "cache-dir", "no-cache", "resolved-only"};
+                                      "roll-damping", "asm-variant", "drift-correction-solution", "threads", "help", "wavelength-lpp", "cache-dir", "no-cache", "resolved-only", "spread"};
 
 // One call: a deck of conditions (every speed x heading x drift angle) at the same frequencies.
 struct Request {
@@ -58,6 +67,7 @@ struct Request {
   std::vector<ShipCondition> conditions;
   std::vector<double> omegas;
   bool resolved_only = false;  // --resolved-only: drop unresolved frequencies per case
+  bool spread = false;         // --spread: the model variants' envelope (motion_spread.hpp)
   std::vector<std::vector<double>> case_omegas;  // the frequencies of each condition (prepare())
 };
 
@@ -155,7 +165,7 @@ struct Prepared {
 };
 
 std::optional<Prepared> prepare(int argc, char** argv, const std::string& command, const char* output_help) {
-  const Arguments args(argc, argv, 2, kKnown, {"no-rotation", "lateral-speed-squared", "no-cache", "help", "resolved-only"});
+  const Arguments args(argc, argv, 2, kKnown, {"no-rotation", "lateral-speed-squared", "no-cache", "help", "resolved-only", "spread"});
   if (args.has("help")) {
     std::cout << "usage: drift_seakeeping_cli " << command << " --hull FILE.yaml [options]\n"
               << optionsHelp() << output_help;
@@ -163,6 +173,7 @@ std::optional<Prepared> prepare(int argc, char** argv, const std::string& comman
   }
   Request request = requestFrom(args);
   request.resolved_only = args.has("resolved-only");
+  request.spread = args.has("spread");
   std::unique_ptr<SeakeepingModel> model = modelFrom(args);
   if (args.has("wavelength-lpp")) {  // deep water: omega = sqrt(2 pi g / lambda)
     const double length = model->description().hull.length_between_perpendiculars;
@@ -195,18 +206,24 @@ int runMotions(int argc, char** argv) {
   printResultHeader(request.method, *model);
   std::printf(
       "speed,heading_deg,drift_deg,omega,omega_e,wavelength_over_lpp,sway_amp,sway_phase_deg,heave_amp,heave_phase_deg,"
-      "roll_amp,roll_phase_deg,pitch_amp,pitch_phase_deg,yaw_amp,yaw_phase_deg,outside_validity,validity_reason\n");
+      "roll_amp,roll_phase_deg,pitch_amp,pitch_phase_deg,yaw_amp,yaw_phase_deg,outside_validity,validity_reason%s\n",
+      request.spread ? ",sway_min,sway_max,heave_min,heave_max,roll_min,roll_max,pitch_min,pitch_max,yaw_min,yaw_max" : "");
   for (size_t i = 0; i < request.conditions.size(); ++i) {
     const ShipCondition& condition = request.conditions[i];
     const MotionSet motions = model->motions(request.method, condition, request.case_omegas[i]);
+    const MotionSpread spread = request.spread ? motionSpread(*model, motions) : MotionSpread{};
     std::vector<double> flagged;
-    for (const FrequencyMotions& m : motions.frequencies) {
+    for (size_t j = 0; j < motions.frequencies.size(); ++j) {
+      const FrequencyMotions& m = motions.frequencies[j];
       const double wavelength = 2.0 * kPi * g / (m.omega * m.omega);
       printCondition(condition);
       std::printf(",%.6g,%.6g,%.6g", m.omega, m.encounter_frequency, wavelength / length);
       for (int mode = 0; mode < 5; ++mode)
         std::printf(",%.8g,%.4f", std::abs(m.amplitude(mode)), std::arg(m.amplitude(mode)) * 180.0 / kPi);
-      std::printf(",%d,%s\n", m.outside_validity ? 1 : 0, m.validity_reason.c_str());
+      std::printf(",%d,%s", m.outside_validity ? 1 : 0, m.validity_reason.c_str());
+      if (request.spread)
+        for (int mode = 0; mode < 5; ++mode) std::printf(",%.8g,%.8g", spread.minimum[j](mode), spread.maximum[j](mode));
+      std::printf("\n");
       if (m.near_zero_encounter) flagged.push_back(m.omega);
     }
     warnNearZero(condition, flagged);

@@ -97,14 +97,17 @@ Loaded load(const Arguments& args) {
 void printPolarCsv(std::FILE* out, const OperabilityPolar& polar) {
   std::fprintf(out, "heading_deg,speed");
   for (const std::string& name : polar.criterion_names) std::fprintf(out, ",%s_ratio", name.c_str());
-  std::fprintf(out, ",worst_ratio,worst_criterion,operable\n");
+  const bool uncertain = !polar.uncertain.empty();
+  std::fprintf(out, ",worst_ratio,worst_criterion,operable%s\n", uncertain ? ",uncertain" : "");
   for (size_t h = 0; h < polar.headings.size(); ++h)
     for (size_t s = 0; s < polar.speeds.size(); ++s) {
       std::fprintf(out, "%.6g,%.6g", toDegrees(polar.headings[h]), polar.speeds[s]);
       for (size_t c = 0; c < polar.criterion_names.size(); ++c) std::fprintf(out, ",%.6g", polar.ratio(h, s, c));
       const size_t cell = polar.cell(h, s);
-      std::fprintf(out, ",%.6g,%s,%d\n", polar.worst_ratio[cell],
+      std::fprintf(out, ",%.6g,%s,%d", polar.worst_ratio[cell],
                    polar.criterion_names[polar.worst_criterion[cell]].c_str(), polar.operable[cell] ? 1 : 0);
+      if (uncertain) std::fprintf(out, ",%d", polar.uncertain[cell] ? 1 : 0);
+      std::fprintf(out, "\n");
     }
 }
 
@@ -128,8 +131,8 @@ int runOperability(int argc, char** argv) {
   const Arguments args(argc, argv, 2,
                        {"hull", "hs", "tp", "spectrum", "gamma", "spreading", "drift-deg", "method", "frequencies",
                         "directions", "duration", "threads", "headings", "speeds", "speed-count", "heading-deg",
-                        "speed", "png", "output", "drift-table-deg", "help"},
-                       {"help"});
+                        "speed", "png", "output", "drift-table-deg", "spread", "help"},
+                       {"help", "spread"});
   if (args.has("help")) {
     std::cout << "usage: drift_seakeeping_cli operability --hull FILE.yaml --hs H --tp T [options]\n"
               << kSeaHelp
@@ -143,6 +146,9 @@ int runOperability(int argc, char** argv) {
                  "  --heading-deg MU        present wave heading, marked on the plot and used for the\n"
                  "                          sector summary (default 180)\n"
                  "  --speed U               present speed [m/s] (default: the largest grid speed)\n"
+                 "  --spread                also evaluate the model variants of the uncertainty band\n"
+                 "                          (docs/DRIFT_METHODS.md) and add a column uncertain: 1 where\n"
+                 "                          the verdict flips inside the band (about 3 times the cost)\n"
                  "  --output FILE.csv       write the CSV there instead of stdout\n"
                  "  --png FILE.png          also plot the polar (scripts/plot_operability.py, matplotlib)\n"
                  "Output CSV: one row per heading and speed: each criterion's value/limit, the worst ratio,\n"
@@ -157,6 +163,7 @@ int runOperability(int argc, char** argv) {
   request.sea = sea.sea;
   request.drift_angle = sea.drift_angle;
   request.sea_options = sea.options;
+  request.mark_uncertain = args.has("spread");
   if (args.has("speeds")) {
     request.grid.speeds = args.numberList("speeds");
   } else {

@@ -49,6 +49,10 @@ class AlternativeStrip : public DriftMethod {
     if (!options.asm_lateral_speed_squared_added_mass) added(kRoll, kRoll) -= factor * track.added_mass(kHeave, kHeave);
     if (!options.asm_lateral_speed_squared_damping) damping(kRoll, kRoll) -= factor * track.damping(kHeave, kHeave);
   }
+  // the consistent variant: the oblique cuts' zero-speed residue removed (DRIFT_METHODS.md)
+  bool removesZeroSpeedResidue(const SeakeepingOptions& options) const override {
+    return options.asm_variant == AsmVariant::kConsistent;
+  }
   // drift lattice (drift_lattice.hpp): each side of beta = 0 is smooth in beta, no first-order
   // terms; the model interpolates the exact results of the lattice's cut sets (DRIFT_METHODS.md,
   // "The drift-angle lattice")

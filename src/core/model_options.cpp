@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <initializer_list>
 
 #include "drift_seakeeping/hull_description.hpp"
 #include "drift_seakeeping/request_limits.hpp"
@@ -37,6 +38,25 @@ void requireIntegerIn(long value, long min, long max, const std::string& path) {
                       "], got " + std::to_string(value));
 }
 
+// The enumerator named by the string `map[key]` into `value` when present; an unknown name is an
+// error that lists the allowed ones.
+template <typename Enum>
+void readChoice(const ConfigNode& map, const std::string& key, const std::string& path,
+                std::initializer_list<Enum> allowed, const char* (*name_of)(Enum), Enum& value) {
+  const ConfigNode* node = map.find(key);
+  if (!node || node->isNull()) return;
+  const std::string at = childPath(path, key), name = node->asString(at);
+  std::string names;
+  for (Enum e : allowed) {
+    if (name == name_of(e)) {
+      value = e;
+      return;
+    }
+    names += (names.empty() ? "" : ", ") + std::string(name_of(e));
+  }
+  throw ConfigError(at + ": unknown value '" + name + "' (allowed: " + names + ")");
+}
+
 // A map child of `tree` (or null), checked to be a map.
 const ConfigNode* group(const ConfigNode& tree, const std::string& key, const std::string& path) {
   const ConfigNode* node = tree.find(key);
@@ -66,8 +86,8 @@ void readRollDamping(const ConfigNode& node, const std::string& path, RollDampin
 
 void parseFormulation(const ConfigNode& node, const std::string& path, SeakeepingOptions& o) {
   node.requireOnlyKeys({"diffraction", "longitudinal_froude_krylov", "asm_rotate_to_ship_axes",
-                        "asm_lateral_speed_squared_added_mass", "asm_lateral_speed_squared_damping", "drift_terms",
-                        "roll_damping"},
+                        "asm_lateral_speed_squared_added_mass", "asm_lateral_speed_squared_damping", "asm_variant",
+                        "drift_correction_solution", "drift_terms", "roll_damping"},
                        path);
   if (const ConfigNode* damping = group(node, "roll_damping", path)) {
     const std::string at = childPath(path, "roll_damping");
@@ -88,6 +108,10 @@ void parseFormulation(const ConfigNode& node, const std::string& path, Seakeepin
   readBool(node, "asm_rotate_to_ship_axes", path, o.asm_rotate_to_ship_axes);
   readBool(node, "asm_lateral_speed_squared_added_mass", path, o.asm_lateral_speed_squared_added_mass);
   readBool(node, "asm_lateral_speed_squared_damping", path, o.asm_lateral_speed_squared_damping);
+  readChoice(node, "asm_variant", path, {AsmVariant::kSeed, AsmVariant::kConsistent}, asmVariantName, o.asm_variant);
+  readChoice(node, "drift_correction_solution", path,
+             {DriftCorrectionSolution::kCoupled, DriftCorrectionSolution::kPerturbation}, driftCorrectionSolutionName,
+             o.drift_correction_solution);
   if (const ConfigNode* terms = group(node, "drift_terms", path)) {
     const std::string at = childPath(path, "drift_terms");
     DriftCorrectionTerms& t = o.drift_terms;
@@ -181,6 +205,8 @@ std::string describeResults(const SeakeepingOptions& o) {
   item("formulation.asm_rotate_to_ship_axes", flag(o.asm_rotate_to_ship_axes));
   item("formulation.asm_lateral_speed_squared_added_mass", flag(o.asm_lateral_speed_squared_added_mass));
   item("formulation.asm_lateral_speed_squared_damping", flag(o.asm_lateral_speed_squared_damping));
+  item("formulation.asm_variant", asmVariantName(o.asm_variant));
+  item("formulation.drift_correction_solution", driftCorrectionSolutionName(o.drift_correction_solution));
   item("formulation.drift_terms.free_surface_cross_flow", flag(t.free_surface_cross_flow));
   item("formulation.drift_terms.roll_body_condition", flag(t.roll_body_condition));
   item("formulation.drift_terms.convective_pressure", flag(t.convective_pressure));

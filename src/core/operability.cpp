@@ -4,8 +4,19 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <stdexcept>
+
+#include "drift_seakeeping/model_options.hpp"
+#include "drift_seakeeping/motion_spread.hpp"
 
 namespace drift_seakeeping::core {
+namespace {
+
+void markUncertainCells(SeakeepingModel& model, const std::vector<ResponsePoint>& points,
+                        const std::vector<Criterion>& criteria, const OperabilityRequest& request,
+                        OperabilityPolar& polar, const CancellationToken* cancel);
+
+}  // namespace
 
 SeakeepingSetup parseSeakeepingSetup(const ConfigNode& root, const HullDescription& description) {
   SeakeepingSetup setup;
@@ -77,7 +88,8 @@ OperabilityPolar operabilityPolar(SeakeepingModel& model, const std::vector<Resp
       condition.drift_angle = request.drift_per_heading.empty() ? request.drift_angle : request.drift_per_heading[h];
       condition.wave_heading = sea.mean_direction;
       const PointSeaResponse response =
-          pointSeaResponse(model, request.method, condition, sea, points, request.sea_options, cancel);
+          pointSeaResponse(model, request.method, condition, sea, points, request.sea_options, cancel,
+                           request.formulation ? &*request.formulation : nullptr);
       const std::vector<CriterionResult> results = evaluateCriteria(criteria, response);
       const size_t cell = polar.cell(h, s);
       for (size_t c = 0; c < results.size(); ++c) {
@@ -91,10 +103,39 @@ OperabilityPolar operabilityPolar(SeakeepingModel& model, const std::vector<Resp
       polar.operable[cell] = *worst <= 1.0;
     }
   }
+  if (request.mark_uncertain) markUncertainCells(model, points, criteria, request, polar, cancel);
   return polar;
 }
 
 namespace {
+
+// The polar of each variant of the uncertainty band (spreadVariants) other than the request's own
+// formulation; a cell is uncertain when some variant's verdict differs from the request's. A
+// variant whose request limits refuse the grid (e.g. its drift-angle limit) is left out.
+void markUncertainCells(SeakeepingModel& model, const std::vector<ResponsePoint>& points,
+                        const std::vector<Criterion>& criteria, const OperabilityRequest& request,
+                        OperabilityPolar& polar, const CancellationToken* cancel) {
+  polar.uncertain.assign(polar.operable.size(), false);
+  const SeakeepingOptions own =
+      request.formulation ? withFormulation(model.options(), *request.formulation) : model.options();
+  for (const SpreadVariant& v : spreadVariants()) {
+    if (v.method == request.method &&
+        modelOptionsHash(withFormulation(model.options(), v.formulation)) == modelOptionsHash(own))
+      continue;  // the request itself
+    OperabilityRequest variant = request;
+    variant.method = v.method;
+    variant.formulation = v.formulation;
+    variant.mark_uncertain = false;
+    OperabilityPolar other;
+    try {
+      other = operabilityPolar(model, points, criteria, variant, cancel);
+    } catch (const std::invalid_argument&) {
+      continue;
+    }
+    for (size_t cell = 0; cell < polar.operable.size(); ++cell)
+      if (other.operable[cell] != polar.operable[cell]) polar.uncertain[cell] = true;
+  }
+}
 
 double wrapPositive(double angle) {
   const double a = std::fmod(angle, 2.0 * kPi);

@@ -160,7 +160,8 @@ void addFrequency(Moments& moments, const FrequencyMotions& m, const std::vector
 
 PointSeaResponse pointSeaResponse(SeakeepingModel& model, StripMethod method, const ShipCondition& condition,
                                   const SeaSpectrum& sea, const std::vector<ResponsePoint>& points,
-                                  const PointSeaOptions& options, const CancellationToken* cancel) {
+                                  const PointSeaOptions& options, const CancellationToken* cancel,
+                                  const FormulationChoice* formulation) {
   if (options.frequency_count < 2) throw std::invalid_argument("frequency_count: must be at least 2");
   if (!(options.duration > 0.0) || !std::isfinite(options.duration))
     throw std::invalid_argument("duration: must be > 0 s");
@@ -192,7 +193,7 @@ PointSeaResponse pointSeaResponse(SeakeepingModel& model, StripMethod method, co
         resolved_index.push_back(index[i]);
       }
     if (resolved.empty()) continue;
-    const MotionSet motions = model.motions(method, c, resolved, cancel);
+    const MotionSet motions = model.motions(method, c, resolved, cancel, formulation);
     for (size_t i = 0; i < resolved.size(); ++i)
       addFrequency(moments, motions.frequencies[i], offsets, c.wave_heading, g,
                    q.weights(static_cast<long>(d), resolved_index[i]));

@@ -10,6 +10,9 @@
 #include <map>
 #include <stdexcept>
 
+#include <Eigen/Eigenvalues>
+#include <Eigen/LU>
+
 #include "drift_seakeeping/drift_correction.hpp"
 #include "drift_seakeeping/drift_correction_synthesis.hpp"
 #include "drift_seakeeping/drift_method.hpp"
@@ -55,7 +58,34 @@ void addWeighted(ShipCoefficients& sum, double weight, const ShipCoefficients& k
   sum.exciting_force += weight * k.exciting_force;
 }
 
+// The largest |eigenvalue| of a 5x5 complex matrix.
+double spectralRadius(const Matrix5cd& m) {
+  return Eigen::ComplexEigenSolver<Matrix5cd>(m, false).eigenvalues().cwiseAbs().maxCoeff();
+}
+
+// a - b, entry by entry.
+ShipCoefficients difference(const ShipCoefficients& a, const ShipCoefficients& b) {
+  ShipCoefficients out = a;
+  addWeighted(out, -1.0, b);
+  return out;
+}
+
 }  // namespace
+
+const char* asmVariantName(AsmVariant variant) { return variant == AsmVariant::kSeed ? "seed" : "consistent"; }
+
+const char* driftCorrectionSolutionName(DriftCorrectionSolution solution) {
+  return solution == DriftCorrectionSolution::kCoupled ? "coupled" : "perturbation";
+}
+
+SeakeepingOptions withFormulation(const SeakeepingOptions& options, const FormulationChoice& choice) {
+  SeakeepingOptions out = options;
+  out.asm_variant = choice.asm_variant;
+  out.asm_lateral_speed_squared_added_mass = choice.asm_lateral_speed_squared;
+  out.asm_lateral_speed_squared_damping = choice.asm_lateral_speed_squared;
+  out.drift_correction_solution = choice.drift_correction_solution;
+  return out;
+}
 
 SectionSolverOptions SeakeepingOptions::defaultStripSectionOptions() {
   SectionSolverOptions options;
@@ -201,16 +231,62 @@ struct SeakeepingModel::Impl {
                : makeDatabase(cuts, solveObliqueCutNode, obliqueCutNodeSolverTag(), cacheable, cache_bytes);
   }
 
-  // The method's section database with every lattice node these frequencies need solved.
+  // The method's section database with every lattice node these frequencies need solved (and
+  // the ordinary strips' nodes where the method removes its zero-speed residue).
   SectionDatabase& prepared(StripMethod method, const ShipCondition& condition, const std::vector<double>& omegas,
-                            const CancellationToken* cancel) {
+                            const SeakeepingOptions& options, const CancellationToken* cancel) {
     std::vector<double> section_frequencies;
     for (double omega : omegas) section_frequencies.push_back(sectionFrequency(model.encounterFrequency(method, condition, omega)));
-    if (SectionDatabase* db = preparedStencil(method, condition, omegas, section_frequencies, cancel)) return *db;
-    SectionDatabase& db = database(method, condition.drift_angle);
-    db.prepare(section_frequencies, cancel);
-    storeNewNodes(db);
-    return db;
+    SectionDatabase* db = preparedStencil(method, condition, omegas, section_frequencies, options, cancel);
+    if (!db) {
+      db = &database(method, condition.drift_angle);
+      db->prepare(section_frequencies, cancel);
+      storeNewNodes(*db);
+    }
+    if (removesResidue(method, condition, options)) {
+      SectionDatabase& reference = ordinaryStrips();
+      reference.prepare(section_frequencies, cancel);
+      storeNewNodes(reference);
+    }
+    return *db;
+  }
+
+  // --- the zero-speed residue (DriftMethod::removesZeroSpeedResidue) -------------------------
+  // Cuts at a drift angle not 0 of a method that removes it (at 0 the cuts are the ordinary
+  // strips and the residue is zero). For the drift lattice, every stencil node needs the ordinary
+  // strips at its own encounter frequencies: preparedStencil() prepares them.
+  bool removesResidue(StripMethod method, const ShipCondition& condition, const SeakeepingOptions& options) const {
+    const DriftMethod& m = driftMethod(method);
+    return m.removesZeroSpeedResidue(options) && m.cutAngle(condition.drift_angle) != 0.0;
+  }
+
+  // The ordinary strips' database (the reference of the residue; the strip method's own).
+  SectionDatabase& ordinaryStrips() {
+    if (!ordinary) ordinary = makeDatabase(model.strips(StripMethod::kStrip, 0.0), solveRadiationNode);
+    return *ordinary;
+  }
+
+  // The residue in the method's strip axes: its coefficients and forces with the speed set to 0
+  // (theta = 0; same omega, omega_e and heading), less those of the ordinary strips at the same
+  // omega, omega_e and ship-axis heading, brought into the strip axes by `rotation`^T.
+  ShipCoefficients zeroSpeedResidue(const SectionDatabase& db, const std::vector<SectionFrequencyData>& sections,
+                                    const StripSynthesisInput& input, double ship_heading, const Matrix6d& rotation) const {
+    StripSynthesisInput still = input;
+    still.speed = 0.0;
+    StripSynthesisInput reference = still;
+    reference.wave_heading = ship_heading;
+    const double w = std::abs(input.encounter_frequency);
+    const ShipCoefficients strips = integrateStrips(*ordinary, ordinary->at(w), reference, model.description_.water);
+    return difference(integrateStrips(db, sections, still, model.description_.water),
+                      transformed(strips, rotation.transpose()));
+  }
+
+  // The same for the radiation coefficients alone at a section frequency w.
+  ShipCoefficients zeroSpeedRadiationResidue(SectionDatabase& db, const MethodFrame& frame, double w,
+                                             const Matrix6d& rotation) const {
+    MethodFrame still = frame;
+    still.speed = 0.0;
+    return difference(stripAxisRadiation(db, still, w), transformed(stripAxisRadiation(*ordinary, MethodFrame{}, w), rotation.transpose()));
   }
 
   // |omega_e| at which the sections are solved: floored so that K stays positive (omega_e -> 0
@@ -220,15 +296,16 @@ struct SeakeepingModel::Impl {
     return std::max(std::abs(encounter_frequency), floor);
   }
 
-  NativeCoefficients native(StripMethod method, const MethodFrame& frame, SectionDatabase& db, double omega,
-                            double encounter_frequency) const {
-    if (!stencil.empty()) return latticeNative(method, omega, encounter_frequency);
-    return nativeExact(method, frame, db, omega, encounter_frequency);
+  NativeCoefficients native(StripMethod method, const ShipCondition& condition, SectionDatabase& db, double omega,
+                            double encounter_frequency, const SeakeepingOptions& options) const {
+    if (!stencil.empty()) return latticeNative(method, omega, encounter_frequency, options);
+    return nativeExact(method, condition, db, omega, encounter_frequency, options);
   }
 
   // native() on the method's own database (no lattice).
-  NativeCoefficients nativeExact(StripMethod method, const MethodFrame& frame, SectionDatabase& db, double omega,
-                                 double encounter_frequency) const {
+  NativeCoefficients nativeExact(StripMethod method, const ShipCondition& condition, SectionDatabase& db, double omega,
+                                 double encounter_frequency, const SeakeepingOptions& options) const {
+    const MethodFrame frame = driftMethod(method).frame(condition);
     const double section_frequency = sectionFrequency(encounter_frequency);
     const double omega_e = encounter_frequency < 0.0 ? -section_frequency : section_frequency;
     const std::vector<SectionFrequencyData> sections = db.at(section_frequency);
@@ -242,6 +319,9 @@ struct SeakeepingModel::Impl {
     NativeCoefficients out;
     out.encounter_frequency = omega_e;
     out.zeroth = integrateStrips(db, sections, input, model.description_.water);
+    if (removesResidue(method, condition, options))
+      out.zeroth = difference(out.zeroth, zeroSpeedResidue(db, sections, input, condition.wave_heading,
+                                                           driftMethod(method).toShipAxes(condition.drift_angle, options)));
     if (driftMethod(method).hasFirstOrderTerms()) {
       out.first_order = firstOrderCoefficients(db, sections, input, model.options_.drift_terms, model.description_.water);
       out.tau = frame.lateral_speed * omega_e / model.description_.water.gravity;
@@ -251,18 +331,21 @@ struct SeakeepingModel::Impl {
 
   // Radiation-only coefficients in ship axes at an encounter frequency (for the natural roll
   // frequency of the fraction-of-critical damping model).
-  ShipCoefficients radiationInShipAxes(StripMethod method, const ShipCondition& condition, const MethodFrame& frame,
-                                       SectionDatabase& db, double encounter_frequency, const Matrix6d& rotation) const {
+  ShipCoefficients radiationInShipAxes(StripMethod method, const ShipCondition& condition, SectionDatabase& db,
+                                       double encounter_frequency, const Matrix6d& rotation,
+                                       const SeakeepingOptions& options) const {
     const double w = sectionFrequency(encounter_frequency);
     ShipCoefficients track, out;  // radiation only: no exciting force
     if (!stencil.empty()) {  // drift lattice, as latticeNative
-      out = latticeRadiation(method, w);
+      out = latticeRadiation(method, w, options);
       track = transformed(out, rotation.transpose());
     } else {
-      track = stripAxisRadiation(db, frame, w);
+      track = stripAxisRadiation(db, driftMethod(method).frame(condition), w);
+      if (removesResidue(method, condition, options))
+        track = difference(track, zeroSpeedRadiationResidue(db, driftMethod(method).frame(condition), w, rotation));
       out = transformed(track, rotation);
     }
-    driftMethod(method).addShipAxisTerms(model.options_, condition, w, track, out.added_mass, out.damping);
+    driftMethod(method).addShipAxisTerms(options, condition, w, track, out.added_mass, out.damping);
     return out;
   }
 
@@ -290,18 +373,29 @@ struct SeakeepingModel::Impl {
   // Sets `stencil` for this call and prepares every node at the request's and at the node's own
   // encounter frequencies; nullptr (exact cuts) beyond the lattice's range, for a method that
   // does not use it, or while the background fill has not built a node of the stencil.
+  // The lattice memoises node results of the model's own formulation: a call with another ASM
+  // variant uses exact cuts.
   SectionDatabase* preparedStencil(StripMethod method, const ShipCondition& condition, const std::vector<double>& omegas,
-                                   const std::vector<double>& section_frequencies, const CancellationToken* cancel) {
+                                   const std::vector<double>& section_frequencies, const SeakeepingOptions& options,
+                                   const CancellationToken* cancel) {
     stencil.clear();
-    if (!lattice || &driftMethod(method) != driftLatticeMethod() || !lattice->covers(condition.drift_angle))
+    if (!lattice || &driftMethod(method) != driftLatticeMethod() || !lattice->covers(condition.drift_angle) ||
+        options.asm_variant != model.options_.asm_variant)
       return nullptr;
     std::vector<DriftStencilNode> nodes = lattice->weights(condition.drift_angle);
     if (!lattice->attach(nodes, !lattice->filling())) return nullptr;
     stencil_condition = condition;
+    std::vector<double> all_frequencies = section_frequencies;
     for (const DriftStencilNode& n : nodes) {
       std::vector<double> node_frequencies = section_frequencies;
       for (double omega : omegas) node_frequencies.push_back(sectionFrequency(model.encounterFrequency(method, atNode(n), omega)));
       n.database->prepare(node_frequencies, cancel);
+      all_frequencies.insert(all_frequencies.end(), node_frequencies.begin(), node_frequencies.end());
+    }
+    if (driftMethod(method).removesZeroSpeedResidue(options)) {  // the nodes' residues (nativeExact)
+      SectionDatabase& reference = ordinaryStrips();
+      reference.prepare(all_frequencies, cancel);
+      storeNewNodes(reference);
     }
     stencil = std::move(nodes);
     return stencil.front().database;
@@ -315,13 +409,13 @@ struct SeakeepingModel::Impl {
   // at an unchanged speed and heading is the weighted sum. Should a node meet the waves with the
   // other sign of omega_e (following seas, omega_e -> 0), every node is evaluated at the
   // request's omega_e instead.
-  NativeCoefficients latticeNative(StripMethod method, double omega, double encounter_frequency) const {
+  NativeCoefficients latticeNative(StripMethod method, double omega, double encounter_frequency,
+                                   const SeakeepingOptions& options) const {
     const DriftMethod& drift_method = driftMethod(method);
     const ShipCondition& c = stencil_condition;
     auto shipAxes = [&](const DriftStencilNode& n, double node_encounter) {
-      const ShipCondition at_node = atNode(n);
-      return transformed(nativeExact(method, drift_method.frame(at_node), *n.database, omega, node_encounter).zeroth,
-                         drift_method.toShipAxes(n.drift_angle, model.options_));
+      return transformed(nativeExact(method, atNode(n), *n.database, omega, node_encounter, options).zeroth,
+                         drift_method.toShipAxes(n.drift_angle, options));
     };
     std::vector<double> node_encounter;
     bool same_sign = true;
@@ -344,18 +438,22 @@ struct SeakeepingModel::Impl {
     const double section_frequency = sectionFrequency(encounter_frequency);
     NativeCoefficients out;
     out.encounter_frequency = encounter_frequency < 0.0 ? -section_frequency : section_frequency;
-    out.zeroth = transformed(ship, drift_method.toShipAxes(c.drift_angle, model.options_).transpose());
+    out.zeroth = transformed(ship, drift_method.toShipAxes(c.drift_angle, options).transpose());
     return out;
   }
 
   // The stencil's weighted ship-axis radiation coefficients at a section frequency w.
-  ShipCoefficients latticeRadiation(StripMethod method, double w) const {
+  ShipCoefficients latticeRadiation(StripMethod method, double w, const SeakeepingOptions& options) const {
     const DriftMethod& drift_method = driftMethod(method);
     ShipCoefficients out;
-    for (const DriftStencilNode& n : stencil)
-      addWeighted(out, n.weight,
-                  transformed(stripAxisRadiation(*n.database, drift_method.frame(atNode(n)), w),
-                              drift_method.toShipAxes(n.drift_angle, model.options_)));
+    for (const DriftStencilNode& n : stencil) {
+      const ShipCondition at_node = atNode(n);
+      const Matrix6d rotation = drift_method.toShipAxes(n.drift_angle, options);
+      ShipCoefficients track = stripAxisRadiation(*n.database, drift_method.frame(at_node), w);
+      if (removesResidue(method, at_node, options))
+        track = difference(track, zeroSpeedRadiationResidue(*n.database, drift_method.frame(at_node), w, rotation));
+      addWeighted(out, n.weight, transformed(track, rotation));
+    }
     return out;
   }
 };
@@ -498,8 +596,7 @@ CoefficientSet SeakeepingModel::coefficients(StripMethod method, const ShipCondi
   checkRequest(method, condition, omegas);
   throwIfCancelled(cancel);
   std::lock_guard<std::mutex> lock(impl_->mutex);
-  const MethodFrame frame = driftMethod(method).frame(condition);
-  SectionDatabase& db = impl_->prepared(method, condition, omegas, cancel);
+  SectionDatabase& db = impl_->prepared(method, condition, omegas, options_, cancel);
   CoefficientSet out;
   out.method = method;
   out.condition = condition;
@@ -516,7 +613,7 @@ CoefficientSet SeakeepingModel::coefficients(StripMethod method, const ShipCondi
     f.near_zero_encounter = std::abs(f.encounter_frequency) < encounterLimit(condition.speed);
     f.validity_reason = validityReason(method, condition, f.encounter_frequency);
     f.outside_validity = !f.validity_reason.empty();
-    const NativeCoefficients n = impl_->native(method, frame, db, omegas[i], f.encounter_frequency);
+    const NativeCoefficients n = impl_->native(method, condition, db, omegas[i], f.encounter_frequency, options_);
     f.added_mass = rotation * (n.zeroth.added_mass + n.tau * n.first_order.added_mass) * rotation.transpose();
     f.damping = rotation * (n.zeroth.damping + n.tau * n.first_order.damping) * rotation.transpose();
     driftMethod(method).addShipAxisTerms(options_, condition, n.encounter_frequency, n.zeroth, f.added_mass, f.damping);
@@ -530,12 +627,11 @@ CoefficientSet SeakeepingModel::coefficients(StripMethod method, const ShipCondi
 }
 
 // The motions at one wave frequency: coefficients of the method in the axes of the results, the
-// equations of motion with the viscous roll damping of the hull description, and for the drift
-// correction its second set of equations.
+// equations of motion with the viscous roll damping of the hull description; for the drift
+// correction its O(tau) terms in those equations (coupled) or its second set (perturbation).
 FrequencyMotions SeakeepingModel::motionsAt(StripMethod method, const ShipCondition& condition, double omega,
-                                            SectionDatabase& db, double linear_roll) const {
+                                            SectionDatabase& db, double linear_roll, const SeakeepingOptions& options) const {
   const DriftMethod& drift_method = driftMethod(method);
-  const MethodFrame frame = drift_method.frame(condition);
   const Matrix6d rotation = rotationFor(method, condition.drift_angle);
   FrequencyMotions m;
   m.omega = omega;
@@ -543,7 +639,7 @@ FrequencyMotions SeakeepingModel::motionsAt(StripMethod method, const ShipCondit
   m.near_zero_encounter = std::abs(m.encounter_frequency) < encounterLimit(condition.speed);
   m.validity_reason = validityReason(method, condition, m.encounter_frequency);
   m.outside_validity = !m.validity_reason.empty();
-  const NativeCoefficients n = impl_->native(method, frame, db, omega, m.encounter_frequency);
+  const NativeCoefficients n = impl_->native(method, condition, db, omega, m.encounter_frequency, options);
   const double omega_e = n.encounter_frequency;
   MotionEquations equations;
   equations.mass = hydrostatics_.mass_matrix;
@@ -551,8 +647,17 @@ FrequencyMotions SeakeepingModel::motionsAt(StripMethod method, const ShipCondit
   equations.encounter_frequency = omega_e;
   equations.added_mass = rotation * n.zeroth.added_mass * rotation.transpose();
   equations.damping = rotation * n.zeroth.damping * rotation.transpose();
-  drift_method.addShipAxisTerms(options_, condition, omega_e, n.zeroth, equations.added_mass, equations.damping);
+  drift_method.addShipAxisTerms(options, condition, omega_e, n.zeroth, equations.added_mass, equations.damping);
   equations.force = withoutSurge(rotation.cast<cd>() * n.zeroth.exciting_force);
+  const bool first_order = drift_method.hasFirstOrderTerms();
+  const bool coupled = options.drift_correction_solution == DriftCorrectionSolution::kCoupled;
+  if (first_order && coupled) {
+    // one set: A0 + tau A1, B0 + tau B1, F0 + tau F1 (the drift correction's strips are ship axes)
+    equations.added_mass += n.tau * n.first_order.added_mass;
+    equations.damping += n.tau * n.first_order.damping;
+    equations.force += n.tau * withoutSurge(n.first_order.exciting_force);
+    m.tau = n.tau;
+  }
   dropSurge(equations.added_mass);
   dropSurge(equations.damping);
   const RollDampedMotions roll =
@@ -560,17 +665,24 @@ FrequencyMotions SeakeepingModel::motionsAt(StripMethod method, const ShipCondit
   m.amplitude = roll.motions;
   m.roll_viscous_damping = roll.damping;
   m.roll_damping_not_converged = !roll.converged;
-  if (drift_method.hasFirstOrderTerms()) {
+  if (first_order && !coupled) {
     // set 2 (FORMULATION.md §4.3): the same stiffness, right-hand side F1 - (-w^2 A1 + i w B1) xi0
     Matrix6d a1 = n.first_order.added_mass, b1 = n.first_order.damping;
     dropSurge(a1);
     dropSurge(b1);
     const Matrix5cd radiation1 = dynamicStiffness(Matrix6d::Zero(), a1, b1, Matrix6d::Zero(), omega_e);
     m.zeroth_order = m.amplitude;
-    m.first_order = solveMotions(dynamicStiffness(equations, m.roll_viscous_damping),
-                                 withoutSurge(n.first_order.exciting_force) - radiation1 * m.zeroth_order);
+    const Matrix5cd stiffness = dynamicStiffness(equations, m.roll_viscous_damping);
+    m.first_order = solveMotions(stiffness, Vector5cd(withoutSurge(n.first_order.exciting_force) - radiation1 * m.zeroth_order));
     m.tau = n.tau;
     m.amplitude = m.zeroth_order + m.tau * m.first_order;
+    // xi0 + tau xi1 are the first two terms of the Neumann series of (K0 + tau Z1)^-1 F; they
+    // represent it only where the series' ratio, the spectral radius of tau K0^-1 Z1, is small
+    const double ratio = spectralRadius(std::abs(m.tau) * Matrix5cd(stiffness.partialPivLu().solve(radiation1)));
+    if (m.validity_reason.empty() && ratio > kPerturbationSolutionLimit) {
+      m.validity_reason = kValidityPerturbation;
+      m.outside_validity = true;
+    }
   }
   if (omega_e < 0.0) {  // express with exp(+i |omega_e| t): the real motion is unchanged
     m.amplitude = m.amplitude.conjugate();
@@ -581,29 +693,32 @@ FrequencyMotions SeakeepingModel::motionsAt(StripMethod method, const ShipCondit
 }
 
 MotionSet SeakeepingModel::motions(StripMethod method, const ShipCondition& condition,
-                                   const std::vector<double>& omegas, const CancellationToken* cancel) {
+                                   const std::vector<double>& omegas, const CancellationToken* cancel,
+                                   const FormulationChoice* formulation) {
   checkRequest(method, condition, omegas);
   throwIfCancelled(cancel);
+  const SeakeepingOptions options = formulation ? withFormulation(options_, *formulation) : options_;
   std::lock_guard<std::mutex> lock(impl_->mutex);
-  SectionDatabase& db = impl_->prepared(method, condition, omegas, cancel);
+  SectionDatabase& db = impl_->prepared(method, condition, omegas, options, cancel);
   // the fraction-of-critical model's constant viscous roll damping, from the method's own
   // coefficients at the natural roll frequency
-  const MethodFrame frame = driftMethod(method).frame(condition);
   const Matrix6d rotation = rotationFor(method, condition.drift_angle);
-  const RollDampingRequest roll_request{
-      [&](double omega_e) { return impl_->radiationInShipAxes(method, condition, frame, db, omega_e, rotation); }};
+  const RollDampingRequest roll_request{[&](double omega_e) {
+    return impl_->radiationInShipAxes(method, condition, db, omega_e, rotation, options);
+  }};
   const double linear_roll = impl_->roll_damping->linearDamping(roll_request);
   MotionSet out;
   out.method = method;
   out.condition = condition;
-  out.model_options = options_hash_;
+  out.model_options = formulation ? modelOptionsHash(options) : options_hash_;
   out.frequencies.resize(omegas.size());
   parallelFor(static_cast<int>(omegas.size()), options_.threads,
               [&](int i) {
                 throwIfCancelled(cancel);
-                out.frequencies[i] = motionsAt(method, condition, omegas[i], db, linear_roll);
+                out.frequencies[i] = motionsAt(method, condition, omegas[i], db, linear_roll, options);
               });
   impl_->storeNewNodes(db);  // nodes the roll-damping model asked for
+  if (impl_->ordinary) impl_->storeNewNodes(*impl_->ordinary);
   return out;
 }
 

@@ -30,15 +30,33 @@ double scaled(const FrequencyMotions& f, int mode) {
   return std::abs(f.amplitude(mode)) / (rotation ? k : 1.0);
 }
 
+// 0.2-1.6 rad/s every 0.025, and every 0.005 within 10 % of the zero-speed roll resonance
+// (omega_phi = 0.35 rad/s), which a 0.025 grid misses
 std::vector<double> frequencyGrid() {
   std::vector<double> out;
-  for (double w = 0.2; w <= 1.6 + 1e-9; w += 0.025) out.push_back(w);
+  for (int i = 0; 0.2 + 0.025 * i <= 1.6 + 1e-9; ++i) {
+    const double w = 0.2 + 0.025 * i;
+    if (w < 0.315 - 1e-9 || w > 0.385 + 1e-9) out.push_back(w);
+    if (std::abs(w - 0.3) < 1e-9)
+      for (int j = 0; j <= 14; ++j) out.push_back(0.315 + 0.005 * j);
+  }
   return out;
+}
+
+// The ASM as the dissertation defines it (the default is the consistent variant, whose zero-speed
+// results are the strip method's: test_drift_effect).
+const FormulationChoice* seed() {
+  static const FormulationChoice choice = [] {
+    FormulationChoice c;
+    c.asm_variant = AsmVariant::kSeed;
+    return c;
+  }();
+  return &choice;
 }
 
 }  // namespace
 
-TEST(AsmConsistency, ZeroSpeedResultsDoNotDependOnTheDriftAngle) {
+TEST(AsmConsistency, SeedZeroSpeedResultsDependOnTheDriftAngleOnlyByTheCutResidue) {
   const std::vector<double> omegas = frequencyGrid();
   const std::vector<double> headings = {90.0, 120.0, 150.0, 180.0};
   std::vector<MotionSet> straight;
@@ -46,41 +64,42 @@ TEST(AsmConsistency, ZeroSpeedResultsDoNotDependOnTheDriftAngle) {
   for (double mu : headings) {
     ShipCondition c;
     c.wave_heading = degrees(mu);
-    straight.push_back(s175().motions(StripMethod::kAlternativeStrip, c, omegas));
+    straight.push_back(s175().motions(StripMethod::kAlternativeStrip, c, omegas, nullptr, seed()));
     for (const auto& f : straight.back().frequencies)
       for (int mode = 0; mode < 5; ++mode) peak[mode] = std::max(peak[mode], scaled(f, mode));
   }
-  // Measured (S-175, 30 strips, 24 panels, omega 0.2-1.6 step 0.025), largest
+  // The seed ASM (asm_variant: seed), as the dissertation defines it. Measured (S-175, 30 strips,
+  // 24 panels, omega 0.2-1.6 step 0.025 and 0.005 over 0.315-0.385, the roll resonance), largest
   // |RAO(beta) - RAO(0)| / peak, mu = 90-150 deg:
-  //    5 deg: sway 0.24 %, heave 0.31 %, roll 0.91 %, pitch 0.72 %, yaw 0.32 %;
-  //   10 deg: sway 0.53 %, heave 1.26 %, roll 2.40 %, pitch 1.45 %, yaw 1.34 %
-  // (before issue 8 the along-track pressure force was missing: sway +29 % at 10 deg, mu = 150).
-  // This is O(beta^2) (x4 from 5 to 10 deg): the 2D flow in an oblique plane (the cut's flow
+  //    5 deg: sway 0.24 %, heave 0.32 %, roll 1.07 %, pitch 0.73 %, yaw 0.54 %;
+  //   10 deg: sway 0.53 %, heave 1.26 %, roll 3.17 % (mu = 150), pitch 1.48 %, yaw 2.08 %.
+  // This is O(beta^2) (x3-4 from 5 to 10 deg): the 2D flow in an oblique plane (the cut's flow
   // neglects d2/dxi2 ~ sin^2(b) d2/dy2). Head seas (mu = 180) add an O(beta) roll: where the hull
   // tapers, the 2D heave pressure of an oblique cut is not symmetric about the ship's centre plane,
   // which leaves a ship-axis roll-pitch coupling (B45 = -4.6e7 kg m^2/s at 5 deg, converged in
   // strips) and a roll moment F4 ~ 4e-4 of the pitch moment. At U = 0 the roll damping is only
   // 0.5 % of critical, so at the roll resonance (omega = 0.35) this gives roll/(k zeta) = 0.9 at
-  // 5 deg (6.1 % of the peak; 6.8 % with the mesh cuts before issue 11), 1.5 at 10 deg (10.3 %),
-  // and yaw through the roll-yaw coupling (2.9 %, 5.1 %). Away from the resonance head-sea roll
-  // stays below 0.08 k zeta. The tolerances are the measured values rounded up; the brief's 1 %
-  // holds at 5 deg except this head-sea roll/yaw. test_asm_oblique_cut_flow shows both mechanisms
-  // against closed forms (a prism's cut carries 1/cos(beta) of its heave added mass per unit ship
-  // length; a sheared flat cut pi/4 of the transverse heave-roll moment).
+  // 5 deg (6.1 % of the peak), 1.5 at 10 deg (10.3 %), and yaw through the roll-yaw coupling
+  // (2.9 %, 5.0 %). Away from the resonance head-sea roll stays below 0.08 k zeta. The tolerances
+  // are the measured values rounded up: this test pins the residue the consistent variant
+  // removes (test_drift_effect, ConsistentAsmIsTheStripMethodAtZeroSpeed: round-off).
+  // test_asm_oblique_cut_flow shows both mechanisms against closed forms (a prism's cut carries
+  // 1/cos(beta) of its heave added mass per unit ship length; a sheared flat cut pi/4 of the
+  // transverse heave-roll moment).
   struct Case {
     double beta_deg;
     double tolerance[5];       // mu = 90, 120, 150
     double head_tolerance[5];  // mu = 180
   };
-  const Case cases[] = {{5.0, {0.005, 0.005, 0.01, 0.01, 0.005}, {0.005, 0.005, 0.08, 0.005, 0.04}},
-                        {-10.0, {0.01, 0.015, 0.03, 0.02, 0.02}, {0.005, 0.005, 0.12, 0.005, 0.06}},
-                        {10.0, {0.01, 0.015, 0.03, 0.02, 0.02}, {0.005, 0.005, 0.12, 0.005, 0.06}}};
+  const Case cases[] = {{5.0, {0.005, 0.005, 0.015, 0.01, 0.007}, {0.005, 0.005, 0.08, 0.005, 0.04}},
+                        {-10.0, {0.01, 0.015, 0.035, 0.02, 0.025}, {0.005, 0.005, 0.12, 0.005, 0.06}},
+                        {10.0, {0.01, 0.015, 0.035, 0.02, 0.025}, {0.005, 0.005, 0.12, 0.005, 0.06}}};
   for (const Case& k : cases) {
     for (size_t h = 0; h < headings.size(); ++h) {
       ShipCondition c;
       c.drift_angle = degrees(k.beta_deg);
       c.wave_heading = degrees(headings[h]);
-      const MotionSet m = s175().motions(StripMethod::kAlternativeStrip, c, omegas);
+      const MotionSet m = s175().motions(StripMethod::kAlternativeStrip, c, omegas, nullptr, seed());
       for (int mode = 0; mode < 5; ++mode) {
         double worst = 0.0;
         for (size_t i = 0; i < omegas.size(); ++i)
@@ -131,9 +150,10 @@ TEST(AsmConsistency, LongWaveLimitsAtAnyDriftAngle) {
 TEST(AsmConsistency, LateralSpeedSquaredSwitchesDoWhatTheySay) {
   // ASM rotated to ship axes: sin^2(b) (U/omega_e)^2 {A33', B33'} = (v/omega_e)^2 {A33', B33'}
   // enters the ship's roll when kept (docs/DRIFT_METHODS.md); left out (default) the roll
-  // coefficients stay at their straight-ahead values up to the O(beta^2) cut geometry (measured
-  // <= 2 % of A44, <= 0.9 % of the kept increment in B44). The drift-free strip result is the
-  // reference; the switches change nothing else.
+  // coefficients of the consistent ASM stay at their straight-ahead values up to the remaining
+  // speed-dependent parts of the rotated pitch terms (u v / omega_e^2; measured 0.14 % of A44 at
+  // 5 deg, 2.2 % at 10 deg, <= 0.9 % of the kept increment in B44). The drift-free strip result is
+  // the reference; the switches change nothing else.
   SeakeepingOptions keep = drift_seakeeping_test::s175Options();
   keep.asm_lateral_speed_squared_added_mass = true;
   keep.asm_lateral_speed_squared_damping = true;
@@ -156,7 +176,7 @@ TEST(AsmConsistency, LateralSpeedSquaredSwitchesDoWhatTheySay) {
                 1e-9 * on.added_mass(kRoll, kRoll));
     EXPECT_NEAR(on.damping(kRoll, kRoll) - off.damping(kRoll, kRoll), factor * off.damping(kHeave, kHeave),
                 1e-9 * on.damping(kRoll, kRoll));
-    EXPECT_NEAR(off.added_mass(kRoll, kRoll), s.added_mass(kRoll, kRoll), 0.02 * s.added_mass(kRoll, kRoll)) << beta_deg;
+    EXPECT_NEAR(off.added_mass(kRoll, kRoll), s.added_mass(kRoll, kRoll), 0.025 * s.added_mass(kRoll, kRoll)) << beta_deg;
     EXPECT_LT(std::abs(off.damping(kRoll, kRoll) - s.damping(kRoll, kRoll)), 0.02 * factor * s.damping(kHeave, kHeave))
         << beta_deg;
     // nothing else moves

@@ -35,7 +35,8 @@ TEST(ModelOptions, ReadsEveryGroup) {
   const SeakeepingOptions o = parse(
       "formulation: {diffraction: equivalent_depth, longitudinal_froude_krylov: false,"
       " asm_rotate_to_ship_axes: false, asm_lateral_speed_squared_added_mass: true,"
-      " asm_lateral_speed_squared_damping: true, drift_terms: {lateral_tuck_form: false}}\n"
+      " asm_lateral_speed_squared_damping: true, asm_variant: seed, drift_correction_solution: perturbation,"
+      " drift_terms: {lateral_tuck_form: false}}\n"
       "discretisation: {strips: 40, panels: 32, frequency_step: 0,"
       " free_surface_quadrature: {first_step: 0.02, growth: 1.5, extent: 6},"
       " asm_drift_lattice: {enabled: true, step: 0.035}}\n"
@@ -45,6 +46,11 @@ TEST(ModelOptions, ReadsEveryGroup) {
   EXPECT_FALSE(o.asm_rotate_to_ship_axes);
   EXPECT_TRUE(o.asm_lateral_speed_squared_added_mass);
   EXPECT_TRUE(o.asm_lateral_speed_squared_damping);
+  EXPECT_EQ(o.asm_variant, AsmVariant::kSeed);
+  EXPECT_EQ(o.drift_correction_solution, DriftCorrectionSolution::kPerturbation);
+  EXPECT_EQ(parse("formulation: {asm_variant: consistent}").asm_variant, AsmVariant::kConsistent);
+  EXPECT_EQ(parse("formulation: {drift_correction_solution: coupled}").drift_correction_solution,
+            DriftCorrectionSolution::kCoupled);
   EXPECT_FALSE(o.drift_terms.lateral_tuck_form);
   EXPECT_TRUE(o.drift_terms.free_surface_cross_flow);  // not given: the default
   EXPECT_EQ(o.strip_count, 40);
@@ -78,6 +84,8 @@ TEST(ModelOptions, ErrorsNameTheFieldAndNothingIsClamped) {
   expectErrorAt("resources: {threads: 65}", "model.resources.threads");  // refused, not clamped to 64
   expectErrorAt("resources: {cached_drift_angles: 0}", "model.resources.cached_drift_angles");
   expectErrorAt("formulation: {diffraction: panel}", "model.formulation.diffraction");
+  expectErrorAt("formulation: {asm_variant: dissertation}", "model.formulation.asm_variant");
+  expectErrorAt("formulation: {drift_correction_solution: exact}", "model.formulation.drift_correction_solution");
   expectErrorAt("formulation: {longitudinal_froude_krylov: 3}", "model.formulation.longitudinal_froude_krylov");
   expectErrorAt("formulation: {drift_terms: {free_surface_cross_flow: false}}",
                 "model.formulation.drift_terms.first_order_diffraction");
@@ -175,6 +183,11 @@ TEST(ModelOptions, HashChangesWithTheNumbersNotWithTheResources) {
   SeakeepingOptions ikeda;  // the roll-damping model is part of the formulation
   ikeda.roll_damping.model = RollDampingModel::kIkeda;
   EXPECT_NE(modelOptionsHash(a), modelOptionsHash(ikeda));
+  SeakeepingOptions seed, perturbation;  // the drift methods' variants give other numbers
+  seed.asm_variant = AsmVariant::kSeed;
+  perturbation.drift_correction_solution = DriftCorrectionSolution::kPerturbation;
+  EXPECT_NE(modelOptionsHash(a), modelOptionsHash(seed));
+  EXPECT_NE(modelOptionsHash(a), modelOptionsHash(perturbation));
 }
 
 TEST(ModelOptions, ResultsRecordTheOptionsAndTheModelRefusesARollAxis) {
