@@ -255,6 +255,11 @@ void validateModelOptions(const SeakeepingOptions& o, const std::string& path) {
   requireIntegerIn(o.cached_drift_angles, 1, kMaxCachedDriftAngles, childPath(resources, "cached_drift_angles"));
   if (o.section_cache_bytes < 1)
     throw ConfigError(childPath(resources, "section_cache_bytes") + ": must be an integer >= 1, got 0");
+  // the "no rotation" variant reproduces published ASM curves; the consistent variant's residue is
+  // taken in ship axes (DRIFT_METHODS.md)
+  if (!o.asm_rotate_to_ship_axes && o.asm_variant != AsmVariant::kSeed)
+    throw ConfigError(childPath(childPath(path, "formulation"), "asm_rotate_to_ship_axes") +
+                      ": false (the no-rotation variant) needs asm_variant: seed");
   // the reciprocal first-order diffraction uses the cross-flow potentials phi1 (DRIFT_METHODS.md)
   if (o.drift_terms.first_order_diffraction && !o.drift_terms.free_surface_cross_flow)
     throw ConfigError(childPath(childPath(path, "formulation"), "drift_terms.first_order_diffraction") +

@@ -465,6 +465,8 @@ SeakeepingModel::SeakeepingModel(const HullDescription& description, const Seake
   // the reciprocal first-order diffraction uses the cross-flow potentials phi1 (DRIFT_METHODS.md)
   if (options_.drift_terms.first_order_diffraction && !options_.drift_terms.free_surface_cross_flow)
     throw std::invalid_argument("drift_terms.first_order_diffraction needs drift_terms.free_surface_cross_flow");
+  if (!options_.asm_rotate_to_ship_axes && options_.asm_variant != AsmVariant::kSeed)
+    throw std::invalid_argument("asm_rotate_to_ship_axes: false (the no-rotation variant) needs asm_variant: seed");
   // the roll axis of every section is the axis through G, derived below: never overwrite a value
   // the caller set
   if (options_.section.roll_axis != Eigen::Vector2d::Zero())

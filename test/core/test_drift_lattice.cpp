@@ -49,7 +49,10 @@ SeakeepingOptions latticeOptions(double step_deg) {
   return options;
 }
 
-// max over frequencies |lattice - exact| / max over frequencies |exact|, per mode (sway..yaw)
+// max over frequencies |lattice - exact| / max over frequencies |exact|, per mode (sway..yaw). A
+// mode whose exact response is round-off (with the consistent ASM the head-sea lateral modes at
+// U = 0 are the strip method's, zero: 1e-13 rad/m) is measured against 1e-7 of the largest peak
+// of all modes instead, far below any physical response.
 Eigen::Matrix<double, 5, 1> relativeErrors(const MotionSet& exact, const MotionSet& lattice) {
   Eigen::Matrix<double, 5, 1> peak = Eigen::Matrix<double, 5, 1>::Zero(), error = peak;
   for (size_t i = 0; i < exact.frequencies.size(); ++i)
@@ -57,7 +60,7 @@ Eigen::Matrix<double, 5, 1> relativeErrors(const MotionSet& exact, const MotionS
       peak(m) = std::max(peak(m), std::abs(exact.frequencies[i].amplitude(m)));
       error(m) = std::max(error(m), std::abs(lattice.frequencies[i].amplitude(m) - exact.frequencies[i].amplitude(m)));
     }
-  return error.cwiseQuotient(peak);
+  return error.cwiseQuotient(peak.cwiseMax(1e-7 * peak.maxCoeff()));
 }
 
 struct Worst {

@@ -85,6 +85,7 @@ TEST(ModelOptions, ErrorsNameTheFieldAndNothingIsClamped) {
   expectErrorAt("resources: {cached_drift_angles: 0}", "model.resources.cached_drift_angles");
   expectErrorAt("formulation: {diffraction: panel}", "model.formulation.diffraction");
   expectErrorAt("formulation: {asm_variant: dissertation}", "model.formulation.asm_variant");
+  expectErrorAt("formulation: {asm_rotate_to_ship_axes: false}", "model.formulation.asm_rotate_to_ship_axes");
   expectErrorAt("formulation: {drift_correction_solution: exact}", "model.formulation.drift_correction_solution");
   expectErrorAt("formulation: {longitudinal_froude_krylov: 3}", "model.formulation.longitudinal_froude_krylov");
   expectErrorAt("formulation: {drift_terms: {free_surface_cross_flow: false}}",

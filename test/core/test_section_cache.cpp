@@ -137,12 +137,15 @@ TEST(SectionCache, CachedModelGivesIdenticalResults) {
     EXPECT_TRUE(dir.files().empty());
     std::vector<std::string> warnings;
     const MotionSet writing = motionsOf(method, dir.path(), &warnings);  // solves and writes
-    const std::string path = onlyFile(dir);
+    // one file per database: asm (consistent) has its cuts and the ordinary strips of its
+    // zero-speed residue
+    const std::vector<std::string> files = dir.files();
+    EXPECT_EQ(files.size(), method == StripMethod::kAlternativeStrip ? 2u : 1u) << methodName(method);
     const MotionSet reading = motionsOf(method, dir.path(), &warnings);  // loads
     EXPECT_TRUE(warnings.empty()) << warnings.front();
     expectIdentical(uncached, writing);
     expectIdentical(uncached, reading);
-    EXPECT_GT(readFile(path).size(), 1000u) << methodName(method);
+    for (const std::string& file : files) EXPECT_GT(readFile(dir.path() + "/" + file).size(), 1000u) << methodName(method);
   }
 }
 

@@ -301,9 +301,14 @@ TEST(StripMethods, AsmRotationCancelsTheTrackAxisRollInertia) {
   c.wave_heading = 0.5 * kPi;
   const std::vector<double> omega = {0.35};  // near the roll resonance
   const double a44_straight = s175().coefficients(StripMethod::kStrip, c, omega).frequencies[0].added_mass(kRoll, kRoll);
+  // the ASM as defined (seed): the consistent variant takes the zero-speed part, where this
+  // cancellation happens, from the ordinary strips
+  SeakeepingOptions seed_options = drift_seakeeping_test::s175Options();
+  seed_options.asm_variant = AsmVariant::kSeed;
+  SeakeepingModel seed(s175Description(), seed_options);
   const double a44_rotated =
-      s175().coefficients(StripMethod::kAlternativeStrip, c, omega).frequencies[0].added_mass(kRoll, kRoll);
-  SeakeepingOptions no_rotation = drift_seakeeping_test::s175Options();
+      seed.coefficients(StripMethod::kAlternativeStrip, c, omega).frequencies[0].added_mass(kRoll, kRoll);
+  SeakeepingOptions no_rotation = seed_options;
   no_rotation.asm_rotate_to_ship_axes = false;
   SeakeepingModel track(s175Description(), no_rotation);
   const double a44_track =
@@ -322,7 +327,7 @@ TEST(StripMethods, AsmRotationCancelsTheTrackAxisRollInertia) {
       if (std::abs(m.frequencies[i].amplitude(kMotionRoll)) > std::abs(m.frequencies[best].amplitude(kMotionRoll))) best = i;
     return omegas[best];
   };
-  const double rotated = peak_frequency(s175()), unrotated = peak_frequency(track);
+  const double rotated = peak_frequency(seed), unrotated = peak_frequency(track);
   EXPECT_NEAR(rotated, 0.347, 0.01);  // the ship's own roll period, about 18 s
   // omega ~ sqrt(C44 / (I44 + A44)): (I44 + A44') / (I44 + A44) = 1.16 gives a 7 % lower frequency
   EXPECT_LT(unrotated, rotated - 0.015);
