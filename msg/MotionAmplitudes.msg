@@ -40,6 +40,21 @@ float64[] pitch_phase             # [rad]
 float64[] yaw_amplitude           # |xi6| [rad/m]
 float64[] yaw_phase               # [rad]
 
+# The model's uncertainty band of the drift effect (docs/DRIFT_METHODS.md, "The uncertainty
+# band"): per frequency the smallest and the largest amplitude [m/m, rad/m] over this prediction
+# and the model variants (asm consistent, asm with the speed-squared roll terms, drift_correction
+# coupled). Empty unless ~publish_spread is true; without drift they equal the amplitudes.
+float64[] sway_amplitude_min
+float64[] sway_amplitude_max
+float64[] heave_amplitude_min
+float64[] heave_amplitude_max
+float64[] roll_amplitude_min
+float64[] roll_amplitude_max
+float64[] pitch_amplitude_min
+float64[] pitch_amplitude_max
+float64[] yaw_amplitude_min
+float64[] yaw_amplitude_max
+
 # Significant single amplitudes 2 sqrt(m0) (half the significant double amplitude) in the
 # current sea state, integrated over the sea state's own frequency range (not only over
 # wave_frequencies) and over its directions when short-crested.
@@ -69,4 +84,5 @@ bool low_speed                    # speed below ~low_speed_guard: drift_angle is
                                   # the last valid value (0 before any)
 bool[] outside_validity           # per frequency: the method is outside its documented validity
                                   # (drift_correction: v/(|omega_e| B) > 0.15, B the largest waterline
-                                  # breadth; asm: |drift_angle| > 10 deg; docs/DRIFT_METHODS.md)
+                                  # breadth, and with the perturbation solution where its series is
+                                  # not uniform; asm: |drift_angle| > 10 deg; docs/DRIFT_METHODS.md)

@@ -23,6 +23,21 @@ auto amplitudeFields(Msg& msg) {
                                                        &msg.pitch_amplitude, &msg.yaw_amplitude};
 }
 
+// The band's arrays of a MotionAmplitudes message (const or not), by mode index (sway..yaw).
+template <class Msg>
+auto minimumFields(Msg& msg) {
+  return std::array<decltype(&msg.sway_amplitude_min), 5>{&msg.sway_amplitude_min, &msg.heave_amplitude_min,
+                                                           &msg.roll_amplitude_min, &msg.pitch_amplitude_min,
+                                                           &msg.yaw_amplitude_min};
+}
+
+template <class Msg>
+auto maximumFields(Msg& msg) {
+  return std::array<decltype(&msg.sway_amplitude_max), 5>{&msg.sway_amplitude_max, &msg.heave_amplitude_max,
+                                                           &msg.roll_amplitude_max, &msg.pitch_amplitude_max,
+                                                           &msg.yaw_amplitude_max};
+}
+
 template <class Msg>
 auto phaseFields(Msg& msg) {
   return std::array<decltype(&msg.sway_phase), 5>{&msg.sway_phase, &msg.heave_phase, &msg.roll_phase,
@@ -134,11 +149,17 @@ void toMessage(const MotionSet& set, ::drift_seakeeping::ComputeMotions::Respons
 
 ::drift_seakeeping::MotionAmplitudes toMotionAmplitudes(const MotionSet& set, const InputState& inputs,
                                                         const Eigen::VectorXd* significant,
-                                                        const std::string& frame_id) {
+                                                        const std::string& frame_id, const MotionSpread* spread) {
   ::drift_seakeeping::MotionAmplitudes msg;
   msg.header.stamp = inputs.stamp;
   msg.header.frame_id = frame_id;
   fillRaos(set, msg);
+  if (spread)
+    for (int mode = 0; mode < 5; ++mode)
+      for (size_t i = 0; i < spread->omegas.size(); ++i) {
+        minimumFields(msg)[mode]->push_back(spread->minimum[i](mode));
+        maximumFields(msg)[mode]->push_back(spread->maximum[i](mode));
+      }
   // what the set was computed for
   msg.speed = set.condition.speed;
   msg.drift_angle = set.condition.drift_angle;
@@ -190,7 +211,12 @@ std::string firstNonFinite(const ::drift_seakeeping::MotionAmplitudes& msg) {
       {"speed_over_ground", msg.speed_over_ground}};
   for (const auto& s : scalars)
     if (!std::isfinite(s.second)) return s.first;
-  return firstNonFiniteRao(msg);
+  std::string bad = firstNonFiniteRao(msg);
+  for (int mode = 0; mode < 5 && bad.empty(); ++mode) {
+    bad = nonFiniteIn(std::string(kModeNames[mode]) + "_amplitude_min", *minimumFields(msg)[mode]);
+    if (bad.empty()) bad = nonFiniteIn(std::string(kModeNames[mode]) + "_amplitude_max", *maximumFields(msg)[mode]);
+  }
+  return bad;
 }
 
 std::string firstNonFinite(const ::drift_seakeeping::ComputeMotions::Response& response) {

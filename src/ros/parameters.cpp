@@ -31,7 +31,7 @@ const std::vector<std::string> kParameters = {
     "model", "strip_count", "threads", "section_cache_dir",
     "diagnostic_period",  // also read by diagnostic_updater
     "max_request_frequencies", "max_prediction_age", "computation_budget", "master_check_period",
-    "navigation_input", "use_current", "low_speed_guard", "velocity_time_constant", "max_input_age",
+    "navigation_input", "use_current", "publish_spread", "low_speed_guard", "velocity_time_constant", "max_input_age",
     "max_current_age",
     // written by dynamic_reconfigure (cfg/Seakeeping.cfg); the node reads ~sea_state
     "sea_state_significant_wave_height", "sea_state_peak_period", "sea_state_mean_direction", "sea_state_spectrum",
@@ -195,6 +195,7 @@ void parseNavigation(const ConfigNode& params, NodeOptions& o) {
   if (o.navigation_input == NavigationInput::kOdometry && o.heading_source == HeadingSource::kTf)
     o.warnings.push_back("~heading_source: tf is not used with ~navigation_input odometry (heading from the pose)");
   if (const ConfigNode* node = params.find("use_current")) o.use_current = node->asBool("use_current");
+  if (const ConfigNode* node = params.find("publish_spread")) o.publish_spread = node->asBool("publish_spread");
   if (o.use_current && o.navigation_input == NavigationInput::kTopics)
     throw ConfigError("use_current: needs ~navigation_input odometry or twist (the Float64 speed and drift_angle "
                       "are taken as through the water)");
@@ -392,7 +393,8 @@ std::string describe(const NodeOptions& o) {
       << o.max_prediction_age << " s, computation_budget " << o.computation_budget << " s, master_check_period "
       << o.master_check_period << " s\n"
       << "navigation_input: " << navigationInputName(o.navigation_input) << ", use_current "
-      << (o.use_current ? "true" : "false") << ", low_speed_guard " << o.low_speed_guard
+      << (o.use_current ? "true" : "false") << ", publish_spread " << (o.publish_spread ? "true" : "false")
+      << ", low_speed_guard " << o.low_speed_guard
       << " m/s, velocity_time_constant " << o.velocity_time_constant << " s, max_input_age " << o.max_input_age
       << " s, max_current_age " << o.max_current_age << " s";
   return out.str();

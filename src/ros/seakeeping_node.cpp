@@ -758,7 +758,12 @@ SeakeepingNode::PredictionRecord SeakeepingNode::computeAndPublish(const InputSt
         irregularSeaResponse(*model, s->method, condition, toSeaSpectrum(inputs.sea_state, condition.wave_heading),
                              s->spectral_frequencies, s->spectral_directions);
     const Eigen::VectorXd& significant = sea.statistics.significant_amplitude;
-    publishChecked(toMotionAmplitudes(raos, inputs, &significant, options_.frame_id));
+    if (s->publish_spread) {
+      const MotionSpread spread = motionSpread(*model, raos, &cancel_);
+      publishChecked(toMotionAmplitudes(raos, inputs, &significant, options_.frame_id, &spread));
+    } else {
+      publishChecked(toMotionAmplitudes(raos, inputs, &significant, options_.frame_id));
+    }
   } catch (const ComputationCancelled&) {
     record.ok = false;
     record.error = "cancelled: the node is shutting down";

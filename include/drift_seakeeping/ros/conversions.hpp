@@ -18,6 +18,7 @@
 #include <drift_seakeeping/MotionAmplitudes.h>
 #include <drift_seakeeping/SeaState.h>
 
+#include "drift_seakeeping/motion_spread.hpp"
 #include "drift_seakeeping/ros/input_tracker.hpp"
 #include "drift_seakeeping/seakeeping_model.hpp"
 #include "drift_seakeeping/wave_spectrum.hpp"
@@ -59,11 +60,13 @@ void toMessage(const core::MotionSet& set, ::drift_seakeeping::ComputeMotions::R
 /// The topic message of a motion set computed for `inputs`: RAOs, the condition the set was
 /// computed for (speed, drift_angle, wave_heading mu [rad]), the inputs' heading, sea state and
 /// navigation and, when `significant` is given, the significant amplitudes 2 sqrt(m0) of sway..yaw
-/// (core::irregularSeaResponse; has_significant true).
+/// (core::irregularSeaResponse; has_significant true), and when `spread` is given (~publish_spread)
+/// the band's *_amplitude_min and *_amplitude_max (core::motionSpread of `set`).
 /// header.stamp is inputs.stamp, sea_state.header.stamp inputs.sea_state_stamp.
 ::drift_seakeeping::MotionAmplitudes toMotionAmplitudes(const core::MotionSet& set, const InputState& inputs,
                                                         const Eigen::VectorXd* significant,
-                                                        const std::string& frame_id);
+                                                        const std::string& frame_id,
+                                                        const core::MotionSpread* spread = nullptr);
 
 /// A sea-state message checked and completed in node terms (ConfigError naming
 /// "sea_state.<field>"): jonswap_gamma 0 means 3.3, an empty spectrum "jonswap", mean_direction

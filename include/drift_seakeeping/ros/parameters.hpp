@@ -87,6 +87,9 @@ struct NodeOptions {
   /// ~navigation_input: "none" (Float64 drift_angle, heading, speed), "odometry" or "twist".
   NavigationInput navigation_input = NavigationInput::kTopics;
   bool use_current = false;              ///< ~use_current: subtract the `current` topic (Vector3Stamped)
+  /// ~publish_spread: add the drift effect's uncertainty band (*_amplitude_min, *_amplitude_max,
+  /// core::motionSpread) to motion_amplitudes; costs up to 3 times a prediction's RAOs.
+  bool publish_spread = false;
   double low_speed_guard = 0.5;          ///< ~low_speed_guard [m/s]: below it the drift angle is held
   double velocity_time_constant = 0.0;   ///< ~velocity_time_constant [s] low-pass of U and beta; 0 off
   double max_input_age = 1.0;            ///< ~max_input_age [s]: older navigation inputs -> diagnostics WARN
