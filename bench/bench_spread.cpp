@@ -18,12 +18,6 @@ namespace bench {
 using namespace drift_seakeeping::core;
 namespace {
 
-std::vector<double> fortyFrequencies() {
-  std::vector<double> omegas;
-  for (int i = 0; i < 40; ++i) omegas.push_back(0.2 + 1.25 * i / 39.0);
-  return omegas;
-}
-
 struct Timings {
   double first_use = 0.0, cold = 0.0, warm = 0.0;  // [ms]
 };

@@ -16,14 +16,6 @@ namespace bench {
 using namespace drift_seakeeping::core;
 namespace {
 
-// 0.2-1.45 rad/s: at U = 8 m/s and heading 150 deg (+-7 deg of drift) the highest meets the ship at
-// omega_e = 3.0 rad/s, inside the 3.09 rad/s the 24-panel sections resolve (request_limits.hpp).
-std::vector<double> fortyFrequencies() {
-  std::vector<double> omegas;
-  for (int i = 0; i < 40; ++i) omegas.push_back(0.2 + 1.25 * i / 39.0);
-  return omegas;
-}
-
 double millisecondsOf(const std::function<void()>& fn) { return 1e3 * secondsOf(fn); }
 
 void benchStripMethods() {

@@ -34,6 +34,15 @@ inline double median(std::vector<double> times) {
   return times[times.size() / 2];
 }
 
+/// The S-175 benches' 40 wave frequencies, 0.2-1.45 rad/s [rad/s]: at U = 8 m/s and heading
+/// 150 deg (+-7 deg of drift) the highest meets the ship at omega_e = 3.0 rad/s, inside the
+/// 3.09 rad/s the 24-panel sections resolve (request_limits.hpp).
+inline std::vector<double> fortyFrequencies() {
+  std::vector<double> omegas;
+  for (int i = 0; i < 40; ++i) omegas.push_back(0.2 + 1.25 * i / 39.0);
+  return omegas;
+}
+
 /// Median wall-clock time [s] of `repeats` runs of fn (after one warm-up run).
 inline double medianSeconds(const std::function<void()>& fn, int repeats) {
   fn();
