@@ -163,6 +163,9 @@ if(CATKIN_ENABLE_TESTING)
             $<TARGET_FILE:drift_seakeeping_node> ${DS_CONFIG_DIR})
   add_rostest_gtest(test_node_launch_config test/ros/node_launch_config.test test/ros/test_node_launch_config.cpp)
   target_link_libraries(test_node_launch_config ${PROJECT_NAME}_ros)
+  add_rostest_gtest(test_node_spread test/ros/node_spread.test test/ros/test_node_spread.cpp)
+  target_link_libraries(test_node_spread ${PROJECT_NAME}_ros ${DS_YAML_LIBRARY})
+  target_compile_definitions(test_node_spread PRIVATE DS_CONFIG_DIR="${DS_CONFIG_DIR}")
   # Fuzzing (docs/RELIABILITY.md): scripts/run_fuzz.sh build (run_tests.sh does it) makes
   # build-fuzz/; each fuzz target then runs DS_FUZZ_SECONDS under ASan/UBSan. A crash, leak, hang
   # or UB report fails the test. The same build holds every core gtest under ASan/UBSan: each runs

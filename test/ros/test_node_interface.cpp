@@ -218,6 +218,7 @@ TEST_F(NodeInterface, LatchedPredictionAtStartUp) {
   EXPECT_EQ(msg.wave_frequencies.size(), nodeFrequencies().size());
   EXPECT_GT(msg.significant_heave, 0.1);
   EXPECT_GT(msg.significant_pitch, 0.001);
+  EXPECT_TRUE(msg.roll_amplitude_min.empty() && msg.roll_amplitude_max.empty());  // ~publish_spread is off
 }
 
 TEST_F(NodeInterface, ServiceCoefficientsEqualTheCore) {
