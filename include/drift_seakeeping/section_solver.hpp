@@ -77,6 +77,9 @@ class SectionSolver {
   SectionHydrodynamics solve(double omega, const Water& water) const;
   /// Infinite-frequency limit (phi = 0 on the free surface): added mass only, no damping.
   SectionHydrodynamics solveInfiniteFrequency(const Water& water) const;
+  /// Infinite-frequency potentials on the panels (phi = 0 on z = 0) for given normal velocities
+  /// dphi/dn at the panel mid-points, one column per problem (e.g. ASM's lever modes).
+  Eigen::MatrixXd solveInfiniteFrequencyRows(const Eigen::MatrixXd& normal_velocities) const;
   /// Direct beam-sea diffraction solve for waves travelling towards +y (direction = +1) or -y (-1).
   SectionDiffraction solveDiffraction(double omega, const Water& water, int direction) const;
 

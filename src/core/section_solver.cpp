@@ -227,16 +227,22 @@ SectionHydrodynamics SectionSolver::solve(const Factorisation& f, double omega, 
   return out;
 }
 
-SectionHydrodynamics SectionSolver::solveInfiniteFrequency(const Water& water) const {
+Eigen::MatrixXd SectionSolver::solveInfiniteFrequencyRows(const Eigen::MatrixXd& normal_velocities) const {
   const int n = panels_->panelCount();
+  if (normal_velocities.rows() != n)
+    throw std::invalid_argument("infinite-frequency solve: one normal velocity per panel is needed");
   // phi = 0 on the free surface: no waves, no irregular frequencies, no lid rows needed
   Eigen::MatrixXd dipole = rankine_derivative_.topRows(n);
   for (int j = 0; j < n; ++j) dipole(j, j) += kPi;
-  const Eigen::MatrixXd rhs = rankine_value_.topRows(n) * normals_;
+  const Eigen::MatrixXd rhs = rankine_value_.topRows(n) * normal_velocities;
+  return Eigen::HouseholderQR<Eigen::MatrixXd>(dipole).solve(rhs);
+}
+
+SectionHydrodynamics SectionSolver::solveInfiniteFrequency(const Water& water) const {
   SectionHydrodynamics out;
   out.omega = std::numeric_limits<double>::infinity();
   out.wavenumber = std::numeric_limits<double>::infinity();
-  out.potentials = Eigen::HouseholderQR<Eigen::MatrixXd>(dipole).solve(rhs).cast<cd>();
+  out.potentials = solveInfiniteFrequencyRows(normals_).cast<cd>();
   out.added_mass = pressureForceCoefficients(out.potentials, water.density).real();
   return out;
 }
