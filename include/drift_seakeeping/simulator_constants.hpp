@@ -21,8 +21,12 @@
 //   VRX usv_gazebo_plugins (Gazebo classic): force = -Ma nudot - D nu with Ma = diag(xDotU, yDotV,
 //     zDotW, kDotP, mDotQ, nDotR) and D = diag(xU, yV, zW, kP, mQ, nR), link frame x fwd, y left,
 //     z up: the positive magnitudes A_jj, B_jj;
-//   gz-sim Hydrodynamics (VRX on gz): the same tags as SNAME derivatives, X_udot = -A11 etc.
-//     (negative values);
+//   VRX on gz, vrx::SimpleHydrodynamics (libSimpleHydrodynamics.so, <link_name>): the same tags
+//     and the same positive convention as the classic plugin (force = -Ma nudot + C_A(nu) nu - D nu),
+//     plus the quadratic drag tags xUU..nRR (written as 0); a tag left out takes the plugin's
+//     default (xDotU 5, xU 20, ...), so every one is written;
+//   gz-sim's own Hydrodynamics system (gz::sim::systems::Hydrodynamics, not what VRX loads): the
+//     same tags as SNAME derivatives, X_udot = -A11 etc. (negative values);
 //   uuv_simulator HMFossen: 6x6 <added_mass> M_A (force -M_A nudot) and <linear_damping> D_L
 //     (force +D_L nu, so D_L = -B) in its NED body axes (x fwd, y starboard, z down): both
 //     transformed by T = diag(1, -1, -1, 1, -1, -1); surface-vessel buoyancy by
@@ -65,6 +69,8 @@ Matrix6d toNedBodyAxes(const Matrix6d& rep103);
 
 /// <plugin> element of VRX's usv_gazebo_dynamics_plugin (positive magnitudes).
 void writeVrxPlugin(std::ostream& out, const SimulatorConstants& c);
+/// <plugin> element of VRX's gz plugin vrx::SimpleHydrodynamics (positive magnitudes).
+void writeVrxGzPlugin(std::ostream& out, const SimulatorConstants& c);
 /// <plugin> element of gz-sim's Hydrodynamics system (SNAME derivatives, negative).
 void writeGzHydrodynamics(std::ostream& out, const SimulatorConstants& c);
 /// uuv_simulator <link> hydrodynamic model block (xacro) with the 6x6 matrices in NED axes.

@@ -36,6 +36,7 @@
 #include <vector>
 
 #include "drift_seakeeping/hull.hpp"
+#include "drift_seakeeping/radiation_limits.hpp"
 #include "drift_seakeeping/seakeeping_model.hpp"
 
 namespace drift_seakeeping::core {
@@ -72,11 +73,24 @@ struct WamitExport {
   Eigen::Vector3d reference_point = Eigen::Vector3d::Zero();
   /// Radiation coefficients at encounter frequencies: omega == encounter_frequency > 0 [rad/s].
   std::vector<HydrodynamicsAtFrequency> radiation;
+  /// The .1 limit rows (added mass only, as WAMIT writes them): PER = 0 the infinite-frequency
+  /// added mass (radiation_limits.hpp); PER = -1 the stand-in for the zero-frequency limit, the
+  /// added mass at the lowest .1 frequency (strip theory's 2D heave added mass grows like
+  /// ln(1/omega) as omega -> 0: heave, pitch and their coupling have no finite limit).
+  Matrix6d infinite_frequency_added_mass = Matrix6d::Zero();
+  Matrix6d zero_frequency_added_mass = Matrix6d::Zero();
+  double zero_frequency_stand_in = 0.0;  ///< [rad/s] the frequency of the PER = -1 row
+  /// A(omega) - A(inf) against the Kramers-Kronig transform of the .1 damping (stated in .info).
+  KramersKronigResidual kramers_kronig;
   std::vector<WamitHeading> headings;
   Matrix6d restoring = Matrix6d::Zero();  ///< about G
   Matrix6d mass = Matrix6d::Zero();       ///< about G (stated in .info only)
   HullMesh mesh;                          ///< the closed hull mesh (hull frame)
   std::vector<double> skipped_omegas;     ///< wave frequencies left out (|omega_e| too small) [rad/s]
+  /// Wave frequencies left out because an encounter frequency of theirs (or, with kWave, the
+  /// frequency itself as the .1 encounter frequency) is above what the sections resolve
+  /// (SeakeepingModel::maxEncounterFrequency) [rad/s].
+  std::vector<double> unresolved_omegas;
 };
 
 /// What to compute for a WAMIT export.
@@ -90,10 +104,18 @@ struct WamitRequest {
   WamitPeriods periods = WamitPeriods::kWave;
 };
 
+/// The default frequency grid of an export [rad/s]: n w_max / 60 for n = 2..60, w_max the highest
+/// encounter frequency the model's sections resolve (maxEncounterFrequency; the S-175 at 24
+/// panels: 3.085 rad/s). Over it the damping has fallen far enough that A(omega) - A(inf) and the
+/// Kramers-Kronig transform of B agree within 5 % of A's range at rest (test_radiation_limits).
+std::vector<double> defaultWamitFrequencies(const SeakeepingModel& model);
+
 /// Computes a file set's content with the model. The .1 coefficients are taken at omega_e equal
 /// to each requested frequency (kWave) or to each |omega_e| of the single heading (kEncounter),
 /// evaluated at the wave heading perpendicular to the track, where omega_e = omega exactly.
-/// Frequencies flagged near zero encounter are skipped (listed in skipped_omegas).
+/// Frequencies flagged near zero encounter are skipped (listed in skipped_omegas), and so are
+/// those the sections cannot resolve (unresolved_omegas). The limit rows
+/// and the Kramers-Kronig residual are computed with the same method, speed and drift angle.
 /// Throws std::invalid_argument naming the bad field.
 WamitExport computeWamitExport(SeakeepingModel& model, const WamitRequest& request);
 

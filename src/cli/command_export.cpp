@@ -1,7 +1,8 @@
 // `drift_seakeeping_cli export`: the hull's results in other programs' formats (docs/INTEROP.md).
 //   --format wamit  one WAMIT file set (.1 .3 .4 .hst .gdf .pot .info) per (speed, drift) condition
 //   --format stl    the closed hull mesh (hull frame, m), ASCII or --binary
-//   --format gazebo constant coefficients for VRX, gz-sim Hydrodynamics and uuv_simulator
+//   --format gazebo constant coefficients for VRX (Gazebo classic and gz), gz-sim Hydrodynamics and
+//                   uuv_simulator
 #include <cctype>
 #include <cmath>
 #include <cstdio>
@@ -28,8 +29,9 @@ const char* kHelp =
     "usage: drift_seakeeping_cli export --hull FILE.yaml --format wamit|stl|gazebo --out DIR [options]\n"
     "  --format F              wamit: .1 .3 .4 .hst .gdf .pot .info per (speed, drift) condition;\n"
     "                          stl: the closed hull mesh <name>.stl (x from the AP, z up from the waterline, m)\n"
-    "                          gazebo: constant coefficients for VRX usv_gazebo_plugins, gz-sim Hydrodynamics\n"
-    "                          and uuv_simulator (one --speed and --drift-deg; docs/INTEROP.md)\n"
+    "                          gazebo: constant coefficients for VRX (usv_gazebo_plugins on Gazebo classic,\n"
+    "                          vrx::SimpleHydrodynamics on gz), gz-sim Hydrodynamics and uuv_simulator\n"
+    "                          (one --speed and --drift-deg; docs/INTEROP.md)\n"
     "  --out DIR               output directory (created)\n"
     "  --name BASE             file base name (default: the hull name; wamit adds _U<speed>_drift<deg>)\n"
     "  --binary                stl: binary instead of ASCII\n"
@@ -38,8 +40,11 @@ const char* kHelp =
     "  --drift-deg LIST        drift angles atan2(v, u), > 0 moving towards port (default 0)\n"
     "  --headings LIST         wave headings [deg] from +x to the wave travel direction, CCW (default 180)\n"
     "  --method M              asm (default), strip or drift_correction\n"
-    "  --omega LIST            wave frequencies [rad/s] (default 0.2:1.6:0.05); the .1 file is evaluated at\n"
-    "                          these as encounter frequencies\n"
+    "  --omega LIST            wave frequencies [rad/s] (default: 59 from 1/30 to all of the highest encounter\n"
+    "                          frequency the sections resolve, S-175 0.103-3.085, wide enough for the\n"
+    "                          Kramers-Kronig check of the .1 file, docs/INTEROP.md); the .1 file is\n"
+    "                          evaluated at these as encounter frequencies; frequencies the sections cannot\n"
+    "                          resolve at a speed and heading are left out (stderr, .info)\n"
     "  --periods P             wave (default): .3/.4 keyed by the wave period; encounter: by 2 pi/|omega_e|\n"
     "                          (one heading; .1 then uses the same encounter periods)\n"
     "  --ulen L                WAMIT length scale ULEN [m] (default 1)\n"
@@ -67,7 +72,7 @@ std::string fileSafe(std::string name) {
 // the hull file's model block and --strips, --panels, --frequency-step, --threads
 SeakeepingOptions optionsFrom(const Arguments& args) { return modelOptionsArgument(args); }
 
-WamitRequest wamitRequestFrom(const Arguments& args) {
+WamitRequest wamitRequestFrom(const Arguments& args, const SeakeepingModel& model) {
   WamitRequest r;
   try {
     r.method = parseMethod(args.text("method", "asm"));
@@ -77,7 +82,7 @@ WamitRequest wamitRequestFrom(const Arguments& args) {
   r.headings.clear();
   for (double deg : args.has("headings") ? args.numberList("headings") : std::vector<double>{180.0})
     r.headings.push_back(toRadians(deg));
-  r.omegas = args.has("omega") ? args.numberList("omega") : parseNumberList("0.2:1.6:0.05", "--omega");
+  r.omegas = args.has("omega") ? args.numberList("omega") : defaultWamitFrequencies(model);
   r.ulen = args.number("ulen", 1.0);
   const std::string periods = args.text("periods", "wave");
   if (periods == "encounter") {
@@ -92,7 +97,7 @@ int exportWamit(const Arguments& args) {
   const std::string out = args.text("out");
   SeakeepingModel model(loadHullArgument(args), optionsFrom(args));
   printWarnings(model.warnings());
-  WamitRequest request = wamitRequestFrom(args);
+  WamitRequest request = wamitRequestFrom(args, model);
   const std::vector<double> speeds = args.has("speed") ? args.numberList("speed") : std::vector<double>{0.0};
   const std::vector<double> drifts =
       args.has("drift-deg") ? args.numberList("drift-deg") : std::vector<double>{0.0};
@@ -111,6 +116,10 @@ int exportWamit(const Arguments& args) {
       if (!data.skipped_omegas.empty())
         std::cerr << "warning: U = " << speed << " m/s, drift " << drift_deg << " deg: " << data.skipped_omegas.size()
                   << " frequencies skipped (|omega_e| below the reliable limit), listed in the .info file\n";
+      if (!data.unresolved_omegas.empty())
+        std::cerr << "warning: U = " << speed << " m/s, drift " << drift_deg << " deg: " << data.unresolved_omegas.size()
+                  << " frequencies left out (an encounter frequency above the " << model.maxEncounterFrequency()
+                  << " rad/s the sections resolve), listed in the .info file\n";
       for (const std::string& path : writeWamitFileSet(out, conditionName(base, speed, drift_deg), data))
         std::cout << path << "\n";
     }
@@ -169,6 +178,7 @@ int exportGazebo(const Arguments& args) {
     std::cout << path << "\n";
   };
   write("_usv_gazebo_plugin.sdf", writeVrxPlugin);
+  write("_vrx_gz_simple_hydrodynamics.sdf", writeVrxGzPlugin);
   write("_gz_hydrodynamics.sdf", writeGzHydrodynamics);
   write("_uuv_hydro_model.xacro", writeUuvHydroModel);
   write("_constants.csv", writeConstantsTable);

@@ -114,6 +114,18 @@ void writeVrxPlugin(std::ostream& out, const SimulatorConstants& c) {
   out << "</plugin>\n";
 }
 
+void writeVrxGzPlugin(std::ostream& out, const SimulatorConstants& c) {
+  out << "<!-- " << c.hull_name << ": drift_seakeeping constants (docs/INTEROP.md); constant coefficients are an\n"
+         "     approximation of frequency-dependent ones. VRX on gz, vrx::SimpleHydrodynamics: force = -Ma nudot\n"
+         "     + C_A(nu) nu - D nu, positive magnitudes, link frame x fwd, y left, z up at G; every tag is written\n"
+         "     (a missing one takes the plugin's non-zero default). Surge not from strip theory. -->\n"
+         "<plugin filename=\"libSimpleHydrodynamics.so\" name=\"vrx::SimpleHydrodynamics\">\n"
+         "  <link_name>base_link</link_name>\n";
+  writeTags(out, c, 1.0);
+  for (const char* quadratic : {"xUU", "yVV", "zWW", "kPP", "mQQ", "nRR"}) line(out, "  <%s>%.9g</%s>\n", quadratic, 0.0);
+  out << "</plugin>\n";
+}
+
 void writeGzHydrodynamics(std::ostream& out, const SimulatorConstants& c) {
   out << "<!-- " << c.hull_name << ": gz-sim Hydrodynamics, SNAME derivatives (X_udot = -A11, X_u = -B11) -->\n"
          "<plugin filename=\"gz-sim-hydrodynamics-system\" name=\"gz::sim::systems::Hydrodynamics\">\n"

@@ -13,6 +13,7 @@
 #include <ostream>
 #include <set>
 #include <stdexcept>
+#include <utility>
 
 namespace drift_seakeeping::core {
 namespace {
@@ -97,6 +98,13 @@ double wamitExcitationPeriod(const WamitExport& data, double omega, double encou
   return 2.0 * kPi / frequency;
 }
 
+std::vector<double> defaultWamitFrequencies(const SeakeepingModel& model) {
+  const double highest = model.maxEncounterFrequency(), step = highest / 60.0;
+  std::vector<double> omegas;
+  for (int n = 2; n <= 60; ++n) omegas.push_back(std::min(n * step, highest));
+  return omegas;
+}
+
 WamitExport computeWamitExport(SeakeepingModel& model, const WamitRequest& request) {
   validateRequest(request);
   WamitRequest r = request;
@@ -114,6 +122,22 @@ WamitExport computeWamitExport(SeakeepingModel& model, const WamitRequest& reque
   out.restoring = model.hydrostatics().restoring;
   out.mass = model.hydrostatics().mass_matrix;
   out.mesh = model.hull().mesh();
+  // frequencies whose encounter frequency (at any heading, and for the .1 rows of kWave the
+  // frequency itself) the sections resolve; the others are listed in .info
+  std::vector<double> resolved;
+  for (double omega : r.omegas) {
+    bool ok = r.periods == WamitPeriods::kEncounter || omega <= model.maxEncounterFrequency();
+    for (double heading : r.headings) {
+      const ShipCondition condition{r.speed, r.drift_angle, heading};
+      SeakeepingModel::validateCondition(condition);
+      ok = ok && !model.resolvedFrequencies(r.method, condition, {omega}).empty();
+    }
+    (ok ? resolved : out.unresolved_omegas).push_back(omega);
+  }
+  if (resolved.empty())
+    throw std::invalid_argument("omega: no frequency meets the ship at an encounter frequency the sections resolve "
+                                "(at most " + std::to_string(model.maxEncounterFrequency()) + " rad/s)");
+  r.omegas = resolved;
   for (double heading : r.headings) {
     const ShipCondition condition{r.speed, r.drift_angle, heading};
     SeakeepingModel::validateCondition(condition);
@@ -143,11 +167,32 @@ WamitExport computeWamitExport(SeakeepingModel& model, const WamitRequest& reque
     h.motions = select(h.motions, order);
   }
   out.radiation = radiationAt(model, r, select(encounter, order));
+  out.infinite_frequency_added_mass = infiniteFrequencyAddedMass(model, r.method, r.drift_angle);
+  out.zero_frequency_added_mass = out.radiation.front().added_mass;
+  out.zero_frequency_stand_in = out.radiation.front().omega;
+  if (out.radiation.size() >= 3) {
+    std::vector<double> omegas;
+    std::vector<Matrix6d> added_mass, damping;
+    for (const HydrodynamicsAtFrequency& f : out.radiation) {
+      omegas.push_back(f.omega);
+      added_mass.push_back(f.added_mass);
+      damping.push_back(f.damping);
+    }
+    out.kramers_kronig = kramersKronigResidual(omegas, added_mass, damping, out.infinite_frequency_added_mass);
+  }
   return out;
 }
 
 void writeWamitRadiation(std::ostream& out, const WamitExport& data) {
   const double rho = data.water.density;
+  // the limits first, as WAMIT writes them: PER = -1 (zero frequency), PER = 0 (infinite), added
+  // mass only
+  for (const auto& [period, added_mass] :
+       {std::pair{-1.0, &data.zero_frequency_added_mass}, std::pair{0.0, &data.infinite_frequency_added_mass}})
+    for (int i = kFirstWrittenDof; i < 6; ++i)
+      for (int j = kFirstWrittenDof; j < 6; ++j)
+        line(out, "%16.9E %4d %4d %16.9E", period, i + 1, j + 1,
+             (*added_mass)(i, j) / (rho * std::pow(data.ulen, wamitRadiationExponent(i, j))));
   for (const HydrodynamicsAtFrequency& f : data.radiation) {
     const double omega = f.omega;  // == omega_e
     for (int i = kFirstWrittenDof; i < 6; ++i)
@@ -259,6 +304,13 @@ void writeWamitInfo(std::ostream& out, const WamitExport& data) {
          "period_column_1: encounter period 2 pi / omega_e [s]; Bbar uses omega_e\n";
   line(out, "period_column_3: %s", wave ? "wave period 2 pi / omega [s]" : "encounter period 2 pi / |omega_e| [s]");
   line(out, "period_column_4: %s", wave ? "wave period 2 pi / omega [s]" : "encounter period 2 pi / |omega_e| [s]");
+  line(out, "limit_rows_1: PER = 0 the infinite-frequency added mass (phi = 0 on the free surface, integrated "
+            "along the strips); PER = -1 the added mass at omega_e = %.9g rad/s, the lowest of the grid (strip theory's "
+            "heave and pitch added mass grow like ln(1/omega) as omega -> 0)",
+       data.zero_frequency_stand_in);
+  if (data.kramers_kronig.mode >= 0)
+    line(out, "kramers_kronig_residual: %.4f   # max |A(omega) - A(inf) - KK(B)| / range(A_jj), mode %d at %.9g rad/s",
+         data.kramers_kronig.relative, data.kramers_kronig.mode + 1, data.kramers_kronig.omega);
   out << "damping_1: potential (wave) damping only; the .4 motions also include the viscous roll damping below\n"
          "forward_speed: WAMIT has no speed; the .1 rows are the speed- and drift-dependent coefficients at\n"
          "  omega_e, the .3/.4 rows the responses to a wave of the stated period and heading\n";
@@ -267,6 +319,8 @@ void writeWamitInfo(std::ostream& out, const WamitExport& data) {
        data.mass(5, 5));
   out << "skipped_omegas_rad_per_s:";
   for (double w : data.skipped_omegas) out << ' ' << w;
+  out << "\nunresolved_omegas_rad_per_s:";
+  for (double w : data.unresolved_omegas) out << ' ' << w;
   out << "\n# period_s heading_deg omega omega_e roll_viscous_damping_N_m_s_per_rad\n";
   const size_t n = data.headings.front().motions.size();
   for (size_t k = 0; k < n; ++k)

@@ -131,6 +131,33 @@ TEST(SimulatorConstants, SignConventionsOfEachSimulator) {
   for (int j = 0; j < 6; ++j) EXPECT_NEAR(read(j, j), -c.damping(j, j), 1e-8 * std::abs(c.damping(j, j)) + 1e-12);
 }
 
+// VRX main on gz loads vrx::SimpleHydrodynamics (vrx_gz/src/SimpleHydrodynamics.cc, read for this):
+// <link_name>, Ma = diag(xDotU..nDotR) with force -Ma nudot and D = diag(xU + xUU|u|, ...) with
+// force -D nu, so positive magnitudes as the classic plugin; a missing tag takes its default
+// (xDotU = yDotV = 5, zDotW = kDotP = mDotQ = 0.1, nDotR = 1, every linear drag 20), so all
+// eighteen must be present.
+TEST(SimulatorConstants, VrxOnGzUsesSimpleHydrodynamicsWithPositiveMagnitudes) {
+  const SimulatorConstants& c = atRest();
+  std::ostringstream out;
+  writeVrxGzPlugin(out, c);
+  const std::string text = out.str();
+  EXPECT_NE(text.find("filename=\"libSimpleHydrodynamics.so\" name=\"vrx::SimpleHydrodynamics\""), std::string::npos);
+  EXPECT_NE(text.find("<link_name>base_link</link_name>"), std::string::npos);
+  EXPECT_EQ(text.find("bodyName"), std::string::npos);
+  const auto v = tags(text);
+  const char* mass_tags[6] = {"xDotU", "yDotV", "zDotW", "kDotP", "mDotQ", "nDotR"};
+  const char* damping_tags[6] = {"xU", "yV", "zW", "kP", "mQ", "nR"};
+  const char* quadratic_tags[6] = {"xUU", "yVV", "zWW", "kPP", "mQQ", "nRR"};
+  for (int j = 0; j < 6; ++j) {
+    EXPECT_NEAR(v.at(mass_tags[j]), c.added_mass(j, j), 1e-8 * std::abs(c.added_mass(j, j)) + 1e-12);
+    EXPECT_NEAR(v.at(damping_tags[j]), c.damping(j, j), 1e-8 * std::abs(c.damping(j, j)) + 1e-12);
+    EXPECT_EQ(v.at(quadratic_tags[j]), 0.0);
+  }
+  // a positive damping in the plugin's -D nu removes energy: heave and roll damp
+  EXPECT_GT(v.at("zW"), 0.0);
+  EXPECT_GT(v.at("kP"), 0.0);
+}
+
 // REP 103 -> NED body axes: velocities transform as nu_ned = T nu with T = diag(1,-1,-1,1,-1,-1),
 // so M_ned = T M T keeps the kinetic energy nu^T M nu; couplings sway-roll and roll-yaw change
 // sign, heave-pitch and sway-yaw keep it.

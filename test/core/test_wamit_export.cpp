@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "drift_seakeeping/mesh_export.hpp"
+#include "drift_seakeeping/radiation_limits.hpp"
 #include "drift_seakeeping/seakeeping_model.hpp"
 #include "drift_seakeeping/wamit_export.hpp"
 #include "drift_seakeeping/yaml_config.hpp"
@@ -35,7 +36,9 @@ namespace {
 // 1-based mode indices as in the files; rotational modes are 4, 5, 6.
 int rotational(int mode) { return mode >= 4 ? 1 : 0; }
 
-std::vector<std::vector<double>> numericRows(const std::string& path, size_t columns) {
+// `limit_columns`: the width of the .1 rows with PER = -1 (zero frequency) and PER = 0 (infinite
+// frequency), which hold the added mass only (manual 5.2; OpenFAST HydroDyn reads them so).
+std::vector<std::vector<double>> numericRows(const std::string& path, size_t columns, size_t limit_columns = 0) {
   std::ifstream in(path);
   EXPECT_TRUE(in.good()) << path;
   std::vector<std::vector<double>> rows;
@@ -45,7 +48,8 @@ std::vector<std::vector<double>> numericRows(const std::string& path, size_t col
     std::vector<double> row;
     double v;
     while (s >> v) row.push_back(v);
-    EXPECT_EQ(row.size(), columns) << path << ": " << text;
+    const bool limit = limit_columns > 0 && !row.empty() && row[0] <= 0.0;
+    EXPECT_EQ(row.size(), limit ? limit_columns : columns) << path << ": " << text;
     rows.push_back(row);
   }
   return rows;
@@ -124,8 +128,21 @@ const Exported& exported() {
 TEST(WamitExport, RadiationFileRecoversDimensionalCoefficients) {
   const Exported& e = exported();
   const double rho = s175().water.density, L = e.request.ulen;
-  const auto rows = numericRows(e.base + ".1", 5);
-  ASSERT_EQ(rows.size(), e.data.radiation.size() * 25);
+  const auto all_rows = numericRows(e.base + ".1", 5, 4);
+  ASSERT_EQ(all_rows.size(), (e.data.radiation.size() + 2) * 25);
+  // the limit rows first, as WAMIT writes them: PER = -1 (the lowest frequency's added mass as
+  // the zero-frequency stand-in), then PER = 0 (the infinite-frequency added mass)
+  for (size_t r = 0; r < 50; ++r) {
+    const bool zero = r < 25;
+    EXPECT_EQ(all_rows[r][0], zero ? -1.0 : 0.0);
+    const Matrix6d& expected =
+        zero ? e.data.radiation.front().added_mass : infiniteFrequencyAddedMass(*e.model, e.request.method, e.request.drift_angle);
+    const int i = static_cast<int>(all_rows[r][1]), j = static_cast<int>(all_rows[r][2]);
+    const double a = all_rows[r][3] * rho * std::pow(L, 3 + rotational(i) + rotational(j));
+    const double scale = std::sqrt(std::abs(expected(i - 1, i - 1) * expected(j - 1, j - 1))) + 1.0;
+    EXPECT_LT(relativeError(a, expected(i - 1, j - 1), scale), 1e-6) << (zero ? "A(0)" : "A(inf)") << i << j;
+  }
+  const std::vector<std::vector<double>> rows(all_rows.begin() + 50, all_rows.end());
   for (size_t r = 0; r < rows.size(); ++r) {
     const HydrodynamicsAtFrequency& f = e.data.radiation[r / 25];
     const double omega = 2.0 * kPi / rows[r][0];
@@ -288,8 +305,8 @@ TEST(WamitExport, PublishedWamitHstLayoutReadsAsWaterplaneArea) {
 // BETA [deg], integer mode indices 2..6 (no surge), Mod >= 0.
 TEST(WamitExport, NumericFilesFollowTheManualColumnOrder) {
   const Exported& e = exported();
-  for (const auto& r : numericRows(e.base + ".1", 5)) {
-    EXPECT_GT(r[0], 0.0);
+  for (const auto& r : numericRows(e.base + ".1", 5, 4)) {
+    EXPECT_TRUE(r[0] > 0.0 || r[0] == 0.0 || r[0] == -1.0) << r[0];
     EXPECT_GE(r[1], 2);
     EXPECT_LE(r[2], 6);
     EXPECT_EQ(r[1], std::floor(r[1]));
@@ -321,7 +338,10 @@ TEST(WamitExport, EncounterPeriodsShareOneGrid) {
     while (std::getline(in, row)) out.insert(std::stod(row));
     return out;
   };
-  const std::set<double> p1 = periods(one.str()), p3 = periods(three.str());
+  std::set<double> p1 = periods(one.str());
+  const std::set<double> p3 = periods(three.str());
+  // other than the zero and infinite frequency rows (HydroDyn's condition on .1 and .3)
+  ASSERT_EQ(p1.erase(-1.0) + p1.erase(0.0), 2u);
   ASSERT_EQ(p1.size(), r.omegas.size());
   EXPECT_EQ(p1, p3);
   for (const HydrodynamicsAtFrequency& f : data.headings.front().forces)
@@ -347,6 +367,29 @@ TEST(WamitExport, BadRequestsNameTheField) {
   r.periods = WamitPeriods::kWave;
   r.omegas = {0.5, -1.0};
   EXPECT_NE(error(r).find("omega"), std::string::npos) << error(r);
+}
+
+// A frequency whose encounter frequency the sections cannot resolve at one of the headings is
+// left out of every file and listed in .info (the documented S-175 command at 8 m/s in head seas
+// was refused whole); the .info states the limit rows and the Kramers-Kronig residual.
+TEST(WamitExport, UnresolvedFrequenciesAreLeftOutAndListed) {
+  const Exported& e = exported();
+  WamitRequest r = e.request;
+  const double highest = e.model->maxEncounterFrequency();
+  r.omegas = {0.5, 0.8, 1.4, 1.6};  // at U = 6 m/s, mu = 180 deg: omega_e of 1.6 rad/s is 3.17 rad/s
+  ASSERT_GT(std::abs(e.model->encounterFrequency(r.method, {r.speed, r.drift_angle, kPi}, 1.6)), highest);
+  ASSERT_LT(std::abs(e.model->encounterFrequency(r.method, {r.speed, r.drift_angle, kPi}, 1.4)), highest);
+  const WamitExport data = computeWamitExport(*e.model, r);
+  EXPECT_EQ(data.unresolved_omegas, (std::vector<double>{1.6}));
+  ASSERT_EQ(data.radiation.size(), 3u);
+  EXPECT_EQ(data.headings.front().forces.size(), 3u);
+  std::ostringstream info;
+  writeWamitInfo(info, data);
+  EXPECT_NE(info.str().find("unresolved_omegas_rad_per_s: 1.6\n"), std::string::npos) << info.str();
+  EXPECT_NE(info.str().find("kramers_kronig_residual: "), std::string::npos);
+  EXPECT_NE(info.str().find("limit_rows_1: PER = 0 the infinite-frequency added mass"), std::string::npos);
+  r.omegas = {2.0, 2.5};  // none resolved in head seas
+  EXPECT_NE(drift_seakeeping_test::errorOf([&] { computeWamitExport(*e.model, r); }).find("resolve"), std::string::npos);
 }
 
 // ---- STL -----------------------------------------------------------------------------------------
