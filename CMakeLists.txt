@@ -122,6 +122,11 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_mesh_import test/mesh/test_mesh_import.cpp)
   target_link_libraries(test_mesh_import ${PROJECT_NAME}_mesh gtest_main)
   target_compile_definitions(test_mesh_import PRIVATE DS_CONFIG_DIR="${DS_CONFIG_DIR}")
+  # the example outputs quoted in README.md and docs/ are the code's (scripts/generate_doc_examples.py)
+  add_test(NAME test_doc_examples
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/generate_doc_examples.py --check
+            --cli $<TARGET_FILE:drift_seakeeping_cli>)
+  set_tests_properties(test_doc_examples PROPERTIES TIMEOUT 600)
   # ROS node tests: gtests without a master (parameters, conversions, input tracker) and rostests
   # of the running node (each .test starts its own master).
   catkin_add_gtest(test_ros_parameters test/ros/test_ros_parameters.cpp)
