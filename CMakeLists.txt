@@ -122,6 +122,11 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_mesh_import test/mesh/test_mesh_import.cpp)
   target_link_libraries(test_mesh_import ${PROJECT_NAME}_mesh gtest_main)
   target_compile_definitions(test_mesh_import PRIVATE DS_CONFIG_DIR="${DS_CONFIG_DIR}")
+  # the CLI's argument parsing (src/cli/cli_args.cpp) against the core's messages
+  catkin_add_gtest(test_cli_args test/cli/test_cli_args.cpp src/cli/cli_args.cpp)
+  target_include_directories(test_cli_args PRIVATE src/cli)
+  target_link_libraries(test_cli_args ${PROJECT_NAME}_core ${DS_YAML_LIBRARY} ${PROJECT_NAME}_mesh gtest_main)
+  target_compile_definitions(test_cli_args PRIVATE DS_CONFIG_DIR="${DS_CONFIG_DIR}")
   # the example outputs quoted in README.md and docs/ are the code's (scripts/generate_doc_examples.py)
   add_test(NAME test_doc_examples
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/generate_doc_examples.py --check

@@ -90,7 +90,13 @@ std::vector<double> parseNumberList(const std::string& text, const std::string& 
     if (parts.size() != 3) throw UsageError(what + ": a range must be start:stop:step, got '" + text + "'");
     const double start = parseNumber(parts[0], what), stop = parseNumber(parts[1], what),
                  step = parseNumber(parts[2], what);
-    if (step <= 0.0 || stop < start) throw UsageError(what + ": range needs step > 0 and stop >= start");
+    if (step <= 0.0 || stop < start)
+      throw UsageError(what + ": range needs step > 0 and stop >= start (start:stop:step), got '" + text + "'");
+    // start:step:stop (the MATLAB order) would otherwise give the single value start
+    if (step > stop - start && stop > start)
+      throw UsageError(what + ": range '" + text + "' has a step larger than its span, so it holds only " + parts[0] +
+                       "; the form is start:stop:step (" + parts[0] + ":" + parts[2] + ":" + parts[1] +
+                       " if you meant start:step:stop)");
     const double intervals = std::floor((stop - start) / step + 0.5 + 1e-9);  // may be inf
     if (!(intervals < 100000.0)) throw UsageError(what + ": range has more than 100000 values");
     const long count = static_cast<long>(intervals) + 1;
@@ -108,6 +114,11 @@ HullDescription loadHullArgument(const Arguments& args) {
   HullDescription description = loadHullFile(args.text("hull"));  // offsets or a mesh (mesh_import.hpp)
   printWarnings(deprecatedHullFileKeys(loadYamlFile(args.text("hull"))));  // moved keys, still read
   return description;
+}
+
+std::string withResolvedOnlyHint(const std::string& message) {
+  if (message.find("the sections resolve") == std::string::npos) return message;
+  return message + "; or pass --resolved-only to leave such frequencies out of each case (named on stderr)";
 }
 
 void printWarnings(const std::vector<std::string>& warnings) {

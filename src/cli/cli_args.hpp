@@ -42,8 +42,12 @@ class Arguments {
 
 /// Parses a finite number, naming `what` in the error.
 double parseNumber(const std::string& text, const std::string& what);
-/// Parses "a,b,c" or "start:stop:step".
+/// Parses "a,b,c" or "start:stop:step". A range whose step exceeds its span (stop > start) is
+/// refused: it would hold only start, which is what start:step:stop (the MATLAB order) gives.
 std::vector<double> parseNumberList(const std::string& text, const std::string& what);
+/// `message` with a pointer to --resolved-only when it refuses an encounter frequency the
+/// sections cannot resolve (SeakeepingModel::checkRequest); otherwise unchanged.
+std::string withResolvedOnlyHint(const std::string& message);
 
 /// The hull file of --hull (docs/HULL_FORMAT.md). Its consistency warnings come from the model
 /// (SeakeepingModel::warnings) or hullConsistencyWarnings: printWarnings them.

@@ -25,8 +25,9 @@ std::string optionsHelp() {
          "                          counter-clockwise seen from above (180 head seas, 0 following,\n"
          "                          90 waves travelling towards port) (default 180)\n"
          "  --drift-deg LIST        drift angle(s) atan2(v, u), positive when moving towards port (default 0)\n"
-         "                          LIST is a,b,c or start:stop:step; every speed x heading x drift\n"
-         "                          combination is one case of the deck, all in one CSV\n"
+         "                          LIST is a,b,c or start:stop:step (0:350:10, not MATLAB's 0:10:350,\n"
+         "                          which is refused); every speed x heading x drift combination is one\n"
+         "                          case of the deck, all in one CSV\n"
          "  --method M              asm (default), strip or drift_correction\n"
          "  --omega LIST            wave frequencies [rad/s]: a,b,c or start:stop:step (default 0.2:1.6:0.02)\n"
          "  --wavelength-lpp LIST   wave lengths lambda/Lpp instead of --omega (deep water)\n"
@@ -175,7 +176,7 @@ std::optional<Prepared> prepare(int argc, char** argv, const std::string& comman
       model->checkRequest(request.method, c, request.case_omegas.back());
     }
   } catch (const std::invalid_argument& e) {
-    throw UsageError(e.what());
+    throw UsageError(withResolvedOnlyHint(e.what()));
   }
   return Prepared{std::move(request), std::move(model)};
 }
