@@ -39,6 +39,7 @@
   <test_depend>gtest</test_depend>
   <!-- clang-14 + libclang-rt-14-dev (libFuzzer, ASan, UBSan) for scripts/run_fuzz.sh -->
   <test_depend>clang</test_depend>
+  <exec_depend>rosbash</exec_depend>  <!-- rosrun, as the docs use it -->
   <exec_depend>rosservice</exec_depend>
   <exec_depend>rostopic</exec_depend>
   <exec_depend>python3-matplotlib</exec_depend>

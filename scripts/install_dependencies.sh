@@ -8,6 +8,7 @@ export PATH=/usr/bin:/bin:/usr/sbin:/sbin:$PATH
 PACKAGES=(
   build-essential cmake
   ros-core-dev                       # roscpp, catkin, rosmaster, roslaunch, message generation
+  rosbash                            # rosrun (the documented `rosrun drift_seakeeping ...` commands)
   libtf2-ros-dev libtf2-geometry-msgs-dev
   libnav-msgs-dev python3-nav-msgs  # nav_msgs/Odometry input (node, scripts/demo.py)
   tf2-tools                          # static_transform_publisher (navigation rostest, example launch)
