@@ -29,9 +29,10 @@ DEFAULT_CLI = os.path.join(ROOT, "build", "devel", "lib", "drift_seakeeping", "d
 S175 = os.path.join(ROOT, "config", "s175.yaml")
 
 
-def run(cli, args, out_dir):
-    """Runs the CLI with `args` (output files into out_dir); returns stdout."""
-    result = subprocess.run([cli] + args + ["--out", out_dir], cwd=ROOT, capture_output=True, text=True)
+def run(cli, args, out_dir=None):
+    """Runs the CLI with `args` (output files into out_dir, if given); returns stdout."""
+    command = [cli] + args + (["--out", out_dir] if out_dir else [])
+    result = subprocess.run(command, cwd=ROOT, capture_output=True, text=True)
     if result.returncode != 0:
         raise RuntimeError(f"{' '.join(args)} failed ({result.returncode}):\n{result.stderr}")
     return result.stdout
@@ -71,7 +72,21 @@ def wamit_radiation_limit_rows(cli, work):
     return "".join(r + "\n" for r in keep)
 
 
+def service_request_through_cli(cli, work):
+    """ROS_INTERFACE.md's first ~compute_motions call (U = 5 m/s, drift 0.1 rad, mu = 3.14159 rad,
+    omega 0.5 and 0.6 rad/s, asm) as `motions` computes it: the service runs the same model."""
+    degrees = 180.0 / 3.141592653589793
+    out = run(cli, ["motions", "--hull", S175, "--speed", "5", "--drift-deg", repr(0.1 * degrees), "--heading-deg",
+                    repr(3.14159 * degrees), "--omega", "0.5,0.6", "--method", "asm", "--no-cache"])
+    rows = [line.split(",") for line in out.splitlines() if not line.startswith("#")]
+    header, values = rows[0], rows[1:]
+    keep = ["omega", "omega_e", "heave_amp", "heave_phase_deg", "pitch_amp", "pitch_phase_deg"]
+    index = [header.index(k) for k in keep]
+    return "".join(",".join(row[i] for i in index) + "\n" for row in [header] + values)
+
+
 EXAMPLES = {
+    "ros-compute-motions": service_request_through_cli,
     "gazebo-vrx-classic": gazebo_file("_usv_gazebo_plugin.sdf"),
     "gazebo-vrx-gz": gazebo_file("_vrx_gz_simple_hydrodynamics.sdf"),
     "gazebo-gz-sim": gazebo_file("_gz_hydrodynamics.sdf"),
