@@ -12,10 +12,13 @@ Starts its own roscore and the node (launch/drift_seakeeping.launch), then
      U = sqrt(u^2 + v^2), beta = atan2(v, u) and mu (checked to 1e-9),
   4. writes PNG plots (RAOs of every mode for each drift angle, significant amplitudes against the
      drift angle) and the sweep as CSV into --out (default out/demo),
-  4. calls ~compute_operability for the S-175 in a moderate sea (the node's sea state, JONSWAP
-     Hs 3 m, Tp 10 s) with drift 0 and --polar-drift-deg (10 deg), prints the operable heading
-     sectors at the node's speed and writes operability_drift<N>.png and .csv (NORDFORSK 1987
-     criteria; scripts/plot_operability.py, docs/OPERABILITY.md),
+  5. calls ~compute_operability with drift 0 and --polar-drift-deg (10 deg) in a sea state where
+     the drift angle visibly changes the operable heading sectors at the node's speed: the first
+     of the node's own sea state (JONSWAP Hs 3 m, Tp 10 s, where every heading is operable at both
+     drift angles) and SEA_STATE_CANDIDATES (Hs 4 m, Tp 8 s for the S-175 at 5 m/s) in which they
+     differ; it says which one it chose and why, prints the sectors and writes
+     operability_drift<N>.png and .csv (NORDFORSK 1987 criteria; scripts/plot_operability.py,
+     docs/OPERABILITY.md),
 and stops every process it started (by pid). Exits non-zero on any failure.
 
 Run after `source <build>/devel/setup.bash` with `export PATH=/usr/bin:/bin:$PATH`:
@@ -232,11 +235,17 @@ def plot(results, folder):
     return files
 
 
-def operability_polars(drifts_deg, mu, speed):
-    """~compute_operability in the node's sea state for each drift angle: (drift, response)."""
+# Sea states tried after the node's own for the polars (Hs [m], Tp [s], JONSWAP): the first in
+# which drift changes the operable sectors at the node's speed is shown. For the S-175 at 5 m/s
+# (NORDFORSK criteria, asm): Hs 3 m Tp 10 s operable everywhere at drift 0 and 10 deg; Hs 4 m
+# Tp 8 s operable 250-110 and 130-230 deg at drift 0, 130-100 deg at drift 10.
+SEA_STATE_CANDIDATES = [(4.0, 8.0), (4.0, 10.0), (5.0, 8.0), (5.0, 10.0)]
+
+
+def operability_polars(drifts_deg, sea):
+    """~compute_operability in sea state `sea` (the node's parameter layout) per drift angle."""
     rospy.wait_for_service(NODE + "/compute_operability", timeout=60.0)
     call = rospy.ServiceProxy(NODE + "/compute_operability", ComputeOperability)
-    sea = rospy.get_param(NODE + "/sea_state")
     out = []
     for drift in drifts_deg:
         request = ComputeOperabilityRequest()
@@ -251,6 +260,45 @@ def operability_polars(drifts_deg, mu, speed):
             raise RuntimeError("compute_operability: " + response.message)
         out.append((drift, response.polar))
     return out
+
+
+def sectors(polar, speed):
+    """The operable heading sectors [(from, to) deg] at the grid speed nearest `speed`, and that speed."""
+    nh, ns = len(polar.headings), len(polar.speeds)
+    s = min(range(ns), key=lambda i: abs(polar.speeds[i] - speed))
+    found, start = [], None
+    for h in range(nh + 1):
+        ok = h < nh and polar.operable[h * ns + s]
+        if ok and start is None:
+            start = h
+        if not ok and start is not None:
+            found.append((math.degrees(polar.headings[start]), math.degrees(polar.headings[h - 1])))
+            start = None
+    return found, polar.speeds[s]
+
+
+def sector_text(found):
+    return ", ".join(f"{a:.0f}-{b:.0f}" for a, b in found) or "none"
+
+
+def polars_where_drift_matters(drifts_deg, speed):
+    """The polars of the first sea state (the node's, then SEA_STATE_CANDIDATES) in which the
+    drift angles give different operable sectors at `speed`, and a sentence saying why it was chosen."""
+    node_sea = rospy.get_param(NODE + "/sea_state")
+    tried = []
+    for hs, tp in [(node_sea["significant_wave_height"], node_sea["peak_period"])] + SEA_STATE_CANDIDATES:
+        sea = dict(node_sea, significant_wave_height=hs, peak_period=tp)
+        polars = operability_polars(drifts_deg, sea)
+        found = [sectors(polar, speed) for _, polar in polars]
+        if any(f[0] != found[0][0] for f in found[1:]):
+            why = (f"sea state for the polars: JONSWAP Hs {hs:g} m, Tp {tp:g} s, the first tried in which the drift "
+                   f"angle changes the operable sectors at U = {found[0][1]:.2f} m/s")
+            if tried:
+                why += "; " + "; ".join(tried)
+            return polars, why
+        tried.append(f"Hs {hs:g} m Tp {tp:g} s: operable {sector_text(found[0][0])} deg at every drift angle")
+    raise RuntimeError("no candidate sea state in which the drift angle changes the operable sectors: " +
+                       "; ".join(tried))
 
 
 def write_polar(polar, drift, mu, speed, folder):
@@ -272,17 +320,8 @@ def write_polar(polar, drift, mu, speed, folder):
     plot_operability.plot(csv_path, png, math.degrees(mu), speed,
                           f"S-175, JONSWAP Hs {sea.significant_wave_height:g} m Tp {sea.peak_period:g} s, "
                           f"drift {drift:g} deg, {polar.method}")
-    s = min(range(ns), key=lambda i: abs(polar.speeds[i] - speed))
-    sectors, start = [], None
-    for h in range(nh + 1):
-        ok = h < nh and polar.operable[h * ns + s]
-        if ok and start is None:
-            start = h
-        if not ok and start is not None:
-            sectors.append((math.degrees(polar.headings[start]), math.degrees(polar.headings[h - 1])))
-            start = None
-    text = ", ".join(f"{a:.0f}-{b:.0f}" for a, b in sectors) or "none"
-    print(f"drift {drift:4.1f} deg: operable wave headings mu [deg] at U = {polar.speeds[s]:.2f} m/s: {text}")
+    found, grid_speed = sectors(polar, speed)
+    print(f"drift {drift:4.1f} deg: operable wave headings mu [deg] at U = {grid_speed:.2f} m/s: {sector_text(found)}")
     return png
 
 
@@ -304,7 +343,7 @@ def main():
             mean_direction = rospy.get_param(NODE + "/sea_state/mean_direction")
             print_service_table(mu, speed)
             results = sweep(drift_degrees, mu, mean_direction)
-            polars = operability_polars([0.0, args.polar_drift_deg], mu, speed)
+            polars, polar_sea_state = polars_where_drift_matters([0.0, args.polar_drift_deg], speed)
             log_dir = session.log_dir
             odometry, odometry_result = odometry_prediction(log_dir)
     except (RuntimeError, rospy.ROSException, rospy.ServiceException, KeyError) as e:
@@ -320,6 +359,7 @@ def main():
     write_csv(results, csv_path)
     files = plot(results, args.out)
     print("\nOperability polar (NORDFORSK 1987 criteria, docs/OPERABILITY.md):")
+    print(polar_sea_state)
     files += [write_polar(polar, drift, mu, speed, args.out) for drift, polar in polars]
     print(f"\nwrote {csv_path} and {len(files)} plots in {args.out}/ (ROS logs in {log_dir})")
     return 0
