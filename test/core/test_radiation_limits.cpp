@@ -10,12 +10,12 @@
 //    (a causality relation between the solver's two outputs, independent of how either is got).
 #include <gtest/gtest.h>
 
-#include <algorithm>
 #include <cmath>
 #include <utility>
 #include <vector>
 
 #include "drift_seakeeping/radiation_limits.hpp"
+#include "drift_seakeeping/wamit_export.hpp"
 #include "test_models.hpp"
 
 using namespace drift_seakeeping::core;
@@ -130,9 +130,9 @@ TEST(InfiniteFrequencyAddedMass, FiniteFrequencyCoefficientsApproachIt) {
 // 0.2-1.6 rad/s, gives 23 %. The same holds with the ASM cuts at 5 deg (U = 0).
 TEST(InfiniteFrequencyAddedMass, KramersKronigOnTheDefaultExportGrid) {
   SeakeepingModel& model = drift_seakeeping_test::s175();
-  // n w_max / 60, n = 2..60, w_max the highest encounter frequency the strips resolve
-  std::vector<double> omegas;
-  for (int n = 2; n <= 60; ++n) omegas.push_back(std::min(n * model.maxEncounterFrequency() / 60.0, model.maxEncounterFrequency()));
+  const std::vector<double> omegas = defaultWamitFrequencies(model);
+  ASSERT_EQ(omegas.size(), 59u);
+  EXPECT_NEAR(omegas.back(), model.maxEncounterFrequency(), 1e-12);
   for (const auto& [method, beta] : {std::pair{StripMethod::kStrip, 0.0}, std::pair{StripMethod::kAlternativeStrip, 0.0873}}) {
     const Matrix6d a_inf = infiniteFrequencyAddedMass(model, method, beta);
     const CoefficientSet c = model.coefficients(method, {0.0, beta, beta + 0.5 * kPi}, omegas);
