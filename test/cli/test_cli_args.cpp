@@ -29,7 +29,7 @@ TEST(NumberList, RangesAreStartStopStep) {
 }
 
 TEST(NumberList, StartStepStopIsRefusedWithTheForm) {
-  // the MATLAB habit start:step:stop gave the single heading 0 before
+  // the MATLAB habit start:step:stop would otherwise be read as the single heading 0
   const std::string message = usageErrorOf("0:10:350");
   EXPECT_NE(message.find("--heading-deg"), std::string::npos) << message;
   EXPECT_NE(message.find("start:stop:step"), std::string::npos) << message;

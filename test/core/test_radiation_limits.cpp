@@ -100,11 +100,11 @@ TEST(InfiniteFrequencyAddedMass, HalfCylinderMatchesTheClosedForms) {
   }
 }
 
-// The finite-frequency coefficients approach the direct limit from the top of the resolved range
-// on: the gap shrinks at every step (sway and yaw from below, the others from above). It is still
-// 5-23 % at 3 rad/s (K T = 8.7): the 2D coefficients approach their limits like 1/K, the
-// semicircle's C22 is 5 % off its limit even at omega^2 R/g = 10 (semicircle_multipole_reference.csv),
-// which is why the limit is computed, not read off the highest frequency.
+// The finite-frequency coefficients approach the direct limit over the top of the resolved range:
+// the gap shrinks at every step (all from below at 3 rad/s). It is still 5-23 % at 3 rad/s
+// (K T = 8.7): the 2D coefficients approach their limits slowly, the semicircle's C22 is 5 % off
+// its limit even at omega^2 R/g = 10 (semicircle_multipole_reference.csv), which is why the limit
+// is computed, not read off the highest frequency.
 TEST(InfiniteFrequencyAddedMass, FiniteFrequencyCoefficientsApproachIt) {
   SeakeepingModel& model = drift_seakeeping_test::s175();
   const Matrix6d a_inf = infiniteFrequencyAddedMass(model, StripMethod::kStrip, 0.0);
@@ -126,8 +126,8 @@ TEST(InfiniteFrequencyAddedMass, FiniteFrequencyCoefficientsApproachIt) {
 // to the finite-frequency A and B, each computed independently of it. On the export's default
 // grid (59 frequencies up to the 3.085 rad/s the strips resolve) the worst disagreement is 3.95 %
 // of A's range (yaw at 3.03 rad/s, where the damping cut off above the grid matters most; between
-// 0.1 and 2 rad/s it is below 1.5 %). 5 % is the target the export states; the old default grid,
-// 0.2-1.6 rad/s, gives 23 %. The same holds with the ASM cuts at 5 deg (U = 0).
+// 0.1 and 2 rad/s it is below 1.5 %). 5 % is the target the export states; 0.2-1.6 rad/s gives
+// 23 %. The same holds with the ASM cuts at 5 deg (U = 0).
 TEST(InfiniteFrequencyAddedMass, KramersKronigOnTheDefaultExportGrid) {
   SeakeepingModel& model = drift_seakeeping_test::s175();
   const std::vector<double> omegas = defaultWamitFrequencies(model);

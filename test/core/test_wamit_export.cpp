@@ -370,8 +370,8 @@ TEST(WamitExport, BadRequestsNameTheField) {
 }
 
 // A frequency whose encounter frequency the sections cannot resolve at one of the headings is
-// left out of every file and listed in .info (the documented S-175 command at 8 m/s in head seas
-// was refused whole); the .info states the limit rows and the Kramers-Kronig residual.
+// left out of every file and listed in .info rather than refusing the whole set; the .info states
+// the limit rows and the Kramers-Kronig residual.
 TEST(WamitExport, UnresolvedFrequenciesAreLeftOutAndListed) {
   const Exported& e = exported();
   WamitRequest r = e.request;
