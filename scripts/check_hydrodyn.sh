@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Runs OpenFAST's HydroDyn driver (PotMod 1) on an unmodified WAMIT export of drift_seakeeping_cli
 # and compares what HydroDyn computes with the export's own values (docs/INTEROP.md, "Checking an
-# export with OpenFAST HydroDyn"). Not part of the test command: it needs the HydroDyn driver built
-# from OpenFAST's source (cmake .. && make hydrodyn_driver).
+# export with OpenFAST HydroDyn"). Not part of the test command: it needs OpenFAST's HydroDyn driver,
+# which the package neither ships nor builds.
 #
 #   scripts/check_hydrodyn.sh HYDRODYN_DRIVER [HULL.yaml] [WORK_DIR]
 #
