@@ -1,0 +1,114 @@
+// The ship as a wave buoy: the directional wave spectrum estimated from the ship's measured
+// motions and its RAOs at the present speed and drift angle (docs/SEA_STATE_ESTIMATION.md).
+//
+// Method (the non-parametric Bayesian estimator of Iseki & Ohtsu 2000 and Nielsen 2006, 2017,
+// with the drift angle in the Doppler shift): Welch cross-spectra of the motions
+// (welch_spectra.hpp) are fitted by the forward model (sea_state_forward_model.hpp) of an unknown
+// spectrum E = exp(x) on absolute frequency x direction over the full circle, with a
+// second-difference smoothness prior on x in frequency and (cyclically) in direction. For each
+// hyperparameter u of a grid the posterior mode is found by Gauss-Newton with a backtracking line
+// search; the u of the smallest ABIC (Akaike's Bayesian information criterion of the linearised
+// problem) is kept. Bins at near-zero encounter frequency, outside the resolved range, with little
+// energy or low coherence between the motions are left out.
+#pragma once
+
+#include <Eigen/Core>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "drift_seakeeping/motion_raos.hpp"
+#include "drift_seakeeping/sea_state_forward_model.hpp"
+#include "drift_seakeeping/welch_spectra.hpp"
+
+namespace drift_seakeeping::core {
+
+struct SeaStateEstimatorOptions {
+  WelchOptions welch;
+  /// The unknown spectrum's grid: absolute frequencies [rad/s] and directions over the full circle.
+  double omega_low = 0.25, omega_high = 1.6;
+  int frequency_count = 20;
+  int direction_count = 24;
+  /// Encounter-frequency bins used [rad/s]: below the lower bound the encounter frequency is near
+  /// zero (the Doppler map folds, and roll and sway respond quasi-statically to drift and steering).
+  double min_encounter_frequency = 0.2, max_encounter_frequency = 2.0;
+  /// A bin is used when some channel holds at least this fraction of that channel's largest bin...
+  double min_relative_power = 0.01;
+  /// ... and the largest coherence between two channels reaches the larger of this and the level
+  /// that independent noise exceeds in at most `coherence_false_alarm` of the bins (which depends on
+  /// the number of segments: 0.65 for 8 segments and 5 channels).
+  double min_coherence = 0.5;
+  double coherence_false_alarm = 0.01;
+  /// The hyperparameter grid, searched from the smoothest (largest u) down.
+  std::vector<double> hyperparameters = {3.0, 1.0, 0.3, 0.1, 0.03, 0.01};
+  int max_iterations = 40;
+  /// Ridge on x - ghost relative to the smoothness prior (makes the prior proper).
+  double ridge = 1e-3;
+  /// ln of the level, relative to the flat spectrum that fits the data best, of the ghost nodes one
+  /// frequency step beyond both ends of the grid (and of the ridge's centre): the second
+  /// differences across the ends pull the spectrum down there, so it does not grow along the
+  /// differences' null space (x linear in omega) where the motions say little, as at short waves.
+  double ghost_log_level = -6.0;
+  /// No estimate below this significant wave height [m] (the motions are then mostly noise) ...
+  double min_significant_wave_height = 0.5;
+  /// ... or when the heave (first channel) variance of the two halves of the window differs by more
+  /// than this factor (sampling alone: about 1.3 at 2 sigma for a 20-minute window).
+  double max_variance_ratio = 2.0;
+  /// Fewer usable bins than this: no estimate.
+  int min_bins = 6;
+};
+
+struct SeaStateEstimate {
+  bool valid = false;  ///< false: "no estimate" (flags say why); the numbers are then NaN
+  double significant_wave_height = 0.0;  ///< Hs = 4 sqrt(m0) [m]
+  double peak_period = 0.0;               ///< Tp [s] of the direction-integrated spectrum
+  double mean_direction = 0.0;            ///< circular mean of E, relative heading mu [rad] in (-pi, pi]
+  double directional_spread = 0.0;        ///< circular standard deviation sqrt(2 (1 - R)) [rad]
+  double abic = 0.0;                      ///< of the chosen hyperparameter
+  double hyperparameter = 0.0;            ///< u chosen
+  int used_bins = 0, excluded_bins = 0;
+  int iterations = 0;                     ///< Gauss-Newton iterations, all hyperparameters
+  /// Flags: low_response, non_stationary, few_bins, following_sea_ambiguity, spectrum_at_grid_edge.
+  std::vector<std::string> flags;
+  DirectionalGrid grid;
+  Eigen::VectorXd spectrum;  ///< E [m^2 s/rad^2] at the grid nodes (DirectionalGrid::index)
+};
+
+/// Hs, Tp, mean direction and spread of a grid spectrum (fills those fields of `out`).
+void summariseSpectrum(const DirectionalGrid& grid, const Eigen::VectorXd& spectrum, SeaStateEstimate& out);
+
+class SeaStateEstimator {
+ public:
+  /// `raos` made for the speed U [m/s] and drift angle beta [rad], rows in the order of `channels`
+  /// (the columns of the motion records).
+  SeaStateEstimator(RaoFunction raos, std::vector<MotionChannel> channels, double speed, double drift_angle,
+                    double gravity, SeaStateEstimatorOptions options = {});
+
+  /// Estimate from a record (samples x channels at `sample_rate` [Hz]). The forward model is built on
+  /// the first call (the RAOs at the Doppler roots of the Welch bins) and reused while the bins stay
+  /// the same.
+  SeaStateEstimate estimate(const Eigen::MatrixXd& motions, double sample_rate);
+  /// Estimate from cross-spectra (no stationarity check).
+  SeaStateEstimate estimate(const CrossSpectra& spectra);
+
+  const SeaStateEstimatorOptions& options() const { return options_; }
+  /// The forward model in use (nullptr before the first estimate).
+  const CrossSpectrumModel* forwardModel() const { return model_.get(); }
+
+ private:
+  void ensureModel(const CrossSpectra& spectra);
+
+  RaoFunction raos_;
+  std::vector<MotionChannel> channels_;
+  double speed_, drift_angle_, gravity_;
+  SeaStateEstimatorOptions options_;
+  DirectionalGrid grid_;
+  std::unique_ptr<CrossSpectrumModel> model_;
+  std::vector<std::size_t> model_bins_;  // Welch bin of each forward-model bin
+  double model_step_ = 0.0;
+};
+
+/// Flags joined by ';' ("" when none).
+std::string joinFlags(const std::vector<std::string>& flags);
+
+}  // namespace drift_seakeeping::core

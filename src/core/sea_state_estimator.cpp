@@ -1,0 +1,326 @@
+// The Bayesian directional sea-state estimator (sea_state_estimator.hpp).
+//
+// Data: for each used encounter bin b and channel pair j <= k, Re Phi_jk and (j < k) Im Phi_jk,
+// each divided by sqrt(s_j s_k) with s_j the variance of channel j over the whole record (so the
+// channels' units and sizes do not weigh, and white measurement noise spread to the Nyquist
+// frequency adds little to the used bins). With y the data, G the forward model's rows (same
+// weights) and E = exp(x):
+//   minimise  |y - G E|^2 + u^2 P(x),   P(x) = |D x - c|^2 + ridge |x - ghost|^2,
+// D the second differences in omega (per direction, with ghost nodes at a low level beyond both
+// ends, whose values make up c) and in theta (per frequency, cyclic). With R = D^T D + ridge I and
+// b = D^T c + ridge ghost, P = x^T R x - 2 b^T x + const. Since only E enters the data term,
+// Q = G^T G and G^T y are formed once per update and every Gauss-Newton step costs one n x n
+// Cholesky factorisation (n unknowns):
+//   (diag(E) Q diag(E) + u^2 R) dx = diag(E) (G^T y - Q E) - u^2 (R x - b).
+// ABIC(u) = N ln(sigma^2) + ln det(diag(E) Q diag(E) + u^2 R) - ln det(u^2 R), sigma^2 = the
+// minimum of the objective divided by N (Akaike 1980; Iseki & Ohtsu 2000), at the converged linearisation.
+#include "drift_seakeeping/sea_state_estimator.hpp"
+
+#include <Eigen/Cholesky>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "drift_seakeeping/conventions.hpp"
+
+namespace drift_seakeeping::core {
+namespace {
+
+// The prior's rows: second differences of x in omega per direction, with a ghost node at the
+// level `ghost` one step beyond each end (the spectrum dies away outside the grid instead of
+// growing along the null space of the differences, x linear in omega), and cyclic second
+// differences in theta per frequency. P(x) = |D x - c|^2 + ridge |x - ghost|^2.
+struct Prior {
+  Eigen::MatrixXd d;
+  Eigen::VectorXd c;
+};
+
+Prior smoothnessPrior(const DirectionalGrid& grid, double ghost) {
+  const int nf = grid.frequencyCount(), nd = grid.direction_count, n = grid.size();
+  Prior p;
+  p.d = Eigen::MatrixXd::Zero(nd * nf + nf * nd, n);
+  p.c = Eigen::VectorXd::Zero(p.d.rows());
+  int row = 0;
+  for (int dir = 0; dir < nd; ++dir)
+    for (int i = 0; i < nf; ++i, ++row) {
+      for (int k = -1; k <= 1; ++k) {
+        const double coef = k == 0 ? -2.0 : 1.0;
+        const int j = i + k;
+        if (j < 0 || j >= nf) p.c(row) -= coef * ghost;  // the fixed ghost node moves to the right-hand side
+        else p.d(row, grid.index(j, dir)) += coef;
+      }
+    }
+  for (int i = 0; i < nf; ++i)
+    for (int dir = 0; dir < nd; ++dir, ++row) {
+      p.d(row, grid.index(i, (dir + nd - 1) % nd)) += 1.0;
+      p.d(row, grid.index(i, dir)) -= 2.0;
+      p.d(row, grid.index(i, (dir + 1) % nd)) += 1.0;
+    }
+  return p;
+}
+
+}  // namespace
+
+std::string joinFlags(const std::vector<std::string>& flags) {
+  std::string out;
+  for (const std::string& f : flags) out += (out.empty() ? "" : ";") + f;
+  return out;
+}
+
+void summariseSpectrum(const DirectionalGrid& grid, const Eigen::VectorXd& spectrum, SeaStateEstimate& out) {
+  const int nf = grid.frequencyCount();
+  out.significant_wave_height = 4.0 * std::sqrt(std::max(0.0, gridZerothMoment(grid, spectrum)));
+  std::vector<double> s(nf, 0.0);
+  double c = 0.0, sn = 0.0, total = 0.0;
+  for (int d = 0; d < grid.direction_count; ++d) {
+    double e_d = 0.0;
+    for (int i = 0; i < nf; ++i) {
+      const double v = spectrum(grid.index(i, d)) * grid.directionStep();
+      s[i] += v;
+      e_d += v * ((i == 0 || i == nf - 1) ? 0.5 : 1.0);
+    }
+    c += e_d * std::cos(grid.direction(d));
+    sn += e_d * std::sin(grid.direction(d));
+    total += e_d;
+  }
+  const int peak = static_cast<int>(std::max_element(s.begin(), s.end()) - s.begin());
+  double omega_peak = grid.frequencies[peak];
+  if (peak > 0 && peak + 1 < nf) {  // vertex of the parabola through the three nodes
+    const double den = s[peak - 1] - 2.0 * s[peak] + s[peak + 1];
+    if (den < 0.0) omega_peak += 0.5 * (s[peak - 1] - s[peak + 1]) / den * grid.frequencyStep();
+  }
+  out.peak_period = 2.0 * kPi / omega_peak;
+  out.mean_direction = wrapAngle(std::atan2(sn, c));
+  const double resultant = total > 0.0 ? std::hypot(c, sn) / total : 0.0;
+  out.directional_spread = std::sqrt(std::max(0.0, 2.0 * (1.0 - resultant)));
+}
+
+SeaStateEstimator::SeaStateEstimator(RaoFunction raos, std::vector<MotionChannel> channels, double speed,
+                                     double drift_angle, double gravity, SeaStateEstimatorOptions options)
+    : raos_(std::move(raos)),
+      channels_(std::move(channels)),
+      speed_(speed),
+      drift_angle_(drift_angle),
+      gravity_(gravity),
+      options_(std::move(options)) {
+  if (channels_.empty()) throw std::invalid_argument("estimator: at least one channel");
+  if (options_.hyperparameters.empty()) throw std::invalid_argument("estimator: empty hyperparameter grid");
+  grid_ = makeDirectionalGrid(options_.omega_low, options_.omega_high, options_.frequency_count,
+                              options_.direction_count);
+}
+
+void SeaStateEstimator::ensureModel(const CrossSpectra& spectra) {
+  std::vector<std::size_t> bins;
+  std::vector<double> frequencies;
+  for (std::size_t b = 0; b < spectra.frequencies.size(); ++b)
+    if (spectra.frequencies[b] >= options_.min_encounter_frequency &&
+        spectra.frequencies[b] <= options_.max_encounter_frequency) {
+      bins.push_back(b);
+      frequencies.push_back(spectra.frequencies[b]);
+    }
+  if (model_ && bins == model_bins_ && spectra.frequency_step == model_step_) return;
+  model_ = std::make_unique<CrossSpectrumModel>(buildCrossSpectrumModel(raos_, static_cast<int>(channels_.size()),
+                                                                        grid_, frequencies, speed_, drift_angle_,
+                                                                        gravity_, spectra.frequency_step));
+  model_bins_ = bins;
+  model_step_ = spectra.frequency_step;
+}
+
+SeaStateEstimate SeaStateEstimator::estimate(const Eigen::MatrixXd& motions, double sample_rate) {
+  if (motions.cols() != static_cast<Eigen::Index>(channels_.size()))
+    throw std::invalid_argument("estimator: the record has " + std::to_string(motions.cols()) +
+                                " columns, expected " + std::to_string(channels_.size()));
+  SeaStateEstimate out = estimate(welchCrossSpectra(motions, sample_rate, options_.welch));
+  // stationarity: the first channel's variance in the two halves of the window
+  const Eigen::Index half = motions.rows() / 2;
+  auto variance = [](const Eigen::VectorXd& v) { return (v.array() - v.mean()).square().mean(); };
+  const double v1 = variance(motions.col(0).head(half)), v2 = variance(motions.col(0).tail(motions.rows() - half));
+  if (v1 > 0.0 && v2 > 0.0 && std::max(v1 / v2, v2 / v1) > options_.max_variance_ratio) {
+    out.flags.push_back("non_stationary");
+    if (out.valid) {
+      out.valid = false;
+      const double nan = std::numeric_limits<double>::quiet_NaN();
+      out.significant_wave_height = out.peak_period = out.mean_direction = out.directional_spread = nan;
+    }
+  }
+  return out;
+}
+
+SeaStateEstimate SeaStateEstimator::estimate(const CrossSpectra& spectra) {
+  const int nc = static_cast<int>(channels_.size());
+  if (spectra.density.empty() || spectra.density.front().rows() != nc)
+    throw std::invalid_argument("estimator: cross-spectra of " + std::to_string(nc) + " channels expected");
+  ensureModel(spectra);
+  SeaStateEstimate out;
+  out.grid = grid_;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  auto no_estimate = [&](const std::string& flag) {
+    out.flags.push_back(flag);
+    out.valid = false;
+    out.significant_wave_height = out.peak_period = out.mean_direction = out.directional_spread = out.abic = nan;
+    out.spectrum = Eigen::VectorXd::Zero(grid_.size());
+    return out;
+  };
+  // channel scales: the variance over all bins
+  std::vector<double> scale(nc, 0.0);
+  for (const auto& d : spectra.density)
+    for (int j = 0; j < nc; ++j) scale[j] += d(j, j).real() * spectra.frequency_step;
+  // a channel without motion (roll in long-crested head seas simulated without noise: its variance
+  // below 1e-12 of the largest) gives no equations; normalised by its own tiny variance it would
+  // outweigh every other channel
+  const double largest = *std::max_element(scale.begin(), scale.end());
+  if (!(largest > 0.0)) return no_estimate("low_response");
+  std::vector<bool> active(nc);
+  for (int j = 0; j < nc; ++j) active[j] = scale[j] > 1e-12 * largest;
+  // bins: energy and coherence
+  std::vector<double> peak(nc, 0.0);
+  for (std::size_t b : model_bins_)
+    for (int j = 0; j < nc; ++j) peak[j] = std::max(peak[j], spectra.density[b](j, j).real());
+  // coherence threshold: at most a fraction `coherence_false_alarm` of the bins of independent
+  // noise passes, for the largest of the P = nc (nc - 1) / 2 pair coherences. With K_eff independent
+  // segments an estimated coherence of independent signals exceeds g with probability
+  // (1 - g)^(K_eff - 1) (Carter 1973), so g = 1 - (alarm / P)^(1 / (K_eff - 1)).
+  const int pairs = nc * (nc - 1) / 2;
+  const double k_eff = spectra.segments / 1.06;  // Hann, 50 % overlap
+  const double coherence_threshold =
+      pairs == 0 ? 0.0
+                 : std::max(options_.min_coherence,
+                            k_eff > 1.0 ? 1.0 - std::pow(options_.coherence_false_alarm / pairs, 1.0 / (k_eff - 1.0))
+                                        : 1.0);
+  std::vector<std::size_t> used;  // indices into the model's bins
+  for (std::size_t m = 0; m < model_bins_.size(); ++m) {
+    const std::size_t b = model_bins_[m];
+    double power = 0.0, coherence = nc == 1 ? 1.0 : 0.0;
+    for (int j = 0; j < nc; ++j) {
+      power = std::max(power, peak[j] > 0.0 ? spectra.density[b](j, j).real() / peak[j] : 0.0);
+      for (int k = j + 1; k < nc; ++k) coherence = std::max(coherence, spectra.coherence(b, j, k));
+    }
+    if (power >= options_.min_relative_power && coherence >= coherence_threshold) used.push_back(m);
+  }
+  out.used_bins = static_cast<int>(used.size());
+  out.excluded_bins = static_cast<int>(model_bins_.size() - used.size());
+  if (out.used_bins < options_.min_bins) return no_estimate("few_bins");
+
+  // the weighted real equations
+  const int per_bin = nc * nc;  // nc diagonal + nc (nc - 1) / 2 real and as many imaginary parts
+  const int rows = per_bin * static_cast<int>(used.size());
+  const int n = grid_.size();
+  Eigen::MatrixXd g(rows, n);
+  Eigen::VectorXd y(rows);
+  int row = 0;
+  for (std::size_t m : used) {
+    const Eigen::MatrixXcd& kernel = model_->kernels[m];
+    const Eigen::MatrixXcd& measured = spectra.density[model_bins_[m]];
+    for (int j = 0; j < nc; ++j)
+      for (int k = j; k < nc; ++k) {
+        if (!active[j] || !active[k]) {
+          g.row(row).setZero();  // a zero equation: no effect on Q, G^T y, the misfit
+          y(row++) = 0.0;
+          if (k != j) {
+            g.row(row).setZero();
+            y(row++) = 0.0;
+          }
+          continue;
+        }
+        const double w = 1.0 / std::sqrt(scale[j] * scale[k]);
+        g.row(row) = w * kernel.row(j * nc + k).real();
+        y(row++) = w * measured(j, k).real();
+        if (k == j) continue;
+        g.row(row) = w * kernel.row(j * nc + k).imag();
+        y(row++) = w * measured(j, k).imag();
+      }
+  }
+  const Eigen::MatrixXd q = g.transpose() * g;
+  const Eigen::VectorXd gy = g.transpose() * y;
+  const double yy = y.squaredNorm();
+  // flat start: the level that fits the data best
+  const Eigen::VectorXd ones = Eigen::VectorXd::Ones(n);
+  const double level = gy.sum() / ones.dot(q * ones);
+  if (!(level > 0.0)) return no_estimate("low_response");
+  const double ghost = std::log(level) + options_.ghost_log_level;
+  const Prior prior = smoothnessPrior(grid_, ghost);
+  Eigen::MatrixXd r = prior.d.transpose() * prior.d;
+  r.diagonal().array() += options_.ridge;
+  const Eigen::VectorXd prior_b = prior.d.transpose() * prior.c + options_.ridge * ghost * ones;  // P = x'Rx - 2b'x + .
+  const double log_det_r = 2.0 * Eigen::MatrixXd(Eigen::LLT<Eigen::MatrixXd>(r).matrixL()).diagonal().array().log().sum();
+  Eigen::VectorXd x = Eigen::VectorXd::Constant(n, std::log(level));
+
+  auto data_misfit = [&](const Eigen::VectorXd& e) { return yy - 2.0 * gy.dot(e) + e.dot(q * e); };
+  auto prior_value = [&](const Eigen::VectorXd& xx) {
+    return (prior.d * xx - prior.c).squaredNorm() + options_.ridge * (xx.array() - ghost).square().sum();
+  };
+  auto objective = [&](const Eigen::VectorXd& xx, double u2) {
+    const Eigen::VectorXd e = xx.array().exp().matrix();
+    return data_misfit(e) + u2 * prior_value(xx);
+  };
+
+  double best_abic = std::numeric_limits<double>::infinity();
+  Eigen::VectorXd best_x = x;
+  double best_u = options_.hyperparameters.front();
+  int iterations = 0;
+  for (double u : options_.hyperparameters) {
+    const double u2 = u * u;
+    double f = objective(x, u2);
+    Eigen::LLT<Eigen::MatrixXd> llt;
+    for (int it = 0; it < options_.max_iterations; ++it) {
+      ++iterations;
+      const Eigen::VectorXd e = x.array().exp().matrix();
+      const Eigen::MatrixXd h = e.asDiagonal() * q * e.asDiagonal() + u2 * r;
+      const Eigen::VectorXd rhs = e.cwiseProduct(gy - q * e) - u2 * (r * x - prior_b);
+      llt.compute(h);
+      if (llt.info() != Eigen::Success) break;
+      const Eigen::VectorXd step = llt.solve(rhs);
+      double t = 1.0, f_new = f;
+      Eigen::VectorXd x_new = x;
+      for (int k = 0; k < 30; ++k, t *= 0.5) {
+        x_new = x + t * step;
+        f_new = objective(x_new, u2);
+        if (std::isfinite(f_new) && f_new <= f) break;
+      }
+      if (!(std::isfinite(f_new) && f_new <= f)) break;
+      const double decrease = f - f_new;
+      x = x_new;
+      f = f_new;
+      if (decrease <= 1e-9 * f) break;
+    }
+    // ABIC at the converged linearisation
+    const Eigen::VectorXd e = x.array().exp().matrix();
+    const Eigen::MatrixXd h = e.asDiagonal() * q * e.asDiagonal() + u2 * r;
+    llt.compute(h);
+    if (llt.info() != Eigen::Success) continue;
+    const double log_det_h = 2.0 * Eigen::MatrixXd(llt.matrixL()).diagonal().array().log().sum();
+    const double sigma2 = std::max(f, 1e-300) / rows;
+    const double abic = rows * std::log(sigma2) + log_det_h - (n * std::log(u2) + log_det_r);
+    if (abic < best_abic) {
+      best_abic = abic;
+      best_x = x;
+      best_u = u;
+    }
+  }
+  if (!std::isfinite(best_abic)) return no_estimate("not_converged");
+  out.iterations = iterations;
+  out.abic = best_abic;
+  out.hyperparameter = best_u;
+  out.spectrum = best_x.array().exp().matrix();
+  summariseSpectrum(grid_, out.spectrum, out);
+  out.valid = true;
+  // flags
+  {
+    const int nf = grid_.frequencyCount();
+    std::vector<double> s(nf, 0.0);
+    for (int d = 0; d < grid_.direction_count; ++d)
+      for (int i = 0; i < nf; ++i) s[i] += out.spectrum(grid_.index(i, d));
+    const double top = *std::max_element(s.begin(), s.end());
+    if (s.front() > 0.2 * top || s.back() > 0.2 * top) out.flags.push_back("spectrum_at_grid_edge");
+  }
+  if (speed_ > 1.0 && std::cos(out.mean_direction - drift_angle_) > 0.5) out.flags.push_back("following_sea_ambiguity");
+  if (out.significant_wave_height < options_.min_significant_wave_height) {
+    out.flags.push_back("low_response");
+    out.valid = false;
+    out.significant_wave_height = out.peak_period = out.mean_direction = out.directional_spread = nan;
+  }
+  return out;
+}
+
+}  // namespace drift_seakeeping::core

@@ -1,0 +1,138 @@
+// The sea-state estimator (sea_state_estimator.hpp) on motions of the S-175 simulated from its own
+// RAOs (sea_state_simulation.hpp):
+//  * the mirror property at zero drift: a sea and its port/starboard mirror image (the record with
+//    roll, sway and yaw negated, exactly what the mirrored sea produces, test_sea_state_forward_model)
+//    give mirrored estimates: the same Hs, Tp, spread and ABIC and the mean direction negated, to
+//    rounding (the grid, the prior and the data equations are mirror-symmetric);
+//  * a head-quartering sea at speed with drift: Hs, Tp and the mean direction of one 1-hour record
+//    within the scatter the benchmark measures for this case (docs/SEA_STATE_ESTIMATION.md), on the
+//    right side of the ship;
+//  * summariseSpectrum against the closed forms of a sampled cos-2s JONSWAP sea (Hs, Tp, mean
+//    direction; the circular spread sqrt(2 (1 - R)), R = s / (s + 1) for cos-2s);
+//  * "no estimate" for a low sea, a non-stationary record and pure noise.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "drift_seakeeping/conventions.hpp"
+#include "drift_seakeeping/sea_state_estimator.hpp"
+#include "drift_seakeeping/sea_state_simulation.hpp"
+#include "test_models.hpp"
+
+using namespace drift_seakeeping::core;
+
+namespace {
+
+const std::vector<MotionChannel> kChannels = {kChannelHeave, kChannelRoll, kChannelPitch, kChannelSway, kChannelYaw};
+constexpr double kRate = 2.0;  // [Hz]: periods above 4 s, all the S-175 responds to
+
+Eigen::MatrixXd simulate(const SeaSpectrum& sea, double speed, double beta, double duration, std::uint64_t seed) {
+  auto& model = drift_seakeeping_test::s175();
+  SeaSimulationOptions options;
+  options.frequency_count = 150;
+  options.direction_count = 24;
+  options.seed = seed;
+  const RaoFunction raos = modelRaoFunction(model, StripMethod::kAlternativeStrip, speed, beta, kChannels);
+  Eigen::MatrixXd x = simulateMotions(waveComponents({sea}, options), raos, kChannels.size(), speed, beta, 9.81, kRate,
+                                      static_cast<int>(duration * kRate));
+  addMeasurementNoise(x, 20.0, seed + 1);
+  return x;
+}
+
+SeaStateEstimator estimatorFor(double speed, double beta) {
+  auto& model = drift_seakeeping_test::s175();
+  return SeaStateEstimator(modelRaoFunction(model, StripMethod::kAlternativeStrip, speed, beta, kChannels), kChannels,
+                           speed, beta, 9.81);
+}
+
+TEST(SeaStateEstimator, MirroredSeaGivesMirroredEstimateAtZeroDrift) {
+  SeaSpectrum sea{2.5, 10.0, 120.0 * kPi / 180.0};
+  sea.spreading_exponent = 4.0;
+  const Eigen::MatrixXd x = simulate(sea, 4.0, 0.0, 1200.0, 5);
+  Eigen::MatrixXd mirrored = x;
+  for (int c = 0; c < 5; ++c) mirrored.col(c) *= mirrorSign(kChannels[c]);
+  SeaStateEstimator estimator = estimatorFor(4.0, 0.0);
+  const SeaStateEstimate a = estimator.estimate(x, kRate);
+  const SeaStateEstimate b = estimator.estimate(mirrored, kRate);
+  ASSERT_TRUE(a.valid) << joinFlags(a.flags);
+  ASSERT_TRUE(b.valid);
+  EXPECT_GT(a.mean_direction, 0.0);  // waves towards port, and the mirror towards starboard
+  EXPECT_NEAR(a.significant_wave_height, b.significant_wave_height, 1e-6 * a.significant_wave_height);
+  EXPECT_NEAR(a.peak_period, b.peak_period, 1e-6 * a.peak_period);
+  EXPECT_NEAR(a.mean_direction, -b.mean_direction, 1e-6);
+  EXPECT_NEAR(a.directional_spread, b.directional_spread, 1e-6);
+  EXPECT_NEAR(a.abic, b.abic, 1e-6 * std::abs(a.abic));
+  const DirectionalGrid& g = a.grid;
+  for (int d = 0; d < g.direction_count; ++d)
+    for (int i = 0; i < g.frequencyCount(); ++i)
+      EXPECT_NEAR(a.spectrum(g.index(i, d)), b.spectrum(g.index(i, g.mirrorDirection(d))),
+                  1e-6 * a.spectrum.maxCoeff());
+}
+
+TEST(SeaStateEstimator, HeadQuarteringSeaAtSpeedWithDrift) {
+  SeaSpectrum sea{2.0, 9.0, -150.0 * kPi / 180.0};  // towards starboard, from the port bow
+  sea.spreading_exponent = 4.0;
+  const Eigen::MatrixXd x = simulate(sea, 8.0, 5.0 * kPi / 180.0, 3600.0, 2);
+  SeaStateEstimator estimator = estimatorFor(8.0, 5.0 * kPi / 180.0);
+  const SeaStateEstimate e = estimator.estimate(x, kRate);
+  ASSERT_TRUE(e.valid) << joinFlags(e.flags);
+  // the benchmark's scatter for head to bow-quartering seas at speed (90 % of windows): Hs +-25 %,
+  // Tp +-15 %, direction +-25 deg; one longer record lies within it
+  EXPECT_NEAR(e.significant_wave_height / 2.0, 1.0, 0.25);
+  EXPECT_NEAR(e.peak_period / 9.0, 1.0, 0.15);
+  EXPECT_NEAR(wrapAngle(e.mean_direction - sea.mean_direction) * 180.0 / kPi, 0.0, 25.0);
+  EXPECT_LT(e.mean_direction, 0.0);  // starboard
+  EXPECT_GT(e.used_bins, 10);
+}
+
+TEST(SeaStateEstimator, SummaryOfASampledSeaMatchesItsClosedForms) {
+  const DirectionalGrid grid = makeDirectionalGrid(0.2, 2.5, 231, 72);
+  SeaSpectrum sea{3.0, 10.0, 2.0};
+  sea.spreading_exponent = 6.0;
+  SeaStateEstimate s;
+  summariseSpectrum(grid, sampleDirectionalSpectrum({sea}, grid), s);
+  // the grid's range holds 99.6 % of m0 (PM tails outside [0.2, 2.5] at Tp = 10 s), Hs 0.2 % low
+  EXPECT_NEAR(s.significant_wave_height / 3.0, 1.0, 0.004);
+  // the parabola through the three nodes at the peak (0.01 rad/s apart): the JONSWAP peak is
+  // asymmetric (sigma 0.07 below, 0.09 above), which moves the vertex by a fraction of the node
+  // spacing: 0.3 % is half a spacing at omega_p = 0.63 rad/s
+  EXPECT_NEAR(s.peak_period / 10.0, 1.0, 3e-3);
+  // the first circular moment of the smooth periodic D by equal bins over the whole circle is exact
+  // to spectral accuracy (trapezoid rule), wherever the mean lies between the nodes
+  EXPECT_NEAR(s.mean_direction, 2.0, 1e-9);
+  // cos-2s: the mean resultant length is s / (s + 1); 5 deg bins smear it by cos(2.5 deg) at most
+  EXPECT_NEAR(s.directional_spread, std::sqrt(2.0 * (1.0 - 6.0 / 7.0)), 0.01);
+}
+
+TEST(SeaStateEstimator, NoEstimateForLowSeasNonStationaryRecordsAndNoise) {
+  SeaStateEstimator estimator = estimatorFor(6.0, 0.0);
+  {
+    SeaSpectrum low{0.3, 7.0, kPi * 0.8};
+    low.spreading_exponent = 4.0;
+    const SeaStateEstimate e = estimator.estimate(simulate(low, 6.0, 0.0, 1200.0, 3), kRate);
+    EXPECT_FALSE(e.valid);
+    EXPECT_TRUE(std::isnan(e.significant_wave_height));
+    EXPECT_NE(joinFlags(e.flags).find("low_response"), std::string::npos) << joinFlags(e.flags);
+  }
+  {
+    SeaSpectrum sea{1.0, 9.0, kPi * 0.8};
+    sea.spreading_exponent = 4.0;
+    Eigen::MatrixXd x = simulate(sea, 6.0, 0.0, 1200.0, 4);
+    x.bottomRows(x.rows() / 2) *= 3.0;  // the sea builds up from Hs 1 to 3 m in mid-window
+    const SeaStateEstimate e = estimator.estimate(x, kRate);
+    EXPECT_FALSE(e.valid);
+    EXPECT_NE(joinFlags(e.flags).find("non_stationary"), std::string::npos) << joinFlags(e.flags);
+  }
+  {
+    std::mt19937_64 rng(8);
+    std::normal_distribution<double> normal(0.0, 0.1);
+    Eigen::MatrixXd x(2400, 5);
+    for (Eigen::Index i = 0; i < x.size(); ++i) x.data()[i] = normal(rng);
+    const SeaStateEstimate e = estimator.estimate(x, kRate);
+    EXPECT_FALSE(e.valid) << e.significant_wave_height;  // independent channels: few coherent bins
+    EXPECT_NE(joinFlags(e.flags).find("few_bins"), std::string::npos) << joinFlags(e.flags);
+  }
+}
+
+}  // namespace
