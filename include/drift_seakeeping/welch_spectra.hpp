@@ -31,6 +31,14 @@ struct CrossSpectra {
   double coherence(std::size_t bin, int j, int k) const;
 };
 
+/// The spectral window of the estimate: the expected Welch density at a bin is the true density
+/// convolved with K, E[S_hat(omega_m)] = integral K(nu) S(omega_m - nu d omega) d nu, nu in bins.
+/// K(nu) = |W(nu)|^2 / (N sum w^2) for the periodic Hann window of N samples, whose transform is
+/// W(nu) = D(nu)/2 - D(nu - 1)/4 - D(nu + 1)/4 with |D(nu)| = |sin(pi nu) / sin(pi nu / N)|;
+/// its integral over one period (N bins) is 1 (Parseval). For a smooth spectrum 60 % of a bin's
+/// power stays in it and 19.7 % goes to each neighbour.
+double welchSpectralWindow(int segment_samples, double offset_bins);
+
 /// Welch cross-spectra of `signals` (samples x channels, uniformly sampled at `sample_rate` [Hz]).
 /// Throws std::invalid_argument if the record is shorter than one segment, the rate is not
 /// positive or a sample is not finite.

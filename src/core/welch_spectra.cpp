@@ -18,6 +18,21 @@ double CrossSpectra::coherence(std::size_t bin, int j, int k) const {
   return p > 0.0 ? std::norm(s(j, k)) / p : 0.0;
 }
 
+double welchSpectralWindow(int segment_samples, double offset_bins) {
+  const double n = segment_samples;
+  auto dirichlet = [n](double nu) {  // |sum_{k<N} exp(-2 pi i nu k / N)|, signed: sin(pi nu) / sin(pi nu / N)
+    const double s = std::sin(kPi * nu / n);
+    return std::abs(s) < 1e-12 ? n * std::cos(kPi * nu) / std::cos(kPi * nu / n) : std::sin(kPi * nu) / s;
+  };
+  // D(nu) = exp(-i pi nu (N - 1) / N) sin(pi nu) / sin(pi nu / N); relative to that phase,
+  // D(nu -+ 1) carries exp(+-i pi (N - 1) / N) = -exp(-+i pi / N)
+  const std::complex<double> lower = -std::polar(1.0, -kPi / n);  // for D(nu - 1)
+  const std::complex<double> w = 0.5 * dirichlet(offset_bins) - 0.25 * dirichlet(offset_bins - 1.0) * lower -
+                                 0.25 * dirichlet(offset_bins + 1.0) * std::conj(lower);
+  const double window_power = 3.0 * n / 8.0;  // sum of the periodic Hann window squared
+  return std::norm(w) / (n * window_power);
+}
+
 CrossSpectra welchCrossSpectra(const Eigen::MatrixXd& signals, double sample_rate, const WelchOptions& options) {
   if (!(sample_rate > 0.0) || !std::isfinite(sample_rate)) throw std::invalid_argument("sample_rate must be > 0");
   if (!(options.segment_duration > 0.0)) throw std::invalid_argument("segment_duration must be > 0");

@@ -142,6 +142,40 @@ TEST(WelchSpectra, Ar1AndDelayedCopyMatchTheirExpectedCrossSpectrum) {
   }
 }
 
+TEST(WelchSpectra, SpectralWindowIsTheHannTransformAndPredictsTheExpectedEstimate) {
+  const int n = 256;
+  // against the transform summed directly, at bin offsets and between them
+  for (double nu : {0.0, 0.25, 0.5, 1.0, 1.3, 2.0, 3.7}) {
+    std::complex<double> w = 0.0;
+    for (int k = 0; k < n; ++k)
+      w += (0.5 - 0.5 * std::cos(2.0 * kPi * k / n)) * std::polar(1.0, -2.0 * kPi * nu * k / n);
+    EXPECT_NEAR(welchSpectralWindow(n, nu), std::norm(w) / (n * 3.0 * n / 8.0), 1e-12) << nu;
+  }
+  // bin-centred sinusoid: the neighbours hold 1/4 of the centre (test above)
+  EXPECT_NEAR(welchSpectralWindow(n, 1.0) / welchSpectralWindow(n, 0.0), 0.25, 1e-12);
+  // unit integral over one period (Parseval), by the midpoint rule on 64 points per bin
+  double total = 0.0;
+  for (int i = 0; i < 64 * n; ++i) total += welchSpectralWindow(n, -n / 2.0 + (i + 0.5) / 64.0) / 64.0;
+  EXPECT_NEAR(total, 1.0, 1e-6);
+  // the expected estimate of an AR(1) process (exact double sum over its autocovariance) is the
+  // window's convolution of its density, integrated over +-8 bins (the rest of K is < 1e-6)
+  const double dt = 0.1, phi = 0.95, sigma_e = 0.5, variance = sigma_e * sigma_e / (1.0 - phi * phi);
+  auto cov = [&](int l) { return variance * std::pow(phi, std::abs(l)); };
+  auto density = [&](double omega) {
+    return sigma_e * sigma_e * dt / (kPi * std::norm(1.0 - phi * std::polar(1.0, -omega * dt)));
+  };
+  const double step = 2.0 * kPi / (n * dt);
+  for (int m : {2, 4, 10, 30}) {
+    double conv = 0.0;
+    for (int i = 0; i < 16 * 64; ++i) {
+      const double nu = -8.0 + (i + 0.5) / 64.0;
+      // the one-sided density folded at 0: S(-w) = S(w)
+      conv += welchSpectralWindow(n, nu) * density(std::abs(m - nu) * step) / 64.0;
+    }
+    EXPECT_NEAR(conv / expectedWelch(n, m, dt, cov).real(), 1.0, 1e-4) << "bin " << m;
+  }
+}
+
 TEST(WelchSpectra, RefusesShortOrInvalidRecords) {
   Eigen::MatrixXd x = Eigen::MatrixXd::Zero(100, 1);
   EXPECT_THROW(welchCrossSpectra(x, 10.0), std::invalid_argument);  // 256 s at 10 Hz
