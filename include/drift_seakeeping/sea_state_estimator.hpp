@@ -39,6 +39,9 @@ struct SeaStateEstimatorOptions {
   /// the number of segments: 0.65 for 8 segments and 5 channels).
   double min_coherence = 0.5;
   double coherence_false_alarm = 0.01;
+  /// Model the Welch estimate's spectral window (buildWelchCrossSpectrumModel) rather than plain bin
+  /// means (buildCrossSpectrumModel).
+  bool model_spectral_window = true;
   /// The hyperparameter grid, searched from the smoothest (largest u) down.
   std::vector<double> hyperparameters = {3.0, 1.0, 0.3, 0.1, 0.03, 0.01};
   int max_iterations = 40;
@@ -106,6 +109,7 @@ class SeaStateEstimator {
   std::unique_ptr<CrossSpectrumModel> model_;
   std::vector<std::size_t> model_bins_;  // Welch bin of each forward-model bin
   double model_step_ = 0.0;
+  int model_segment_samples_ = 0;
 };
 
 /// Flags joined by ';' ("" when none).

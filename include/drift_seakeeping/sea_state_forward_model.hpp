@@ -26,6 +26,7 @@
 
 #include "drift_seakeeping/motion_raos.hpp"
 #include "drift_seakeeping/wave_spectrum.hpp"
+#include "drift_seakeeping/welch_spectra.hpp"
 
 namespace drift_seakeeping::core {
 
@@ -96,5 +97,19 @@ CrossSpectrumModel buildCrossSpectrumModel(const RaoFunction& raos, int channel_
                                            const std::vector<double>& encounter_frequencies, double speed,
                                            double drift_angle, double gravity, double bandwidth,
                                            int points_per_piece = 2);
+
+/// The model of a Welch estimate (welch_spectra.hpp): at each bin, the cross-spectrum convolved with
+/// the Hann estimate's spectral window K (welchSpectralWindow: 60 % of a bin's power stays in it,
+/// 19.7 % goes to each neighbour), which matters where the spectrum changes within a few bins, as
+/// at a lightly damped roll resonance. `encounter_frequencies` are Welch bins (spaced by
+/// `bandwidth`) of segments of `segment_samples`. The convolution is a sum over sub-bins of width
+/// bandwidth / subdivisions out to `reach` bins on each side (K beyond 2.5 bins holds 2e-4), each
+/// sub-bin mean (buildCrossSpectrumModel, one Gauss point per piece) weighted by the integral of K
+/// over it.
+CrossSpectrumModel buildWelchCrossSpectrumModel(const RaoFunction& raos, int channel_count,
+                                                const DirectionalGrid& grid,
+                                                const std::vector<double>& encounter_frequencies, double speed,
+                                                double drift_angle, double gravity, double bandwidth,
+                                                int segment_samples, int subdivisions = 3, int reach = 2);
 
 }  // namespace drift_seakeeping::core

@@ -119,12 +119,20 @@ void SeaStateEstimator::ensureModel(const CrossSpectra& spectra) {
       bins.push_back(b);
       frequencies.push_back(spectra.frequencies[b]);
     }
-  if (model_ && bins == model_bins_ && spectra.frequency_step == model_step_) return;
-  model_ = std::make_unique<CrossSpectrumModel>(buildCrossSpectrumModel(raos_, static_cast<int>(channels_.size()),
-                                                                        grid_, frequencies, speed_, drift_angle_,
-                                                                        gravity_, spectra.frequency_step));
+  if (model_ && bins == model_bins_ && spectra.frequency_step == model_step_ &&
+      spectra.segment_samples == model_segment_samples_)
+    return;
+  if (frequencies.empty()) throw std::invalid_argument("estimator: no Welch bin in the encounter-frequency range");
+  const int nc = static_cast<int>(channels_.size());
+  model_ = std::make_unique<CrossSpectrumModel>(
+      options_.model_spectral_window
+          ? buildWelchCrossSpectrumModel(raos_, nc, grid_, frequencies, speed_, drift_angle_, gravity_,
+                                         spectra.frequency_step, spectra.segment_samples)
+          : buildCrossSpectrumModel(raos_, nc, grid_, frequencies, speed_, drift_angle_, gravity_,
+                                    spectra.frequency_step));
   model_bins_ = bins;
   model_step_ = spectra.frequency_step;
+  model_segment_samples_ = spectra.segment_samples;
 }
 
 SeaStateEstimate SeaStateEstimator::estimate(const Eigen::MatrixXd& motions, double sample_rate) {

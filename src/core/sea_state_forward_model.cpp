@@ -207,4 +207,41 @@ CrossSpectrumModel buildCrossSpectrumModel(const RaoFunction& raos, int channel_
   return m;
 }
 
+CrossSpectrumModel buildWelchCrossSpectrumModel(const RaoFunction& raos, int channel_count,
+                                                const DirectionalGrid& grid,
+                                                const std::vector<double>& encounter_frequencies, double speed,
+                                                double drift_angle, double gravity, double bandwidth,
+                                                int segment_samples, int subdivisions, int reach) {
+  if (subdivisions < 1 || reach < 0) throw std::invalid_argument("subdivisions >= 1, reach >= 0");
+  if (encounter_frequencies.empty()) throw std::invalid_argument("no encounter frequencies");
+  const double first = encounter_frequencies.front();
+  for (std::size_t b = 0; b < encounter_frequencies.size(); ++b)
+    if (std::abs(encounter_frequencies[b] - first - b * bandwidth) > 1e-9 * bandwidth * (b + 1))
+      throw std::invalid_argument("encounter_frequencies must be spaced by bandwidth");
+  // sub-bins on one grid shared by all bins: offsets (in bins, from the first bin) of their centres
+  const double sub = 1.0 / subdivisions;
+  const double start = -(reach + 0.5) + 0.5 * sub;
+  const int per_bin = (2 * reach + 1) * subdivisions;
+  const int count = static_cast<int>(encounter_frequencies.size() - 1) * subdivisions + per_bin;
+  std::vector<double> centres;
+  for (int j = 0; j < count; ++j) centres.push_back(std::abs(first + (start + j * sub) * bandwidth));  // folded at 0
+  // K over each sub-bin of one bin (4-point Gauss-Legendre)
+  static const double gx[4] = {-0.8611363115940526, -0.3399810435848563, 0.3399810435848563, 0.8611363115940526};
+  static const double gw[4] = {0.3478548451374538, 0.6521451548625461, 0.6521451548625461, 0.3478548451374538};
+  std::vector<double> weight(per_bin, 0.0);
+  for (int j = 0; j < per_bin; ++j)
+    for (int q = 0; q < 4; ++q)
+      weight[j] += 0.5 * sub * gw[q] * welchSpectralWindow(segment_samples, start + j * sub + 0.5 * sub * gx[q]);
+  const CrossSpectrumModel base = buildCrossSpectrumModel(raos, channel_count, grid, centres, speed, drift_angle,
+                                                          gravity, bandwidth * sub, 1);
+  CrossSpectrumModel m;
+  m.grid = grid;
+  m.encounter_frequencies = encounter_frequencies;
+  m.channels = channel_count;
+  m.kernels.assign(encounter_frequencies.size(), Eigen::MatrixXcd::Zero(channel_count * channel_count, grid.size()));
+  for (std::size_t b = 0; b < encounter_frequencies.size(); ++b)
+    for (int j = 0; j < per_bin; ++j) m.kernels[b] += weight[j] * base.kernels[b * subdivisions + j];
+  return m;
+}
+
 }  // namespace drift_seakeeping::core

@@ -12,6 +12,7 @@
 //    where most of the energy is met at omega_e < 0 (the conjugation matters for the cross-spectrum).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "drift_seakeeping/conventions.hpp"
@@ -110,6 +111,53 @@ TEST(CrossSpectrumModel, ConservesEnergyAndIsExactAtZeroSpeed) {
   }
   // a bin containing the caustic (1/(4a) = 0.357): the two branches below it merge into one interval
   EXPECT_EQ(encounterBinPreimage(0.35, 0.36, 0.7, 0.01, 5.0).size(), 2u);
+}
+
+// The Welch model: each bin is the spectral window's convolution of the point density
+// Phi(omega) = sum_d dtheta E(omega_r, theta_d) / |J| (one root per direction in head seas and at
+// U = 0; the caustics of the following directions hold 1e-5 of D), here integrated directly on
+// 64 points per bin over +-8 bins (K beyond holds < 1e-6).
+// The model's sub-bins (3 per bin, K integrated over each, times the sub-bin mean of Phi) differ
+// from that by the within-sub-bin covariance of K and Phi, O((h / width)^2) with h = 0.008 rad/s and
+// the spectrum's width ~0.1 rad/s: 0.5 %.
+TEST(CrossSpectrumModel, WelchModelIsTheWindowConvolution) {
+  const DirectionalGrid grid = makeDirectionalGrid(0.2, 2.0, 91, 24);
+  SeaSpectrum sea{3.0, 9.0, 2.8};
+  sea.spreading_exponent = 3.0;
+  const Eigen::VectorXd e = sampleDirectionalSpectrum({sea}, grid);
+  const int n = 512;
+  const double step = 2.0 * kPi / (n * 0.5);  // 2 Hz
+  std::vector<double> bins;
+  for (int m = 10; m <= 60; ++m) bins.push_back(m * step);
+  auto interpolated = [&](double omega, int d) {
+    if (omega < grid.frequencies.front() || omega > grid.frequencies.back()) return 0.0;
+    const double x = (omega - grid.frequencies.front()) / grid.frequencyStep();
+    const int i = std::min(grid.frequencyCount() - 2, static_cast<int>(x));
+    return (1.0 - (x - i)) * e(grid.index(i, d)) + (x - i) * e(grid.index(i + 1, d));
+  };
+  for (double speed : {0.0, 6.0}) {
+    const double beta = 0.1;
+    auto point = [&](double we) {
+      double s = 0.0;
+      for (int d = 0; d < grid.direction_count; ++d) {
+        const double a = speed * std::cos(grid.direction(d) - beta) / kG;
+        for (const DopplerRoot& r : dopplerRoots(we, a)) s += interpolated(r.omega, d) / r.jacobian;
+      }
+      return s * grid.directionStep();
+    };
+    const CrossSpectrumModel m =
+        buildWelchCrossSpectrumModel(unitRao(), 1, grid, bins, speed, beta, kG, step, n);
+    std::vector<double> reference(bins.size(), 0.0);
+    for (std::size_t b = 0; b < bins.size(); b += 5)
+      for (int i = 0; i < 16 * 64; ++i) {
+        const double nu = -8.0 + (i + 0.5) / 64.0;
+        reference[b] += welchSpectralWindow(n, nu) * point(bins[b] + nu * step) / 64.0;
+      }
+    const double peak = *std::max_element(reference.begin(), reference.end());
+    for (std::size_t b = 0; b < bins.size(); b += 5)  // plus K beyond the model's 2.5 bins (2e-4) of the peak
+      EXPECT_NEAR(m.crossSpectrum(b, e)(0, 0).real(), reference[b], 0.005 * reference[b] + 1e-3 * peak)
+          << "U " << speed << " bin " << b;
+  }
 }
 
 TEST(CrossSpectrumModel, MirrorPropertyAtZeroDrift) {
