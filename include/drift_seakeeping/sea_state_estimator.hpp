@@ -59,6 +59,11 @@ struct SeaStateEstimatorOptions {
   double max_variance_ratio = 2.0;
   /// Fewer usable bins than this: no estimate.
   int min_bins = 6;
+  /// following_sea_ambiguity when more than this share of the estimated energy lies where
+  /// a omega > 1/4, a = U cos(theta - beta) / g: there the same encounter frequency is also met by
+  /// waves of frequency 1/a - omega < 3 omega (and by overtaking waves), so the motions cannot tell
+  /// them apart; or when the mean direction is within 60 deg of the following direction.
+  double max_folded_energy = 0.25;
 };
 
 struct SeaStateEstimate {
@@ -71,7 +76,8 @@ struct SeaStateEstimate {
   double hyperparameter = 0.0;            ///< u chosen
   int used_bins = 0, excluded_bins = 0;
   int iterations = 0;                     ///< Gauss-Newton iterations, all hyperparameters
-  /// Flags: low_response, non_stationary, few_bins, following_sea_ambiguity, spectrum_at_grid_edge.
+  /// Flags: low_response, non_stationary, few_bins, not_converged (no estimate);
+  /// following_sea_ambiguity, spectrum_at_grid_edge (an estimate to be used with care).
   std::vector<std::string> flags;
   DirectionalGrid grid;
   Eigen::VectorXd spectrum;  ///< E [m^2 s/rad^2] at the grid nodes (DirectionalGrid::index)

@@ -267,31 +267,45 @@ SeaStateEstimate SeaStateEstimator::estimate(const CrossSpectra& spectra) {
   Eigen::VectorXd best_x = x;
   double best_u = options_.hyperparameters.front();
   int iterations = 0;
-  for (double u : options_.hyperparameters) {
-    const double u2 = u * u;
-    double f = objective(x, u2);
+  const Eigen::VectorXd flat = x;
+  // Gauss-Newton from `x`, returning the objective reached
+  auto descend = [&](Eigen::VectorXd& xx, double u2) {
+    double f = objective(xx, u2);
     Eigen::LLT<Eigen::MatrixXd> llt;
     for (int it = 0; it < options_.max_iterations; ++it) {
       ++iterations;
-      const Eigen::VectorXd e = x.array().exp().matrix();
+      const Eigen::VectorXd e = xx.array().exp().matrix();
       const Eigen::MatrixXd h = e.asDiagonal() * q * e.asDiagonal() + u2 * r;
-      const Eigen::VectorXd rhs = e.cwiseProduct(gy - q * e) - u2 * (r * x - prior_b);
+      const Eigen::VectorXd rhs = e.cwiseProduct(gy - q * e) - u2 * (r * xx - prior_b);
       llt.compute(h);
       if (llt.info() != Eigen::Success) break;
       const Eigen::VectorXd step = llt.solve(rhs);
       double t = 1.0, f_new = f;
-      Eigen::VectorXd x_new = x;
+      Eigen::VectorXd x_new = xx;
       for (int k = 0; k < 30; ++k, t *= 0.5) {
-        x_new = x + t * step;
+        x_new = xx + t * step;
         f_new = objective(x_new, u2);
         if (std::isfinite(f_new) && f_new <= f) break;
       }
       if (!(std::isfinite(f_new) && f_new <= f)) break;
       const double decrease = f - f_new;
-      x = x_new;
+      xx = x_new;
       f = f_new;
       if (decrease <= 1e-9 * f) break;
     }
+    return f;
+  };
+  for (double u : options_.hyperparameters) {
+    const double u2 = u * u;
+    // two starts: the previous hyperparameter's solution and the flat level. Where exp(x) has
+    // collapsed towards 0 its gradient vanishes, and a warm start from there cannot recover (a
+    // strong prior can pull the whole spectrum down before the data shape it).
+    Eigen::VectorXd warm = x, cold = flat;
+    const double f_warm = descend(warm, u2);
+    const double f_cold = descend(cold, u2);
+    x = f_cold < f_warm ? cold : warm;
+    const double f = std::min(f_warm, f_cold);
+    Eigen::LLT<Eigen::MatrixXd> llt;
     // ABIC at the converged linearisation
     const Eigen::VectorXd e = x.array().exp().matrix();
     const Eigen::MatrixXd h = e.asDiagonal() * q * e.asDiagonal() + u2 * r;
@@ -322,7 +336,20 @@ SeaStateEstimate SeaStateEstimator::estimate(const CrossSpectra& spectra) {
     const double top = *std::max_element(s.begin(), s.end());
     if (s.front() > 0.2 * top || s.back() > 0.2 * top) out.flags.push_back("spectrum_at_grid_edge");
   }
-  if (speed_ > 1.0 && std::cos(out.mean_direction - drift_angle_) > 0.5) out.flags.push_back("following_sea_ambiguity");
+  // following-sea ambiguity (SeaStateEstimatorOptions::max_folded_energy)
+  if (speed_ > 1.0) {
+    double folded = 0.0, total = 0.0;
+    for (int d = 0; d < grid_.direction_count; ++d) {
+      const double a = speed_ * std::cos(grid_.direction(d) - drift_angle_) / gravity_;
+      for (int i = 0; i < grid_.frequencyCount(); ++i) {
+        const double v = out.spectrum(grid_.index(i, d));
+        total += v;
+        if (a * grid_.frequencies[i] > 0.25) folded += v;
+      }
+    }
+    if (std::cos(out.mean_direction - drift_angle_) > 0.5 || folded > options_.max_folded_energy * total)
+      out.flags.push_back("following_sea_ambiguity");
+  }
   if (out.significant_wave_height < options_.min_significant_wave_height) {
     out.flags.push_back("low_response");
     out.valid = false;
