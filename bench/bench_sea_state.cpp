@@ -3,7 +3,8 @@
 // 2 Hz with white noise at SNR 20, estimated with the same RAOs. A reduced case set (the machine
 // allows no more): Hs 3 m, Tp 10 s JONSWAP, cos-2s s = 4 and long-crested, mu every 30 deg,
 // (U, beta) = (0, 0), (8 m/s, 0), (8 m/s, 10 deg), DS_BENCH_SEEDS seeds per case (default 3), and
-// a low sea (Hs 0.3 m) for the "no estimate" rate. Printed per group: the median and 90th percentile
+// a low sea (Hs 0.3 m) for the "no estimate" rate; at 8 m/s in spread beam-to-head seas the same
+// windows are also estimated with the RAOs of a ship whose GM_T is 5 % larger or smaller (KG moved). Printed per group: the median and 90th percentile
 // of |Hs| and |Tp| errors, their median bias, the RMS direction error, the port/starboard hit rate
 // where |sin mu| > 0.3, the share of windows without an estimate and flagged ambiguous, and the CPU
 // time of one update (the forward model cached) and of building the forward model.
@@ -13,6 +14,7 @@
 #include <cstdlib>
 #include <ctime>
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -54,12 +56,42 @@ void benchSeaState() {
   struct Condition {
     double speed, beta_deg;
   };
+  // the estimator's RAOs perturbed: GM_T +-5 % through KG (the simulation keeps the true ship)
+  std::vector<std::pair<std::string, std::unique_ptr<SeakeepingModel>>> perturbed;
+  for (double factor : {1.05, 0.95}) {
+    HullDescription d = model.description();
+    d.mass.kg -= (factor - 1.0) * model.hydrostatics().gm_transverse;
+    char label[32];
+    std::snprintf(label, sizeof label, "GM %+.0f%%", 100.0 * (factor - 1.0));
+    perturbed.emplace_back(label, std::make_unique<SeakeepingModel>(d, options));
+  }
   std::map<std::string, Group> groups;
+  auto record = [&](Group& group, const SeaStateEstimate& e, double mu) {
+    ++group.windows;
+    const std::string flags = joinFlags(e.flags);
+    if (flags.find("following_sea_ambiguity") != std::string::npos) ++group.ambiguous;
+    if (!e.valid) {
+      ++group.no_estimate;
+      return;
+    }
+    group.hs_error.push_back(e.significant_wave_height / 3.0 - 1.0);
+    group.tp_error.push_back(e.peak_period / 10.0 - 1.0);
+    group.direction_error.push_back(wrapAngle(e.mean_direction - mu) * 180.0 / kPi);
+    if (std::abs(std::sin(mu)) > 0.3) {
+      ++group.side_cases;
+      if (std::sin(e.mean_direction) * std::sin(mu) > 0.0) ++group.side_right;
+    }
+  };
   std::vector<double> update_cpu, build_cpu;
   for (const Condition& c : {Condition{0.0, 0.0}, Condition{8.0, 0.0}, Condition{8.0, 10.0}}) {
     const double beta = c.beta_deg * kPi / 180.0;
     const RaoFunction raos = modelRaoFunction(model, StripMethod::kAlternativeStrip, c.speed, beta, channels);
     SeaStateEstimator estimator(raos, channels, c.speed, beta, g);
+    std::vector<SeaStateEstimator> perturbed_estimators;
+    if (c.speed > 0.0)
+      for (auto& [label, m] : perturbed)
+        perturbed_estimators.emplace_back(modelRaoFunction(*m, StripMethod::kAlternativeStrip, c.speed, beta, channels),
+                                          channels, c.speed, beta, g);
     bool built = false;
     for (double spreading : {4.0, 0.0}) {
       for (int mu_deg = -150; mu_deg <= 180; mu_deg += 30) {
@@ -86,20 +118,12 @@ void benchSeaState() {
           }
           SeaStateEstimate e;
           update_cpu.push_back(cpuSecondsOf([&] { e = estimator.estimate(x, rate); }));
-          ++group.windows;
-          const std::string flags = joinFlags(e.flags);
-          if (flags.find("following_sea_ambiguity") != std::string::npos) ++group.ambiguous;
-          if (!e.valid) {
-            ++group.no_estimate;
-            continue;
-          }
-          group.hs_error.push_back(e.significant_wave_height / 3.0 - 1.0);
-          group.tp_error.push_back(e.peak_period / 10.0 - 1.0);
-          group.direction_error.push_back(wrapAngle(e.mean_direction - mu) * 180.0 / kPi);
-          if (std::abs(std::sin(mu)) > 0.3) {
-            ++group.side_cases;
-            if (std::sin(e.mean_direction) * std::sin(mu) > 0.0) ++group.side_right;
-          }
+          record(group, e, mu);
+          if (!following && spreading > 0.0)
+            for (std::size_t p = 0; p < perturbed_estimators.size(); ++p) {
+              const std::string label = std::string(name) + " est. " + perturbed[p].first;
+              record(groups[label], perturbed_estimators[p].estimate(x, rate), mu);
+            }
         }
       }
     }
@@ -123,7 +147,7 @@ void benchSeaState() {
   }
   std::printf("S-175, asm, 20-min windows at 2 Hz, SNR 20, Hs 3 m Tp 10 s JONSWAP, mu every 30 deg, %d seeds per case\n",
               seeds);
-  std::printf("%-62s %4s | %6s %6s %6s | %6s %6s %6s | %6s | %6s | %5s %5s\n", "group", "n", "Hs med", "|Hs|50",
+  std::printf("%-75s %4s | %6s %6s %6s | %6s %6s %6s | %6s | %6s | %5s %5s\n", "group", "n", "Hs med", "|Hs|50",
               "|Hs|90", "Tp med", "|Tp|50", "|Tp|90", "dirRMS", "side", "none", "ambig");
   for (const auto& [name, grp] : groups) {
     std::vector<double> ahs, atp;
@@ -132,7 +156,7 @@ void benchSeaState() {
     for (double v : grp.tp_error) atp.push_back(std::abs(v));
     for (double v : grp.direction_error) sq += v * v;
     const double rms = grp.direction_error.empty() ? std::nan("") : std::sqrt(sq / grp.direction_error.size());
-    std::printf("%-62s %4d | %+5.1f%% %5.1f%% %5.1f%% | %+5.1f%% %5.1f%% %5.1f%% | %5.1f | %5.0f%% | %4.0f%% %4.0f%%\n",
+    std::printf("%-75s %4d | %+5.1f%% %5.1f%% %5.1f%% | %+5.1f%% %5.1f%% %5.1f%% | %5.1f | %5.0f%% | %4.0f%% %4.0f%%\n",
                 name.c_str(), grp.windows, 100 * quantile(grp.hs_error, 0.5), 100 * quantile(ahs, 0.5),
                 100 * quantile(ahs, 0.9), 100 * quantile(grp.tp_error, 0.5), 100 * quantile(atp, 0.5),
                 100 * quantile(atp, 0.9), rms, grp.side_cases ? 100.0 * grp.side_right / grp.side_cases : std::nan(""),

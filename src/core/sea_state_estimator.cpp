@@ -297,14 +297,21 @@ SeaStateEstimate SeaStateEstimator::estimate(const CrossSpectra& spectra) {
   };
   for (double u : options_.hyperparameters) {
     const double u2 = u * u;
-    // two starts: the previous hyperparameter's solution and the flat level. Where exp(x) has
-    // collapsed towards 0 its gradient vanishes, and a warm start from there cannot recover (a
-    // strong prior can pull the whole spectrum down before the data shape it).
-    Eigen::VectorXd warm = x, cold = flat;
-    const double f_warm = descend(warm, u2);
-    const double f_cold = descend(cold, u2);
-    x = f_cold < f_warm ? cold : warm;
-    const double f = std::min(f_warm, f_cold);
+    // continuation from the previous hyperparameter's solution; if that has collapsed (the fit
+    // explains less than half of |y|^2: where exp(x) is near 0 its gradient vanishes, and a strong
+    // prior can pull the whole spectrum down before the data shape it), a second descent from the
+    // flat level, kept if its objective is lower. Restarting every u from the flat level instead
+    // lets small u reach rougher minima, which the ABIC then prefers (worse estimates in the
+    // benchmark).
+    double f = descend(x, u2);
+    if (data_misfit(x.array().exp().matrix()) > 0.5 * yy) {
+      Eigen::VectorXd cold = flat;
+      const double f_cold = descend(cold, u2);
+      if (f_cold < f) {
+        x = cold;
+        f = f_cold;
+      }
+    }
     Eigen::LLT<Eigen::MatrixXd> llt;
     // ABIC at the converged linearisation
     const Eigen::VectorXd e = x.array().exp().matrix();

@@ -5,8 +5,8 @@
 //    give mirrored estimates: the same Hs, Tp, spread and ABIC and the mean direction negated, to
 //    rounding (the grid, the prior and the data equations are mirror-symmetric);
 //  * a head-quartering sea at speed with drift: Hs, Tp and the mean direction of one 1-hour record
-//    within the scatter the benchmark measures for this case (docs/SEA_STATE_ESTIMATION.md), on the
-//    right side of the ship;
+//    within about twice the scatter the benchmark measures for such seas
+//    (docs/SEA_STATE_ESTIMATION.md), on the right side of the ship;
 //  * summariseSpectrum against the closed forms of a sampled cos-2s JONSWAP sea (Hs, Tp, mean
 //    direction; the circular spread sqrt(2 (1 - R)), R = s / (s + 1) for cos-2s);
 //  * "no estimate" for a low sea, a non-stationary record and pure noise.
@@ -77,8 +77,9 @@ TEST(SeaStateEstimator, HeadQuarteringSeaAtSpeedWithDrift) {
   SeaStateEstimator estimator = estimatorFor(8.0, 5.0 * kPi / 180.0);
   const SeaStateEstimate e = estimator.estimate(x, kRate);
   ASSERT_TRUE(e.valid) << joinFlags(e.flags);
-  // the benchmark's scatter for head to bow-quartering seas at speed (90 % of windows): Hs +-25 %,
-  // Tp +-15 %, direction +-25 deg; one longer record lies within it
+  // bench sea_state, spread beam-to-head seas at 8 m/s: 90 % of 20-minute windows within 14 % (Hs)
+  // and 6 % (Tp), direction RMS 5-10 deg; this 1-hour record has 1/sqrt(3) of their sampling
+  // scatter. The bounds are about twice those, so that they catch a broken estimator, not a seed.
   EXPECT_NEAR(e.significant_wave_height / 2.0, 1.0, 0.25);
   EXPECT_NEAR(e.peak_period / 9.0, 1.0, 0.15);
   EXPECT_NEAR(wrapAngle(e.mean_direction - sea.mean_direction) * 180.0 / kPi, 0.0, 25.0);
