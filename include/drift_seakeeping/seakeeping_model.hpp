@@ -28,6 +28,7 @@
 #include "drift_seakeeping/cancellation.hpp"
 #include "drift_seakeeping/drift_correction.hpp"
 #include "drift_seakeeping/drift_lattice.hpp"
+#include "drift_seakeeping/energy_relation.hpp"
 #include "drift_seakeeping/hull.hpp"
 #include "drift_seakeeping/hull_description.hpp"
 #include "drift_seakeeping/hydrostatics.hpp"
@@ -97,6 +98,10 @@ struct SeakeepingOptions {
   /// Froude-Krylov pitch/yaw moments of the longitudinal pressure components (exact long-wave
   /// limits); false reproduces classical STF (and VERES).
   bool longitudinal_froude_krylov = true;
+  /// Wave damping of roll, pitch and yaw (energy_relation.hpp, docs/STRIP_THEORY.md): the strips'
+  /// 2D damping (default) or, at U = 0, Newman's energy relation on the ordinary strips' exciting
+  /// forces over 0-360 deg (B44, B55, B66 and their couplings); at U > 0 both are the strips'.
+  WaveDamping wave_damping = WaveDamping::kStrip;
   DriftCorrectionTerms drift_terms;
   /// Viscous roll damping: the model and its parameters (viscous_roll_damping.hpp,
   /// docs/ROLL_DAMPING.md); the bilge keels are part of the hull (HullGeometry::bilge_keels).

@@ -54,7 +54,7 @@ void printWarnings(const std::vector<std::string>& warnings);
 
 /// The model options of a command (docs/MODEL_OPTIONS.md): the `model:` block of the --hull file,
 /// then the flags mapped onto the same tree (--strips, --panels, --frequency-step, --no-rotation,
-/// --lateral-speed-squared, --diffraction, --threads; only those the command knows) and validated
+/// --lateral-speed-squared, --diffraction, --wave-damping, --threads; only those the command knows) and validated
 /// once by parseModelOptions. Errors name the flag and the field. Throws UsageError.
 core::SeakeepingOptions modelOptionsArgument(const Arguments& args);
 

@@ -16,6 +16,7 @@
 #include "drift_seakeeping/drift_correction.hpp"
 #include "drift_seakeeping/drift_correction_synthesis.hpp"
 #include "drift_seakeeping/drift_method.hpp"
+#include "drift_seakeeping/energy_relation.hpp"
 #include "drift_seakeeping/model_options.hpp"
 #include "drift_seakeeping/oblique_cuts.hpp"
 #include "drift_seakeeping/parallel.hpp"
@@ -243,12 +244,45 @@ struct SeakeepingModel::Impl {
       db->prepare(section_frequencies, cancel);
       storeNewNodes(*db);
     }
-    if (removesResidue(method, condition, options)) {
+    if (removesResidue(method, condition, options) || usesEnergyRelation(condition, options)) {
       SectionDatabase& reference = ordinaryStrips();
       reference.prepare(section_frequencies, cancel);
       storeNewNodes(reference);
     }
     return *db;
+  }
+
+  // --- the energy relation (energy_relation.hpp, docs/STRIP_THEORY.md) -------------------------
+  // formulation.wave_damping: energy_relation replaces the rotations' wave damping at U = 0 only
+  // (Newman's relation is a zero-speed result); at U > 0 every method keeps its strips' damping.
+  static bool usesEnergyRelation(const ShipCondition& condition, const SeakeepingOptions& options) {
+    return options.wave_damping == WaveDamping::kEnergyRelation && condition.speed == 0.0;
+  }
+
+  // The energy relation's 6x6 damping at U = 0 and wave frequency omega, in ship axes, from the
+  // ordinary strips' exciting forces at the headings of the periodic trapezoidal rule (at U = 0
+  // these are the forces of every method with its default variant: the consistent ASM and the
+  // drift correction reduce to the ordinary strips there). The ordinary strips' axes are the
+  // ship axes, about G.
+  Matrix6d energyRelation(double omega) const {
+    const double w = sectionFrequency(omega);
+    const std::vector<SectionFrequencyData> sections = ordinary->at(w);
+    const Water& water = model.description_.water;
+    const int count = energyRelationHeadingCount(deepWaterWavenumber(w, water.gravity),
+                                                 model.description_.hull.length_between_perpendiculars);
+    StripSynthesisInput input;
+    input.omega = w;
+    input.encounter_frequency = w;
+    input.speed = 0.0;
+    input.diffraction = model.options_.diffraction;
+    input.longitudinal_froude_krylov = model.options_.longitudinal_froude_krylov;
+    std::vector<Vector6cd> forces(count);
+    for (int n = 0; n < count; ++n) {
+      input.wave_heading = 2.0 * kPi * n / count;
+      forces[n] = integrateStrips(*ordinary, sections, input, water).exciting_force;
+      forces[n](kSurge) = 0.0;  // strip theory has no surge
+    }
+    return energyRelationDamping(forces, w, water);
   }
 
   // --- the zero-speed residue (DriftMethod::removesZeroSpeedResidue) -------------------------
@@ -346,6 +380,7 @@ struct SeakeepingModel::Impl {
       out = transformed(track, rotation);
     }
     driftMethod(method).addShipAxisTerms(options, condition, w, track, out.added_mass, out.damping);
+    if (usesEnergyRelation(condition, options)) out.damping = withEnergyRelationRotations(out.damping, energyRelation(w));
     return out;
   }
 
@@ -621,6 +656,8 @@ CoefficientSet SeakeepingModel::coefficients(StripMethod method, const ShipCondi
     driftMethod(method).addShipAxisTerms(options_, condition, n.encounter_frequency, n.zeroth, f.added_mass, f.damping);
     f.exciting_force = rotation.cast<cd>() * (n.zeroth.exciting_force + n.tau * n.first_order.exciting_force);
     if (n.encounter_frequency < 0.0) f.exciting_force = f.exciting_force.conjugate();  // exp(+i|omega_e|t)
+    if (impl_->usesEnergyRelation(condition, options_))
+      f.damping = withEnergyRelationRotations(f.damping, impl_->energyRelation(omegas[i]));
     dropSurge(f.added_mass);
     dropSurge(f.damping);
     f.exciting_force(kSurge) = 0.0;
@@ -660,6 +697,8 @@ FrequencyMotions SeakeepingModel::motionsAt(StripMethod method, const ShipCondit
     equations.force += n.tau * withoutSurge(n.first_order.exciting_force);
     m.tau = n.tau;
   }
+  if (impl_->usesEnergyRelation(condition, options))
+    equations.damping = withEnergyRelationRotations(equations.damping, impl_->energyRelation(omega));
   dropSurge(equations.added_mass);
   dropSurge(equations.damping);
   const RollDampedMotions roll =
