@@ -111,6 +111,16 @@ TEST(ModelOptions, HullFileModelBlock) {
   drift_seakeeping_test::expectSameHull(parseHullDescription(with_model), parseHullDescription(root));
 }
 
+TEST(ModelOptions, WaveDamping) {
+  EXPECT_EQ(SeakeepingOptions().wave_damping, WaveDamping::kStrip);
+  EXPECT_EQ(parse("formulation: {wave_damping: energy_relation}").wave_damping, WaveDamping::kEnergyRelation);
+  EXPECT_EQ(parse("formulation: {wave_damping: strip}").wave_damping, WaveDamping::kStrip);
+  expectErrorAt("formulation: {wave_damping: newman}", "model.formulation.wave_damping");
+  const std::string described = describeModelOptions(parse("formulation: {wave_damping: energy_relation}"));
+  EXPECT_NE(described.find("formulation.wave_damping=energy_relation"), std::string::npos) << described;
+  EXPECT_NE(modelOptionsHash(parse("formulation: {wave_damping: energy_relation}")), modelOptionsHash(SeakeepingOptions()));
+}
+
 TEST(ModelOptions, RollDampingGroup) {
   const SeakeepingOptions o = parse(
       "formulation: {roll_damping: {model: ikeda, linearization_wave_amplitude: 0.5, roll_amplitude: 0.1}}");

@@ -1,0 +1,321 @@
+// Newman's energy relation (energy_relation.hpp, formulation.wave_damping: energy_relation) and
+// strip theory against the zero-speed 3D panel reference of the S-175
+// (test/data/s175_3d_panel_reference.csv, HAMS; test/data/README.md).
+//
+// 1. The relation's implementation against closed forms: the long-wave heave limit (a pulsating
+//    surface source; also against the 3D reference's own B33 in the longest waves) and a line of
+//    point sources, whose heading integral is a sum of Bessel functions J0.
+// 2. Evidence: the energy relation on strip theory's own exciting forces against the 3D B44, B55,
+//    B66, where docs/VALIDATION.md says it holds; the strip damping against 3D is recorded.
+// 3. A regression test of strip theory (default options) against the 3D reference: A33, A55, B33,
+//    B55 and the RAO gaps per heading, each bounded by its measured gap rounded up.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <string>
+#include <vector>
+
+#include <Eigen/Eigenvalues>
+
+#include "drift_seakeeping/energy_relation.hpp"
+#include "drift_seakeeping/model_options.hpp"
+#include "drift_seakeeping/seakeeping_model.hpp"
+#include "test_data.hpp"
+#include "test_models.hpp"
+
+namespace {
+
+using namespace drift_seakeeping::core;
+using drift_seakeeping_test::CsvTable;
+using drift_seakeeping_test::dataPath;
+using drift_seakeeping_test::readCsv;
+using cd = std::complex<double>;
+
+const Water kWater;  // rho 1025, g 9.81: the reference's
+
+// --- 1. the relation against closed forms ---------------------------------------------------
+
+// Long waves: the heave force is rho g Awp in every heading (Froude-Krylov), and the body
+// radiates like a pulsating surface source of flux Awp V, whose far field carries the power
+// rho omega k (Awp V)^2 / 4 (the wave term 2 pi i k exp(k z) H0(kR) of the Green function), so
+// B33 = rho omega^3 Awp^2 / (2 g). Derived independently of Newman's constant; agreement to
+// round-off checks k omega / (4 pi rho g^2) and the 2 pi of the heading integral.
+TEST(EnergyRelation, LongWaveHeaveIsThePulsatingSourceDamping) {
+  const double awp = 3156.9, omega = 0.07;
+  const int n = energyRelationHeadingCount(deepWaterWavenumber(omega, kWater.gravity), 175.0);
+  Vector6cd x = Vector6cd::Zero();
+  x(kHeave) = kWater.density * kWater.gravity * awp;
+  const Matrix6d b = energyRelationDamping(std::vector<Vector6cd>(n, x), omega, kWater);
+  const double source = kWater.density * std::pow(omega, 3) * awp * awp / (2.0 * kWater.gravity);
+  EXPECT_NEAR(b(kHeave, kHeave) / source, 1.0, 1e-12);
+  EXPECT_EQ(b(kRoll, kRoll), 0.0);
+}
+
+// The same closed form against the 3D panel code's own damping in its longest waves (omega 0.07
+// rad/s, kL 0.087): HAMS's B33 is 0.967 of rho omega^3 Awp^2 / (2 g) and its head-sea F3 is 0.985
+// of rho g Awp (so 0.970 expected). Tolerance 1 %: |F3| varies by < 0.1 % over the headings in
+// such long waves, the mesh's Awp is 0.998 of the package's.
+TEST(EnergyRelation, ThreeDimensionalReferenceMeetsItInLongWaves) {
+  const CsvTable ref = readCsv(dataPath("s175_3d_panel_reference.csv"));
+  for (size_t r = 0; r < ref.rows.size(); ++r) {
+    if (ref.number(r, "omega") != 0.07 || ref.number(r, "heading_deg") != 180.0) continue;
+    const double omega = 0.07;
+    Vector6cd x = Vector6cd::Zero();
+    x(kHeave) = cd(ref.number(r, "F3_re"), ref.number(r, "F3_im"));
+    const Matrix6d b = energyRelationDamping(std::vector<Vector6cd>(24, x), omega, kWater);
+    EXPECT_NEAR(b(kHeave, kHeave) / ref.number(r, "B33"), 1.0, 0.01);
+    return;
+  }
+  FAIL() << "no row at omega 0.07, heading 180";
+}
+
+// A line of point sources a_n at x_n (a slender body's heave, its moment arm for pitch):
+// X3(mu) = sum a_n exp(i k x_n cos mu), X5(mu) = -sum x_n a_n exp(i k x_n cos mu). Then
+// int_0^2pi X_i conj(X_j) dmu = 2 pi sum_nm p_n conj(q_m) J0(k (x_n - x_m)) exactly. At kL = 35
+// (the S-175 at 1.4 rad/s) the rule with energyRelationHeadingCount headings must reproduce it to
+// 1e-9 (spectral convergence); with a quarter of the headings it must not (the check has teeth).
+TEST(EnergyRelation, HeadingQuadratureOfALineOfSourcesIsTheBesselSum) {
+  const double length = 175.0, omega = 1.4, k = deepWaterWavenumber(omega, kWater.gravity);
+  std::vector<double> xs;
+  std::vector<cd> a;
+  for (int n = 0; n < 21; ++n) {
+    xs.push_back(-0.5 * length + length * n / 20.0);
+    a.push_back(cd(1.0 + 0.3 * std::sin(0.7 * n), 0.2 * std::cos(1.3 * n)) * 1e6);
+  }
+  auto forces = [&](int count) {
+    std::vector<Vector6cd> out(count, Vector6cd::Zero());
+    for (int h = 0; h < count; ++h) {
+      const double mu = 2.0 * kPi * h / count;
+      for (size_t n = 0; n < xs.size(); ++n) {
+        const cd e = std::exp(cd(0.0, k * xs[n] * std::cos(mu)));
+        out[h](kHeave) += a[n] * e;
+        out[h](kPitch) -= xs[n] * a[n] * e;
+      }
+    }
+    return out;
+  };
+  auto exact = [&](int i, int j) {
+    cd sum = 0.0;
+    for (size_t n = 0; n < xs.size(); ++n)
+      for (size_t m = 0; m < xs.size(); ++m) {
+        const cd p = i == kHeave ? a[n] : -xs[n] * a[n];
+        const cd q = j == kHeave ? a[m] : -xs[m] * a[m];
+        sum += p * std::conj(q) * std::cyl_bessel_j(0.0, k * std::abs(xs[n] - xs[m]));
+      }
+    return k * omega / (4.0 * kPi * kWater.density * kWater.gravity * kWater.gravity) * 2.0 * kPi * sum.real();
+  };
+  const int count = energyRelationHeadingCount(k, length);
+  EXPECT_EQ(count % 4, 0);
+  const Matrix6d b = energyRelationDamping(forces(count), omega, kWater);
+  for (int i : {kHeave, kPitch})
+    for (int j : {kHeave, kPitch}) EXPECT_NEAR(b(i, j) / exact(i, j), 1.0, 1e-9) << i << j;
+  const Matrix6d coarse = energyRelationDamping(forces(count / 4), omega, kWater);
+  EXPECT_GT(std::abs(coarse(kPitch, kPitch) / exact(kPitch, kPitch) - 1.0), 1e-3);
+}
+
+TEST(EnergyRelation, ReplacesTheRotationsRowsAndColumnsOnly) {
+  Matrix6d strip = Matrix6d::Constant(1.0), energy = Matrix6d::Constant(2.0);
+  const Matrix6d b = withEnergyRelationRotations(strip, energy);
+  for (int i = 0; i < 6; ++i)
+    for (int j = 0; j < 6; ++j) {
+      const bool replaced = i != kSurge && j != kSurge && (i >= kRoll || j >= kRoll);
+      EXPECT_EQ(b(i, j), replaced ? 2.0 : 1.0) << i << j;
+    }
+}
+
+// --- the S-175 against the 3D reference -----------------------------------------------------
+
+// The reference's rows by heading, in its order of omega.
+struct Reference {
+  CsvTable table = readCsv(dataPath("s175_3d_panel_reference.csv"));
+  std::vector<size_t> rows(double heading_deg, double omega_min) const {
+    std::vector<size_t> out;
+    for (size_t r = 0; r < table.rows.size(); ++r)
+      if (table.number(r, "heading_deg") == heading_deg && table.number(r, "omega") >= omega_min - 1e-9) out.push_back(r);
+    return out;
+  }
+  std::vector<double> omegas(const std::vector<size_t>& rows) const {
+    std::vector<double> out;
+    for (size_t r : rows) out.push_back(table.number(r, "omega"));
+    return out;
+  }
+};
+
+const Reference& reference() {
+  static const Reference r;
+  return r;
+}
+
+// The S-175 with the reference's roll damping rule (5 % of critical) and the given wave damping.
+SeakeepingModel& s175With(WaveDamping damping) {
+  static std::map<WaveDamping, std::unique_ptr<SeakeepingModel>> models;
+  auto& model = models[damping];
+  if (!model) {
+    SeakeepingOptions options = drift_seakeeping_test::s175Options();
+    options.roll_damping.model = RollDampingModel::kFractionOfCritical;
+    options.roll_damping.fraction_of_critical = 0.05;
+    options.wave_damping = damping;
+    model = std::make_unique<SeakeepingModel>(drift_seakeeping_test::s175Description(), options);
+  }
+  return *model;
+}
+
+ShipCondition atRest(double heading_deg) {
+  ShipCondition c;
+  c.wave_heading = heading_deg * kPi / 180.0;
+  return c;
+}
+
+const char* kCoefficient[] = {"B44", "B55", "B66"};
+const int kCoefficientDof[] = {kRoll, kPitch, kYaw};
+
+// 2. The energy relation on strip theory's own exciting forces against the 3D damping, ratio
+// package / 3D over omega 0.2-1.4 rad/s. Measured: B44 0.79-1.31 (1.02-1.24 at the roll
+// resonance, 0.30-0.40 rad/s), B55 0.97-1.48, B66 0.90-1.46; the bounds are these ranges widened
+// by 0.03-0.05. The strips' own 2D damping is 15-87 times the 3D value at 0.3 rad/s (B44 87,
+// B55 15, B66 65; asserted > 10) and within 10 % above 1 rad/s, where the relation on the strips'
+// forces is 8-21 % low for B44 (the table of docs/VALIDATION.md, "3D panel reference").
+TEST(EnergyRelation, S175RotationDampingAgainstThreeDimensionalReference) {
+  const Reference& ref = reference();
+  const std::vector<size_t> rows = ref.rows(180.0, 0.2);
+  const std::vector<double> omegas = ref.omegas(rows);
+  const CoefficientSet energy = s175With(WaveDamping::kEnergyRelation).coefficients(StripMethod::kStrip, atRest(180.0), omegas);
+  const CoefficientSet strip = s175With(WaveDamping::kStrip).coefficients(StripMethod::kStrip, atRest(180.0), omegas);
+  const double low[] = {0.75, 0.93, 0.87}, high[] = {1.35, 1.52, 1.50};
+  const double resonance_low = 0.97, resonance_high = 1.29;  // B44, omega 0.30-0.40
+  std::printf("omega  B44 energy strip  B55 energy strip  B66 energy strip  (package / 3D)\n");
+  for (size_t i = 0; i < rows.size(); ++i) {
+    std::printf("%.2f", omegas[i]);
+    for (int c = 0; c < 3; ++c) {
+      const int d = kCoefficientDof[c];
+      const double hams = ref.table.number(rows[i], kCoefficient[c]);
+      const double ratio = energy.frequencies[i].damping(d, d) / hams;
+      const double strip_ratio = strip.frequencies[i].damping(d, d) / hams;
+      std::printf("   %8.3f %8.3f", ratio, strip_ratio);
+      EXPECT_GE(ratio, low[c]) << kCoefficient[c] << " at omega " << omegas[i];
+      EXPECT_LE(ratio, high[c]) << kCoefficient[c] << " at omega " << omegas[i];
+      if (d == kRoll && omegas[i] >= 0.30 - 1e-9 && omegas[i] <= 0.40 + 1e-9) {
+        EXPECT_GE(ratio, resonance_low) << "B44 at omega " << omegas[i];
+        EXPECT_LE(ratio, resonance_high) << "B44 at omega " << omegas[i];
+      }
+      if (std::abs(omegas[i] - 0.30) < 1e-9) EXPECT_GT(strip_ratio, 10.0) << kCoefficient[c];
+    }
+    std::printf("\n");
+  }
+}
+
+// The option changes nothing but the rotations' damping at U = 0: the same added mass, exciting
+// forces and B22, B33, B23; and nothing at all at forward speed (Newman's relation is a
+// zero-speed result, docs/STRIP_THEORY.md). The damping it gives is symmetric and positive
+// semi-definite (a Gram matrix in the replaced rows; B22 and B33 of the strips exceed those of
+// the relation at low frequency).
+TEST(EnergyRelation, ChangesOnlyTheRotationsDampingAtZeroSpeed) {
+  const std::vector<double> omegas = {0.2, 0.25, 0.35, 0.5, 0.8, 1.2};
+  for (double heading : {90.0, 150.0}) {
+    const CoefficientSet e = s175With(WaveDamping::kEnergyRelation).coefficients(StripMethod::kStrip, atRest(heading), omegas);
+    const CoefficientSet s = s175With(WaveDamping::kStrip).coefficients(StripMethod::kStrip, atRest(heading), omegas);
+    for (size_t i = 0; i < omegas.size(); ++i) {
+      const HydrodynamicsAtFrequency &a = e.frequencies[i], &b = s.frequencies[i];
+      EXPECT_EQ(a.added_mass, b.added_mass);
+      EXPECT_EQ(a.exciting_force, b.exciting_force);
+      const bool same_translations = a.damping.topLeftCorner<3, 3>() == b.damping.topLeftCorner<3, 3>();
+      EXPECT_TRUE(same_translations);
+      EXPECT_NE(a.damping(kRoll, kRoll), b.damping(kRoll, kRoll));
+      // the replaced rows are symmetric; the strips' B23, B32 differ by round-off
+      EXPECT_LE((a.damping - a.damping.transpose()).cwiseAbs().maxCoeff(), 1e-12 * a.damping.cwiseAbs().maxCoeff());
+      const Eigen::SelfAdjointEigenSolver<Matrix6d> eig(a.damping);
+      EXPECT_GE(eig.eigenvalues().minCoeff(), -1e-9 * eig.eigenvalues().maxCoeff()) << "omega " << omegas[i];
+    }
+  }
+  for (StripMethod method : {StripMethod::kStrip, StripMethod::kAlternativeStrip}) {
+    ShipCondition moving = atRest(150.0);
+    moving.speed = 5.0;
+    const CoefficientSet e = s175With(WaveDamping::kEnergyRelation).coefficients(method, moving, omegas);
+    const CoefficientSet s = s175With(WaveDamping::kStrip).coefficients(method, moving, omegas);
+    const MotionSet em = s175With(WaveDamping::kEnergyRelation).motions(method, moving, omegas);
+    const MotionSet sm = s175With(WaveDamping::kStrip).motions(method, moving, omegas);
+    for (size_t i = 0; i < omegas.size(); ++i) {
+      EXPECT_EQ(e.frequencies[i].damping, s.frequencies[i].damping);
+      EXPECT_EQ(em.frequencies[i].amplitude, sm.frequencies[i].amplitude);
+    }
+  }
+}
+
+// --- 3. regression: strip theory against the 3D reference -----------------------------------
+
+// Largest |strip| - |3D| of a motion RAO over omega 0.2-1.4 rad/s in % of the 3D peak of that
+// mode and heading (3D with surge, 6 DOF, as docs/VALIDATION.md), signed.
+double raoGap(const MotionSet& motions, const std::vector<size_t>& rows, int mode, const char* column) {
+  const Reference& ref = reference();
+  double peak = 0.0, gap = 0.0;
+  for (size_t r : rows) peak = std::max(peak, ref.table.number(r, column));
+  for (size_t i = 0; i < rows.size(); ++i) {
+    const double d = std::abs(motions.frequencies[i].amplitude(mode)) - ref.table.number(rows[i], column);
+    if (std::abs(d) > std::abs(gap)) gap = d;
+  }
+  return 100.0 * gap / peak;
+}
+
+// Strip theory as it is today (default options, 5 % critical roll damping like the reference)
+// against the 3D reference. The bounds are the measured gaps rounded up to the next 0.5 point
+// (RAOs) or percent (coefficients): a change that makes strip theory worse fails here, one that
+// improves it should lower the bounds. Issue 21's acceptance (RAOs within 5 % of each peak,
+// A33, A55, B33, B55 within 10 % over 0.3-1.4 rad/s) is NOT met yet: heave and pitch are 9-14 %
+// of the peak off in head and bow-quartering seas, and the low-frequency B55 is many times 3D.
+TEST(StripTheoryAgainstThreeDimensionalReference, S175Regression) {
+  const Reference& ref = reference();
+  SeakeepingModel& model = s175With(WaveDamping::kStrip);
+  // coefficients over omega 0.3-1.4: largest |strip - 3D| pointwise in % of 3D, and in % of
+  // the 3D peak of that coefficient
+  {
+    const std::vector<size_t> rows = ref.rows(180.0, 0.3);
+    const CoefficientSet c = model.coefficients(StripMethod::kStrip, atRest(180.0), ref.omegas(rows));
+    struct Bound {
+      const char* name;
+      int i, j;
+      bool damping;
+      double pointwise, of_peak;  // bounds [%]
+    };
+    const Bound bounds[] = {{"A33", kHeave, kHeave, false, 29.0, 27.0},
+                            {"A55", kPitch, kPitch, false, 40.0, 37.0},
+                            {"B33", kHeave, kHeave, true, 76.0, 40.0},
+                            {"B55", kPitch, kPitch, true, 1394.0, 83.0}};
+    for (const Bound& b : bounds) {
+      double peak = 0.0, pointwise = 0.0, absolute = 0.0;
+      for (size_t r : rows) peak = std::max(peak, std::abs(ref.table.number(r, b.name)));
+      for (size_t i = 0; i < rows.size(); ++i) {
+        const Matrix6d& m = b.damping ? c.frequencies[i].damping : c.frequencies[i].added_mass;
+        const double hams = ref.table.number(rows[i], b.name), d = m(b.i, b.j) - hams;
+        pointwise = std::max(pointwise, std::abs(d / hams));
+        absolute = std::max(absolute, std::abs(d));
+      }
+      std::printf("%s: largest gap %.1f %% pointwise, %.1f %% of the 3D peak\n", b.name, 100.0 * pointwise,
+                  100.0 * absolute / peak);
+      EXPECT_LE(100.0 * pointwise, b.pointwise) << b.name;
+      EXPECT_LE(100.0 * absolute / peak, b.of_peak) << b.name;
+    }
+  }
+  // RAOs: bounds on |gap| in % of the 3D peak per heading and mode (0: vanishes by symmetry)
+  const char* columns[] = {"sway_amp", "heave_amp", "roll_amp", "pitch_amp", "yaw_amp"};
+  const std::map<double, std::vector<double>> bounds = {{180.0, {0.0, 9.5, 0.0, 13.0, 0.0}},
+                                                        {150.0, {4.0, 9.0, 10.5, 13.5, 7.0}},
+                                                        {120.0, {2.5, 6.0, 8.5, 3.0, 6.0}},
+                                                        {90.0, {1.0, 2.5, 8.0, 6.0, 16.0}}};
+  for (const auto& [heading, bound] : bounds) {
+    const std::vector<size_t> rows = ref.rows(heading, 0.2);
+    const MotionSet m = model.motions(StripMethod::kStrip, atRest(heading), ref.omegas(rows));
+    std::printf("mu %3.0f:", heading);
+    for (int mode = 0; mode < 5; ++mode) {
+      if (bound[mode] == 0.0) continue;
+      const double gap = raoGap(m, rows, mode, columns[mode]);
+      std::printf("  %s %+.1f", columns[mode], gap);
+      EXPECT_LE(std::abs(gap), bound[mode]) << columns[mode] << " at mu " << heading;
+    }
+    std::printf("\n");
+  }
+}
+
+}  // namespace
