@@ -263,9 +263,26 @@ struct SeakeepingModel::Impl {
   // ordinary strips' exciting forces at the headings of the periodic trapezoidal rule (at U = 0
   // these are the forces of every method with its default variant: the consistent ASM and the
   // drift correction reduce to the ordinary strips there). The ordinary strips' axes are the
-  // ship axes, about G.
+  // ship axes, about G. It does not depend on the heading of the request: memoised per
+  // frequency (the ordinary strips and their lattice are fixed for the model's life).
   Matrix6d energyRelation(double omega) const {
     const double w = sectionFrequency(omega);
+    {
+      std::lock_guard<std::mutex> lock(energy_mutex);
+      const auto it = energy_memo.find(w);
+      if (it != energy_memo.end()) return it->second;
+    }
+    const Matrix6d b = energyRelationAt(w);
+    std::lock_guard<std::mutex> lock(energy_mutex);
+    if (energy_memo.size() >= kEnergyMemoSize) energy_memo.clear();
+    energy_memo.emplace(w, b);
+    return b;
+  }
+  static constexpr std::size_t kEnergyMemoSize = 4096;  // frequencies (600 kB)
+  mutable std::mutex energy_mutex;
+  mutable std::map<double, Matrix6d> energy_memo;
+
+  Matrix6d energyRelationAt(double w) const {
     const std::vector<SectionFrequencyData> sections = ordinary->at(w);
     const Water& water = model.description_.water;
     const int count = energyRelationHeadingCount(deepWaterWavenumber(w, water.gravity),

@@ -6,7 +6,7 @@
 //    surface source; also against the 3D reference's own B33 in the longest waves) and a line of
 //    point sources, whose heading integral is a sum of Bessel functions J0.
 // 2. Evidence: the energy relation on strip theory's own exciting forces against the 3D B44, B55,
-//    B66, where docs/VALIDATION.md says it holds; the strip damping against 3D is recorded.
+//    B66 of the S-175 and the Wigley I; the strip damping against 3D is recorded.
 // 3. A regression test of strip theory (default options) against the 3D reference: A33, A55, B33,
 //    B55 and the RAO gaps per heading, each bounded by its measured gap rounded up.
 #include <gtest/gtest.h>
@@ -23,6 +23,7 @@
 #include "drift_seakeeping/energy_relation.hpp"
 #include "drift_seakeeping/model_options.hpp"
 #include "drift_seakeeping/seakeeping_model.hpp"
+#include "drift_seakeeping/yaml_config.hpp"
 #include "test_data.hpp"
 #include "test_models.hpp"
 
@@ -205,6 +206,34 @@ TEST(EnergyRelation, S175RotationDampingAgainstThreeDimensionalReference) {
     }
     std::printf("\n");
   }
+}
+
+// The same for the Wigley I (test/data/wigley_i_3d_panel_reference.csv, omega 1.53-10.69 rad/s,
+// the S-175's range at equal omega sqrt(L/g)). Measured: B44 0.97-1.09, B55 0.90-1.32, B66
+// 0.88-1.53 of 3D, where the strips' are up to 8, 169 and 787 times; bounds widened by 0.03.
+TEST(EnergyRelation, WigleyRotationDampingAgainstThreeDimensionalReference) {
+  const CsvTable ref = readCsv(dataPath("wigley_i_3d_panel_reference.csv"));
+  std::vector<size_t> rows;
+  std::vector<double> omegas;
+  for (size_t r = 0; r < ref.rows.size(); ++r)
+    if (ref.number(r, "heading_deg") == 180.0 && ref.number(r, "omega") > 1.0) {
+      rows.push_back(r);
+      omegas.push_back(ref.number(r, "omega"));
+    }
+  ASSERT_GT(rows.size(), 30u);
+  const std::string file = std::string(DS_CONFIG_DIR) + "/wigley_i.yaml";
+  SeakeepingOptions options = loadModelOptions(file);
+  options.wave_damping = WaveDamping::kEnergyRelation;
+  SeakeepingModel model(loadHullDescription(file), options);
+  const CoefficientSet energy = model.coefficients(StripMethod::kStrip, atRest(180.0), omegas);
+  const double low[] = {0.94, 0.87, 0.85}, high[] = {1.12, 1.35, 1.56};
+  for (size_t i = 0; i < rows.size(); ++i)
+    for (int c = 0; c < 3; ++c) {
+      const int d = kCoefficientDof[c];
+      const double ratio = energy.frequencies[i].damping(d, d) / ref.number(rows[i], kCoefficient[c]);
+      EXPECT_GE(ratio, low[c]) << kCoefficient[c] << " at omega " << omegas[i];
+      EXPECT_LE(ratio, high[c]) << kCoefficient[c] << " at omega " << omegas[i];
+    }
 }
 
 // The option changes nothing but the rotations' damping at U = 0: the same added mass, exciting
