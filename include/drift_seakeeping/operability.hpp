@@ -76,7 +76,14 @@ struct OperabilityPolar {
   }
 };
 
-/// The polar (throws like validateOperabilityRequest; ComputationCancelled when cancelled).
+/// The limits of `model` on a request: at most limits.max_operability_cells cells, every grid
+/// speed within the hull's Froude limit (checkSpeed, "grid.speeds[i]"), every heading and
+/// drift angle as the model's requests (checkAngle "grid.headings[i]", checkDriftAngle of the
+/// method). Throws std::invalid_argument naming the field.
+void checkOperabilityRequest(const SeakeepingModel& model, const OperabilityRequest& request);
+
+/// The polar (throws like validateOperabilityRequest and checkOperabilityRequest;
+/// ComputationCancelled when cancelled).
 OperabilityPolar operabilityPolar(SeakeepingModel& model, const std::vector<ResponsePoint>& points,
                                   const std::vector<Criterion>& criteria, const OperabilityRequest& request,
                                   const CancellationToken* cancel = nullptr);

@@ -41,6 +41,14 @@ struct RequestLimits {
   double min_panels_per_wave_length = 3.5;
   /// Most wave frequencies in one request (cost is linear in it).
   std::size_t max_frequencies = 1000;
+  /// Lowest wave frequency [rad/s]: a wave of 0.01 rad/s has a period of 628 s and is 616 km
+  /// long, far beyond any ocean wave (swell of Tp = 40 s is 0.157 rad/s). Far below it the wave
+  /// number omega^2 / g underflows (1e-200 rad/s) and the motion solution is not defined.
+  double min_wave_frequency = 0.01;
+  /// Most cells (headings x speeds) of one operability polar: the default grid, 36 headings x 6
+  /// speeds. Every cell is an irregular-sea response at the points (cost linear in the count;
+  /// 360 x 6 cells took 15-38 s).
+  std::size_t max_operability_cells = 216;
 };
 
 // Limits of the sea state (wave_spectrum.hpp) [m, s, -].
@@ -53,6 +61,11 @@ constexpr double kMaxPeakPeriod = 40.0;
 /// cos^(2s) spreading: Mitsuyasu's s_max reaches 75 for long swell; beyond 1000 the sea is
 /// long-crested to within 0.1 deg and cos^(2s) underflows.
 constexpr double kMaxSpreadingExponent = 1000.0;
+
+/// Largest magnitude of an angle [rad] taken before it is wrapped (headings, wave directions):
+/// 10 000 rad are 1592 turns, more than any unwrapped yaw a navigation stack accumulates, and
+/// wrapping keeps ~1e-12 rad of precision there; 1e17 rad wraps to an arbitrary angle.
+constexpr double kMaxAngleMagnitude = 1e4;
 
 // Limits of the model options (SeakeepingOptions): they bound the memory of the section
 // solvers (dense panels x panels matrices per strip) and of the strip loops.
@@ -71,10 +84,13 @@ void checkSpeed(double speed, double length, double gravity, const RequestLimits
 /// drift_correction).
 void checkDriftAngle(StripMethod method, double drift_angle, const RequestLimits& limits,
                      const std::string& field = "drift_angle");
-/// Wave frequencies [rad/s]: 1..max_frequencies values, finite, > 0, each at most once (a
+/// Wave frequencies [rad/s]: 1..max_frequencies values, finite, >= min_wave_frequency, each at most once (a
 /// repeated frequency only repeats work). Any order is accepted: results come in request order.
 void checkWaveFrequencies(const std::vector<double>& omegas, const RequestLimits& limits,
                           const std::string& field = "wave_frequencies");
+/// An angle [rad] before wrapping: finite and |angle| <= kMaxAngleMagnitude. Throws
+/// std::invalid_argument naming `field`.
+void checkAngle(double angle, const std::string& field);
 /// Highest |omega_e| [rad/s] the sections of a hull resolve (min_panels_per_wave_length).
 double maxEncounterFrequency(double waterline_breadth, double draft, int panels, double gravity,
                              const RequestLimits& limits);

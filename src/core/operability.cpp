@@ -5,6 +5,8 @@
 #include <cmath>
 #include <numeric>
 
+#include "drift_seakeeping/request_limits.hpp"
+
 namespace drift_seakeeping::core {
 
 SeakeepingSetup parseSeakeepingSetup(const ConfigNode& root, const HullDescription& description) {
@@ -49,10 +51,29 @@ void validateOperabilityRequest(const OperabilityRequest& r) {
   }
 }
 
+void checkOperabilityRequest(const SeakeepingModel& model, const OperabilityRequest& r) {
+  validateOperabilityRequest(r);
+  const RequestLimits& limits = model.options().limits;
+  const size_t cells = r.grid.headings.size() * r.grid.speeds.size();
+  if (cells > limits.max_operability_cells)
+    throw std::invalid_argument("grid: " + std::to_string(r.grid.headings.size()) + " headings x " +
+                                std::to_string(r.grid.speeds.size()) + " speeds = " + std::to_string(cells) +
+                                " cells, at most " + std::to_string(limits.max_operability_cells) + " are allowed");
+  const HullDescription& d = model.description();
+  for (size_t i = 0; i < r.grid.speeds.size(); ++i)
+    checkSpeed(r.grid.speeds[i], d.hull.length_between_perpendiculars, d.water.gravity, limits,
+               "grid.speeds[" + std::to_string(i) + "]");
+  for (size_t i = 0; i < r.grid.headings.size(); ++i)
+    checkAngle(r.grid.headings[i], "grid.headings[" + std::to_string(i) + "]");
+  if (r.drift_per_heading.empty()) checkDriftAngle(r.method, r.drift_angle, limits);
+  for (size_t i = 0; i < r.drift_per_heading.size(); ++i)
+    checkDriftAngle(r.method, r.drift_per_heading[i], limits, "drift_per_heading[" + std::to_string(i) + "]");
+}
+
 OperabilityPolar operabilityPolar(SeakeepingModel& model, const std::vector<ResponsePoint>& points,
                                   const std::vector<Criterion>& criteria, const OperabilityRequest& request,
                                   const CancellationToken* cancel) {
-  validateOperabilityRequest(request);
+  checkOperabilityRequest(model, request);
   if (criteria.empty()) throw std::invalid_argument("criteria: empty");
   OperabilityPolar polar;
   polar.headings = request.grid.headings;

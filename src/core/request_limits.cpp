@@ -60,8 +60,9 @@ void checkWaveFrequencies(const std::vector<double>& omegas, const RequestLimits
     throw std::invalid_argument(field + " has " + std::to_string(omegas.size()) + " values, at most " +
                                 std::to_string(limits.max_frequencies) + " are allowed per request");
   for (std::size_t i = 0; i < omegas.size(); ++i)
-    if (!std::isfinite(omegas[i]) || omegas[i] <= 0.0)
-      throw std::invalid_argument(indexed(field, i) + " must be a finite number > 0 rad/s, got " + text(omegas[i]));
+    if (!std::isfinite(omegas[i]) || !(omegas[i] >= limits.min_wave_frequency))
+      throw std::invalid_argument(indexed(field, i) + " must be a finite number >= " +
+                                  text(limits.min_wave_frequency) + " rad/s, got " + text(omegas[i]));
   std::vector<std::size_t> order(omegas.size());  // duplicates: neighbours in sorted order
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
   std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
@@ -71,6 +72,12 @@ void checkWaveFrequencies(const std::vector<double>& omegas, const RequestLimits
     if (omegas[order[k]] == omegas[order[k - 1]])
       throw std::invalid_argument(indexed(field, order[k]) + " = " + text(omegas[order[k]]) + " rad/s repeats " +
                                   indexed(field, order[k - 1]) + " (each frequency at most once)");
+}
+
+void checkAngle(double angle, const std::string& field) {
+  if (!std::isfinite(angle) || std::abs(angle) > kMaxAngleMagnitude)
+    throw std::invalid_argument(field + ": must be a finite angle of at most " + text(kMaxAngleMagnitude) +
+                                " rad in magnitude, got " + text(angle));
 }
 
 double maxEncounterFrequency(double waterline_breadth, double draft, int panels, double gravity,

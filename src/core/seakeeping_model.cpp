@@ -442,8 +442,7 @@ void SeakeepingModel::validateDriftAngle(double drift_angle) {
 void SeakeepingModel::validateCondition(const ShipCondition& c) {
   validateSpeed(c.speed);
   validateDriftAngle(c.drift_angle);
-  if (!std::isfinite(c.wave_heading))
-    throw std::invalid_argument("wave_heading must be a finite angle in rad, got " + std::to_string(c.wave_heading));
+  checkAngle(c.wave_heading, "wave_heading");
 }
 
 void SeakeepingModel::validateRequest(const ShipCondition& c, const std::vector<double>& omegas,

@@ -266,6 +266,9 @@ TEST(Operability, BadGridNamesTheField) {
   r.sea.significant_wave_height = std::nan("");
   EXPECT_NE(errorOf([&] { run(r); }).find("significant_wave_height"), std::string::npos);
   EXPECT_NE(errorOf([&] { defaultOperabilityGrid(0.0); }).find("grid.speeds"), std::string::npos);
+  r = smallRequest(10.0);
+  r.grid.headings[1] = 1e17;  // would wrap to an arbitrary angle
+  EXPECT_NE(errorOf([&] { run(r); }).find("grid.headings[1]"), std::string::npos);
   const OperabilityGrid grid = defaultOperabilityGrid(11.39);
   EXPECT_EQ(grid.headings.size(), 36u);
   ASSERT_EQ(grid.speeds.size(), 6u);
@@ -274,4 +277,29 @@ TEST(Operability, BadGridNamesTheField) {
               parseSeakeepingSetup(parseYamlString("operability: {service_speed: -1}"), s175().description());
             }).find("operability.service_speed"),
             std::string::npos);
+}
+
+TEST(Operability, ImpossibleSpeedsAndOversizedGridsAreRefusedWithTheLimit) {
+  // speeds far above the Froude limit (S-175: 41.4 m/s) used to return every ratio 0 and every
+  // cell operable: no spectral component was resolved, so none produced motion
+  const SeakeepingSetup setup = s175Setup();
+  auto run = [&](const OperabilityRequest& r) { operabilityPolar(s175(), setup.points, setup.criteria, r); };
+  for (double speed : {41.5, 1e6, 1e300}) {
+    OperabilityRequest r = smallRequest(10.0);
+    r.grid.speeds = {5.0, speed};
+    const std::string error = errorOf([&] { run(r); });
+    EXPECT_EQ(error.rfind("grid.speeds[1] must be at most 41.4", 0), 0u) << error;
+  }
+  // the grid cap: the default 36 x 6 cells are accepted, one heading more is refused before any work
+  OperabilityRequest r = smallRequest(10.0);
+  r.grid = defaultOperabilityGrid(10.0);
+  EXPECT_NO_THROW(checkOperabilityRequest(s175(), r));
+  r.grid.headings.push_back(0.5);
+  const std::string error = errorOf([&] { run(r); });
+  EXPECT_EQ(error, "grid: 37 headings x 6 speeds = 222 cells, at most 216 are allowed") << error;
+  // drift angles beyond the method's limit are refused by name too (asm: 30 deg)
+  r = smallRequest(10.0);
+  r.method = StripMethod::kAlternativeStrip;
+  r.drift_angle = 0.6;
+  EXPECT_NE(errorOf([&] { checkOperabilityRequest(s175(), r); }).find("drift_angle must satisfy"), std::string::npos);
 }

@@ -87,6 +87,33 @@ TEST(RequestLimits, FrequenciesAreUniqueAndCounted) {
   EXPECT_EQ(errorOf([&] { relaxed.checkRequest(StripMethod::kStrip, c, many); }), "");
 }
 
+TEST(RequestLimits, WaveFrequenciesBelowTheLowestAreRefusedNamingTheField) {
+  // 1e-200 rad/s (or the smallest denormal) used to pass and fail deep in the roll solve with
+  // "solveRollAmplitude: NaN from the callbacks": omega^2 / g underflows
+  for (double omega : {1e-200, 5e-324, 0.0099}) {
+    const std::string error = errorOf([&] { model().motions(StripMethod::kStrip, headSeas(5.0), {0.5, omega}); });
+    EXPECT_EQ(error.rfind("wave_frequencies[1] must be a finite number >= 0.01 rad/s", 0), 0u) << error;
+  }
+  // the lowest accepted frequency gives finite motions
+  const MotionSet lowest = model().motions(StripMethod::kStrip, headSeas(5.0), {0.01});
+  ASSERT_EQ(lowest.frequencies.size(), 1u);
+  EXPECT_TRUE(lowest.frequencies[0].amplitude.allFinite());
+}
+
+TEST(RequestLimits, AnglesBeyondTheWrappingLimitAreRefusedNamingTheField) {
+  // wave_heading 1e17 rad used to be accepted and wrapped to an arbitrary angle
+  ShipCondition c = headSeas(5.0);
+  for (double heading : {1e17, -1e300, 10000.5}) {
+    c.wave_heading = heading;
+    const std::string error = refusal(StripMethod::kStrip, c, {0.5});
+    EXPECT_EQ(error.rfind("wave_heading: must be a finite angle of at most 10000 rad", 0), 0u) << error;
+  }
+  c.wave_heading = 9999.0;  // unwrapped but within the limit: accepted
+  EXPECT_EQ(refusal(StripMethod::kStrip, c, {0.5}), "");
+  EXPECT_NE(errorOf([] { checkAngle(std::nan(""), "heading"); }).find("heading: must be a finite angle"),
+            std::string::npos);
+}
+
 TEST(RequestLimits, EncounterFrequenciesBeyondThePanelResolutionAreRefused) {
   // limit: lambda_e = 2 pi g / omega_e^2 >= 3.5 panels of (B + 2T) / 24, B = 25.4 m, T = 9.5 m
   const double panel = (model().hydrostatics().max_waterline_breadth + 2.0 * 9.5) / 24.0;
