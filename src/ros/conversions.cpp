@@ -159,10 +159,10 @@ void toMessage(const MotionSet& set, ::drift_seakeeping::ComputeMotions::Respons
 
 ::drift_seakeeping::SeaState validatedSeaState(const ::drift_seakeeping::SeaState& msg) {
   ::drift_seakeeping::SeaState sea = msg;
-  sea.mean_direction = std::isfinite(msg.mean_direction) ? wrapAngle(msg.mean_direction) : msg.mean_direction;
   if (sea.spectrum.empty()) sea.spectrum = "jonswap";
   if (sea.jonswap_gamma == 0.0) sea.jonswap_gamma = 3.3;
-  validateSeaState(sea, "sea_state");
+  validateSeaState(sea, "sea_state");  // mean_direction before wrapping: a huge angle is refused
+  sea.mean_direction = wrapAngle(msg.mean_direction);
   return sea;
 }
 

@@ -2,6 +2,7 @@
 #include "drift_seakeeping/ros/navigation_input.hpp"
 
 #include <cmath>
+#include <iomanip>
 #include <sstream>
 #include <stdexcept>
 
@@ -20,6 +21,14 @@ constexpr double kQuaternionNormTolerance = 1e-3;
 std::string text(double value) {
   std::ostringstream out;
   out << value;
+  return out.str();
+}
+
+// A stamp [s] to the millisecond ("1798130000.250"): the default 6 digits print every stamp of
+// this decade as 1.79813e+09.
+std::string stampText(double stamp) {
+  std::ostringstream out;
+  out << std::fixed << std::setprecision(3) << stamp;
   return out.str();
 }
 
@@ -63,6 +72,8 @@ double yawOfOrientation(const Eigen::Quaterniond& q) {
 NavigationFilter::NavigationFilter(const NavigationSettings& settings) : settings_(settings) {
   requireNonNegativeSetting(settings.low_speed_guard, "low_speed_guard", "m/s");
   requireNonNegativeSetting(settings.time_constant, "velocity_time_constant", "s");
+  if (!(settings.max_speed > 0.0))
+    throw std::invalid_argument("max_speed: must be > 0 m/s, got " + text(settings.max_speed));
 }
 
 double NavigationFilter::blendWeight(double dt) const {
@@ -72,8 +83,8 @@ double NavigationFilter::blendWeight(double dt) const {
 
 NavigationEstimate NavigationFilter::update(const NavigationSample& sample, const WaterCurrent* current) {
   if (started_ && sample.stamp < last_stamp_)
-    throw std::invalid_argument(sample.source + " header.stamp: " + text(sample.stamp) +
-                                " s is older than the previous sample (" + text(last_stamp_) + " s)");
+    throw std::invalid_argument(sample.source + " header.stamp: " + stampText(sample.stamp) +
+                                " s is older than the previous sample (" + stampText(last_stamp_) + " s)");
   NavigationEstimate out;
   out.heading = yawOfOrientation(sample.orientation);
   out.speed_over_ground = std::hypot(sample.velocity.x(), sample.velocity.y());
@@ -85,11 +96,17 @@ NavigationEstimate NavigationFilter::update(const NavigationSample& sample, cons
     out.current_applied = true;
   }
   const double u = through_water.x(), v = through_water.y();
-  const double raw_speed = std::hypot(u, v);  // conventions.hpp "Drift": U = sqrt(u^2 + v^2)
-  const double raw_drift = std::atan2(v, u);  // beta = atan2(v, u), > 0 towards port
+  const double water_speed = std::hypot(u, v);  // conventions.hpp "Drift": U = sqrt(u^2 + v^2)
+  const double raw_drift = std::atan2(v, u);    // beta = atan2(v, u), > 0 towards port
+  if (water_speed > settings_.max_speed)
+    throw std::invalid_argument(sample.source + " velocity through the water (u " + text(u) + ", v " + text(v) +
+                                " m/s): speed " + text(water_speed) + " m/s is above the " +
+                                text(settings_.max_speed) + " m/s of the hull's Froude limit");
+  out.astern = u < 0.0 && water_speed < settings_.low_speed_guard;
+  const double raw_speed = out.astern ? 0.0 : water_speed;  // slow astern: at rest
   const double weight = blendWeight(sample.stamp - last_stamp_);
   const double speed = speed_ + weight * (raw_speed - speed_);
-  out.low_speed = speed < settings_.low_speed_guard;
+  out.low_speed = out.astern || speed < settings_.low_speed_guard;
   if (!out.low_speed && !(std::abs(raw_drift) < kPi / 2.0))
     throw std::invalid_argument(sample.source + " velocity through the water (u " + text(u) + ", v " + text(v) +
                                 " m/s): |drift angle| " + text(std::abs(raw_drift)) +

@@ -10,6 +10,17 @@ namespace ros_interface {
 
 ros::Time stampOrReceipt(const ros::Time& stamp) { return stamp.isZero() ? ros::Time::now() : stamp; }
 
+ros::Time notInTheFuture(const ros::Time& stamp, const ros::Time& now, const std::string& field) {
+  if (stamp > now + kMaxStampLead) {
+    std::ostringstream out;
+    out << std::fixed << std::setprecision(3) << field << ": " << stamp.toSec() << " s is " << (stamp - now).toSec()
+        << " s in the future (receipt time " << now.toSec() << " s, at most " << kMaxStampLead.toSec()
+        << " s ahead is accepted)";
+    throw std::invalid_argument(out.str());
+  }
+  return stamp;
+}
+
 void requireFrameId(const std::string& frame_id, const std::string& field) {
   if (frame_id.empty()) throw std::invalid_argument(field + ": empty frame id");
 }

@@ -65,5 +65,11 @@ HealthVerdict ComputationClock::budget(double now, double budget) const {
   return {};
 }
 
+HealthVerdict hullVerdict(const std::vector<std::string>& hull_warnings) {
+  if (hull_warnings.empty()) return {};
+  return {true, "model valid with " + std::to_string(hull_warnings.size()) + " hull warning" +
+                    (hull_warnings.size() == 1 ? "" : "s") + ": " + hull_warnings.front()};
+}
+
 }  // namespace ros_interface
 }  // namespace drift_seakeeping

@@ -147,6 +147,11 @@ OperabilityPublisher::~OperabilityPublisher() {
   thread_.join();
 }
 
+void OperabilityPublisher::cancelComputations() {
+  service_cancel_.cancel();
+  cancel_.cancel();
+}
+
 void OperabilityPublisher::update(const InputState& inputs) {
   const SeakeepingSetup& setup = *options_.operability;
   const double mu = relativeWaveHeading(inputs.heading, inputs.sea_state.mean_direction);
@@ -253,7 +258,7 @@ bool OperabilityPublisher::onCompute(::drift_seakeeping::ComputeOperability::Req
     if (!request.headings.empty()) grid.headings = request.headings;
     if (!request.speeds.empty()) grid.speeds = request.speeds;
     const OperabilityPolar polar = computePolar(*model_.get(), *options_.operability, method, sea,
-                                                request.drift_angle, grid, nullptr);
+                                                request.drift_angle, grid, &service_cancel_);
     response.polar = polarMessage(polar, method, request.drift_angle, sea, ros::Time::now());
     response.polar.header.frame_id = options_.frame_id;
     response.success = true;

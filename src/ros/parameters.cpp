@@ -13,6 +13,7 @@
 #include "drift_seakeeping/mesh_import.hpp"
 #include "drift_seakeeping/model_options.hpp"
 #include "drift_seakeeping/operability.hpp"
+#include "drift_seakeeping/request_limits.hpp"
 #include "drift_seakeeping/wave_spectrum.hpp"
 
 namespace drift_seakeeping {
@@ -98,14 +99,26 @@ HullDescription parseHull(const ConfigNode& params) {
   return parseHullDescriptionWithMesh(root, "");  // ~hull/mesh: an absolute path (mesh_import.hpp)
 }
 
+// The core's frequency limits (request_limits.hpp: at least min_wave_frequency, each once), which
+// every prediction meets: a frequency it refuses would fail every prediction.
+std::vector<double> withinCoreLimits(const std::vector<double>& omegas, const std::string& path) {
+  try {
+    checkWaveFrequencies(omegas, RequestLimits(), path);
+  } catch (const std::invalid_argument& e) {
+    throw ConfigError(e.what());
+  }
+  return omegas;
+}
+
 std::vector<double> parseFrequencies(const ConfigNode& params) {
   const std::string path = "wave_frequencies";
   const ConfigNode* node = params.find(path);
   if (!node) return frequencyRange(0.2, 1.6, 0.035, path);
   if (node->isMap()) {
     node->requireOnlyKeys({"min", "max", "step"}, path);
-    return frequencyRange(numberAt(*node, "min", path), numberAt(*node, "max", path), numberAt(*node, "step", path),
-                          path);
+    return withinCoreLimits(frequencyRange(numberAt(*node, "min", path), numberAt(*node, "max", path),
+                                           numberAt(*node, "step", path), path),
+                            path);
   }
   if (!node->isList()) throw ConfigError(path + ": expected a list or {min, max, step}, got " + node->typeName());
   const std::vector<double> omegas = node->asNumberList(path);
@@ -118,7 +131,7 @@ std::vector<double> parseFrequencies(const ConfigNode& params) {
       throw ConfigError(indexPath(path, i) + ": frequencies must increase, got " + numberText(omegas[i]) + " after " +
                         numberText(omegas[i - 1]));
   }
-  return omegas;
+  return withinCoreLimits(omegas, path);
 }
 
 ::drift_seakeeping::SeaState parseSeaState(const ConfigNode& params) {
@@ -133,7 +146,7 @@ std::vector<double> parseFrequencies(const ConfigNode& params) {
   auto number = [&](const std::string& key, double fallback) { return numberOr(*node, key, path, fallback); };
   sea.significant_wave_height = number("significant_wave_height", sea.significant_wave_height);
   sea.peak_period = number("peak_period", sea.peak_period);
-  sea.mean_direction = wrapAngle(number("mean_direction", sea.mean_direction));
+  sea.mean_direction = wrapAngle(checkedAngle(number("mean_direction", sea.mean_direction), path + ".mean_direction"));
   if (const ConfigNode* spectrum = node->find("spectrum")) sea.spectrum = spectrum->asString(path + ".spectrum");
   sea.jonswap_gamma = number("jonswap_gamma", sea.jonswap_gamma);
   sea.spreading_exponent = number("spreading_exponent", sea.spreading_exponent);
@@ -148,13 +161,30 @@ HeadingSource parseHeadingSource(const ConfigNode& params) {
   throw ConfigError("heading_source: must be 'topic' or 'tf', got '" + source + "'");
 }
 
+// The run-time settings' checks, shared by start-up, ~reload and dynamic_reconfigure.
+void checkThresholds(const NodeOptions& o) {
+  requireNonNegative(o.drift_angle_threshold, "drift_angle_threshold", " rad");
+  requireNonNegative(o.heading_threshold, "heading_threshold", " rad");
+  requireNonNegative(o.speed_threshold, "speed_threshold", " m/s");
+}
+
+void checkRuntimeTimes(const NodeOptions& o) {
+  requireNonNegative(o.early_publication_time, "early_publication_time", " s");
+  requirePositive(o.max_prediction_age, "max_prediction_age", " s");
+  requirePositive(o.computation_budget, "computation_budget", " s");
+}
+
+void checkRequestFrequencyCap(int max_request_frequencies) {
+  if (max_request_frequencies < 1 || max_request_frequencies > kMaxRequestFrequencies)
+    throw ConfigError("max_request_frequencies: must be in [1, " + std::to_string(kMaxRequestFrequencies) +
+                      "], got " + std::to_string(max_request_frequencies));
+}
+
 void parseThresholds(const ConfigNode& params, NodeOptions& o) {
   o.drift_angle_threshold = numberOr(params, "drift_angle_threshold", kTopLevel, o.drift_angle_threshold);
-  requireNonNegative(o.drift_angle_threshold, "drift_angle_threshold", " rad");
   o.heading_threshold = numberOr(params, "heading_threshold", kTopLevel, o.heading_threshold);
-  requireNonNegative(o.heading_threshold, "heading_threshold", " rad");
   o.speed_threshold = numberOr(params, "speed_threshold", kTopLevel, o.speed_threshold);
-  requireNonNegative(o.speed_threshold, "speed_threshold", " m/s");
+  checkThresholds(o);
 }
 
 void parseFrames(const ConfigNode& params, NodeOptions& o) {
@@ -168,13 +198,11 @@ void parseFrames(const ConfigNode& params, NodeOptions& o) {
 
 void parseTimes(const ConfigNode& params, NodeOptions& o) {
   o.early_publication_time = numberOr(params, "early_publication_time", kTopLevel, o.early_publication_time);
-  requireNonNegative(o.early_publication_time, "early_publication_time", " s");
+  o.max_prediction_age = numberOr(params, "max_prediction_age", kTopLevel, o.max_prediction_age);
+  o.computation_budget = numberOr(params, "computation_budget", kTopLevel, o.computation_budget);
+  checkRuntimeTimes(o);
   o.diagnostic_period = numberOr(params, "diagnostic_period", kTopLevel, o.diagnostic_period);
   requirePositive(o.diagnostic_period, "diagnostic_period", " s");
-  o.max_prediction_age = numberOr(params, "max_prediction_age", kTopLevel, o.max_prediction_age);
-  requirePositive(o.max_prediction_age, "max_prediction_age", " s");
-  o.computation_budget = numberOr(params, "computation_budget", kTopLevel, o.computation_budget);
-  requirePositive(o.computation_budget, "computation_budget", " s");
   o.master_check_period = numberOr(params, "master_check_period", kTopLevel, o.master_check_period);
   requirePositive(o.master_check_period, "master_check_period", " s");
 }
@@ -243,7 +271,8 @@ NodeOptions parseUnprefixed(const ConfigNode& params) {
   o.wave_frequencies = parseFrequencies(params);
   o.speed = numberOr(params, "speed", kTopLevel, o.speed);
   requireNonNegative(o.speed, "speed", " m/s");
-  o.initial_heading = wrapAngle(numberOr(params, "initial_heading", kTopLevel, o.initial_heading));
+  o.initial_heading = wrapAngle(checkedAngle(numberOr(params, "initial_heading", kTopLevel, o.initial_heading),
+                                             "initial_heading"));
   o.sea_state = parseSeaState(params);
   o.spectral_frequencies = integerOr(params, "spectral_frequencies", o.spectral_frequencies, 1, 2000);
   o.spectral_directions = integerOr(params, "spectral_directions", o.spectral_directions, 1, 361);
@@ -330,17 +359,37 @@ NodeOptions loadNodeOptions(const ros::NodeHandle& private_node) {
   return parseNodeOptions(tree);
 }
 
+double maxSpeed(const NodeOptions& options) {
+  return options.model.limits.max_froude_number *
+         std::sqrt(options.hull.water.gravity * options.hull.hull.length_between_perpendiculars);
+}
+
+void validateRuntimeSettings(const NodeOptions& options) {
+  checkThresholds(options);
+  checkRuntimeTimes(options);
+  checkRequestFrequencyCap(options.max_request_frequencies);
+  validateSeaState(options.sea_state, "sea_state");
+}
+
 void validateSeaState(const ::drift_seakeeping::SeaState& sea, const std::string& path) {
-  requirePositive(sea.significant_wave_height, path + ".significant_wave_height", " m");
-  requirePositive(sea.peak_period, path + ".peak_period", " s");
-  if (!std::isfinite(sea.mean_direction))
-    throw ConfigError(path + ".mean_direction: must be a finite angle in rad, got " + numberText(sea.mean_direction));
+  try {  // the limits the core's spectra enforce (request_limits.hpp): Hs, Tp, spreading exponent
+    checkSeaState(sea.significant_wave_height, sea.peak_period, sea.spreading_exponent, path);
+  } catch (const std::invalid_argument& e) {
+    throw ConfigError(e.what());
+  }
+  checkedAngle(sea.mean_direction, path + ".mean_direction");
   const SpectrumType spectrum = spectrumOf(sea, path);
   if (spectrum == SpectrumType::kJonswap && !(sea.jonswap_gamma >= 1.0 && sea.jonswap_gamma <= 7.0))
     throw ConfigError(path + ".jonswap_gamma: must be in [1, 7], got " + numberText(sea.jonswap_gamma));
-  if (!(sea.spreading_exponent >= 0.0) || !std::isfinite(sea.spreading_exponent))
-    throw ConfigError(path + ".spreading_exponent: must be a finite number >= 0, got " +
-                      numberText(sea.spreading_exponent));
+}
+
+double checkedAngle(double angle, const std::string& field) {
+  try {
+    checkAngle(angle, field);
+  } catch (const std::invalid_argument& e) {
+    throw ConfigError(e.what());
+  }
+  return angle;
 }
 
 std::vector<double> frequencyRange(double min, double max, double step, const std::string& path) {

@@ -11,6 +11,7 @@
 
 #include "drift_seakeeping/conventions.hpp"
 #include "drift_seakeeping/irregular_sea.hpp"
+#include "drift_seakeeping/request_limits.hpp"
 #include "drift_seakeeping/ros/conversions.hpp"
 #include "drift_seakeeping/ros/navigation_messages.hpp"
 
@@ -93,8 +94,9 @@ void answer(const char* service, Response& response, Compute compute) {
   }
 }
 
-// Why `check` refuses `value` (validateSpeed, validateDriftAngle), or "".
-std::string rejection(void (*check)(double), double value) {
+// Why `check` refuses `value` (validateDriftAngle, checkAngle, ...), or "".
+template <class Check>
+std::string rejection(Check check, double value) {
   try {
     check(value);
   } catch (const std::invalid_argument& e) {
@@ -217,7 +219,7 @@ void applyConfig(const SeakeepingConfig& c, NodeOptions& o) {
   ::drift_seakeeping::SeaState sea = defaultSeaState();
   sea.significant_wave_height = c.sea_state_significant_wave_height;
   sea.peak_period = c.sea_state_peak_period;
-  sea.mean_direction = wrapAngle(c.sea_state_mean_direction);
+  sea.mean_direction = wrapAngle(checkedAngle(c.sea_state_mean_direction, "sea_state.mean_direction"));
   sea.spectrum = c.sea_state_spectrum;
   sea.jonswap_gamma = c.sea_state_jonswap_gamma;
   sea.spreading_exponent = c.sea_state_spreading_exponent;
@@ -231,6 +233,7 @@ void applyConfig(const SeakeepingConfig& c, NodeOptions& o) {
   o.max_request_frequencies = c.max_request_frequencies;
   o.max_prediction_age = c.max_prediction_age;
   o.computation_budget = c.computation_budget;
+  validateRuntimeSettings(o);  // non-finite or out-of-range values: refused, naming the field
 }
 
 // What a reload did, for its response and the log.
@@ -344,7 +347,8 @@ void SeakeepingNode::onDriftAngle(const std_msgs::Float64::ConstPtr& msg) {
 }
 
 void SeakeepingNode::onHeading(const std_msgs::Float64::ConstPtr& msg) {
-  if (!std::isfinite(msg->data)) return rejectInput("heading must be a finite ENU yaw in rad, got " + std::to_string(msg->data));
+  const std::string error = rejection([](double yaw) { checkAngle(yaw, "heading"); }, msg->data);
+  if (!error.empty()) return rejectInput(error);
   std::lock_guard<std::mutex> lock(mutex_);
   status_.heading = ros::Time::now();
   tracker_.setHeading(wrapAngle(msg->data), status_.heading);
@@ -352,7 +356,7 @@ void SeakeepingNode::onHeading(const std_msgs::Float64::ConstPtr& msg) {
 }
 
 void SeakeepingNode::onSpeed(const std_msgs::Float64::ConstPtr& msg) {
-  const std::string error = rejection(SeakeepingModel::validateSpeed, msg->data);
+  const std::string error = rejection([this](double speed) { checkSpeedOfHull(speed, "speed"); }, msg->data);
   if (!error.empty()) return rejectInput(error);
   std::lock_guard<std::mutex> lock(mutex_);
   status_.speed = ros::Time::now();
@@ -362,13 +366,15 @@ void SeakeepingNode::onSpeed(const std_msgs::Float64::ConstPtr& msg) {
 
 void SeakeepingNode::onSeaState(const ::drift_seakeeping::SeaState::ConstPtr& msg) {
   ::drift_seakeeping::SeaState sea;
+  ros::Time stamp;
   try {
     sea = validatedSeaState(*msg);
+    stamp = notInTheFuture(stampOrReceipt(msg->header.stamp), ros::Time::now(), "sea_state header.stamp");
   } catch (const std::exception& e) {
     return rejectInput(e.what());
   }
   std::lock_guard<std::mutex> lock(mutex_);
-  status_.sea_state = msg->header.stamp.isZero() ? ros::Time::now() : msg->header.stamp;
+  status_.sea_state = stamp;
   tracker_.setSeaState(sea, status_.sea_state);
   notifyIfPending();
 }
@@ -390,6 +396,12 @@ void SeakeepingNode::onTfTimer(const ros::TimerEvent&) {
   status_.last_tf_error.clear();
   tracker_.setHeading(yawOf(transform.transform.rotation), stamp);
   notifyIfPending();
+}
+
+void SeakeepingNode::checkSpeedOfHull(double speed, const std::string& field) {
+  const std::shared_ptr<SeakeepingModel> model = model_.get();
+  checkSpeed(speed, model->description().hull.length_between_perpendiculars, model->description().water.gravity,
+             model->options().limits, field);
 }
 
 void SeakeepingNode::rejectInput(const std::string& reason) {
@@ -421,7 +433,7 @@ void SeakeepingNode::subscribeNavigation(const ros::TransportHints& hints) {
 // child_frame_id); velocity = the twist of C (its origin, in C's axes) moved to B's origin.
 void SeakeepingNode::onOdometry(const nav_msgs::Odometry::ConstPtr& msg) {
   try {
-    const ros::Time stamp = stampOrReceipt(msg->header.stamp);
+    const ros::Time stamp = notInTheFuture(stampOrReceipt(msg->header.stamp), ros::Time::now(), "odometry header.stamp");
     requireFrameId(msg->header.frame_id, "odometry header.frame_id");
     requireFrameId(msg->child_frame_id, "odometry child_frame_id");
     const Eigen::Quaterniond pose = rotationOf(msg->pose.pose.orientation, "odometry pose.pose.orientation");
@@ -445,7 +457,7 @@ void SeakeepingNode::onOdometry(const nav_msgs::Odometry::ConstPtr& msg) {
 // world_frame (a velocity in world axes, rotated into the body) or a frame on the ship.
 void SeakeepingNode::onTwist(const geometry_msgs::TwistStamped::ConstPtr& msg) {
   try {
-    const ros::Time stamp = stampOrReceipt(msg->header.stamp);
+    const ros::Time stamp = notInTheFuture(stampOrReceipt(msg->header.stamp), ros::Time::now(), "twist header.stamp");
     requireFrameId(msg->header.frame_id, "twist header.frame_id");
     const Twist twist = twistOf(msg->twist, "twist twist");
     ros::Time heading_stamp;
@@ -470,7 +482,7 @@ void SeakeepingNode::onTwist(const geometry_msgs::TwistStamped::ConstPtr& msg) {
 
 void SeakeepingNode::onCurrent(const geometry_msgs::Vector3Stamped::ConstPtr& msg) {
   try {
-    const ros::Time stamp = stampOrReceipt(msg->header.stamp);
+    const ros::Time stamp = notInTheFuture(stampOrReceipt(msg->header.stamp), ros::Time::now(), "current header.stamp");
     requireFrameId(msg->header.frame_id, "current header.frame_id");
     const Eigen::Vector3d velocity = vectorOf(msg->vector, "current vector");
     const RigidTransform world_from_frame =
@@ -517,6 +529,9 @@ void SeakeepingNode::takeNavigationSample(const NavigationSample& sample, const 
   }
   info.speed_over_ground = estimate.speed_over_ground;
   info.low_speed = estimate.low_speed;
+  if (estimate.astern)
+    ROS_WARN_THROTTLE(10.0, "%s: moving astern below ~low_speed_guard (%g m/s): taken as at rest (speed 0), the "
+                      "model has no astern speeds", sample.source.c_str(), options_.low_speed_guard);
   navigation_ = info;
   estimate_ = estimate;
   has_navigation_ = true;
@@ -592,7 +607,10 @@ void SeakeepingNode::timedServiceCall(Compute compute) {
 // ---------------------------------------------------------------------------------------------
 // Runtime changes and shutdown
 
-void SeakeepingNode::cancelComputations() { cancel_.cancel(); }
+void SeakeepingNode::cancelComputations() {
+  cancel_.cancel();
+  if (operability_) operability_->cancelComputations();
+}
 
 std::shared_ptr<const NodeOptions> SeakeepingNode::settings() {
   std::lock_guard<std::mutex> lock(mutex_);
@@ -810,9 +828,15 @@ void SeakeepingNode::recordPrediction(const PredictionRecord& record) {
 void SeakeepingNode::diagnoseModel(diagnostic_updater::DiagnosticStatusWrapper& status) {
   const auto s = settings();
   const HullDescription& h = s->hull;
-  const Hydrostatics hydro = model_.get()->hydrostatics();
-  status.summaryf(diagnostic_updater::DiagnosticStatusWrapper::OK, "model valid: %s, method %s", h.hull.name.c_str(),
-                  methodName(s->method).c_str());
+  const std::shared_ptr<SeakeepingModel> model = model_.get();
+  const Hydrostatics hydro = model->hydrostatics();
+  const HealthVerdict hull = hullVerdict(model->warnings());
+  if (hull.warn) {
+    status.summary(diagnostic_updater::DiagnosticStatusWrapper::WARN, hull.message);
+  } else {
+    status.summaryf(diagnostic_updater::DiagnosticStatusWrapper::OK, "model valid: %s, method %s", h.hull.name.c_str(),
+                    methodName(s->method).c_str());
+  }
   status.add("hull", h.hull.name);
   status.add("sections", h.hull.sections.size());
   status.add("displacement [t]", hydro.displacement_mass / 1000.0);
@@ -820,7 +844,7 @@ void SeakeepingNode::diagnoseModel(diagnostic_updater::DiagnosticStatusWrapper& 
   status.add("method", methodName(s->method));
   status.add("strip_count", s->model.strip_count);
   status.add("wave frequencies", s->wave_frequencies.size());
-  status.add("hull warnings", model_.get()->warnings().size());
+  status.add("hull warnings", model->warnings().size());
 }
 
 void SeakeepingNode::diagnosePredictions(diagnostic_updater::DiagnosticStatusWrapper& status) {
@@ -874,12 +898,15 @@ void SeakeepingNode::diagnoseNavigation(diagnostic_updater::DiagnosticStatusWrap
   using Level = diagnostic_updater::DiagnosticStatusWrapper;
   const ros::Time now = ros::Time::now();
   const std::string source = navigationInputName(options_.navigation_input);
-  std::vector<std::string> problems;
+  std::vector<std::string> errors, problems;
   if (!has_navigation_) {
     problems.push_back("no " + source + " message accepted yet");
   } else {
     const double velocity_age = (now - navigation_.velocity_stamp).toSec();
     const double heading_age = (now - navigation_.heading_stamp).toSec();
+    if (velocity_age < -kMaxStampLead.toSec() || heading_age < -kMaxStampLead.toSec())
+      errors.push_back("input stamped in the future: velocity age " + secondsText(velocity_age) +
+                       " s, heading age " + secondsText(heading_age) + " s (clock jumped back?)");
     if (velocity_age > options_.max_input_age)
       problems.push_back("stale input: the " + source + " velocity is " + secondsText(velocity_age) +
                          " s old (max_input_age " + secondsText(options_.max_input_age) + " s)");
@@ -892,14 +919,16 @@ void SeakeepingNode::diagnoseNavigation(diagnostic_updater::DiagnosticStatusWrap
   if (options_.use_current && has_current_ && current_age > options_.max_current_age)
     problems.push_back("stale current: " + secondsText(current_age) + " s old (max_current_age " +
                        secondsText(options_.max_current_age) + " s), still applied");
-  if (!problems.empty()) {
-    std::string summary = problems.front();
-    for (size_t i = 1; i < problems.size(); ++i) summary += "; " + problems[i];
-    status.summary(Level::WARN, summary);
+  if (!errors.empty() || !problems.empty()) {
+    errors.insert(errors.end(), problems.begin(), problems.end());
+    std::string summary = errors.front();
+    for (size_t i = 1; i < errors.size(); ++i) summary += "; " + errors[i];
+    status.summary(errors.size() > problems.size() ? Level::ERROR : Level::WARN, summary);
   } else {
     status.summary(Level::OK, std::string("navigation inputs fresh, current ") +
                                   (navigation_.current_applied ? "applied" : "not applied") +
-                                  (navigation_.low_speed ? "; low speed: drift angle held" : ""));
+                                  (navigation_.low_speed ? "; low speed: drift angle held" : "") +
+                                  (estimate_.astern ? "; slow astern: taken as at rest" : ""));
   }
   status.add("navigation_input", source);
   status.add("velocity age [s]", has_navigation_ ? secondsText((now - navigation_.velocity_stamp).toSec()) : "never");

@@ -188,6 +188,51 @@ TEST(NavigationMessages, BadFieldsAreNamed) {
             std::string::npos);
 }
 
+TEST(NavigationFilter, SlowAsternIsAtRestNotAhead) {
+  // u = -0.3 m/s below the 0.5 m/s guard used to give U = 0.3 m/s ahead with the held drift angle
+  NavigationFilter filter({0.5, 0.0});
+  const double valid = filter.update(sampleAt(0.0, 4.0, 0.4, 1.0), nullptr).drift_angle;
+  const NavigationEstimate astern = filter.update(sampleAt(0.0, -0.3, 0.1, 2.0), nullptr);
+  EXPECT_EQ(astern.speed, 0.0);
+  EXPECT_TRUE(astern.astern);
+  EXPECT_TRUE(astern.low_speed);
+  EXPECT_EQ(astern.drift_angle, valid);
+  EXPECT_NEAR(astern.speed_over_ground, std::hypot(0.3, 0.1), 1e-12);
+  // slow ahead at the same magnitude keeps its speed
+  const NavigationEstimate ahead = filter.update(sampleAt(0.0, 0.3, 0.1, 3.0), nullptr);
+  EXPECT_NEAR(ahead.speed, std::hypot(0.3, 0.1), 1e-12);
+  EXPECT_FALSE(ahead.astern);
+}
+
+TEST(NavigationFilter, SpeedAboveTheFroudeLimitIsRefusedAndStateKept) {
+  NavigationSettings settings{0.5, 0.0, 41.4};
+  NavigationFilter filter(settings);
+  filter.update(sampleAt(0.0, 5.0, 0.5, 1.0), nullptr);
+  const std::string why = refusal([&] { filter.update(sampleAt(0.0, 1e6, 0.0, 2.0), nullptr); });
+  EXPECT_NE(why.find("speed 1e+06 m/s is above the 41.4 m/s of the hull's Froude limit"), std::string::npos) << why;
+  EXPECT_NEAR(filter.update(sampleAt(0.0, 5.0, 0.5, 3.0), nullptr).speed, std::hypot(5.0, 0.5), 1e-12);
+  EXPECT_NE(refusal([] { NavigationFilter({0.5, 0.0, kNan}); }).find("max_speed"), std::string::npos);
+}
+
+TEST(NavigationFilter, OutOfOrderStampsArePrintedToTheMillisecond) {
+  // both stamps used to print as 1.79813e+09 s
+  NavigationFilter filter({0.5, 0.0});
+  filter.update(sampleAt(0.0, 5.0, 0.5, 1798130000.25), nullptr);
+  const std::string why = refusal([&] { filter.update(sampleAt(0.0, 5.0, 0.5, 1798129999.5), nullptr); });
+  EXPECT_NE(why.find("1798129999.500 s is older than the previous sample (1798130000.250 s)"), std::string::npos)
+      << why;
+}
+
+TEST(NavigationMessages, StampsFromTheFutureAreRefusedByName) {
+  const ros::Time now(1798130000.0);
+  EXPECT_EQ(notInTheFuture(now + ros::Duration(0.9), now, "odometry header.stamp"), now + ros::Duration(0.9));
+  EXPECT_EQ(notInTheFuture(now - ros::Duration(100.0), now, "odometry header.stamp"), now - ros::Duration(100.0));
+  const std::string why =
+      refusal([&] { notInTheFuture(now + ros::Duration(100.0), now, "odometry header.stamp"); });
+  EXPECT_EQ(why, "odometry header.stamp: 1798130100.000 s is 100.000 s in the future (receipt time "
+                 "1798130000.000 s, at most 1.000 s ahead is accepted)");
+}
+
 }  // namespace
 }  // namespace ros_interface
 }  // namespace drift_seakeeping

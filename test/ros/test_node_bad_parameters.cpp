@@ -43,7 +43,7 @@ TEST(BadParameters, NodeExitsNamingTheParameter) {
       {"bad_draft", "~hull.draft:"},
       {"no_hull", "~hull: missing"},
       {"bad_heading_source", "~heading_source: must be 'topic' or 'tf'"},
-      {"bad_sea_state", "~sea_state.significant_wave_height: must be > 0"},
+      {"bad_sea_state", "~sea_state.significant_wave_height: must be a finite number in (0, 30] m"},
       {"bad_threshold", "~drift_angle_threshold: must be >= 0"},
       {"bad_count", "~spectral_frequencies: expected an integer"},
   };

@@ -77,6 +77,16 @@ TEST(Budget, RunningAndFinishedComputations) {
   EXPECT_FALSE(clock.budget(23.0, 2.0).warn);
 }
 
+TEST(HullVerdict, ConsistencyWarningsMakeTheModelWarn) {
+  // a hull whose displacement or LCG contradicts its geometry, or with GM_T <= 0, used to show
+  // OK "model valid"
+  EXPECT_FALSE(hullVerdict({}).warn);
+  const HealthVerdict one = hullVerdict({"mass.kg: the transverse metacentric height GM_T = -19 m is negative"});
+  EXPECT_TRUE(one.warn);
+  EXPECT_EQ(one.message, "model valid with 1 hull warning: mass.kg: the transverse metacentric height GM_T = -19 m is negative");
+  EXPECT_EQ(hullVerdict({"a", "b"}).message, "model valid with 2 hull warnings: a");
+}
+
 }  // namespace
 }  // namespace ros_interface
 }  // namespace drift_seakeeping

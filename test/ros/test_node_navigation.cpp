@@ -299,6 +299,31 @@ TEST_F(OdometryInput, BadMessagesAreRefusedWithAWarningNamingTheField) {
   }
 }
 
+TEST_F(OdometryInput, MessageFromTheFutureIsRefusedAndDoesNotBlockLaterOnes) {
+  // stamped now + 100 s, it used to be taken and make every later message "older than the
+  // previous sample" for 100 s
+  Inbox<rosgraph_msgs::Log> rosout(nh_, "/rosout");
+  ros::WallDuration(1.1).sleep();  // the node's WARN is throttled to one a second
+  size_t mark = inbox_.count();
+  const size_t log_mark = rosout.count();
+  nav_msgs::Odometry future = odometry("map", "base_link", 0.4, 7.0, 0.2);
+  future.header.stamp = ros::Time::now() + ros::Duration(100.0);
+  odometry_.publish(future);
+  EXPECT_TRUE(rosout.waitFor(
+      [](const rosgraph_msgs::Log& log) {
+        return log.level == rosgraph_msgs::Log::WARN && log.msg.find("odometry header.stamp") != std::string::npos &&
+               log.msg.find("s in the future") != std::string::npos;
+      },
+      3.0, nullptr, log_mark));
+  ros::WallDuration(0.5).sleep();
+  EXPECT_EQ(inbox_.count(), mark) << "published after a message from the future";
+  double uw = 0.0, vw = 0.0;
+  throughWater(0.45, 6.5, 0.25, &uw, &vw);
+  mark = inbox_.count();
+  odometry_.publish(odometry("map", "base_link", 0.45, 6.5, 0.25));  // stamped now: taken
+  EXPECT_TRUE(predictionFor(inbox_, std::hypot(uw, vw), std::atan2(vw, uw), nullptr, mark));
+}
+
 // ---------------------------------------------------------------------------------------------
 // twist_ship/drift_seakeeping_node: TwistStamped, heading from tf (map -> base_link yaw 1.1)
 

@@ -15,6 +15,8 @@
 
 #include <atomic>
 #include <chrono>
+#include <cmath>
+#include <limits>
 #include <cstdlib>
 #include <string>
 #include <thread>
@@ -26,7 +28,9 @@
 #include <std_srvs/Trigger.h>
 
 #include <drift_seakeeping/ComputeMotions.h>
+#include <drift_seakeeping/ComputeOperability.h>
 #include <drift_seakeeping/MotionAmplitudes.h>
+#include <drift_seakeeping/SeaState.h>
 
 #include "inbox.hpp"
 
@@ -213,6 +217,73 @@ TEST_F(Robustness, DynamicReconfigureChangesMethodAndSeaStateAndRefusesInvalidVa
       [](const MotionAmplitudes& m) { return m.method == "asm" && m.sea_state.significant_wave_height == 3.0; }, 30.0));
 }
 
+TEST_F(Robustness, OutOfRangeInputsAreRefusedAndPredictionsGoOn) {
+  // Hs 31 m, a heading of 1e17 rad and a speed of 1e6 m/s used to be taken (the sea state then
+  // failed every later prediction); each is refused by name and the last good value stays
+  Inbox<MotionAmplitudes> predictions(nh_, "/motion_amplitudes");
+  ros::Publisher sea_state = nh_.advertise<drift_seakeeping::SeaState>("/sea_state", 10);
+  ros::Publisher heading = nh_.advertise<std_msgs::Float64>("/heading", 10);
+  ros::Publisher speed = nh_.advertise<std_msgs::Float64>("/speed", 10);
+  ros::Publisher drift = nh_.advertise<std_msgs::Float64>("/drift_angle", 10);
+  for (const ros::Publisher* p : {&sea_state, &heading, &speed, &drift}) ASSERT_TRUE(waitForSubscriber(*p, 30.0));
+  drift_seakeeping::SeaState high;
+  high.significant_wave_height = 31.0;
+  high.peak_period = 10.0;
+  high.mean_direction = 3.14159;
+  high.spectrum = "jonswap";
+  sea_state.publish(high);
+  std_msgs::Float64 value;
+  value.data = 1e17;
+  heading.publish(value);
+  value.data = 1e6;
+  speed.publish(value);
+  value.data = 0.03;  // a valid drift change after them
+  drift.publish(value);
+  MotionAmplitudes msg;
+  ASSERT_TRUE(predictions.waitFor([](const MotionAmplitudes& m) { return m.drift_angle == 0.03 && m.has_significant; },
+                                  30.0, &msg));
+  EXPECT_EQ(msg.sea_state.significant_wave_height, 3.0);
+  EXPECT_EQ(msg.speed, 5.0);    // node.yaml ~speed: no speed message was taken
+  EXPECT_EQ(msg.heading, 0.0);  // node.yaml ~initial_heading: no heading message was taken
+  // ~reload with the same sea state from the parameters is refused naming the field
+  ros::param::set(kNode + "/sea_state/significant_wave_height", 31.0);
+  std_srvs::Trigger reload;
+  ASSERT_TRUE(ros::service::call(kNode + "/reload", reload));
+  EXPECT_FALSE(reload.response.success);
+  EXPECT_NE(reload.response.message.find("~sea_state.significant_wave_height: must be a finite number in (0, 30] m"),
+            std::string::npos)
+      << reload.response.message;
+  ros::param::set(kNode + "/sea_state/significant_wave_height", 3.0);
+}
+
+TEST_F(Robustness, DynamicReconfigureRefusesNonFiniteValuesAndKeepsTheOldOnes) {
+  // a NaN threshold used to be applied and written back as .nan (a restarted node then exits)
+  ASSERT_TRUE(ros::service::waitForService(kNode + "/set_parameters", ros::Duration(30.0)));
+  double before = 0.0;
+  ASSERT_TRUE(ros::param::get(kNode + "/heading_threshold", before));
+  for (const char* name : {"heading_threshold", "drift_angle_threshold", "speed_threshold", "max_prediction_age",
+                           "early_publication_time"}) {
+    dynamic_reconfigure::Reconfigure srv;
+    dynamic_reconfigure::DoubleParameter d;
+    d.name = name;
+    d.value = std::numeric_limits<double>::quiet_NaN();
+    srv.request.config.doubles.push_back(d);
+    ASSERT_TRUE(ros::service::call(kNode + "/set_parameters", srv));
+    bool found = false;
+    for (const auto& p : srv.response.config.doubles) {
+      if (p.name != name) continue;
+      found = true;
+      EXPECT_TRUE(std::isfinite(p.value)) << name << " = " << p.value << " in the response";
+    }
+    EXPECT_TRUE(found) << name;
+    double written = 0.0;
+    if (ros::param::get(kNode + "/" + name, written)) EXPECT_TRUE(std::isfinite(written)) << name;
+  }
+  double after = 0.0;
+  ASSERT_TRUE(ros::param::get(kNode + "/heading_threshold", after));
+  EXPECT_EQ(after, before);
+}
+
 // Runs last (gtest keeps the order of definition): it ends the node.
 TEST_F(Robustness, LongServiceCallDelaysNoPredictionAndSigintEndsItWithinOneSecond) {
   Inbox<MotionAmplitudes> predictions(nh_, "/motion_amplitudes");
@@ -260,6 +331,71 @@ TEST_F(Robustness, LongServiceCallDelaysNoPredictionAndSigintEndsItWithinOneSeco
   EXPECT_EQ(WEXITSTATUS(status), 0);
   client.join();  // the connection is gone: the call returns
   EXPECT_TRUE(service_returned.load());
+}
+
+// After the test above: a node of its own.
+TEST(RobustOperability, GridAboveTheCapIsRefusedAndSigintEndsAComputationWithinOneSecond) {
+  const pid_t pid = startNode();
+  ASSERT_GT(pid, 0);
+  ASSERT_TRUE(ros::service::waitForService(kNode + "/compute_operability", ros::Duration(60.0)));
+  drift_seakeeping::ComputeOperability over;
+  over.request.sea_state.significant_wave_height = 3.0;
+  over.request.sea_state.peak_period = 10.0;
+  for (int h = 0; h < 360; ++h) over.request.headings.push_back(h * M_PI / 180.0);  // x 6 default speeds
+  ASSERT_TRUE(ros::service::call(kNode + "/compute_operability", over));
+  EXPECT_FALSE(over.response.success);
+  EXPECT_EQ(over.response.message, "grid: 360 headings x 6 speeds = 2160 cells, at most 216 are allowed");
+  // the default grid on a cold model runs for seconds; SIGINT cancels it (it used to run on)
+  drift_seakeeping::ComputeOperability call;
+  call.request.sea_state = over.request.sea_state;
+  std::atomic<bool> returned{false};
+  std::thread client([&] {
+    ros::service::call(kNode + "/compute_operability", call);
+    returned = true;
+  });
+  ros::WallDuration(0.5).sleep();  // into the computation (asserted just below)
+  ASSERT_FALSE(returned.load()) << "the computation ended before SIGINT: " << call.response.message;
+  ASSERT_EQ(kill(pid, SIGINT), 0);
+  double waited = 0.0;
+  const int status = waitForExit(pid, 40.0, &waited);
+  ASSERT_NE(status, -1) << "the node did not exit within 40 s of SIGINT";
+  std::printf("node exited %.3f s after SIGINT during compute_operability\n", waited);
+  EXPECT_LE(waited, 1.0) << "the node must exit within 1 s of SIGINT";
+  EXPECT_TRUE(WIFEXITED(status)) << "killed by signal " << (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
+  client.join();
+}
+
+// A node of its own again: `rosnode kill` (no signal) during a long service computation.
+TEST(RobustRosnodeKill, KillEndsALongComputationWithinOneSecond) {
+  const pid_t pid = startNode();
+  ASSERT_GT(pid, 0);
+  ros::NodeHandle nh;
+  Inbox<diagnostic_msgs::DiagnosticArray> diagnostics(nh, "/diagnostics");
+  ASSERT_TRUE(ros::service::waitForService(kNode + "/compute_motions", ros::Duration(60.0)));
+  ComputeMotions long_call = motionsRequest(100000);
+  std::atomic<bool> returned{false};
+  std::thread client([&] {
+    ros::service::call(kNode + "/compute_motions", long_call);
+    returned = true;
+  });
+  auto running = [](const diagnostic_msgs::DiagnosticArray& a) {
+    const auto* s = findStatus(a, "computations");
+    return s && value(*s, "running service computations") == "1";
+  };
+  ASSERT_TRUE(diagnostics.waitFor(running, 60.0));
+  const Clock::time_point kill_start = Clock::now();
+  ASSERT_EQ(std::system(("rosnode kill " + kNode + " > /dev/null 2>&1").c_str()), 0);
+  const double kill_call = std::chrono::duration<double>(Clock::now() - kill_start).count();
+  // it used to run on to the end of the computation (still running after 30 s)
+  double waited = 0.0;
+  const int status = waitForExit(pid, 40.0, &waited);
+  if (status == -1) kill(pid, SIGKILL), waitpid(pid, nullptr, 0);
+  ASSERT_NE(status, -1) << "the node did not exit within 40 s of rosnode kill";
+  std::printf("rosnode kill ran %.3f s (its Python start-up included); the node exited %.3f s after it returned\n",
+              kill_call, waited);
+  EXPECT_LE(waited, 1.0) << "the node must exit within 1 s of rosnode kill";
+  EXPECT_FALSE(returned.load() && long_call.response.success) << "the computation was not cancelled";
+  client.join();
 }
 
 }  // namespace

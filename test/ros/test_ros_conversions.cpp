@@ -220,7 +220,16 @@ TEST(Conversions, SeaStateMessageDefaultsAndValidation) {
   EXPECT_EQ(spectrum.gamma, 3.3);
   msg.significant_wave_height = -1.0;
   const std::string message = drift_seakeeping_test::errorOf<ConfigError>([&] { validatedSeaState(msg); });
-  EXPECT_EQ(message.rfind("sea_state.significant_wave_height: must be > 0", 0), 0u) << message;
+  EXPECT_EQ(message.rfind("sea_state.significant_wave_height: must be a finite number in (0, 30] m", 0), 0u) << message;
+  // the core's limits: Hs 31 m and a direction of 1e300 rad used to pass and break every prediction
+  msg.significant_wave_height = 31.0;
+  EXPECT_EQ(drift_seakeeping_test::errorOf<ConfigError>([&] { validatedSeaState(msg); }),
+            "sea_state.significant_wave_height: must be a finite number in (0, 30] m, got 31");
+  msg.significant_wave_height = 4.0;
+  msg.mean_direction = 1e300;
+  EXPECT_EQ(drift_seakeeping_test::errorOf<ConfigError>([&] { validatedSeaState(msg); }),
+            "sea_state.mean_direction: must be a finite angle of at most 10000 rad in magnitude, got 1e+300");
+  msg.mean_direction = 4.0;
   msg.significant_wave_height = std::numeric_limits<double>::infinity();
   EXPECT_THROW(validatedSeaState(msg), ConfigError);
   msg.significant_wave_height = 4.0;

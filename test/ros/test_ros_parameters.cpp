@@ -3,6 +3,8 @@
 // SharedModel with the drift lattice's background fill.
 #include <gtest/gtest.h>
 
+#include <functional>
+
 #include <chrono>
 #include <cmath>
 #include <string>
@@ -264,13 +266,22 @@ TEST(NodeOptions, ErrorsNameTheParameter) {
       {"wave_frequencies", "[0.5, 0.4]", "~wave_frequencies[1]: frequencies must increase"},
       {"wave_frequencies", "[0.5, -0.4]", "~wave_frequencies[1]: must be > 0"},
       {"wave_frequencies", "[]", "~wave_frequencies: must not be empty"},
+      // below the core's lowest frequency: it used to be taken and fail every prediction
+      {"wave_frequencies", "[1.0e-200, 0.5]", "~wave_frequencies[0] must be a finite number >= 0.01 rad/s"},
+      {"wave_frequencies", "{min: 0.001, max: 1.6, step: 0.1}", "~wave_frequencies[0] must be a finite number >= 0.01"},
       {"wave_frequencies", "many", "~wave_frequencies: expected a list or {min, max, step}"},
       {"method", "asn", "~method: unknown method 'asn'"},
       {"speed", "-1", "~speed: must be >= 0"},
       {"speed", "fast", "~speed: expected a number"},
       {"initial_heading", "[1]", "~initial_heading: expected a number"},
-      {"sea_state", "{significant_wave_height: 0}", "~sea_state.significant_wave_height: must be > 0"},
-      {"sea_state", "{peak_period: -2}", "~sea_state.peak_period: must be > 0"},
+      {"sea_state", "{significant_wave_height: 0}", "~sea_state.significant_wave_height: must be a finite number in (0, 30] m"},
+      {"sea_state", "{peak_period: -2}", "~sea_state.peak_period: must be a finite number in [1, 40] s"},
+      // the core's limits (request_limits.hpp): these used to be accepted and fail every prediction
+      {"sea_state", "{significant_wave_height: 31.0}", "~sea_state.significant_wave_height: must be a finite number in (0, 30] m, got 31"},
+      {"sea_state", "{peak_period: 50.0}", "~sea_state.peak_period: must be a finite number in [1, 40] s, got 50"},
+      {"sea_state", "{spreading_exponent: 1.0e300}", "~sea_state.spreading_exponent: must be a finite number in [0, 1000]"},
+      {"sea_state", "{mean_direction: 1.0e300}", "~sea_state.mean_direction: must be a finite angle of at most 10000 rad"},
+      {"initial_heading", "1.0e17", "~initial_heading: must be a finite angle of at most 10000 rad in magnitude, got 1e+17"},
       {"sea_state", "{spectrum: bretschneider}", "~sea_state.spectrum: must be 'jonswap' or 'pierson_moskowitz'"},
       {"sea_state", "{jonswap_gamma: 9}", "~sea_state.jonswap_gamma: must be in [1, 7]"},
       {"sea_state", "{spreading_exponent: -1}", "~sea_state.spreading_exponent:"},
@@ -326,6 +337,33 @@ TEST(FrequencyRange, IncludesTheEndWithinRoundOff) {
   ASSERT_EQ(w.size(), 41u);
   EXPECT_NEAR(w[40], 1.6, 1e-12);
   EXPECT_EQ(frequencyRange(0.5, 0.5, 0.1, "f"), std::vector<double>{0.5});
+}
+
+TEST(RuntimeSettings, NonFiniteAndOutOfRangeValuesAreRefusedNamingTheField) {
+  // what dynamic_reconfigure and ~reload change, checked as at start-up
+  const NodeOptions good = parseNodeOptions(launchParameters());
+  EXPECT_NO_THROW(validateRuntimeSettings(good));
+  const double nan = std::nan("");
+  struct Case {
+    std::function<void(NodeOptions&)> change;
+    std::string expected_prefix;
+  };
+  const Case cases[] = {
+      {[&](NodeOptions& o) { o.heading_threshold = nan; }, "heading_threshold: must be >= 0 rad, got nan"},
+      {[&](NodeOptions& o) { o.drift_angle_threshold = nan; }, "drift_angle_threshold: must be >= 0"},
+      {[&](NodeOptions& o) { o.speed_threshold = -1.0; }, "speed_threshold: must be >= 0"},
+      {[&](NodeOptions& o) { o.early_publication_time = nan; }, "early_publication_time: must be >= 0"},
+      {[&](NodeOptions& o) { o.max_prediction_age = nan; }, "max_prediction_age: must be > 0"},
+      {[&](NodeOptions& o) { o.computation_budget = 0.0; }, "computation_budget: must be > 0"},
+      {[&](NodeOptions& o) { o.max_request_frequencies = 0; }, "max_request_frequencies: must be in [1, 100000]"},
+      {[&](NodeOptions& o) { o.sea_state.significant_wave_height = 31.0; }, "sea_state.significant_wave_height:"},
+  };
+  for (const Case& c : cases) {
+    NodeOptions o = good;
+    c.change(o);
+    const std::string message = errorOf<ConfigError>([&] { validateRuntimeSettings(o); });
+    EXPECT_EQ(message.rfind(c.expected_prefix, 0), 0u) << message << "\n  expected: " << c.expected_prefix;
+  }
 }
 
 TEST(ValidateSeaState, PrefixesThePath) {

@@ -13,6 +13,7 @@
 //   and psi is the ENU yaw of B's x axis (ZYX Euler yaw, as tf2::getYaw).
 #pragma once
 
+#include <limits>
 #include <string>
 
 #include <Eigen/Core>
@@ -72,6 +73,9 @@ struct NavigationSettings {
   double low_speed_guard = 0.3;
   /// [s] time constant of the first-order low-pass of U and beta; 0 = no filtering.
   double time_constant = 0.0;
+  /// [m/s] largest speed through the water taken (the Froude limit of the hull, the limit every
+  /// request meets); a faster sample is refused naming it. Infinite: no limit.
+  double max_speed = std::numeric_limits<double>::infinity();
 };
 
 /// What a sample gives the model.
@@ -82,6 +86,9 @@ struct NavigationEstimate {
   double speed_over_ground = 0.0;  ///< [m/s] sqrt(u_g^2 + v_g^2) before the current, unfiltered
   bool current_applied = false;    ///< a current was subtracted
   bool low_speed = false;          ///< U below the guard: drift_angle held
+  /// Moving astern (u < 0 through the water) below the guard: taken as at rest, U = 0 (the model
+  /// has no astern speeds; at rest ahead and astern coincide), low_speed set.
+  bool astern = false;
 };
 
 /// Turns samples into estimates: current subtraction, U and beta, low-pass, low-speed guard.
@@ -92,8 +99,10 @@ class NavigationFilter {
   explicit NavigationFilter(const NavigationSettings& settings);
 
   /// The estimate of `sample`, subtracting `current` when given. Throws std::invalid_argument,
-  /// and keeps its state, when the sample is older than the previous one, or when the ship moves
-  /// astern or purely sideways above the guard (|beta| >= pi/2 is outside the model).
+  /// and keeps its state, when the sample is older than the previous one, when its speed through
+  /// the water exceeds max_speed, or when the ship moves astern or purely sideways above the
+  /// guard (|beta| >= pi/2 is outside the model). Below the guard, astern motion is taken as at
+  /// rest (NavigationEstimate::astern), never as the same speed ahead.
   NavigationEstimate update(const NavigationSample& sample, const WaterCurrent* current);
 
   const NavigationSettings& settings() const { return settings_; }

@@ -23,6 +23,15 @@ const ros::Duration kNavigationTfTimeout(0.1);
 /// The message stamp, or the receipt time (ros::Time::now()) when it is zero.
 ros::Time stampOrReceipt(const ros::Time& stamp);
 
+/// How far ahead of the receiving clock a navigation message may be stamped [s] (clock offsets
+/// between computers on one ship stay well below it with NTP or PTP).
+const ros::Duration kMaxStampLead(1.0);
+
+/// `stamp` unless it is more than kMaxStampLead after `now`: a message from the future would make
+/// every later sample "older than the previous one" until the clock caught up with it. Throws
+/// std::invalid_argument naming `field` with both times.
+ros::Time notInTheFuture(const ros::Time& stamp, const ros::Time& now, const std::string& field);
+
 /// Throws std::invalid_argument naming `field` for an empty frame id.
 void requireFrameId(const std::string& frame_id, const std::string& field);
 

@@ -5,6 +5,7 @@
 
 #include <map>
 #include <string>
+#include <vector>
 
 namespace drift_seakeeping {
 namespace ros_interface {
@@ -47,6 +48,12 @@ class ComputationClock {
   double last_prediction_duration_ = 0.0, last_service_duration_ = 0.0;  ///< [s]
   std::map<int, double> services_;  ///< id -> start of running service computations
 };
+
+/// The model's verdict: WARN when the hull description has consistency warnings
+/// (core::hullConsistencyWarnings: displacement against the hull's volume, LCG against LCB,
+/// GM_T <= 0, ...), naming how many and the first, so that an implausible ship is not shown as
+/// a plain "model valid".
+HealthVerdict hullVerdict(const std::vector<std::string>& hull_warnings);
 
 }  // namespace ros_interface
 }  // namespace drift_seakeeping

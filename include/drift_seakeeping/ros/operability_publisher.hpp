@@ -45,6 +45,9 @@ class OperabilityPublisher {
   void update(const InputState& inputs);
   /// /diagnostics task "operability": WARN when the present cell is not operable.
   void diagnose(diagnostic_updater::DiagnosticStatusWrapper& status);
+  /// Cancels a running ~compute_operability and refuses later ones (the node is shutting
+  /// down), and cancels a running polar; lock-free atomic stores only, safe in a signal handler.
+  void cancelComputations();
 
  private:
   bool onCompute(::drift_seakeeping::ComputeOperability::Request& request,
@@ -71,7 +74,8 @@ class OperabilityPublisher {
   double last_polar_time_ = 0.0;  // [s]
   double present_worst_ratio_ = 0.0;
   std::string present_worst_criterion_;
-  core::CancellationToken cancel_;
+  core::CancellationToken cancel_;          // the background polar's (superseded or stopping)
+  core::CancellationToken service_cancel_;  // ~compute_operability's (shutdown only)
   std::thread thread_;
 };
 

@@ -114,9 +114,24 @@ NodeOptions parseNodeOptions(const core::ConfigNode& private_parameters);
 /// Throws ConfigError.
 NodeOptions loadNodeOptions(const ros::NodeHandle& private_node);
 
-/// Checks a sea state; `path` prefixes the field names ("~sea_state", "sea_state"). Throws
-/// ConfigError, e.g. "sea_state.peak_period: must be > 0 s, got 0".
+/// The highest speed the model takes for the node's hull [m/s]: the Froude limit of its
+/// request limits, limits.max_froude_number sqrt(g Lpp) (core::checkSpeed).
+double maxSpeed(const NodeOptions& options);
+
+/// Checks a sea state against the core's limits (core::checkSeaState: Hs, Tp, spreading exponent;
+/// core::checkAngle: mean_direction) and the spectrum and gamma; `path` prefixes the field names
+/// ("~sea_state", "sea_state"). Throws ConfigError, e.g. "sea_state.peak_period: must be a finite
+/// number in [1, 40] s, got 0".
 void validateSeaState(const ::drift_seakeeping::SeaState& sea, const std::string& path);
+
+/// `angle` [rad] when it is finite and at most core::kMaxAngleMagnitude in magnitude (the check
+/// before wrapping); throws ConfigError naming `field`.
+double checkedAngle(double angle, const std::string& field);
+
+/// The settings that dynamic_reconfigure and ~reload change at run time (thresholds,
+/// early_publication_time, max_prediction_age, computation_budget, max_request_frequencies),
+/// checked as at start-up: throws ConfigError naming the first bad one (NaN is refused).
+void validateRuntimeSettings(const NodeOptions& options);
 
 /// The frequencies of {min, max, step} [rad/s]: min, min + step, ... up to max (inclusive within
 /// 1e-9 step). Throws ConfigError with paths under `path`.

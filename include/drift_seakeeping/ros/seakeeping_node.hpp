@@ -93,6 +93,9 @@ class SeakeepingNode {
   void onSeaState(const ::drift_seakeeping::SeaState::ConstPtr& msg);
   void onTfTimer(const ros::TimerEvent& event);
   void rejectInput(const std::string& reason);
+  /// Throws std::invalid_argument naming `field` unless 0 <= speed [m/s] <= the Froude limit of
+  /// the model's hull (core::checkSpeed, the limit every request meets).
+  void checkSpeedOfHull(double speed, const std::string& field);
   void notifyIfPending();
 
   // navigation inputs (~navigation_input odometry / twist, ~use_current): validate, convert with
@@ -181,7 +184,8 @@ class SeakeepingNode {
   const std::chrono::steady_clock::time_point epoch_ = std::chrono::steady_clock::now();
   // navigation inputs; guarded by mutex_
   ros::Subscriber odometry_subscriber_, twist_subscriber_, current_subscriber_;
-  NavigationFilter navigation_filter_{NavigationSettings{options_.low_speed_guard, options_.velocity_time_constant}};
+  NavigationFilter navigation_filter_{
+      NavigationSettings{options_.low_speed_guard, options_.velocity_time_constant, maxSpeed(options_)}};
   bool has_current_ = false;
   WaterCurrent current_;          // latest current (world frame), valid when has_current_
   ros::Time current_received_;    // its header.stamp (receipt time when 0)
