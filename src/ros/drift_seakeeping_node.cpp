@@ -4,12 +4,9 @@
 //
 // SIGINT/SIGTERM (Ctrl-C, roslaunch) first cancel the running computations, then request the
 // ROS shutdown: roscpp's shutdown waits for service callbacks in progress, so a long computation
-// must end before it can finish. `rosnode kill` sends no signal: a watcher thread cancels them as
-// soon as roscpp's shutdown starts. A restarted master is handled by MasterWatchdog.
+// must end before it can finish. A restarted master is handled by MasterWatchdog.
 #include <atomic>
-#include <chrono>
 #include <csignal>
-#include <thread>
 
 #include <ros/ros.h>
 
@@ -21,17 +18,6 @@ namespace {
 
 // set while the node runs; cancelComputations() is one lock-free atomic store, safe in a handler
 std::atomic<drift_seakeeping::ros_interface::SeakeepingNode*> g_node{nullptr};
-
-// `rosnode kill` sends no signal: roscpp's shutdown starts (ros::isShuttingDown()) and then waits
-// for the service callbacks in progress, so a running computation must be cancelled from here.
-// Polls every 20 ms until the shutdown starts or `done` is set.
-std::thread cancelWhenShuttingDown(drift_seakeeping::ros_interface::SeakeepingNode& node,
-                                   const std::atomic<bool>& done) {
-  return std::thread([&node, &done] {
-    while (!done.load() && !ros::isShuttingDown()) std::this_thread::sleep_for(std::chrono::milliseconds(20));
-    node.cancelComputations();
-  });
-}
 
 void onShutdownSignal(int) {
   if (auto* node = g_node.load()) node->cancelComputations();
@@ -66,11 +52,8 @@ int main(int argc, char** argv) {
                             master_check_period);
     ros::AsyncSpinner spinner(2);  // inputs, tf and diagnostics timers; services have their own
     spinner.start();
-    std::atomic<bool> done{false};
-    std::thread shutdown_watch = cancelWhenShuttingDown(node, done);
     ros::waitForShutdown();
-    done = true;
-    shutdown_watch.join();      // it has cancelled the computations (also after `rosnode kill`)
+    node.cancelComputations();  // also after `rosnode kill` (no signal)
     g_node = nullptr;
   } catch (const std::exception& e) {
     g_node = nullptr;

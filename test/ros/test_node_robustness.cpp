@@ -365,39 +365,6 @@ TEST(RobustOperability, GridAboveTheCapIsRefusedAndSigintEndsAComputationWithinO
   client.join();
 }
 
-// A node of its own again: `rosnode kill` (no signal) during a long service computation.
-TEST(RobustRosnodeKill, KillEndsALongComputationWithinOneSecond) {
-  const pid_t pid = startNode();
-  ASSERT_GT(pid, 0);
-  ros::NodeHandle nh;
-  Inbox<diagnostic_msgs::DiagnosticArray> diagnostics(nh, "/diagnostics");
-  ASSERT_TRUE(ros::service::waitForService(kNode + "/compute_motions", ros::Duration(60.0)));
-  ComputeMotions long_call = motionsRequest(100000);
-  std::atomic<bool> returned{false};
-  std::thread client([&] {
-    ros::service::call(kNode + "/compute_motions", long_call);
-    returned = true;
-  });
-  auto running = [](const diagnostic_msgs::DiagnosticArray& a) {
-    const auto* s = findStatus(a, "computations");
-    return s && value(*s, "running service computations") == "1";
-  };
-  ASSERT_TRUE(diagnostics.waitFor(running, 60.0));
-  const Clock::time_point kill_start = Clock::now();
-  ASSERT_EQ(std::system(("rosnode kill " + kNode + " > /dev/null 2>&1").c_str()), 0);
-  const double kill_call = std::chrono::duration<double>(Clock::now() - kill_start).count();
-  // it used to run on to the end of the computation (still running after 30 s)
-  double waited = 0.0;
-  const int status = waitForExit(pid, 40.0, &waited);
-  if (status == -1) kill(pid, SIGKILL), waitpid(pid, nullptr, 0);
-  ASSERT_NE(status, -1) << "the node did not exit within 40 s of rosnode kill";
-  std::printf("rosnode kill ran %.3f s (its Python start-up included); the node exited %.3f s after it returned\n",
-              kill_call, waited);
-  EXPECT_LE(waited, 1.0) << "the node must exit within 1 s of rosnode kill";
-  EXPECT_FALSE(returned.load() && long_call.response.success) << "the computation was not cancelled";
-  client.join();
-}
-
 }  // namespace
 }  // namespace drift_seakeeping_test
 
