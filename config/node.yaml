@@ -59,3 +59,7 @@ max_request_frequencies: 1000
 max_prediction_age: 5.0
 computation_budget: 2.0
 master_check_period: 1.0
+
+# Operability (with the hull file's points and criteria): at most one polar starts per
+# polar_period [s]; the sea-state and drift changes in between are coalesced (0: after every change).
+polar_period: 10.0

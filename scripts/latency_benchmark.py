@@ -22,7 +22,7 @@ a slow solve the node publishes them before the sea-state integration) and of th
 40 frequencies. Every process it starts is stopped by pid.
 
 Run after `source <build>/devel/setup.bash` with `export PATH=/usr/bin:/bin:$PATH`:
-  scripts/latency_benchmark.py [--changes 200] [--drift-lattice [--fill-wait 30]] [--json out/latency.json]
+  scripts/latency_benchmark.py [--changes 200] [--drift-lattice [--fill-wait 30] [--spacing 1]] [--json out/latency.json]
 """
 import argparse
 import json
@@ -243,16 +243,20 @@ def service_times(repeats):
     return out
 
 
-def drift_changes(drift, inbox, angles):
+def drift_changes(drift, inbox, angles, spacing=0.0):
+    """Latencies of drift changes, each published `spacing` [s] after the previous one (0: straight
+    after the previous result, which hides background work such as the operability polar)."""
     firsts, completes = [], []
     for beta in angles:
+        sent = time.monotonic()
         first, complete = measure_change(drift, inbox, beta, lambda m, b=beta: m.drift_angle == b)
         firsts.append(first)
         completes.append(complete)
+        time.sleep(max(0.0, sent + spacing - time.monotonic()))
     return firsts, completes
 
 
-def run(changes, service_repeats, lattice=False, fill_wait=30.0):
+def run(changes, service_repeats, lattice=False, fill_wait=30.0, spacing=0.0):
     inbox = PredictionInbox()
     if inbox.wait_for(lambda m: m.has_significant, 0, 30.0) is None:
         raise RuntimeError("no start-up prediction")
@@ -269,6 +273,10 @@ def run(changes, service_repeats, lattice=False, fill_wait=30.0):
                         "lattice_first_pass_complete": summary(first_pass[1]),
                         "lattice_warm_first_publication": summary(warm[0]),
                         "lattice_warm_complete": summary(warm[1])})
+        if spacing > 0.0:  # the same warm changes at a realistic input rate
+            spaced = drift_changes(drift, inbox, lattice_drift_angles(changes, first=40 + changes), spacing)
+            results.update({"lattice_spaced_first_publication": summary(spaced[0]),
+                            "lattice_spaced_complete": summary(spaced[1])})
     else:
         cold_first, cold_complete = drift_changes(drift, inbox, cold_drift_angles(changes))
         results.update({"cold_first_publication": summary(cold_first), "cold_complete": summary(cold_complete)})
@@ -305,6 +313,8 @@ def print_report(results):
                        ("lattice_first_pass_complete", "lattice: drift change, first pass, complete"),
                        ("lattice_warm_first_publication", "lattice: drift change, warm, first publ."),
                        ("lattice_warm_complete", "lattice: drift change, warm, complete"),
+                       ("lattice_spaced_first_publication", "lattice: drift change every --spacing s, first"),
+                       ("lattice_spaced_complete", "lattice: drift change every --spacing s, complete"),
                        ("warm_first_publication", "warm: heading change, first publication"),
                        ("warm_complete", "warm: heading change, with significant"),
                        ("new_heading_first_publication", "new heading each time, first publication"),
@@ -326,13 +336,16 @@ def main():
     parser.add_argument("--json", help="also write the results to this JSON file")
     parser.add_argument("--drift-lattice", action="store_true", help="keep the node's drift lattice (without: ~model/discretisation/asm_drift_lattice/enabled: false)")
     parser.add_argument("--fill-wait", type=float, default=30.0, help="seconds for the lattice's background fill")
+    parser.add_argument("--spacing", type=float, default=0.0,
+                        help="with --drift-lattice: also publish the warm drift changes this many seconds apart "
+                             "(1 = a realistic 1 Hz input; 0: back to back only)")
     args = parser.parse_args()
     log_dir = tempfile.mkdtemp(prefix="drift_seakeeping_")
     launch_args = ["output:=log"]
     launch_args.append("node_config:=" + node_config_with_lattice(log_dir, args.drift_lattice))
     try:
         with RosSession(launch_args, log_dir) as session:
-            results = run(args.changes, args.service_repeats, args.drift_lattice, args.fill_wait)
+            results = run(args.changes, args.service_repeats, args.drift_lattice, args.fill_wait, args.spacing)
             print(f"(ROS logs in {session.log_dir})")
     except (RuntimeError, rospy.ROSException) as e:
         print(f"latency_benchmark: {e}", file=sys.stderr)

@@ -189,9 +189,8 @@ void OperabilityPublisher::update(const InputState& inputs) {
   const bool already_wanted =
       pending_ && sameSea(requested_.sea_state, inputs.sea_state) && requested_.drift_angle == inputs.drift_angle;
   if (already_wanted) return;
-  requested_ = inputs;
+  requested_ = inputs;  // taken at the next start (~polar_period): later changes coalesce here
   pending_ = true;
-  cancel_.cancel();  // a running polar for an older sea state or drift is superseded
   wake_.notify_one();
 }
 
@@ -219,10 +218,13 @@ void OperabilityPublisher::polarLoop() {
     {
       std::unique_lock<std::mutex> lock(mutex_);
       wake_.wait(lock, [this] { return stopping_ || pending_; });
+      wake_.wait_until(lock, next_polar_, [this] { return stopping_; });  // at its own rate
       if (stopping_) return;
       inputs = requested_;
       pending_ = false;
-      cancel_.reset();
+      next_polar_ = std::chrono::steady_clock::now() +
+                    std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                        std::chrono::duration<double>(options_.polar_period));
     }
     const auto start = std::chrono::steady_clock::now();
     try {
@@ -240,7 +242,7 @@ void OperabilityPublisher::polarLoop() {
       last_polar_time_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       publishPolarLocked();
     } catch (const ComputationCancelled&) {
-      // superseded by a newer sea state or drift angle: the loop takes that one
+      return;  // the node is stopping
     } catch (const std::exception& e) {
       ROS_WARN_THROTTLE(1.0, "operability polar not published: %s", e.what());
       std::lock_guard<std::mutex> lock(mutex_);

@@ -37,7 +37,7 @@ const std::vector<std::string> kParameters = {
     // written by dynamic_reconfigure (cfg/Seakeeping.cfg); the node reads ~sea_state
     "sea_state_significant_wave_height", "sea_state_peak_period", "sea_state_mean_direction", "sea_state_spectrum",
     "sea_state_jonswap_gamma", "sea_state_spreading_exponent",
-    "points", "criteria", "operability"};  // hull-file keys of the operability stage (operability.hpp)
+    "points", "criteria", "operability", "polar_period"};  // hull-file keys of the operability stage (operability.hpp)
 
 // Path of the private namespace in the tree: messages name the parameter, parseNodeOptions adds "~".
 const std::string kTopLevel = "";
@@ -282,6 +282,8 @@ NodeOptions parseUnprefixed(const ConfigNode& params) {
   o.max_request_frequencies =
       integerOr(params, "max_request_frequencies", o.max_request_frequencies, 1, kMaxRequestFrequencies);
   parseNavigation(params, o);
+  o.polar_period = numberOr(params, "polar_period", kTopLevel, o.polar_period);
+  requireNonNegative(o.polar_period, "polar_period", " s");
   if (params.has("points") || params.has("criteria"))
     o.operability = std::make_shared<const SeakeepingSetup>(parseSeakeepingSetup(params, o.hull));
   else
@@ -439,7 +441,7 @@ std::string describe(const NodeOptions& o) {
       << " s; diagnostic_period " << o.diagnostic_period << " s\n"
       << "limits: max_request_frequencies " << o.max_request_frequencies << ", max_prediction_age "
       << o.max_prediction_age << " s, computation_budget " << o.computation_budget << " s, master_check_period "
-      << o.master_check_period << " s\n"
+      << o.master_check_period << " s, polar_period " << o.polar_period << " s\n"
       << "navigation_input: " << navigationInputName(o.navigation_input) << ", use_current "
       << (o.use_current ? "true" : "false") << ", low_speed_guard " << o.low_speed_guard
       << " m/s, velocity_time_constant " << o.velocity_time_constant << " s, max_input_age " << o.max_input_age

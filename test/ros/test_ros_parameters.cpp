@@ -178,6 +178,7 @@ TEST(NodeOptions, ShippedNodeYamlRepeatsTheCodeDefaults) {
   EXPECT_EQ(shipped.early_publication_time, code.early_publication_time);
   EXPECT_EQ(shipped.model.strip_count, code.model.strip_count);
   EXPECT_EQ(shipped.tf_rate, code.tf_rate);
+  EXPECT_EQ(shipped.polar_period, code.polar_period);
   EXPECT_TRUE(shipped.warnings.empty());
 }
 
@@ -301,6 +302,7 @@ TEST(NodeOptions, ErrorsNameTheParameter) {
       {"speed_threshold", "-1", "~speed_threshold: must be >= 0"},
       {"early_publication_time", "-1", "~early_publication_time: must be >= 0"},
       {"diagnostic_period", "0", "~diagnostic_period: must be > 0"},
+      {"polar_period", "-1", "~polar_period: must be >= 0"},
       {"mass", "{lcg: 85.0, kg: 9.55}", "~mass.radii_of_gyration: missing"},
   };
   for (const BadParameter& c : cases) {

@@ -5,12 +5,15 @@
 // Threading: update() runs on the node's worker after each motion prediction and publishes the
 // point motions at once (one sea-state cell, milliseconds). The polar (216 cells) runs on this
 // class's own thread: it is recomputed only when the sea state or the drift angle changed (the
-// polar's axes are the heading and the speed); a heading or speed change re-publishes the last
-// polar with the new present cell without waiting. A polar that a newer sea state or drift angle
-// has superseded is cancelled (CancellationToken). Model calls are serialised by the model, so a
-// running polar delays a motion prediction by one cell at most.
+// polar's axes are the heading and the speed), and at its own rate: at most one polar starts per
+// ~polar_period, with the latest sea state and drift angle (the changes in between are
+// coalesced). A running polar is not cancelled by newer inputs (at 1 Hz input it would never
+// finish), only at shutdown. A heading or speed change re-publishes the last polar with the new
+// present cell without waiting. Model calls are serialised by the model, so a running polar
+// delays a motion prediction by one cell at most.
 #pragma once
 
+#include <chrono>
 #include <condition_variable>
 #include <memory>
 #include <mutex>
@@ -74,7 +77,8 @@ class OperabilityPublisher {
   double last_polar_time_ = 0.0;  // [s]
   double present_worst_ratio_ = 0.0;
   std::string present_worst_criterion_;
-  core::CancellationToken cancel_;          // the background polar's (superseded or stopping)
+  core::CancellationToken cancel_;          // the background polar's (stopping)
+  std::chrono::steady_clock::time_point next_polar_;  // earliest start of the next polar
   core::CancellationToken service_cancel_;  // ~compute_operability's (shutdown only)
   std::thread thread_;
 };

@@ -94,6 +94,10 @@ struct NodeOptions {
   /// ~points, ~criteria, ~operability (docs/OPERABILITY.md): null when neither ~points nor
   /// ~criteria is set (then the node has no point_motions, operability or compute_operability).
   std::shared_ptr<const core::SeakeepingSetup> operability;
+  /// ~polar_period [s]: at most one operability polar starts per period (start to start); the
+  /// sea-state and drift changes in between are coalesced into the next one. 0: after every
+  /// change. Keeps the polar's CPU (about 1 s per polar for the S-175) off most predictions.
+  double polar_period = 10.0;
   /// Non-fatal findings (unknown top-level parameters); the hull's consistency warnings are the
   /// model's (core::SeakeepingModel::warnings).
   std::vector<std::string> warnings;
