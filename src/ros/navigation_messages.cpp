@@ -50,6 +50,19 @@ RigidTransform rigidTransformOf(const geometry_msgs::Transform& transform, const
   return out;
 }
 
+void judgeInputAges(const InputAges& ages, double max_age, const std::string& source,
+                    std::vector<std::string>& errors, std::vector<std::string>& warnings) {
+  if (ages.velocity < -kMaxStampLead.toSec() || ages.heading < -kMaxStampLead.toSec())
+    errors.push_back("input stamped in the future: velocity age " + secondsText(ages.velocity) + " s, heading age " +
+                     secondsText(ages.heading) + " s (clock jumped back?)");
+  if (ages.velocity > max_age)
+    warnings.push_back("stale input: the " + source + " velocity is " + secondsText(ages.velocity) +
+                       " s old (max_input_age " + secondsText(max_age) + " s)");
+  if (ages.heading > max_age && ages.separate_heading)
+    warnings.push_back("stale input: the heading is " + secondsText(ages.heading) + " s old (max_input_age " +
+                       secondsText(max_age) + " s)");
+}
+
 std::string secondsText(double seconds) {
   std::ostringstream out;
   out << std::fixed << std::setprecision(2) << seconds;

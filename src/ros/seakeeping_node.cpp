@@ -902,17 +902,11 @@ void SeakeepingNode::diagnoseNavigation(diagnostic_updater::DiagnosticStatusWrap
   if (!has_navigation_) {
     problems.push_back("no " + source + " message accepted yet");
   } else {
-    const double velocity_age = (now - navigation_.velocity_stamp).toSec();
-    const double heading_age = (now - navigation_.heading_stamp).toSec();
-    if (velocity_age < -kMaxStampLead.toSec() || heading_age < -kMaxStampLead.toSec())
-      errors.push_back("input stamped in the future: velocity age " + secondsText(velocity_age) +
-                       " s, heading age " + secondsText(heading_age) + " s (clock jumped back?)");
-    if (velocity_age > options_.max_input_age)
-      problems.push_back("stale input: the " + source + " velocity is " + secondsText(velocity_age) +
-                         " s old (max_input_age " + secondsText(options_.max_input_age) + " s)");
-    if (heading_age > options_.max_input_age && navigation_.heading_stamp != navigation_.velocity_stamp)
-      problems.push_back("stale input: the heading is " + secondsText(heading_age) + " s old (max_input_age " +
-                         secondsText(options_.max_input_age) + " s)");
+    InputAges ages;
+    ages.velocity = (now - navigation_.velocity_stamp).toSec();
+    ages.heading = (now - navigation_.heading_stamp).toSec();
+    ages.separate_heading = navigation_.heading_stamp != navigation_.velocity_stamp;
+    judgeInputAges(ages, options_.max_input_age, source, errors, problems);
   }
   if (options_.use_current && !has_current_) problems.push_back("no current received: velocities are over ground");
   const double current_age = (now - current_received_).toSec();

@@ -223,6 +223,22 @@ TEST(NavigationFilter, OutOfOrderStampsArePrintedToTheMillisecond) {
       << why;
 }
 
+TEST(NavigationMessages, NegativeAgesAreErrorsAndStaleAgesWarnings) {
+  // the diagnostic used to say OK "inputs fresh" with a velocity age of -97 s
+  std::vector<std::string> errors, warnings;
+  judgeInputAges({-97.0, -97.0, false}, 1.0, "odometry", errors, warnings);
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_EQ(errors[0], "input stamped in the future: velocity age -97.00 s, heading age -97.00 s (clock jumped back?)");
+  EXPECT_TRUE(warnings.empty());
+  errors.clear();
+  judgeInputAges({0.5, -0.5, true}, 1.0, "twist", errors, warnings);  // within the 1 s lead: fresh
+  EXPECT_TRUE(errors.empty() && warnings.empty());
+  judgeInputAges({5.02, 3.0, true}, 1.0, "twist", errors, warnings);
+  ASSERT_EQ(warnings.size(), 2u);
+  EXPECT_EQ(warnings[0], "stale input: the twist velocity is 5.02 s old (max_input_age 1.00 s)");
+  EXPECT_EQ(warnings[1], "stale input: the heading is 3.00 s old (max_input_age 1.00 s)");
+}
+
 TEST(NavigationMessages, StampsFromTheFutureAreRefusedByName) {
   const ros::Time now(1798130000.0);
   EXPECT_EQ(notInTheFuture(now + ros::Duration(0.9), now, "odometry header.stamp"), now + ros::Duration(0.9));

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include <geometry_msgs/Quaternion.h>
 #include <geometry_msgs/Transform.h>
@@ -43,6 +44,18 @@ RigidTransform rigidTransformOf(const geometry_msgs::Transform& transform, const
 
 /// A number of seconds for messages ("5.02").
 std::string secondsText(double seconds);
+
+/// Ages [s] (now - stamp) of the navigation inputs of the last accepted sample.
+struct InputAges {
+  double velocity = 0.0;
+  double heading = 0.0;
+  bool separate_heading = false;  ///< the heading has its own stamp (twist: tf)
+};
+
+/// The `navigation` diagnostic's verdict on the ages: an age below -kMaxStampLead (stamped in the
+/// future: the clock jumped back) goes to `errors`, an age above max_age [s] to `warnings`.
+void judgeInputAges(const InputAges& ages, double max_age, const std::string& source,
+                    std::vector<std::string>& errors, std::vector<std::string>& warnings);
 
 }  // namespace ros_interface
 }  // namespace drift_seakeeping
