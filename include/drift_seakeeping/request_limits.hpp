@@ -47,7 +47,7 @@ struct RequestLimits {
   double min_wave_frequency = 0.01;
   /// Most cells (headings x speeds) of one operability polar: the default grid, 36 headings x 6
   /// speeds. Every cell is an irregular-sea response at the points (cost linear in the count;
-  /// 360 x 6 cells took 15-38 s).
+  /// 360 x 6 cells take 15-38 s).
   std::size_t max_operability_cells = 216;
 };
 
