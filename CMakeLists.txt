@@ -87,7 +87,8 @@ list(REMOVE_ITEM ROS_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/src/ros/drift_seakeepin
 add_library(${PROJECT_NAME}_ros ${ROS_SOURCES})
 target_include_directories(${PROJECT_NAME}_ros PUBLIC include
   ${CATKIN_DEVEL_PREFIX}/${CATKIN_GLOBAL_INCLUDE_DESTINATION} ${catkin_INCLUDE_DIRS})
-target_link_libraries(${PROJECT_NAME}_ros PUBLIC ${PROJECT_NAME}_core ${PROJECT_NAME}_mesh ${catkin_LIBRARIES})
+# log4cxx: logger_services.cpp lists the loggers through it directly (rosconsole's backend)
+target_link_libraries(${PROJECT_NAME}_ros PUBLIC ${PROJECT_NAME}_core ${PROJECT_NAME}_mesh ${catkin_LIBRARIES} log4cxx)
 add_dependencies(${PROJECT_NAME}_ros ${PROJECT_NAME}_generate_messages_cpp ${PROJECT_NAME}_gencfg
   ${catkin_EXPORTED_TARGETS})
 

@@ -10,6 +10,7 @@
 
 #include <ros/ros.h>
 
+#include "drift_seakeeping/ros/logger_services.hpp"
 #include "drift_seakeeping/ros/master_watchdog.hpp"
 #include "drift_seakeeping/ros/parameters.hpp"
 #include "drift_seakeeping/ros/seakeeping_node.hpp"
@@ -42,6 +43,7 @@ int main(int argc, char** argv) {
   }
   const double master_check_period = options.master_check_period;
   try {
+    LoggerListService loggers(pnh);  // instead of roscpp's ~get_loggers (logger_services.hpp)
     SeakeepingNode node(nh, pnh, std::move(options));
     g_node = &node;
     const std::string name = ros::this_node::getName();

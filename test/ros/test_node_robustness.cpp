@@ -28,6 +28,7 @@
 #include <std_srvs/Trigger.h>
 
 #include <drift_seakeeping/ComputeMotions.h>
+#include <roscpp/GetLoggers.h>
 #include <drift_seakeeping/ComputeOperability.h>
 #include <drift_seakeeping/MotionAmplitudes.h>
 #include <drift_seakeeping/SeaState.h>
@@ -363,6 +364,29 @@ TEST(RobustOperability, GridAboveTheCapIsRefusedAndSigintEndsAComputationWithinO
   EXPECT_LE(waited, 1.0) << "the node must exit within 1 s of SIGINT";
   EXPECT_TRUE(WIFEXITED(status)) << "killed by signal " << (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
   client.join();
+}
+
+// A node of its own: ~get_loggers (rqt_logger_level) and a clean exit afterwards. roscpp's own
+// get_loggers (rosconsole 1.14.3 with log4cxx 1.0.0) made the node die with SIGSEGV at shutdown.
+TEST(RobustLoggers, GetLoggersListsTheLoggersAndTheNodeStillExitsCleanly) {
+  const pid_t pid = startNode();
+  ASSERT_GT(pid, 0);
+  ASSERT_TRUE(ros::service::waitForService(kNode + "/compute_motions", ros::Duration(60.0)));
+  roscpp::GetLoggers loggers;
+  ASSERT_TRUE(ros::service::call(kNode + "/get_loggers", loggers));
+  bool own = false;
+  for (const auto& l : loggers.response.loggers) own = own || (l.name == "ros.drift_seakeeping" && l.level == "info");
+  EXPECT_TRUE(own) << loggers.response.loggers.size() << " loggers, none is ros.drift_seakeeping at info";
+  ComputeMotions after = motionsRequest(2);  // the node still serves
+  ASSERT_TRUE(ros::service::call(kNode + "/compute_motions", after));
+  EXPECT_TRUE(after.response.success) << after.response.message;
+  ASSERT_EQ(kill(pid, SIGINT), 0);
+  double waited = 0.0;
+  const int status = waitForExit(pid, 20.0, &waited);
+  if (status == -1) kill(pid, SIGKILL), waitpid(pid, nullptr, 0);
+  ASSERT_NE(status, -1) << "the node did not exit within 20 s of SIGINT";
+  EXPECT_TRUE(WIFEXITED(status)) << "killed by signal " << (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
+  EXPECT_EQ(WIFEXITED(status) ? WEXITSTATUS(status) : -1, 0);
 }
 
 }  // namespace
