@@ -4,6 +4,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include <geometry_msgs/Quaternion.h>
 #include <geometry_msgs/Transform.h>
@@ -23,6 +24,15 @@ const ros::Duration kNavigationTfTimeout(0.1);
 /// The message stamp, or the receipt time (ros::Time::now()) when it is zero.
 ros::Time stampOrReceipt(const ros::Time& stamp);
 
+/// How far ahead of the receiving clock a navigation message may be stamped [s] (clock offsets
+/// between computers on one ship stay well below it with NTP or PTP).
+const ros::Duration kMaxStampLead(1.0);
+
+/// `stamp` unless it is more than kMaxStampLead after `now`: a message from the future would make
+/// every later sample "older than the previous one" until the clock caught up with it. Throws
+/// std::invalid_argument naming `field` with both times.
+ros::Time notInTheFuture(const ros::Time& stamp, const ros::Time& now, const std::string& field);
+
 /// Throws std::invalid_argument naming `field` for an empty frame id.
 void requireFrameId(const std::string& frame_id, const std::string& field);
 
@@ -34,6 +44,18 @@ RigidTransform rigidTransformOf(const geometry_msgs::Transform& transform, const
 
 /// A number of seconds for messages ("5.02").
 std::string secondsText(double seconds);
+
+/// Ages [s] (now - stamp) of the navigation inputs of the last accepted sample.
+struct InputAges {
+  double velocity = 0.0;
+  double heading = 0.0;
+  bool separate_heading = false;  ///< the heading has its own stamp (twist: tf)
+};
+
+/// The `navigation` diagnostic's verdict on the ages: an age below -kMaxStampLead (stamped in the
+/// future: the clock jumped back) goes to `errors`, an age above max_age [s] to `warnings`.
+void judgeInputAges(const InputAges& ages, double max_age, const std::string& source,
+                    std::vector<std::string>& errors, std::vector<std::string>& warnings);
 
 }  // namespace ros_interface
 }  // namespace drift_seakeeping
