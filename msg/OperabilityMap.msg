@@ -15,6 +15,9 @@ float64[] ratios              # value/limit [-], row-major [heading][speed][crit
 float64[] worst_ratio         # [heading][speed]
 int32[] worst_criterion       # index into criterion_names, [heading][speed]
 bool[] operable               # worst_ratio <= 1, [heading][speed]
+bool[] uncertain              # [heading][speed]: the verdict flips inside the drift effect's
+                              # uncertainty band (docs/OPERABILITY.md); empty unless asked for
+                              # (~publish_spread for the topic, mark_uncertain for the service)
 # Present condition (the node's inputs; filled by the node, not by the service)
 int32 present_heading_index   # nearest grid heading to the present mu (-1: not applicable)
 int32 present_speed_index     # nearest grid speed (-1: not applicable)

@@ -53,6 +53,7 @@ Msg polarMessage(const OperabilityPolar& p, StripMethod method, double drift_ang
   msg.worst_ratio = p.worst_ratio;
   msg.worst_criterion.assign(p.worst_criterion.begin(), p.worst_criterion.end());
   msg.operable.assign(p.operable.begin(), p.operable.end());
+  msg.uncertain.assign(p.uncertain.begin(), p.uncertain.end());
   msg.present_heading_index = -1;
   msg.present_speed_index = -1;
   msg.present_operable = false;
@@ -69,11 +70,13 @@ OperabilityPolar sectorsInput(const Msg& msg) {
   return p;
 }
 
+// `mark_uncertain`: also the polars of the uncertainty band's variants (OperabilityPolar::uncertain).
 OperabilityPolar computePolar(SeakeepingModel& model, const SeakeepingSetup& setup, StripMethod method,
-                              const SeaState& sea, double drift_angle, OperabilityGrid grid,
+                              const SeaState& sea, double drift_angle, OperabilityGrid grid, bool mark_uncertain,
                               const CancellationToken* cancel) {
   OperabilityRequest request;
   request.method = method;
+  request.mark_uncertain = mark_uncertain;
   request.sea = toSeaSpectrum(sea, kPi);
   request.drift_angle = drift_angle;
   request.grid = std::move(grid);
@@ -230,7 +233,8 @@ void OperabilityPublisher::polarLoop() {
     try {
       const OperabilityPolar polar =
           computePolar(*model_.get(), *options_.operability, options_.method, inputs.sea_state,
-                       inputs.drift_angle, nodeGrid(*options_.operability, options_), &cancel_);
+                       inputs.drift_angle, nodeGrid(*options_.operability, options_), options_.publish_spread,
+                       &cancel_);
       Msg msg = polarMessage(polar, options_.method, inputs.drift_angle, inputs.sea_state, inputs.stamp);
       msg.header.frame_id = options_.frame_id;
       msg.sea_state = stamped(inputs.sea_state, inputs.sea_state_stamp);
@@ -260,7 +264,8 @@ bool OperabilityPublisher::onCompute(::drift_seakeeping::ComputeOperability::Req
     if (!request.headings.empty()) grid.headings = request.headings;
     if (!request.speeds.empty()) grid.speeds = request.speeds;
     const OperabilityPolar polar = computePolar(*model_.get(), *options_.operability, method, sea,
-                                                request.drift_angle, grid, &service_cancel_);
+                                                request.drift_angle, grid, request.mark_uncertain,
+                                                &service_cancel_);
     response.polar = polarMessage(polar, method, request.drift_angle, sea, ros::Time::now());
     response.polar.header.frame_id = options_.frame_id;
     response.success = true;

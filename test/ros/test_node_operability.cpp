@@ -100,6 +100,43 @@ TEST_F(NodeOperability, ServiceEqualsTheCoreAndIsMirrorSymmetric) {
       }
 }
 
+TEST_F(NodeOperability, ServiceMarksTheUncertainCellsLikeTheCore) {
+  // mark_uncertain: the cells whose verdict flips inside the drift effect's uncertainty band, as the
+  // core marks them on its own model of the same file (the service's model uses exact cuts, like
+  // this one). Hs 5 m, Tp 12 s, 15 kn, 10 deg, every 30 deg: cells close to a limit flip (mu = 60
+  // and 120 deg with the default quadrature); without the flag the field stays empty.
+  ds::ComputeOperability srv;
+  srv.request.sea_state = seaState(5.0, 12.0, 0.0);
+  srv.request.drift_angle = 10.0 * core::kPi / 180.0;
+  srv.request.method = "asm";
+  for (int h = 0; h < 12; ++h) srv.request.headings.push_back(h * 30.0 * core::kPi / 180.0);
+  srv.request.speeds = {7.7};
+  srv.request.mark_uncertain = true;
+  ASSERT_TRUE(service_.call(srv));
+  ASSERT_TRUE(srv.response.success) << srv.response.message;
+  const ds::OperabilityMap& p = srv.response.polar;
+  ASSERT_EQ(p.uncertain.size(), 12u);
+  core::SeakeepingModel model(core::loadHullDescription(kHull), core::loadModelOptions(kHull));
+  const core::SeakeepingSetup setup = core::parseSeakeepingSetup(core::loadYamlFile(kHull), model.description());
+  core::OperabilityRequest request;
+  request.sea.significant_wave_height = 5.0;
+  request.sea.peak_period = 12.0;
+  request.drift_angle = srv.request.drift_angle;
+  request.grid.headings = srv.request.headings;
+  request.grid.speeds = srv.request.speeds;
+  request.mark_uncertain = true;
+  const core::OperabilityPolar reference = core::operabilityPolar(model, setup.points, setup.criteria, request);
+  int uncertain = 0;
+  for (size_t cell = 0; cell < 12; ++cell) {
+    EXPECT_EQ(static_cast<bool>(p.uncertain[cell]), static_cast<bool>(reference.uncertain[cell])) << cell;
+    uncertain += p.uncertain[cell] ? 1 : 0;
+  }
+  EXPECT_GE(uncertain, 1);
+  srv.request.mark_uncertain = false;
+  ASSERT_TRUE(service_.call(srv));
+  EXPECT_TRUE(srv.response.polar.uncertain.empty());
+}
+
 TEST_F(NodeOperability, BadRequestsNameTheFieldAndTheNodeKeepsServing) {
   ds::ComputeOperability srv;
   srv.request = smallRequest();
