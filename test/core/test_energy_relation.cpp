@@ -291,7 +291,7 @@ double raoGap(const MotionSet& motions, const std::vector<size_t>& rows, int mod
 // Strip theory as it is today (default options, 5 % critical roll damping like the reference)
 // against the 3D reference. The bounds are the measured gaps rounded up to the next 0.5 point
 // (RAOs) or percent (coefficients): a change that makes strip theory worse fails here, one that
-// improves it should lower the bounds. Issue 21's acceptance (RAOs within 5 % of each peak,
+// improves it should lower the bounds. The 3D-accuracy target (RAOs within 5 % of each peak,
 // A33, A55, B33, B55 within 10 % over 0.3-1.4 rad/s) is NOT met yet: heave and pitch are 9-14 %
 // of the peak off in head and bow-quartering seas, and the low-frequency B55 is many times 3D.
 TEST(StripTheoryAgainstThreeDimensionalReference, S175Regression) {
