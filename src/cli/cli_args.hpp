@@ -40,6 +40,10 @@ class Arguments {
   std::map<std::string, std::string> values_;
 };
 
+/// Angles: the CLI takes and prints degrees, the core works in radians (conventions.hpp).
+inline double toRadians(double degrees) { return degrees * core::kPi / 180.0; }
+inline double toDegrees(double radians) { return radians * 180.0 / core::kPi; }
+
 /// Parses a finite number, naming `what` in the error.
 double parseNumber(const std::string& text, const std::string& what);
 /// Parses "a,b,c" or "start:stop:step". A range whose step exceeds its span (stop > start) is

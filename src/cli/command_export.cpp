@@ -54,8 +54,6 @@ const std::set<std::string> kKnown = {"hull",   "format", "out",   "name",     "
                                       "drift-deg", "headings", "method", "omega", "periods", "ulen",
                                       "strips", "panels", "frequency-step", "threads", "help"};
 
-double toRadians(double degrees) { return degrees * kPi / 180.0; }
-
 std::string conditionName(const std::string& base, double speed, double drift_deg) {
   char text[64];
   std::snprintf(text, sizeof(text), "_U%.2f_drift%.1f", speed, drift_deg);

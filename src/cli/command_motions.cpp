@@ -75,8 +75,6 @@ struct Request {
   std::vector<std::vector<double>> case_omegas;  // the frequencies of each condition (prepare())
 };
 
-double toRadians(double degrees) { return degrees * kPi / 180.0; }
-
 std::unique_ptr<SeakeepingModel> modelFrom(const Arguments& args) {
   SeakeepingOptions options = modelOptionsArgument(args);  // the hull file's model block and the flags
   if (args.has("cache-dir") && args.has("no-cache")) throw UsageError("--cache-dir and --no-cache exclude each other");
@@ -120,8 +118,6 @@ Request requestFrom(const Arguments& args) {
     if (!(ratio > 0.0)) throw UsageError("--wavelength-lpp: wave lengths must be > 0, got " + std::to_string(ratio));
   return r;
 }
-
-double toDegrees(double radians) { return radians * 180.0 / kPi; }
 
 // The deck columns of a row: speed [m/s], heading and drift angle [deg].
 void printCondition(const ShipCondition& c) {

@@ -23,9 +23,6 @@ namespace cli {
 using namespace drift_seakeeping::core;
 namespace {
 
-double toRadians(double degrees) { return degrees * kPi / 180.0; }
-double toDegrees(double radians) { return radians * 180.0 / kPi; }
-
 const char* kSeaHelp =
     "  --hull FILE.yaml        hull description with points / criteria / operability (docs/HULL_FORMAT.md)\n"
     "  --hs H                  significant wave height [m] (required)\n"

@@ -22,9 +22,6 @@ namespace cli {
 using namespace drift_seakeeping::core;
 namespace {
 
-double toRadians(double degrees) { return degrees * kPi / 180.0; }
-double toDegrees(double radians) { return radians * 180.0 / kPi; }
-
 const char* kShipHelp =
     "  --hull FILE.yaml        hull description (docs/HULL_FORMAT.md)\n"
     "  --speed U               speed through the water along the track [m/s] (default 0)\n"
