@@ -6,7 +6,10 @@
 #   run_fuzz.sh fuzz TARGET [SECONDS] [SEED]
 #                                        run one fuzz target (default 30 s) from its seed corpus,
 #                                        with libFuzzer's random seed or the SEED given
-#   run_fuzz.sh gtest NAME               run one core gtest (test/core/NAME.cpp) built under ASan + UBSan
+#   run_fuzz.sh gtest NAME [ARGS...]     run one core gtest (test/core/NAME.cpp) built under ASan + UBSan,
+#                                        with gtest ARGS (ctest passes the --gtest_filter of
+#                                        test/sanitizer_selection.cmake) and its own TEST_TMPDIR, so
+#                                        that it can run beside the plain build's test of that name
 #   run_fuzz.sh all [SECONDS]            build, then every target
 # scripts/run_tests.sh builds it and ctest runs the fuzz_* tests and every core gtest a second time
 # under ASan + UBSan as asan_test_* (the same build-fuzz/, DS_SANITIZE_TESTS=ON). The core gtests
@@ -53,10 +56,15 @@ fuzz() {
 case "${1:-all}" in
   build) build ;;
   fuzz) fuzz "${2:?target}" "${3:-30}" "${4:-}" ;;
-  gtest) cd "$BUILD" && exec "$BUILD/${2:?test name}" ;;
+  gtest)
+    name="${2:?test name}"
+    export TEST_TMPDIR="$BUILD/tmp/$name"
+    mkdir -p "$TEST_TMPDIR"
+    cd "$BUILD" && exec "$BUILD/$name" "${@:3}"
+    ;;
   all)
     build
     for t in "${TARGETS[@]}"; do fuzz "$t" "${2:-30}"; done
     ;;
-  *) echo "usage: $0 build | fuzz TARGET [SECONDS] [SEED] | gtest NAME | all [SECONDS]" >&2; exit 2 ;;
+  *) echo "usage: $0 build | fuzz TARGET [SECONDS] [SEED] | gtest NAME [ARGS...] | all [SECONDS]" >&2; exit 2 ;;
 esac

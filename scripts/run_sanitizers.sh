@@ -2,8 +2,9 @@
 # The core gtests (test/core) built with clang under ASan + UBSan (-fno-sanitize-recover=undefined)
 # into build-sanitize/ and run with ctest; any memory error, leak, UB report or failing test gives a
 # non-zero exit status. scripts/run_tests.sh runs the same gtests under ASan + UBSan from the fuzz
-# build (build-fuzz/, ctest's asan_test_*); this script builds them alone, without the fuzz
-# targets and their coverage instrumentation (docs/RELIABILITY.md).
+# build (build-fuzz/, ctest's asan_test_*) without the sweeps of test/sanitizer_selection.cmake;
+# this script builds and runs all of them, sweeps included, without the fuzz targets and their
+# coverage instrumentation (docs/RELIABILITY.md).
 set -euo pipefail
 export PATH=/usr/bin:/bin:/usr/sbin:/sbin:$PATH
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -17,7 +18,7 @@ if command -v ccache > /dev/null 2>&1; then
   launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
 fi
 mkdir -p "$BUILD"
-CXX=clang++-14 cmake -S "$ROOT/fuzz" -B "$BUILD" -DDS_FUZZ=OFF -DDS_SANITIZE_TESTS=ON "${launcher[@]}" \
+CXX=clang++-14 cmake -S "$ROOT/fuzz" -B "$BUILD" -DDS_FUZZ=OFF -DDS_SANITIZE_TESTS=ON -DDS_SANITIZE_ALL=ON "${launcher[@]}" \
   > "$BUILD/configure.log" 2>&1 || { cat "$BUILD/configure.log"; exit 1; }
 cmake --build "$BUILD" -- -j"$JOBS"
 cd "$BUILD" && ctest --output-on-failure --timeout 3600 "$@"

@@ -1,0 +1,13 @@
+# The core gtests' sanitizer re-run (ctest's asan_test_*, built in build-fuzz/ by
+# scripts/run_fuzz.sh) leaves out the heavy physics sweeps that only repeat, at many more points,
+# code that other gtests run under ASan + UBSan; docs/RELIABILITY.md ("Sanitizer gtests") says
+# which and why. Read by CMakeLists.txt (ctest registration) and fuzz/CMakeLists.txt (build).
+# The plain build runs every one of them (ctest's unit label).
+
+# Binaries neither built nor run under the sanitizers.
+set(DS_SANITIZER_SKIP_BINARIES
+  test_asm_drift_continuity)   # exact ASM at 89 drift angles x 3 headings; ASM: test_asm_*, test_strip_methods
+
+# Single tests left out of a binary's sanitizer run (gtest names; DS_SANITIZER_SKIP_<binary>).
+set(DS_SANITIZER_SKIP_test_drift_lattice
+  DriftLattice.InterpolatedRaosAgainstExactCutsBetweenTheNodes)   # 63 lattice-vs-exact comparisons; the lattice: the other DriftLattice tests
