@@ -27,6 +27,10 @@ find_package(Threads REQUIRED)
 
 set(SANITIZERS -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
 add_compile_options(${SANITIZERS})
+# The line tables name the sources relative to the checkout, so that ccache (CCACHE_BASEDIR, set by
+# the scripts) shares this build's objects between checkouts: with debug information and without
+# the map it hashes the build directory, and a fresh clone compiled everything again.
+add_compile_options(-fdebug-prefix-map=${ROOT}=.)
 add_link_options(-fsanitize=address,undefined)
 if(DS_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link)
