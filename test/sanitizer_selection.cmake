@@ -11,3 +11,5 @@ set(DS_SANITIZER_SKIP_BINARIES
 # Single tests left out of a binary's sanitizer run (gtest names; DS_SANITIZER_SKIP_<binary>).
 set(DS_SANITIZER_SKIP_test_drift_lattice
   DriftLattice.InterpolatedRaosAgainstExactCutsBetweenTheNodes)   # 63 lattice-vs-exact comparisons; the lattice: the other DriftLattice tests
+set(DS_SANITIZER_SKIP_test_irregular_sea
+  IrregularSea.MatchesDenseIntegrationOfTheRaos)   # a 2001-frequency reference; irregularSeaResponse: the other IrregularSea tests
