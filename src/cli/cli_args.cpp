@@ -110,6 +110,14 @@ std::vector<double> parseNumberList(const std::string& text, const std::string& 
   return out;
 }
 
+StripMethod methodArgument(const Arguments& args) {
+  try {
+    return parseMethod(args.text("method", "asm"));
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(std::string("--") + e.what());
+  }
+}
+
 HullDescription loadHullArgument(const Arguments& args) {
   HullDescription description = loadHullFile(args.text("hull"));  // offsets or a mesh (mesh_import.hpp)
   printWarnings(deprecatedHullFileKeys(loadYamlFile(args.text("hull"))));  // moved keys, still read

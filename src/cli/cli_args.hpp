@@ -44,6 +44,9 @@ class Arguments {
 inline double toRadians(double degrees) { return degrees * core::kPi / 180.0; }
 inline double toDegrees(double radians) { return radians * 180.0 / core::kPi; }
 
+/// The --method of a command ("asm" when absent); an unknown name is a UsageError naming --method.
+core::StripMethod methodArgument(const Arguments& args);
+
 /// Parses a finite number, naming `what` in the error.
 double parseNumber(const std::string& text, const std::string& what);
 /// Parses "a,b,c" or "start:stop:step". A range whose step exceeds its span (stop > start) is

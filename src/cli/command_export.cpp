@@ -72,11 +72,7 @@ SeakeepingOptions optionsFrom(const Arguments& args) { return modelOptionsArgume
 
 WamitRequest wamitRequestFrom(const Arguments& args, const SeakeepingModel& model) {
   WamitRequest r;
-  try {
-    r.method = parseMethod(args.text("method", "asm"));
-  } catch (const std::invalid_argument& e) {
-    throw UsageError(std::string("--") + e.what());
-  }
+  r.method = methodArgument(args);
   r.headings.clear();
   for (double deg : args.has("headings") ? args.numberList("headings") : std::vector<double>{180.0})
     r.headings.push_back(toRadians(deg));
@@ -150,12 +146,7 @@ int exportGazebo(const Arguments& args) {
   const std::string out = args.text("out");
   SeakeepingModel model(loadHullArgument(args), optionsFrom(args));
   printWarnings(model.warnings());
-  StripMethod method;
-  try {
-    method = parseMethod(args.text("method", "asm"));
-  } catch (const std::invalid_argument& e) {
-    throw UsageError(std::string("--") + e.what());
-  }
+  const StripMethod method = methodArgument(args);
   const double speed = args.number("speed", 0.0), drift_deg = args.number("drift-deg", 0.0);
   if (std::abs(drift_deg) >= 90.0) throw UsageError("--drift-deg must lie between -90 and 90");
   SimulatorConstants constants;

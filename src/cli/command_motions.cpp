@@ -86,11 +86,7 @@ std::unique_ptr<SeakeepingModel> modelFrom(const Arguments& args) {
 
 Request requestFrom(const Arguments& args) {
   Request r;
-  try {
-    r.method = parseMethod(args.text("method", "asm"));
-  } catch (const std::invalid_argument& e) {
-    throw UsageError(std::string("--") + e.what());
-  }
+  r.method = methodArgument(args);
   auto list = [&](const std::string& name, double fallback) {
     return args.has(name) ? args.numberList(name) : std::vector<double>{fallback};
   };

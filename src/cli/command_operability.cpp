@@ -46,8 +46,8 @@ struct SeaArguments {
 
 SeaArguments seaArguments(const Arguments& args) {
   SeaArguments s;
+  s.method = methodArgument(args);
   try {
-    s.method = parseMethod(args.text("method", "asm"));
     s.sea.spectrum = parseSpectrum(args.text("spectrum", "jonswap"));
   } catch (const std::invalid_argument& e) {
     throw UsageError(std::string("--") + e.what());

@@ -70,11 +70,7 @@ struct Ship {
 
 Ship shipFrom(const Arguments& args) {
   Ship s;
-  try {
-    s.method = parseMethod(args.text("method", "asm"));
-  } catch (const std::invalid_argument& e) {
-    throw UsageError(std::string("--") + e.what());
-  }
+  s.method = methodArgument(args);
   s.speed = args.number("speed", 0.0);
   if (!(s.speed >= 0.0)) throw UsageError("--speed must be >= 0 m/s");
   const double drift_deg = args.number("drift-deg", 0.0);
