@@ -53,6 +53,12 @@ class DriftMethod {
   /// (same omega, omega_e and heading) and adds those of the ordinary strips, so that what the
   /// cuts change at U = 0 is removed and only their speed-dependent part remains. Default: no.
   virtual bool removesZeroSpeedResidue(const SeakeepingOptions&) const { return false; }
+  /// Free-surface cross flow (options.asm_free_surface_cross_flow, docs/DRIFT_METHODS.md "The
+  /// consistent ASM"): whether the model adds, in ship axes, tau times the free-surface share of
+  /// the O(tau) terms on the ordinary strips (FirstOrderPart::kFreeSurfaceCrossFlow, in the
+  /// lateralStreamFrame of the condition), for a method whose own strips have no lateral stream
+  /// in their free surface. Default: no.
+  virtual bool addsFreeSurfaceCrossFlow(const SeakeepingOptions&) const { return false; }
   /// Extra terms: the O(tau) first-order coefficients, in the coupled equations of motion or the
   /// second set of the perturbation solution (options.drift_correction_solution, FORMULATION.md
   /// §4.3). Default: none.
@@ -70,6 +76,10 @@ class DriftMethod {
   virtual std::string validityReason(const ShipCondition& condition, double encounter_frequency,
                                      double max_waterline_breadth) const = 0;
 };
+
+/// The ship seen from its own x axis: speed u = U cos(beta) along it, lateral speed v = U sin(beta),
+/// heading mu (the drift correction's frame, and that of the consistent ASM's cross flow).
+MethodFrame lateralStreamFrame(const ShipCondition& condition);
 
 /// The methods, one implementation file each (method_strip.cpp, method_asm.cpp,
 /// method_drift_correction.cpp).

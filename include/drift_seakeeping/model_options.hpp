@@ -5,7 +5,8 @@
 //   model:
 //     formulation:     diffraction, longitudinal_froude_krylov, asm_rotate_to_ship_axes,
 //                      asm_lateral_speed_squared_added_mass, asm_lateral_speed_squared_damping,
-//                      asm_variant, drift_correction_solution, wave_damping,
+//                      asm_variant, asm_free_surface_cross_flow, drift_correction_solution,
+//                      wave_damping,
 //                      drift_terms: {free_surface_cross_flow, ...},
 //                      roll_damping: {model, fraction_of_critical, linearization_wave_amplitude,
 //                      roll_amplitude}

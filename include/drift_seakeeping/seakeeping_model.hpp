@@ -8,7 +8,8 @@
 //                     speed U along the track, heading mu - beta relative to the track, exact
 //                     sectional exciting forces, coefficients rotated back to ship axes (default)
 //                     or, optionally, equations solved in track axes ("no rotation"); by default
-//                     without the cuts' zero-speed residue (AsmVariant::kConsistent).
+//                     without the cuts' zero-speed residue and with the free-surface cross flow
+//                     of the lateral stream (AsmVariant::kConsistent).
 //   drift_correction  Adnan & Yasukawa's first-order lateral-drift method: ordinary strips at the
 //                     exact omega_e (with drift), speed u = U cos beta along x, plus tau = v omega_e/g
 //                     times the O(tau) cross-flow terms, solved as coupled equations (or as
@@ -54,7 +55,8 @@ StripMethod parseMethod(const std::string& name);
 
 /// ASM variants (docs/DRIFT_METHODS.md, "The consistent ASM"): `seed` is the method as the
 /// dissertation defines it; `consistent` removes the oblique cuts' zero-speed residue from the
-/// coefficients and forces together, so that at U = 0 it equals the ordinary strip method.
+/// coefficients and forces together, so that at U = 0 it equals the ordinary strip method, and
+/// adds the free-surface cross flow (SeakeepingOptions::asm_free_surface_cross_flow).
 enum class AsmVariant { kSeed, kConsistent };
 /// How the drift correction's equations are solved (docs/DRIFT_METHODS.md): `coupled` solves
 /// [-w^2 (M + A0 + tau A1) + i w (B0 + tau B1 + B_v) + C] xi = F0 + tau F1 in one set; `perturbation`
@@ -92,6 +94,13 @@ struct SeakeepingOptions {
   bool asm_lateral_speed_squared_damping = false;
   /// ASM: the oblique cuts as defined (seed) or without their zero-speed residue (consistent).
   AsmVariant asm_variant = AsmVariant::kConsistent;
+  /// Consistent ASM: add the free-surface cross flow of the lateral stream v = U sin(beta) on the
+  /// ordinary strips, tau times the drift correction's cross-flow coefficients and reciprocal
+  /// first-order diffraction (DriftMethod::addsFreeSurfaceCrossFlow, docs/DRIFT_METHODS.md, "The
+  /// consistent ASM"): the O(beta) term the oblique cuts' 2D problem does not contain. No effect
+  /// on the seed variant (the dissertation's method). It is the drift correction's cross-flow
+  /// solution: drift_terms.free_surface_cross_flow false removes it from both methods.
+  bool asm_free_surface_cross_flow = true;
   /// drift_correction: coupled equations (default) or the first-order perturbation solution.
   DriftCorrectionSolution drift_correction_solution = DriftCorrectionSolution::kCoupled;
   DiffractionModel diffraction = DiffractionModel::kExactSectional;
@@ -289,7 +298,9 @@ class SeakeepingModel {
   /// Builds every missing lattice node with its section nodes over the resolved encounter
   /// frequencies (up to maxEncounterFrequency()), without holding the model's lock: the node's
   /// background fill (shared_model.hpp). Until a stencil's nodes are built, requests at its drift
-  /// angles use exact cuts. No-op without a lattice; a cancelled token ends it with
+  /// angles use exact cuts. First, where the lattice's method adds the free-surface cross flow
+  /// (the consistent ASM), the cross-flow strips over the same frequencies, which every drift
+  /// angle but 0 needs. No-op without a lattice; a cancelled token ends it with
   /// ComputationCancelled.
   void fillDriftLattice(const CancellationToken* cancel = nullptr);
 

@@ -34,6 +34,10 @@ struct SectionFrequencyData {
   /// (see drift_correction.hpp); empty otherwise. They carry 1/K factors, so the lattice
   /// interpolates K times them and divides by K at the requested frequency.
   Matrix3cd first_order_coefficients = Matrix3cd::Zero();
+  /// The free-surface cross flow's share of first_order_coefficients (-rho int phi1_j n_l ds,
+  /// solveCrossFlow), kept apart for the consistent ASM, which adds only this term
+  /// (docs/DRIFT_METHODS.md, "The consistent ASM"); interpolated like first_order_coefficients.
+  Matrix3cd cross_flow_coefficients = Matrix3cd::Zero();
   PanelPotentials first_order_potentials;
   /// Drift correction only: the functionals of the diffraction potential of any incident wave
   /// that the first-order diffraction needs, per unit normal velocity on each panel

@@ -44,8 +44,8 @@ std::string optionsHelp() {
          "                          variant of published curves; needs --asm-variant seed)\n"
          "  --lateral-speed-squared ASM: keep (v/omega_e)^2 A33 in A44 and (v/omega_e)^2 B33 in B44\n"
          "                          (default: left out, docs/DRIFT_METHODS.md)\n"
-         "  --asm-variant V         ASM: consistent (the oblique cuts' zero-speed residue removed) or seed\n"
-         "                          (the method as defined) (default: the hull file's model block, else " +
+         "  --asm-variant V         ASM: consistent (the oblique cuts' zero-speed residue removed, the\n"
+         "                          free-surface cross flow added) or seed (the method as defined) (default: the hull file's model block, else " +
          std::string(asmVariantName(defaults.asm_variant)) + ")\n"
          "  --drift-correction-solution S  drift_correction: coupled (one set of equations with the\n"
          "                          O(tau) terms) or perturbation (xi0 + tau xi1) (default " +

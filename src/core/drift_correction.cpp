@@ -557,6 +557,7 @@ SectionFrequencyData solveFirstOrderNode(const SectionSolver& solver, double ome
     // the lattice node needs the coefficients and potentials, not the reciprocal check
     const CrossFlowSolution cross = solveCrossFlow(solver, f, zeroth, water, terms.quadrature, false);
     out.first_order_coefficients += cross.coefficients;
+    out.cross_flow_coefficients = cross.coefficients;
     out.first_order_potentials = cross.potentials;
   }
   if (terms.roll_body_condition)  // phi4 -> phi4 + (i tau/K) phi3

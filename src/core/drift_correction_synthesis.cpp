@@ -12,15 +12,19 @@ using cd = std::complex<double>;
 
 ShipCoefficients firstOrderCoefficients(const SectionDatabase& database, const std::vector<SectionFrequencyData>& sections,
                                         const StripSynthesisInput& input, const DriftCorrectionTerms& terms,
-                                        const Water& water) {
+                                        const Water& water, FirstOrderPart part) {
   const double omega_e = input.encounter_frequency;
+  const bool cross_flow_only = part == FirstOrderPart::kFreeSurfaceCrossFlow;
   std::vector<Matrix3cd> first;
-  for (const auto& s : sections) first.push_back(firstOrderAtSignedFrequency(s.first_order_coefficients, omega_e));
+  for (const auto& s : sections)
+    first.push_back(firstOrderAtSignedFrequency(cross_flow_only ? s.cross_flow_coefficients : s.first_order_coefficients,
+                                                omega_e));
   ShipCoefficients out = radiationCoefficients(integrateRadiation(database, first, omega_e, input.speed), omega_e);
   // First-order diffraction (no O(tau) Froude-Krylov part: the incident pressure is exact with
   // the exact omega_e). The reciprocal part carries STF's speed lever like the zeroth-order
   // diffraction force; the stream pressure -rho v dphi_D/dy is a pressure of its own (lever x).
-  if (!terms.first_order_diffraction && !terms.diffraction_stream_pressure) return out;
+  const bool stream_pressure = terms.diffraction_stream_pressure && !cross_flow_only;
+  if (!terms.first_order_diffraction && !stream_pressure) return out;
   const double k = deepWaterWavenumber(input.omega, water.gravity);
   const cd theta(0.0, -input.speed / omega_e);
   const auto& strips = database.strips().strips;
@@ -32,8 +36,8 @@ ShipCoefficients firstOrderCoefficients(const SectionDatabase& database, const s
     const double x = strips[i].position;
     const Vector3cd reciprocal = terms.first_order_diffraction ? f.reciprocal : Vector3cd::Zero();
     Vector3cd stream = Vector3cd::Zero();  // direct, or its lateral-Tuck form (DriftCorrectionTerms)
-    if (terms.diffraction_stream_pressure && !terms.lateral_tuck_form) stream = f.stream_pressure;
-    if (terms.diffraction_stream_pressure && terms.lateral_tuck_form) {
+    if (stream_pressure && !terms.lateral_tuck_form) stream = f.stream_pressure;
+    if (stream_pressure && terms.lateral_tuck_form) {
       stream = f.stream_pressure_tuck;
       if (terms.lateral_tuck_line_terms) stream += f.stream_pressure_tuck_line;
     }

@@ -53,6 +53,13 @@ class AlternativeStrip : public DriftMethod {
   bool removesZeroSpeedResidue(const SeakeepingOptions& options) const override {
     return options.asm_variant == AsmVariant::kConsistent;
   }
+  // ... with the free-surface cross flow of the lateral stream, which the cuts' 2D problem (the
+  // stream U normal to the cut plane) does not contain (DRIFT_METHODS.md); it is the drift
+  // correction's cross-flow solution, so drift_terms.free_surface_cross_flow: false removes it too
+  bool addsFreeSurfaceCrossFlow(const SeakeepingOptions& options) const override {
+    return options.asm_variant == AsmVariant::kConsistent && options.asm_free_surface_cross_flow &&
+           options.drift_terms.free_surface_cross_flow;
+  }
   // drift lattice (drift_lattice.hpp): each side of beta = 0 is smooth in beta, no first-order
   // terms; the model interpolates the exact results of the lattice's cut sets (DRIFT_METHODS.md,
   // "The drift-angle lattice")

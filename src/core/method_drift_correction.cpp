@@ -12,13 +12,7 @@ class DriftCorrection : public DriftMethod {
   StripMethod id() const override { return StripMethod::kDriftCorrection; }
   const char* name() const override { return "drift_correction"; }
   // frame: the ship's x axis, speed u = U cos(beta) along it, lateral speed v = U sin(beta)
-  MethodFrame frame(const ShipCondition& c) const override {
-    MethodFrame f;
-    f.heading = c.wave_heading;
-    f.speed = c.speed * std::cos(c.drift_angle);          // u
-    f.lateral_speed = c.speed * std::sin(c.drift_angle);  // v
-    return f;
-  }
+  MethodFrame frame(const ShipCondition& c) const override { return lateralStreamFrame(c); }
   // ordinary strips, at the exact omega_e with drift
   double cutAngle(double) const override { return 0.0; }
   double encounterDriftAngle(double drift_angle) const override { return drift_angle; }
@@ -40,6 +34,14 @@ class DriftCorrection : public DriftMethod {
 };
 
 }  // namespace
+
+MethodFrame lateralStreamFrame(const ShipCondition& c) {
+  MethodFrame f;
+  f.heading = c.wave_heading;
+  f.speed = c.speed * std::cos(c.drift_angle);          // u
+  f.lateral_speed = c.speed * std::sin(c.drift_angle);  // v
+  return f;
+}
 
 const DriftMethod& driftCorrectionMethod() {
   static const DriftCorrection method;

@@ -87,7 +87,7 @@ void readRollDamping(const ConfigNode& node, const std::string& path, RollDampin
 void parseFormulation(const ConfigNode& node, const std::string& path, SeakeepingOptions& o) {
   node.requireOnlyKeys({"diffraction", "longitudinal_froude_krylov", "asm_rotate_to_ship_axes",
                         "asm_lateral_speed_squared_added_mass", "asm_lateral_speed_squared_damping", "asm_variant",
-                        "drift_correction_solution", "drift_terms", "roll_damping", "wave_damping"},
+                        "asm_free_surface_cross_flow", "drift_correction_solution", "drift_terms", "roll_damping", "wave_damping"},
                        path);
   if (const ConfigNode* damping = group(node, "roll_damping", path)) {
     const std::string at = childPath(path, "roll_damping");
@@ -109,6 +109,7 @@ void parseFormulation(const ConfigNode& node, const std::string& path, Seakeepin
   readBool(node, "asm_lateral_speed_squared_added_mass", path, o.asm_lateral_speed_squared_added_mass);
   readBool(node, "asm_lateral_speed_squared_damping", path, o.asm_lateral_speed_squared_damping);
   readChoice(node, "asm_variant", path, {AsmVariant::kSeed, AsmVariant::kConsistent}, asmVariantName, o.asm_variant);
+  readBool(node, "asm_free_surface_cross_flow", path, o.asm_free_surface_cross_flow);
   readChoice(node, "wave_damping", path, {WaveDamping::kStrip, WaveDamping::kEnergyRelation}, waveDampingName,
              o.wave_damping);
   readChoice(node, "drift_correction_solution", path,
@@ -208,6 +209,7 @@ std::string describeResults(const SeakeepingOptions& o) {
   item("formulation.asm_lateral_speed_squared_added_mass", flag(o.asm_lateral_speed_squared_added_mass));
   item("formulation.asm_lateral_speed_squared_damping", flag(o.asm_lateral_speed_squared_damping));
   item("formulation.asm_variant", asmVariantName(o.asm_variant));
+  item("formulation.asm_free_surface_cross_flow", flag(o.asm_free_surface_cross_flow));
   item("formulation.drift_correction_solution", driftCorrectionSolutionName(o.drift_correction_solution));
   item("formulation.wave_damping", waveDampingName(o.wave_damping));
   item("formulation.drift_terms.free_surface_cross_flow", flag(t.free_surface_cross_flow));

@@ -39,6 +39,9 @@ struct NativeCoefficients {
   ShipCoefficients zeroth;
   ShipCoefficients first_order;  // per unit tau (drift correction)
   double tau = 0.0;
+  // tau times the free-surface cross flow on the ordinary strips, in ship axes (a method that
+  // adds it, DriftMethod::addsFreeSurfaceCrossFlow); zero otherwise
+  ShipCoefficients cross_flow;
   double encounter_frequency = 0.0;  // signed, as solved (|omega_e| floored)
 };
 
@@ -175,6 +178,7 @@ struct SeakeepingModel::Impl {
       compare(fresh.coefficients, stored.coefficients);
       compare(fresh.potentials, stored.potentials);
       compare(fresh.first_order_coefficients, stored.first_order_coefficients);
+      compare(fresh.cross_flow_coefficients, stored.cross_flow_coefficients);
       compare(fresh.first_order_potentials, stored.first_order_potentials);
       compare(fresh.diffraction_functionals, stored.diffraction_functionals);
       compare(fresh.lever_potentials, stored.lever_potentials);
@@ -198,16 +202,7 @@ struct SeakeepingModel::Impl {
       if (!ordinary) ordinary = makeDatabase(model.strips(method, 0.0), solveRadiationNode);
       return *ordinary;
     }
-    if (kind == SectionDatabaseKind::kCrossFlowStrips) {
-      if (!drift_correction) {
-        const DriftCorrectionTerms terms = model.options_.drift_terms;
-        drift_correction = makeDatabase(
-            model.strips(method, 0.0),
-            [terms](const SectionSolver& s, double w, const Water& water) { return solveFirstOrderNode(s, w, water, terms); },
-            firstOrderNodeSolverTag(terms));
-      }
-      return *drift_correction;
-    }
+    if (kind == SectionDatabaseKind::kCrossFlowStrips) return crossFlowStrips();
     for (auto it = asm_sets.begin(); it != asm_sets.end(); ++it)
       if (it->first == drift_angle) {
         asm_sets.splice(asm_sets.begin(), asm_sets, it);  // most recently used first
@@ -249,7 +244,52 @@ struct SeakeepingModel::Impl {
       reference.prepare(section_frequencies, cancel);
       storeNewNodes(reference);
     }
+    if (addsCrossFlow(method, condition, options)) {
+      SectionDatabase& cross_flow = crossFlowStrips();
+      cross_flow.prepare(section_frequencies, cancel);
+      storeNewNodes(cross_flow);
+    }
     return *db;
+  }
+
+  // --- the free-surface cross flow (DriftMethod::addsFreeSurfaceCrossFlow) -------------------
+  // Only where there is a lateral stream: at beta = 0 or U = 0 tau is 0 and nothing is added.
+  bool addsCrossFlow(StripMethod method, const ShipCondition& condition, const SeakeepingOptions& options) const {
+    return driftMethod(method).addsFreeSurfaceCrossFlow(options) && lateralStreamFrame(condition).lateral_speed != 0.0;
+  }
+
+  // The ordinary strips with the drift correction's O(tau) data (its own database, and that of
+  // the consistent ASM's cross flow).
+  SectionDatabase& crossFlowStrips() {
+    if (!drift_correction) {
+      const DriftCorrectionTerms terms = model.options_.drift_terms;
+      drift_correction = makeDatabase(
+          model.strips(StripMethod::kDriftCorrection, 0.0),
+          [terms](const SectionSolver& s, double w, const Water& water) { return solveFirstOrderNode(s, w, water, terms); },
+          firstOrderNodeSolverTag(terms));
+    }
+    return *drift_correction;
+  }
+
+  // tau times the free-surface share of the O(tau) terms of the ordinary strips (cross-flow
+  // coefficients and reciprocal first-order diffraction), in ship axes, at wave frequency omega
+  // and signed encounter frequency omega_e (as solved): the lateral-stream frame of the condition,
+  // u = U cos(beta) for the speed terms, v = U sin(beta) in tau = v omega_e / g.
+  ShipCoefficients crossFlowInShipAxes(const ShipCondition& condition, double omega, double omega_e) const {
+    const MethodFrame frame = lateralStreamFrame(condition);
+    StripSynthesisInput input;
+    input.omega = omega;
+    input.encounter_frequency = omega_e;
+    input.speed = frame.speed;
+    input.wave_heading = frame.heading;
+    input.diffraction = model.options_.diffraction;
+    input.longitudinal_froude_krylov = model.options_.longitudinal_froude_krylov;
+    const Water& water = model.description_.water;
+    ShipCoefficients per_tau = firstOrderCoefficients(*drift_correction, drift_correction->at(std::abs(omega_e)), input,
+                                                      model.options_.drift_terms, water, FirstOrderPart::kFreeSurfaceCrossFlow);
+    ShipCoefficients out;
+    addWeighted(out, frame.lateral_speed * omega_e / water.gravity, per_tau);
+    return out;
   }
 
   // --- the energy relation (energy_relation.hpp, docs/STRIP_THEORY.md) -------------------------
@@ -349,8 +389,11 @@ struct SeakeepingModel::Impl {
 
   NativeCoefficients native(StripMethod method, const ShipCondition& condition, SectionDatabase& db, double omega,
                             double encounter_frequency, const SeakeepingOptions& options) const {
-    if (!stencil.empty()) return latticeNative(method, omega, encounter_frequency, options);
-    return nativeExact(method, condition, db, omega, encounter_frequency, options);
+    NativeCoefficients out = stencil.empty() ? nativeExact(method, condition, db, omega, encounter_frequency, options)
+                                             : latticeNative(method, omega, encounter_frequency, options);
+    if (addsCrossFlow(method, condition, options))
+      out.cross_flow = crossFlowInShipAxes(condition, omega, out.encounter_frequency);
+    return out;
   }
 
   // native() on the method's own database (no lattice).
@@ -556,6 +599,14 @@ void SeakeepingModel::fillDriftLattice(const CancellationToken* cancel) {
   const double step = impl_->frequency_step;
   if (step > 0.0)
     for (int n = 2; n * step <= maxEncounterFrequency(); ++n) frequencies.push_back(n * step);
+  if (driftLatticeMethod()->addsFreeSurfaceCrossFlow(options_)) {
+    SectionDatabase* cross_flow = nullptr;
+    {
+      std::lock_guard<std::mutex> lock(impl_->mutex);  // the database is created on first use
+      cross_flow = &impl_->crossFlowStrips();
+    }
+    cross_flow->prepare(frequencies, cancel);  // SectionDatabase locks its own nodes
+  }
   impl_->lattice->fill(frequencies, cancel);
 }
 
@@ -671,6 +722,9 @@ CoefficientSet SeakeepingModel::coefficients(StripMethod method, const ShipCondi
     f.damping = rotation * (n.zeroth.damping + n.tau * n.first_order.damping) * rotation.transpose();
     driftMethod(method).addShipAxisTerms(options_, condition, n.encounter_frequency, n.zeroth, f.added_mass, f.damping);
     f.exciting_force = rotation.cast<cd>() * (n.zeroth.exciting_force + n.tau * n.first_order.exciting_force);
+    f.added_mass += n.cross_flow.added_mass;
+    f.damping += n.cross_flow.damping;
+    f.exciting_force += n.cross_flow.exciting_force;
     if (n.encounter_frequency < 0.0) f.exciting_force = f.exciting_force.conjugate();  // exp(+i|omega_e|t)
     if (impl_->usesEnergyRelation(condition, options_))
       f.damping = withEnergyRelationRotations(f.damping, impl_->energyRelation(omegas[i]));
@@ -704,6 +758,9 @@ FrequencyMotions SeakeepingModel::motionsAt(StripMethod method, const ShipCondit
   equations.damping = rotation * n.zeroth.damping * rotation.transpose();
   drift_method.addShipAxisTerms(options, condition, omega_e, n.zeroth, equations.added_mass, equations.damping);
   equations.force = withoutSurge(rotation.cast<cd>() * n.zeroth.exciting_force);
+  equations.added_mass += n.cross_flow.added_mass;  // the consistent ASM's cross flow (ship axes)
+  equations.damping += n.cross_flow.damping;
+  equations.force += withoutSurge(n.cross_flow.exciting_force);
   const bool first_order = drift_method.hasFirstOrderTerms();
   const bool coupled = options.drift_correction_solution == DriftCorrectionSolution::kCoupled;
   if (first_order && coupled) {

@@ -105,6 +105,7 @@ void putSectionData(Writer& w, const SectionFrequencyData& d) {
   w.putMatrix(d.coefficients);
   w.putMatrix(d.potentials);
   w.putMatrix(d.first_order_coefficients);
+  w.putMatrix(d.cross_flow_coefficients);
   w.putMatrix(d.first_order_potentials);
   w.putMatrix(d.diffraction_functionals);
   w.putMatrix(d.lever_potentials);
@@ -115,6 +116,7 @@ SectionFrequencyData getSectionData(Reader& r) {
   r.getMatrix(d.coefficients);
   r.getMatrix(d.potentials);
   r.getMatrix(d.first_order_coefficients);
+  r.getMatrix(d.cross_flow_coefficients);
   r.getMatrix(d.first_order_potentials);
   r.getMatrix(d.diffraction_functionals);
   r.getMatrix(d.lever_potentials);

@@ -29,6 +29,7 @@ void accumulate(SectionFrequencyData& sum, const SectionFrequencyData& node, dou
   sum.coefficients += weight * node.coefficients;
   add(sum.potentials, node.potentials, weight);
   sum.first_order_coefficients += weight * first_order_scale * node.first_order_coefficients;
+  sum.cross_flow_coefficients += weight * first_order_scale * node.cross_flow_coefficients;
   add(sum.first_order_potentials, node.first_order_potentials, weight * first_order_scale);
   add(sum.diffraction_functionals, node.diffraction_functionals, weight);
   add(sum.lever_potentials, node.lever_potentials, weight);
@@ -221,6 +222,7 @@ std::vector<SectionFrequencyData> SectionDatabase::at(double omega) {
   const double wavenumber = deepWaterWavenumber(omega, water_.gravity);
   for (auto& data : out) {
     data.first_order_coefficients /= wavenumber;
+    data.cross_flow_coefficients /= wavenumber;
     if (data.first_order_potentials.size() > 0) data.first_order_potentials /= wavenumber;
   }
   return out;

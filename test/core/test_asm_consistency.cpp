@@ -233,10 +233,16 @@ TEST(AsmConsistency, SpeedCouplingsSatisfyTimmanNewman) {
   // Timman-Newman: A_jk(U) = A_kj(-U), B_jk(U) = B_kj(-U). The O(v) roll-heave couplings are odd
   // in the speed, so with A_jk(-U) = 2 A_jk(0) - A_jk(U) (the zero-speed part symmetric,
   // reciprocity) the relation reads A34(U) + A43(U) = A34(0) + A43(0), likewise for B. Beam seas
-  // relative to the track keep omega_e = omega at every speed. Issue 8's case, beta = 2 deg, 8 m/s:
-  // ASM A34 = 2.704e7, A43 = -2.719e7 (zero speed -7.5e4 both), B34 = -8.67e6, B43 = 8.67e6.
-  // (The drift correction's direct convective pressure gave A43 = 3.7e5, B43 = 1.0e6; its
-  // lateral-Tuck form, now the default, is tested in test_drift_timman_newman.)
+  // relative to the track keep omega_e = omega at every speed. beta = 2 deg, 8 m/s: the oblique
+  // cuts give A34 = 2.704e7, A43 = -2.719e7 (zero speed -7.5e4 both), B34 = -8.67e6, B43 = 8.67e6.
+  // (The drift correction's direct convective pressure gives A43 = 3.7e5, B43 = 1.0e6; its
+  // lateral-Tuck form, the default, is tested in test_drift_timman_newman.) The relation is that of
+  // the oblique cuts, so the free-surface cross flow that the consistent ASM adds is off here: its
+  // symmetric part is the stream's flux across the waterline (DRIFT_METHODS.md, "Waterline
+  // terms"), 1.5-1.8 % of A34, checked below against that bound and in test_drift_timman_newman.
+  SeakeepingOptions cuts_only = drift_seakeeping_test::s175Options();
+  cuts_only.asm_free_surface_cross_flow = false;
+  SeakeepingModel cuts(drift_seakeeping_test::s175Description(), cuts_only);
   ShipCondition moving;
   moving.speed = 8.0;
   moving.drift_angle = degrees(2.0);
@@ -244,8 +250,16 @@ TEST(AsmConsistency, SpeedCouplingsSatisfyTimmanNewman) {
   ShipCondition still = moving;
   still.speed = 0.0;
   for (double omega : {0.4, 0.7}) {
-    const auto u = s175().coefficients(StripMethod::kAlternativeStrip, moving, {omega}).frequencies[0];
-    const auto z = s175().coefficients(StripMethod::kAlternativeStrip, still, {omega}).frequencies[0];
+    const auto u = cuts.coefficients(StripMethod::kAlternativeStrip, moving, {omega}).frequencies[0];
+    const auto z = cuts.coefficients(StripMethod::kAlternativeStrip, still, {omega}).frequencies[0];
+    const auto with_cross_flow = s175().coefficients(StripMethod::kAlternativeStrip, moving, {omega}).frequencies[0];
+    // the default's heave-roll residual: at most the cross flow's waterline flux, 2 % of A34, B34
+    EXPECT_LT(std::abs(with_cross_flow.added_mass(kHeave, kRoll) + with_cross_flow.added_mass(kRoll, kHeave)),
+              0.02 * std::abs(u.added_mass(kHeave, kRoll)))
+        << omega;
+    EXPECT_LT(std::abs(with_cross_flow.damping(kHeave, kRoll) + with_cross_flow.damping(kRoll, kHeave)),
+              0.02 * std::abs(u.damping(kHeave, kRoll)))
+        << omega;
     for (const auto& [j, k] : {std::pair<int, int>{kHeave, kRoll}, {kSway, kHeave}, {kHeave, kYaw}}) {
       // scale of the pair: sqrt(|A_jj A_kk|); each section's reciprocity holds to its discretisation
       // error (~1e-3, ZeroSpeedMatricesAreSymmetric), so 2e-3 of it. The drift correction's

@@ -204,35 +204,67 @@ TEST(DriftEffect, ConsistentAsmIsTheStripMethodAtZeroSpeed) {
 }
 
 TEST(DriftEffect, ConsistentAsmAndCoupledDriftCorrectionAgree) {
-  // 15 kn, 10 deg: two derivations of the O(beta) drift effect. Heave, roll and pitch agree within
-  // 5 % of each peak (measured: heave 4.0 / 4.1 %, roll 3.2 / 3.5 %, pitch 2.3 / 1.9 % at mu = 100 /
-  // 150). Sway and yaw differ by 6.8-8.0 % and 2.9-8.9 %: the drift correction's free-surface cross flow (Adnan and Yasukawa's
-  // O(tau) term), which the oblique cuts' 2D problem does not contain. Without it the coupled drift
-  // correction meets the consistent ASM within 0.5 % (sway, heave, pitch) and 4.3 % (roll, yaw).
-  // Differences are of the wave-scaled RAOs (rotations over k), in per cent of each one's peak.
+  // 15 kn, 10 deg: two derivations of the O(beta) drift effect, the oblique cuts (with the
+  // free-surface cross flow, the one O(tau) term their 2D problem lacks) and Adnan and Yasukawa's
+  // expansion. Differences are of the wave-scaled RAOs (rotations over k), in per cent of each
+  // one's peak; the bounds are the measured values (printed) rounded up. The remainder is what
+  // the oblique cuts and the drift correction's body-condition and convective terms give
+  // differently for the same O(v) couplings. Without the cross flow in the ASM, sway and yaw
+  // differ by 6.8-8.0 % and 2.9-8.9 %: the term is what closes that gap.
   SeakeepingOptions no_cross_flow = s175Options();
-  no_cross_flow.drift_terms.free_surface_cross_flow = false;
-  no_cross_flow.drift_terms.first_order_diffraction = false;  // its reciprocal form uses the cross flow
-  SeakeepingModel without(s175Description(), no_cross_flow);
+  no_cross_flow.asm_free_surface_cross_flow = false;
+  SeakeepingModel asm_without(s175Description(), no_cross_flow);
   const std::vector<double> omegas = speedGrid();
   for (double mu : {100.0, 150.0}) {
     const ShipCondition c = fifteenKnots(10.0, mu);
     const MotionSet consistent = s175().motions(StripMethod::kAlternativeStrip, c, omegas);
     const MotionSet coupled = s175().motions(StripMethod::kDriftCorrection, c, omegas);
-    const MotionSet coupled_without = without.motions(StripMethod::kDriftCorrection, c, omegas);
+    const MotionSet consistent_without = asm_without.motions(StripMethod::kAlternativeStrip, c, omegas);
     for (int mode = 0; mode < 5; ++mode) {
       const double with_cross_flow = largestDifference(consistent, coupled, mode);
-      const double without_cross_flow = largestDifference(consistent, coupled_without, mode);
+      const double without_cross_flow = largestDifference(consistent_without, coupled, mode);
       std::printf("mu %.0f %-5s: consistent asm - coupled drift_correction %.2f %% of the peak (%.2f %% without the "
-                  "cross flow)\n",
+                  "asm's cross flow)\n",
                   mu, kModeNames[mode], 100 * with_cross_flow, 100 * without_cross_flow);
-      if (mode == kMotionHeave || mode == kMotionRoll || mode == kMotionPitch) {
-        EXPECT_LT(with_cross_flow, 0.05) << mu << " " << kModeNames[mode];
-      }
-      // the explanation of the remainder: bounds = measured without the cross flow, rounded up
-      EXPECT_LT(without_cross_flow, isRotation(mode) ? 0.05 : 0.01) << mu << " " << kModeNames[mode];
+      EXPECT_LT(with_cross_flow, isRotation(mode) ? 0.05 : 0.01) << mu << " " << kModeNames[mode];
     }
   }
+}
+
+TEST(DriftEffect, ConsistentAsmAddsTheDriftCorrectionsFreeSurfaceCrossFlow) {
+  // What the cross flow adds to the consistent ASM is, to round-off, what it adds to the drift
+  // correction: tau times the cross-flow coefficients and the reciprocal first-order diffraction of
+  // the ordinary strips (the same database, the lateral-stream frame u = U cos(beta), v = U sin(beta)).
+  SeakeepingOptions no_cross_flow = s175Options();
+  no_cross_flow.asm_free_surface_cross_flow = false;
+  no_cross_flow.drift_terms.free_surface_cross_flow = false;
+  no_cross_flow.drift_terms.first_order_diffraction = false;  // its reciprocal form uses the cross flow
+  SeakeepingModel without(s175Description(), no_cross_flow);
+  const std::vector<double> omegas = {0.3, 0.45, 0.6, 0.9};
+  for (double mu : {30.0, 150.0}) {
+    const ShipCondition c = fifteenKnots(-8.0, mu);
+    const CoefficientSet asm_with = s175().coefficients(StripMethod::kAlternativeStrip, c, omegas);
+    const CoefficientSet asm_without = without.coefficients(StripMethod::kAlternativeStrip, c, omegas);
+    const CoefficientSet dc_with = s175().coefficients(StripMethod::kDriftCorrection, c, omegas);
+    const CoefficientSet dc_without = without.coefficients(StripMethod::kDriftCorrection, c, omegas);
+    for (size_t i = 0; i < omegas.size(); ++i) {
+      const auto& a = asm_with.frequencies[i];
+      const auto& a0 = asm_without.frequencies[i];
+      const auto& d = dc_with.frequencies[i];
+      const auto& d0 = dc_without.frequencies[i];
+      const Matrix6d added = a.added_mass - a0.added_mass, damping = a.damping - a0.damping;
+      const Vector6cd force = a.exciting_force - a0.exciting_force;
+      ASSERT_GT(added.norm(), 1e-3 * a.added_mass.norm()) << "the cross flow adds nothing at " << omegas[i];
+      EXPECT_LT((added - (d.added_mass - d0.added_mass)).norm(), 1e-9 * a.added_mass.norm()) << omegas[i];
+      EXPECT_LT((damping - (d.damping - d0.damping)).norm(), 1e-9 * a.damping.norm()) << omegas[i];
+      EXPECT_LT((force - (d.exciting_force - d0.exciting_force)).norm(), 1e-9 * a.exciting_force.norm()) << omegas[i];
+    }
+  }
+  // at beta = 0 there is no lateral stream: the ASM is unchanged to the last bit
+  const ShipCondition straight = fifteenKnots(0.0, 150.0);
+  const MotionSet with = s175().motions(StripMethod::kAlternativeStrip, straight, omegas);
+  const MotionSet plain = without.motions(StripMethod::kAlternativeStrip, straight, omegas);
+  for (size_t i = 0; i < omegas.size(); ++i) EXPECT_EQ(with.frequencies[i].amplitude, plain.frequencies[i].amplitude);
 }
 
 TEST(DriftEffect, SpreadIsTheEnvelopeOfItsVariants) {

@@ -137,10 +137,10 @@ TEST(SectionCache, CachedModelGivesIdenticalResults) {
     EXPECT_TRUE(dir.files().empty());
     std::vector<std::string> warnings;
     const MotionSet writing = motionsOf(method, dir.path(), &warnings);  // solves and writes
-    // one file per database: asm (consistent) has its cuts and the ordinary strips of its
-    // zero-speed residue
+    // one file per database: asm (consistent) has its cuts, the ordinary strips of its
+    // zero-speed residue and the cross-flow strips of its free-surface cross flow
     const std::vector<std::string> files = dir.files();
-    EXPECT_EQ(files.size(), method == StripMethod::kAlternativeStrip ? 2u : 1u) << methodName(method);
+    EXPECT_EQ(files.size(), method == StripMethod::kAlternativeStrip ? 3u : 1u) << methodName(method);
     const MotionSet reading = motionsOf(method, dir.path(), &warnings);  // loads
     EXPECT_TRUE(warnings.empty()) << warnings.front();
     expectIdentical(uncached, writing);

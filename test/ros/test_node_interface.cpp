@@ -369,12 +369,21 @@ TEST_F(NodeInterface, SpeedAndSeaStateInputs) {
 TEST_F(NodeInterface, InvalidTopicInputsAreIgnored) {
   Inbox<MotionAmplitudes> inbox(nh_, "motion_amplitudes");
   ASSERT_TRUE(inbox.waitFor([](const MotionAmplitudes&) { return true; }, 5.0));
-  const size_t mark = inbox.count();
+  // let predictions still due to the inputs of earlier tests arrive first (a restored input may
+  // give two publications, one per trigger): quiet for 1 s
+  size_t mark = inbox.count();
+  for (int waited = 0; waited < 10 && inbox.waitFor([](const MotionAmplitudes&) { return true; }, 1.0, nullptr, mark);
+       ++waited)
+    mark = inbox.count();
   send(drift_, kNan);
   send(drift_, 2.0);  // |beta| >= pi/2
   send(speed_, -1.0);
   send(heading_, std::numeric_limits<double>::infinity());
-  EXPECT_FALSE(inbox.waitFor([](const MotionAmplitudes&) { return true; }, 0.7, nullptr, mark));
+  MotionAmplitudes late;
+  EXPECT_FALSE(inbox.waitFor([](const MotionAmplitudes&) { return true; }, 0.7, &late, mark))
+      << "published: speed " << late.speed << " drift " << late.drift_angle << " heading " << late.heading
+      << " Hs " << late.sea_state.significant_wave_height << " significant " << int(late.has_significant) << " stamp "
+      << late.header.stamp;
 }
 
 struct BadRequest {
