@@ -14,6 +14,9 @@ the file or lines of its output that the block shows. Without --check the blocks
 place; with --check nothing is written and the exit status is 1 when a block differs from what the
 code produces now (ctest runs it so: test_doc_examples), with a diff on stdout.
 
+Error messages are the CLI's own on bad inputs written into a temporary directory (config/s175.yaml
+with one field changed: bad_input_error), never typed by hand.
+
 usage: scripts/generate_doc_examples.py [--check] [--cli PATH]
 """
 import argparse
@@ -98,6 +101,93 @@ def sea_state_estimate(cli, work):
     return run(cli, ["estimate-sea"] + ship + ["--motions", motions])
 
 
+def bad_input_error(cli, work, name, edit, command=("hydrostatics",)):
+    """The error the CLI gives on config/s175.yaml changed by `edit` (a function of the loaded tree),
+    written as NAME.yaml into the work directory: its stderr without the CLI's own prefix
+    ("drift_seakeeping_cli <command>: [error: ]NAME.yaml: "). The run must fail."""
+    import yaml  # Debian's python3-yaml (the ROS build needs it)
+    with open(S175) as f:
+        tree = yaml.safe_load(f)
+    edit(tree)
+    with open(os.path.join(work, name + ".yaml"), "w") as f:
+        yaml.safe_dump(tree, f, sort_keys=False)
+    result = subprocess.run([cli] + list(command) + ["--hull", name + ".yaml"], cwd=work, capture_output=True, text=True)
+    if result.returncode == 0:
+        raise RuntimeError(f"{name}: the CLI accepted the bad input")
+    lines = [line for line in result.stderr.splitlines() if line.strip()]
+    prefix = re.compile(r"^drift_seakeeping_cli [a-z-]+: (error: )?" + re.escape(name) + r"\.yaml: ")
+    if len(lines) != 1 or not prefix.match(lines[0]):
+        raise RuntimeError(f"{name}: unexpected stderr:\n{result.stderr}")
+    return prefix.sub("", lines[0]) + "\n"
+
+
+def error_list(cases):
+    """One line per case (name, edit[, command]) of bad_input_error, in the given order."""
+    def make(cli, work):
+        return "".join(bad_input_error(cli, work, *case) for case in cases)
+    return make
+
+
+def section(tree, i):
+    return tree["hull"]["sections"][i]
+
+
+def keep_points(station, keep):
+    """Keeps the points of a station for which keep(y, z) is true."""
+    points = [(y, z) for y, z in zip(station["y"], station["z"]) if keep(y, z)]
+    station["y"], station["z"] = [y for y, _ in points], [z for _, z in points]
+
+
+def offsets_table_with_null_inside(tree):
+    """HULL_FORMAT.md's offsets_table example with a null above a station's lowest point."""
+    del tree["hull"]["sections"], tree["hull"]["bilge_keels"]
+    tree["hull"]["offsets_table"] = {"stations_x": [0.0, 10.0, 20.0], "waterlines_z": [0.0, 1.0, 2.0, 3.0],
+                                     "half_breadths": [[None, 0.0, 1.0, 2.0], [0.0, 3.0, None, 4.0],
+                                                       [0.0, 0.5, 1.0, 1.5]]}
+
+
+def setter(*path_and_value):
+    """An edit that sets tree[path...] = value."""
+    *path, value = path_and_value
+
+    def edit(tree):
+        node = tree
+        for key in path[:-1]:
+            node = node[key]
+        node[path[-1]] = value
+    return edit
+
+
+HULL_ERRORS = [
+    ("unknown_key", lambda t: t["hull"].update(draught=t["hull"].pop("draft"))),
+    ("z_decreases", lambda t: section(t, 5)["z"].__setitem__(4, 0.4)),
+    ("negative_half_breadth", lambda t: section(t, 4)["y"].__setitem__(1, -0.5)),
+    ("one_section", lambda t: t["hull"].__setitem__("sections", t["hull"]["sections"][10:11])),
+    ("draft_above_sections", setter("hull", "draft", 12.0)),
+    ("section_below_draft", lambda t: keep_points(section(t, 7), lambda y, z: z <= 8.0)),
+    ("null_inside_table", offsets_table_with_null_inside),
+    ("negative_displacement", setter("mass", "displacement", -1.0)),
+    ("zero_radius", setter("mass", "radii_of_gyration", "roll", 0.0)),
+    ("kg_too_high", setter("mass", "kg", 40.0)),
+    ("lcg_outside", setter("mass", "lcg", 200.0)),
+    ("bilge_keel_above_draft", lambda t: t["hull"]["bilge_keels"]["stations"][1].__setitem__("z", 10.0)),
+    ("unknown_roll_damping_model", setter("model", "formulation", "roll_damping", "model", "ikedaa"),
+     ("motions", "--omega", "0.5", "--no-cache")),
+]
+
+POINT_MOTIONS = ("point-motions", "--hs", "3", "--tp", "10")
+CRITERIA_ERRORS = [
+    ("unknown_point", setter("criteria", [{"quantity": "rms_vertical_acceleration", "point": "mast", "limit": 0.15,
+                                           "unit": "g"}]), POINT_MOTIONS),
+    ("zero_limit", setter("criteria", [{"quantity": "rms_roll", "limit": 6.0},
+                                       {"quantity": "rms_pitch", "limit": 0.0}]), POINT_MOTIONS),
+    ("criterion_without_point", setter("criteria", [{"quantity": "rms_lateral_acceleration", "limit": 0.12,
+                                                     "unit": "g"}]), POINT_MOTIONS),
+    ("default_criteria_without_bow", lambda t: t.__setitem__("points", [p for p in t["points"] if p["name"] != "bow"]),
+     POINT_MOTIONS),
+]
+
+
 EXAMPLES = {
     "ros-compute-motions": service_request_through_cli,
     "gazebo-vrx-classic": gazebo_file("_usv_gazebo_plugin.sdf"),
@@ -108,6 +198,8 @@ EXAMPLES = {
     "wamit-info-limits": wamit_info_lines(("limit_rows_1", "kramers_kronig_residual")),
     "wamit-limit-rows": wamit_radiation_limit_rows,
     "sea-state-estimate": sea_state_estimate,
+    "hull-errors": error_list(HULL_ERRORS),
+    "criteria-errors": error_list(CRITERIA_ERRORS),
 }
 
 BLOCK = re.compile(r"(<!-- generated by scripts/generate_doc_examples.py: (?P<name>[a-z0-9-]+) -->\n"
