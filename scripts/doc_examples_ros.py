@@ -1,0 +1,238 @@
+#!/usr/bin/python3
+"""The node's example outputs of docs/ROS_INTERFACE.md, for scripts/generate_doc_examples.py.
+
+Starts a roscore of its own on a free port, then for each session below the launch file it names,
+runs the session's commands against it and stops the launch again; at the end the roscore. Each
+command is executed by the library call its command-line tool makes, in this process, so it prints
+what the tool prints:
+
+  rosservice call NAME ARGS         rosservice.call_service (ARGS read as YAML, as rosservice
+                                    does), then str(response)
+  rostopic pub -1 TOPIC TYPE ARGS   a latched publisher, the message filled by
+                                    genpy.message.fill_message_args with rostopic's `now` and
+                                    `auto` keys; prints nothing
+  rostopic echo -n 1 TOPIC          genpy.message.strify_message of the first message on TOPIC
+                                    that reflects the inputs published before (a latched topic
+                                    holds the last prediction, which may still be the one before
+                                    them); then `---`, as rostopic prints
+  rosparam set NAME VALUE           rospy.set_param (VALUE read as YAML)
+
+A command joined by `&&` runs its parts in order. A step may keep only some top-level fields of
+the output (the others are left out and the block says so). Prints one JSON object: block name ->
+"$ command" lines, each followed by its output.
+
+Run with the package's devel space sourced (generate_doc_examples.py does so):
+  scripts/doc_examples_ros.py --log-dir DIR
+"""
+import argparse
+import json
+import os
+import shlex
+import subprocess
+import sys
+import threading
+import time
+
+import genpy
+import rosgraph
+import roslib.message
+import rospy
+import rosservice
+import std_msgs.msg
+import yaml
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from latency_benchmark import free_port, stop_process  # noqa: E402
+
+NODE = "/drift_seakeeping_node"
+TIMEOUT = 60.0  # s, for the node to come up and for a prediction
+
+
+def near(a, b):
+    return abs(a - b) < 1e-9
+
+
+def motions_at(drift_angle, heading, significant_wave_height):
+    """A prediction for these inputs, with its significant amplitudes."""
+    return lambda m: (m.has_significant and near(m.drift_angle, drift_angle) and near(m.heading, heading)
+                      and near(m.sea_state.significant_wave_height, significant_wave_height))
+
+
+def odometry_prediction(m):
+    return m.has_significant and m.velocity_source == "odometry" and m.speed > 6.0
+
+
+TOPIC_FIELDS = ["method", "speed", "drift_angle", "heading", "wave_heading", "has_significant", "velocity_source",
+                "low_speed"]
+
+# (block name, launch arguments, steps); a step is (command, fields kept or None for all, echo's
+# acceptance test or None)
+SESSIONS = [
+    ("ros-session", ["drift_seakeeping", "drift_seakeeping.launch"], [
+        ('rosservice call /drift_seakeeping_node/compute_motions '
+         '"{speed: 5.0, drift_angle: 0.1, wave_heading: 3.14159, wave_frequencies: [0.5, 0.6], method: asm}"',
+         None, None),
+        ('rosservice call /drift_seakeeping_node/compute_motions '
+         '"{speed: 5.0, drift_angle: 0.1, wave_heading: 3.14159, wave_frequencies: [0.5, -0.6]}"',
+         ["success", "message"], None),
+        ('rostopic pub -1 /drift_angle std_msgs/Float64 "data: 0.1"', None, None),
+        ('rostopic pub -1 /heading std_msgs/Float64 "data: 0.5"', None, None),
+        ('rostopic pub -1 /sea_state drift_seakeeping/SeaState "{header: auto, significant_wave_height: 4.0, '
+         'peak_period: 11.0, mean_direction: 3.14159, spectrum: jonswap, jonswap_gamma: 3.3, spreading_exponent: 0.0}"',
+         None, None),
+        ("rostopic echo -n 1 /motion_amplitudes", TOPIC_FIELDS, motions_at(0.1, 0.5, 4.0)),
+        ("rosparam set /drift_seakeeping_node/method strip && rosservice call /drift_seakeeping_node/reload",
+         None, None),
+    ]),
+    ("ros-navigation", ["drift_seakeeping", "navigation_example.launch", "odometry_topic:=/odometry/filtered",
+                        "world_frame:=odom"], [
+        ('rostopic pub -1 /odometry/filtered nav_msgs/Odometry "{header: {stamp: now, frame_id: odom}, '
+         'child_frame_id: base_link, pose: {pose: {orientation: {z: 0.3428978, w: 0.9393727}}}, '
+         'twist: {twist: {linear: {x: 6.0, y: 0.8}}}}"', None, None),
+        ("rostopic echo -n 1 /motion_amplitudes", TOPIC_FIELDS, odometry_prediction),
+    ]),
+]
+
+
+def keep_fields(text, fields):
+    """The lines of a printed message that belong to the given top-level fields."""
+    if fields is None:
+        return text
+    out, keep = [], False
+    for line in text.splitlines():
+        if not line.startswith(" "):
+            keep = line.split(":", 1)[0] in fields
+        if keep:
+            out.append(line)
+    return "\n".join(out)
+
+
+class Inbox:
+    """The messages of one topic, in order of arrival."""
+
+    def __init__(self, topic, message_class):
+        self.messages = []
+        self.condition = threading.Condition()
+        self.subscriber = rospy.Subscriber(topic, message_class, self._receive, queue_size=100)
+
+    def _receive(self, message):
+        with self.condition:
+            self.messages.append(message)
+            self.condition.notify_all()
+
+    def wait_for(self, accept, timeout=TIMEOUT):
+        deadline = time.monotonic() + timeout
+        with self.condition:
+            while True:
+                for message in self.messages:
+                    if accept(message):
+                        return message
+                if not self.condition.wait(timeout=max(0.0, deadline - time.monotonic())):
+                    raise RuntimeError("no message accepted within the timeout; last: "
+                                       f"{self.messages[-1] if self.messages else None}")
+
+
+def topic_type(topic):
+    for name, kind in rosgraph.Master("/doc_examples").getTopicTypes():
+        if name == topic:
+            return kind
+    raise RuntimeError(f"no topic {topic}")
+
+
+class Session:
+    def __init__(self):
+        self.publishers = []
+        self.inboxes = {}
+
+    def run(self, command, fields, accept):
+        outputs = []
+        for part in command.split(" && "):
+            words = shlex.split(part)
+            if words[:2] == ["rosservice", "call"]:
+                _, response = rosservice.call_service(words[2], [yaml.safe_load(a) for a in words[3:]])
+                outputs.append(keep_fields(str(response), fields))
+            elif words[:3] == ["rostopic", "pub", "-1"]:
+                message_class = roslib.message.get_message_class(words[4])
+                publisher = rospy.Publisher(words[3], message_class, latch=True, queue_size=1)
+                deadline = time.monotonic() + TIMEOUT
+                while publisher.get_num_connections() == 0:  # the node's subscriber
+                    if time.monotonic() > deadline:
+                        raise RuntimeError(f"nobody subscribes to {words[3]}")
+                    time.sleep(0.05)
+                message = message_class()
+                now = rospy.get_rostime()
+                genpy.message.fill_message_args(message, [yaml.safe_load(a) for a in words[5:]],
+                                                keys={"now": now, "auto": std_msgs.msg.Header(stamp=now)})
+                publisher.publish(message)
+                self.publishers.append(publisher)
+            elif words[:4] == ["rostopic", "echo", "-n", "1"]:
+                inbox = self.inboxes[words[4]]
+                message = inbox.wait_for(accept or (lambda m: True))
+                outputs.append(keep_fields(genpy.message.strify_message(message), fields) + "\n---")
+            elif words[:2] == ["rosparam", "set"]:
+                rospy.set_param(words[2], yaml.safe_load(words[3]))
+            else:
+                raise RuntimeError(f"unsupported command: {part}")
+        return "".join(output + "\n" for output in outputs)
+
+    def subscribe(self, steps):
+        for command, _, _ in steps:
+            words = shlex.split(command)
+            if words[:4] == ["rostopic", "echo", "-n", "1"] and words[4] not in self.inboxes:
+                kind = topic_type(words[4])
+                self.inboxes[words[4]] = Inbox(words[4], roslib.message.get_message_class(kind))
+
+    def close(self):
+        for publisher in self.publishers:
+            publisher.unregister()
+        for inbox in self.inboxes.values():
+            inbox.subscriber.unregister()
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--log-dir", required=True, help="roscore, roslaunch and node logs (ROS_HOME)")
+    args = parser.parse_args()
+    os.environ["ROS_HOME"] = args.log_dir
+    port = free_port()
+    os.environ["ROS_MASTER_URI"] = f"http://localhost:{port}"
+    core = launch = None
+    blocks = {}
+    try:
+        core = subprocess.Popen(["roscore", "-p", str(port)], stdout=open(os.path.join(args.log_dir, "roscore.log"), "w"),
+                                stderr=subprocess.STDOUT)
+        deadline = time.monotonic() + TIMEOUT
+        while not rosgraph.Master("/doc_examples").is_online():
+            if core.poll() is not None or time.monotonic() > deadline:
+                raise RuntimeError(f"roscore did not come up (see {args.log_dir}/roscore.log)")
+            time.sleep(0.1)
+        rospy.init_node("rosservice", anonymous=True)  # as rosservice.call_service initialises it
+        for name, launch_args, steps in SESSIONS:
+            if rospy.has_param(NODE):
+                rospy.delete_param(NODE)  # each session starts from its launch file's parameters
+            log = os.path.join(args.log_dir, name + ".log")
+            launch = subprocess.Popen(["roslaunch"] + launch_args, stdout=open(log, "w"), stderr=subprocess.STDOUT)
+            try:
+                rospy.wait_for_service(NODE + "/compute_motions", timeout=TIMEOUT)
+            except rospy.ROSException:
+                raise RuntimeError(f"the node did not come up (see {log})")
+            session = Session()
+            session.subscribe(steps)
+            text = ""
+            for command, fields, accept in steps:
+                text += "$ " + command + "\n" + session.run(command, fields, accept)
+            session.close()
+            blocks[name] = text
+            stop_process(launch, "roslaunch")
+            launch = None
+    finally:
+        if rospy.core.is_initialized():
+            rospy.signal_shutdown("done")
+        stop_process(launch, "roslaunch")
+        stop_process(core, "roscore")
+    json.dump(blocks, sys.stdout)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
