@@ -71,6 +71,16 @@ def wamit_info_lines(prefixes):
     return make
 
 
+def wamit_grid_ends(cli, work):
+    """The header and the first and last rows of the roll-damping table of the default .info: the
+    ends of the default frequency grid (the last one the highest resolved encounter frequency)."""
+    wamit_info_lines(("hull",))(cli, work)  # makes the file set
+    lines = read(os.path.join(work, "wamit", "S-175_U0.00_drift0.0.info")).splitlines()
+    header = [line for line in lines if line.startswith("# period_s heading_deg omega omega_e")]
+    rows = [line for line in lines if line.startswith("roll_damping:")]
+    return "".join(line + "\n" for line in header + [rows[0], rows[-1]])
+
+
 def wamit_radiation_limit_rows(cli, work):
     """The first rows of the default .1 (the PER = -1 and PER = 0 rows of sway and heave)."""
     wamit_info_lines(("hull",))(cli, work)  # makes the file set
@@ -317,6 +327,7 @@ EXAMPLES = {
     "gazebo-constants": gazebo_file("_constants.csv"),
     "wamit-info-limits": wamit_info_lines(("limit_rows_1", "kramers_kronig_residual")),
     "wamit-limit-rows": wamit_radiation_limit_rows,
+    "wamit-grid-ends": wamit_grid_ends,
     "sea-state-estimate": sea_state_estimate,
     "hull-errors": error_list(HULL_ERRORS),
     "criteria-errors": error_list(CRITERIA_ERRORS),
