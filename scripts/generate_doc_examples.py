@@ -175,6 +175,14 @@ def default_model_options(cli, work, width=100):
     return text
 
 
+def point_motions_criteria(cli, work):
+    """OPERABILITY.md's `point-motions` example: the criteria table after the point responses."""
+    out = run(cli, ["point-motions", "--hull", S175, "--hs", "3", "--tp", "10", "--heading-deg", "150", "--speed", "8",
+                    "--drift-deg", "5"])
+    return out[out.index("criterion,point,value,limit,ratio"):]
+
+
+
 def annotated_hull_hydrostatics(cli, work):
     """HULL_FORMAT.md's annotated example: the YAML block after "## Annotated example" in that file,
     run through `hydrostatics`; the header and the rows of its mass and floating position."""
@@ -334,6 +342,7 @@ EXAMPLES = {
     "model-options-defaults": default_model_options,
     "model-options-header": model_options_header,
     "annotated-hull-hydrostatics": annotated_hull_hydrostatics,
+    "point-motions-criteria": point_motions_criteria,
     "ros-session": ros_block("ros-session"),
     "ros-navigation": ros_block("ros-navigation"),
 }
