@@ -291,7 +291,7 @@ def setter(*path_and_value):
     def edit(tree):
         node = tree
         for key in path[:-1]:
-            node = node[key]
+            node = node.setdefault(key, {})
         node[path[-1]] = value
     return edit
 
@@ -312,6 +312,55 @@ HULL_ERRORS = [
     ("unknown_roll_damping_model", setter("model", "formulation", "roll_damping", "model", "ikedaa"),
      ("motions", "--omega", "0.5", "--no-cache")),
 ]
+
+
+
+def zero_half_breadths(tree):
+    for station in tree["hull"]["sections"]:
+        station["y"] = [0.0] * len(station["y"])
+    del tree["hull"]["bilge_keels"]
+
+
+def cli_error(args):
+    """The stderr of a CLI run that must fail."""
+    def make(cli, work):
+        result = subprocess.run([cli] + args, cwd=ROOT, capture_output=True, text=True)
+        if result.returncode == 0:
+            raise RuntimeError(f"{' '.join(args)}: the CLI accepted the bad input")
+        return result.stderr
+    return make
+
+
+MOTIONS_ONE_FREQUENCY = ("motions", "--omega", "0.5", "--no-cache")
+
+# Messages quoted inside a sentence rather than in a block: each quotation must stand, as written
+# (line breaks count as spaces), in its document and match what the code prints for the input given here ("..." in a quotation
+# stands for any text). They are checked, not rewritten.
+QUOTED = [
+    ("README.md", "start:stop:step", cli_error(["motions", "--hull", S175, "--omega", "0:10:350", "--no-cache"])),
+    ("docs/HULL_FORMAT.md", "hull.draught: unknown field (allowed: name, ...)",
+     lambda cli, work: bad_input_error(cli, work, *HULL_ERRORS[0])),
+    ("docs/HULL_FORMAT.md", "hull: the displaced volume is 0.0 m^3 ...",
+     lambda cli, work: bad_input_error(cli, work, "zero_half_breadths", zero_half_breadths)),
+    ("docs/MODEL_OPTIONS.md", "model.discretisation.strips: must be an integer in [4, 400], got 2",
+     lambda cli, work: bad_input_error(cli, work, "two_strips", setter("model", "discretisation", "strips", 2),
+                                       MOTIONS_ONE_FREQUENCY)),
+]
+
+
+def check_quotations(cli, work):
+    """The QUOTED quotations that are missing from their document or do not match the code's output."""
+    failures = []
+    for document, quotation, make in QUOTED:
+        if quotation not in " ".join(read(os.path.join(ROOT, document)).split()):  # across line breaks
+            failures.append(f"{document}: the quotation '{quotation}' is no longer in the document")
+            continue
+        output = make(cli, work)
+        pattern = ".*?".join(re.escape(part) for part in quotation.split("..."))
+        if not re.search(pattern, output):
+            failures.append(f"{document}: '{quotation}' does not match what the code prints:\n{output}")
+    return failures
+
 
 POINT_MOTIONS = ("point-motions", "--hs", "3", "--tp", "10")
 CRITERIA_ERRORS = [
@@ -391,16 +440,22 @@ def main():
                 if not args.check and new != text:
                     with open(path, "w") as f:
                         f.write(new)
+            failures = check_quotations(args.cli, work)
+            for failure in failures:
+                print(failure)
         finally:
             ROS["blocks"].close()
     unused = sorted(set(EXAMPLES) - used)
     if unused:
         print(f"generated blocks defined but not in any document: {', '.join(unused)}")
         return 1
+    if failures:
+        print(f"{len(failures)} quotation(s) in the prose differ from the code: correct them by hand")
+        return 1
     if args.check and stale:
         print(f"{stale} generated block(s) differ from the code: run scripts/generate_doc_examples.py")
         return 1
-    print(f"{len(used)} generated blocks {'checked' if args.check else 'written'}")
+    print(f"{len(used)} generated blocks {'checked' if args.check else 'written'}, {len(QUOTED)} quotations checked")
     return 0
 
 
