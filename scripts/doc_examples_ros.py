@@ -19,7 +19,8 @@ what the tool prints:
 
 A command joined by `&&` runs its parts in order. A step may keep only some top-level fields of
 the output (the others are left out and the block says so). Prints one JSON object: block name ->
-"$ command" lines, each followed by its output.
+"$ command" lines, each followed by its output; and, for QUOTE_STEPS, name -> the response's
+message (ROS_INTERFACE.md quotes them in its prose).
 
 Run with the package's devel space sourced (generate_doc_examples.py does so):
   scripts/doc_examples_ros.py --log-dir DIR
@@ -61,6 +62,31 @@ def motions_at(drift_angle, heading, significant_wave_height):
 def odometry_prediction(m):
     return m.has_significant and m.velocity_source == "odometry" and m.speed > 6.0
 
+
+def yaml_list(values):
+    return "[" + ", ".join(repr(v) for v in values) + "]"
+
+
+MOTIONS = "rosservice call /drift_seakeeping_node/compute_motions "
+OPERABILITY = ("rosservice call /drift_seakeeping_node/compute_operability \"{sea_state: {significant_wave_height: 3.0, "
+               "peak_period: 10.0, spectrum: jonswap}, drift_angle: 0.0, headings: %s, speeds: %s}\"")
+
+# Calls whose output only backs a message quoted in the prose of ROS_INTERFACE.md (checked by
+# generate_doc_examples.py, QUOTED): (name, command), after the steps of the first session
+QUOTE_STEPS = [
+    ("ros-quote-too-many-frequencies",
+     MOTIONS + '"{speed: 5.0, drift_angle: 0.0, wave_heading: 3.14159, wave_frequencies: %s}"'
+     % yaml_list([round(0.1 + 0.001 * i, 3) for i in range(1001)])),
+    ("ros-quote-unknown-method",
+     MOTIONS + '"{speed: 5.0, drift_angle: 0.0, wave_heading: 3.14159, wave_frequencies: [0.5], method: asn}"'),
+    ("ros-quote-grid-too-large",
+     OPERABILITY % (yaml_list([round(i * 3.141592653589793 / 180.0, 6) for i in range(360)]), "[]")),
+    ("ros-quote-speed-nan", OPERABILITY % ("[]", "[.nan]")),
+    ("ros-quote-speed-too-high", OPERABILITY % ("[]", "[5.0, 1.0e+6]")),
+    ("ros-quote-reload-bad-hull",
+     "rosparam set /drift_seakeeping_node/hull/draft -1.0 && rosservice call /drift_seakeeping_node/reload"
+     " && rosparam set /drift_seakeeping_node/hull/draft 9.5"),
+]
 
 TOPIC_FIELDS = ["method", "speed", "drift_angle", "heading", "wave_heading", "has_significant", "velocity_source",
                 "low_speed"]
@@ -221,6 +247,9 @@ def main():
             text = ""
             for command, fields, accept in steps:
                 text += "$ " + command + "\n" + session.run(command, fields, accept)
+            if name == SESSIONS[0][0]:
+                for quote, command in QUOTE_STEPS:
+                    blocks[quote] = yaml.safe_load(session.run(command, ["message"], None))["message"]
             session.close()
             blocks[name] = text
             stop_process(launch, "roslaunch")

@@ -345,6 +345,18 @@ QUOTED = [
     ("docs/MODEL_OPTIONS.md", "model.discretisation.strips: must be an integer in [4, 400], got 2",
      lambda cli, work: bad_input_error(cli, work, "two_strips", setter("model", "discretisation", "strips", 2),
                                        MOTIONS_ONE_FREQUENCY)),
+    # the node's messages (scripts/doc_examples_ros.py, QUOTE_STEPS)
+    ("docs/ROS_INTERFACE.md",
+     "wave_frequencies: at most 1000 frequencies per request (~max_request_frequencies), got 1001",
+     ros_block("ros-quote-too-many-frequencies")),
+    ("docs/ROS_INTERFACE.md", "method: unknown method 'asn' ...", ros_block("ros-quote-unknown-method")),
+    ("docs/ROS_INTERFACE.md", "grid: 360 headings x 6 speeds = 2160 cells, at most 216 are allowed",
+     ros_block("ros-quote-grid-too-large")),
+    ("docs/ROS_INTERFACE.md", "grid.speeds: must be finite and >= 0 m/s, got -nan", ros_block("ros-quote-speed-nan")),
+    ("docs/ROS_INTERFACE.md",
+     "grid.speeds[1] must be at most 41.4337 m/s (Froude number 1 for L = 175 m), got 1e+06 m/s",
+     ros_block("ros-quote-speed-too-high")),
+    ("docs/ROS_INTERFACE.md", "~hull.draft: must be > 0 m, got -1.0", ros_block("ros-quote-reload-bad-hull")),
 ]
 
 
