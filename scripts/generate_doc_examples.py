@@ -18,6 +18,22 @@ Error messages are the CLI's own on bad inputs written into a temporary director
 with one field changed: bad_input_error), never typed by hand. The node's outputs (ROS_INTERFACE.md)
 come from scripts/doc_examples_ros.py: the documented commands against the launch files on a roscore
 of its own on a free port, started at once and run while the CLI examples are generated (about 15 s).
+Messages quoted inside sentences are not rewritten but checked (QUOTED): each must stand in its
+document and match what the code prints now.
+
+Not generated, on purpose:
+  * measurements: benchmark figures and timings (docs/PERFORMANCE.md, "Latency" in
+    ROS_INTERFACE.md, CPU times and memory quoted elsewhere), taken on a shared, loaded machine;
+    they vary from run to run and describe the machine as much as the code;
+  * the sea-state estimator's benchmark table (SEA_STATE_ESTIMATION.md, section 4): the output of
+    `drift_seakeeping_bench sea_state`, which runs for about 12 minutes;
+  * test results quoted with their tolerances (docs/VALIDATION.md and the figures other pages
+    quote with the test that checks them): the tests check them;
+  * what is not an output: commands, YAML inputs, formulas, and message templates with
+    placeholders (N, ..., <hull>);
+  * node outputs that differ from run to run: the topic predictions' RAOs and significant
+    amplitudes (drift lattice or exact cuts, depending on how far the background fill has got),
+    diagnostics with ages and times, log lines with stamps.
 
 usage: scripts/generate_doc_examples.py [--check] [--cli PATH]
 """
