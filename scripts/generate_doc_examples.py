@@ -47,6 +47,8 @@ import subprocess
 import sys
 import tempfile
 
+import yaml  # Debian's python3-yaml, which the ROS build needs too
+
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 DEFAULT_CLI = os.path.join(ROOT, "build", "devel", "lib", "drift_seakeeping", "drift_seakeeping_cli")
 S175 = os.path.join(ROOT, "config", "s175.yaml")
@@ -131,18 +133,25 @@ def sea_state_estimate(cli, work):
     return run(cli, ["estimate-sea"] + ship + ["--motions", motions])
 
 
+def edited_s175(work, name, edit):
+    """config/s175.yaml changed by `edit` (a function of the loaded tree), written as NAME.yaml
+    into the work directory; returns its path."""
+    with open(S175) as f:
+        tree = yaml.safe_load(f)
+    edit(tree)
+    path = os.path.join(work, name + ".yaml")
+    with open(path, "w") as f:
+        yaml.safe_dump(tree, f, sort_keys=False)
+    return path
+
+
+MOTIONS_ONE_FREQUENCY = ("motions", "--omega", "0.5", "--no-cache")
+
+
 def model_header(cli, work, edit=None):
     """The three # lines (method, model options, hash) that `motions` prints before its CSV, on
-    config/s175.yaml or, with `edit`, on that file changed by it (written into the work directory)."""
-    hull = S175
-    if edit:
-        import yaml
-        with open(S175) as f:
-            tree = yaml.safe_load(f)
-        edit(tree)
-        hull = os.path.join(work, "edited_hull.yaml")
-        with open(hull, "w") as f:
-            yaml.safe_dump(tree, f, sort_keys=False)
+    config/s175.yaml or, with `edit`, on that file changed by it (edited_s175)."""
+    hull = edited_s175(work, "edited_hull", edit) if edit else S175
     out = run(cli, ["motions", "--hull", hull, "--omega", "0.5", "--method", "asm", "--no-cache"])
     header = [line for line in out.splitlines() if line.startswith("#")]
     return "".join(line + "\n" for line in header)
@@ -184,7 +193,6 @@ def default_model_options(cli, work, width=100):
                 text += piece
             out.append(text)
     text = "".join(l + "\n" for l in out)
-    import yaml
     given = model_header(cli, work, lambda tree: tree.update(yaml.safe_load(text)))
     if given != header:  # the block, given as a model: block, must give these options back
         raise RuntimeError(f"the generated model: block reads as other options:\n{given}")
@@ -196,7 +204,6 @@ def point_motions_criteria(cli, work):
     out = run(cli, ["point-motions", "--hull", S175, "--hs", "3", "--tp", "10", "--heading-deg", "150", "--speed", "8",
                     "--drift-deg", "5"])
     return out[out.index("criterion,point,value,limit,ratio"):]
-
 
 
 def annotated_hull_hydrostatics(cli, work):
@@ -256,15 +263,10 @@ def ros_block(name):
 
 
 def bad_input_error(cli, work, name, edit, command=("hydrostatics",)):
-    """The error the CLI gives on config/s175.yaml changed by `edit` (a function of the loaded tree),
-    written as NAME.yaml into the work directory: its stderr without the CLI's own prefix
-    ("drift_seakeeping_cli <command>: [error: ]NAME.yaml: "). The run must fail."""
-    import yaml  # Debian's python3-yaml (the ROS build needs it)
-    with open(S175) as f:
-        tree = yaml.safe_load(f)
-    edit(tree)
-    with open(os.path.join(work, name + ".yaml"), "w") as f:
-        yaml.safe_dump(tree, f, sort_keys=False)
+    """The error the CLI gives on config/s175.yaml changed by `edit` (edited_s175, NAME.yaml): its
+    stderr without the CLI's own prefix ("drift_seakeeping_cli <command>: [error: ]NAME.yaml: ").
+    The run must fail."""
+    edited_s175(work, name, edit)
     result = subprocess.run([cli] + list(command) + ["--hull", name + ".yaml"], cwd=work, capture_output=True, text=True)
     if result.returncode == 0:
         raise RuntimeError(f"{name}: the CLI accepted the bad input")
@@ -326,7 +328,7 @@ HULL_ERRORS = [
     ("lcg_outside", setter("mass", "lcg", 200.0)),
     ("bilge_keel_above_draft", lambda t: t["hull"]["bilge_keels"]["stations"][1].__setitem__("z", 10.0)),
     ("unknown_roll_damping_model", setter("model", "formulation", "roll_damping", "model", "ikedaa"),
-     ("motions", "--omega", "0.5", "--no-cache")),
+     MOTIONS_ONE_FREQUENCY),
 ]
 
 
@@ -346,8 +348,6 @@ def cli_error(args):
         return result.stderr
     return make
 
-
-MOTIONS_ONE_FREQUENCY = ("motions", "--omega", "0.5", "--no-cache")
 
 # Messages quoted inside a sentence rather than in a block: each quotation must stand, as written
 # (line breaks count as spaces), in its document and match what the code prints for the input given here ("..." in a quotation
