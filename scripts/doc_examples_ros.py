@@ -68,8 +68,9 @@ def yaml_list(values):
 
 
 MOTIONS = "rosservice call /drift_seakeeping_node/compute_motions "
-OPERABILITY = ("rosservice call /drift_seakeeping_node/compute_operability \"{sea_state: {significant_wave_height: 3.0, "
-               "peak_period: 10.0, spectrum: jonswap}, drift_angle: 0.0, headings: %s, speeds: %s}\"")
+OPERABILITY = ("rosservice call /drift_seakeeping_node/compute_operability "
+               "\"{sea_state: {significant_wave_height: 3.0, peak_period: 10.0, spectrum: jonswap}, "
+               "drift_angle: 0.0, headings: %s, speeds: %s}\"")
 
 # Calls whose output only backs a message quoted in the prose of ROS_INTERFACE.md (checked by
 # generate_doc_examples.py, QUOTED): (name, command), after the steps of the first session
@@ -225,8 +226,8 @@ def main():
     core = launch = None
     blocks = {}
     try:
-        core = subprocess.Popen(["roscore", "-p", str(port)], stdout=open(os.path.join(args.log_dir, "roscore.log"), "w"),
-                                stderr=subprocess.STDOUT)
+        core_log = open(os.path.join(args.log_dir, "roscore.log"), "w")
+        core = subprocess.Popen(["roscore", "-p", str(port)], stdout=core_log, stderr=subprocess.STDOUT)
         deadline = time.monotonic() + TIMEOUT
         while not rosgraph.Master("/doc_examples").is_online():
             if core.poll() is not None or time.monotonic() > deadline:

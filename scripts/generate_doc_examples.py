@@ -267,7 +267,8 @@ def bad_input_error(cli, work, name, edit, command=("hydrostatics",)):
     stderr without the CLI's own prefix ("drift_seakeeping_cli <command>: [error: ]NAME.yaml: ").
     The run must fail."""
     edited_s175(work, name, edit)
-    result = subprocess.run([cli] + list(command) + ["--hull", name + ".yaml"], cwd=work, capture_output=True, text=True)
+    result = subprocess.run([cli] + list(command) + ["--hull", name + ".yaml"], cwd=work, capture_output=True,
+                            text=True)
     if result.returncode == 0:
         raise RuntimeError(f"{name}: the CLI accepted the bad input")
     lines = [line for line in result.stderr.splitlines() if line.strip()]
@@ -350,8 +351,8 @@ def cli_error(args):
 
 
 # Messages quoted inside a sentence rather than in a block: each quotation must stand, as written
-# (line breaks count as spaces), in its document and match what the code prints for the input given here ("..." in a quotation
-# stands for any text). They are checked, not rewritten.
+# (line breaks count as spaces), in its document and match what the code prints for the input
+# given here ("..." in a quotation stands for any text). They are checked, not rewritten.
 QUOTED = [
     ("README.md", "start:stop:step", cli_error(["motions", "--hull", S175, "--omega", "0:10:350", "--no-cache"])),
     ("docs/HULL_FORMAT.md", "hull.draught: unknown field (allowed: name, ...)",
