@@ -20,7 +20,7 @@ what the tool prints:
 A command joined by `&&` runs its parts in order. A step may keep only some top-level fields of
 the output (the others are left out and the block says so). Prints one JSON object: block name ->
 "$ command" lines, each followed by its output; and, for QUOTE_STEPS, name -> the response's
-message (ROS_INTERFACE.md quotes them in its prose).
+message or the node's reason for refusing an input (ROS_INTERFACE.md quotes them in its prose).
 
 Run with the package's devel space sourced (generate_doc_examples.py does so):
   scripts/doc_examples_ros.py --log-dir DIR
@@ -28,6 +28,7 @@ Run with the package's devel space sourced (generate_doc_examples.py does so):
 import argparse
 import json
 import os
+import re
 import shlex
 import subprocess
 import sys
@@ -72,22 +73,36 @@ OPERABILITY = ("rosservice call /drift_seakeeping_node/compute_operability "
                "\"{sea_state: {significant_wave_height: 3.0, peak_period: 10.0, spectrum: jonswap}, "
                "drift_angle: 0.0, headings: %s, speeds: %s}\"")
 
-# Calls whose output only backs a message quoted in the prose of ROS_INTERFACE.md (checked by
-# generate_doc_examples.py, QUOTED): (name, command), after the steps of the first session
-QUOTE_STEPS = [
+ODOMETRY = ('rostopic pub -1 /odometry/filtered nav_msgs/Odometry "{header: {stamp: now, frame_id: odom}, '
+            'child_frame_id: %s, pose: {pose: {orientation: %s}}, twist: {twist: {linear: {x: 6.0, y: %s}}}}"')
+UNIT_YAW = "{z: 0.3428978, w: 0.9393727}"
+
+# Commands whose output only backs a message quoted in the prose of ROS_INTERFACE.md (checked by
+# generate_doc_examples.py, QUOTED), run after the steps of their session: (name, command, source),
+# source "message" for the message of the (last) service response, "rejected" for the reason of
+# the node's next "input rejected: " log line (a WARN throttled to one a second, so these steps
+# are spaced by more than that)
+QUOTE_STEPS = {"ros-session": [
     ("ros-quote-too-many-frequencies",
      MOTIONS + '"{speed: 5.0, drift_angle: 0.0, wave_heading: 3.14159, wave_frequencies: %s}"'
-     % yaml_list([round(0.1 + 0.001 * i, 3) for i in range(1001)])),
+     % yaml_list([round(0.1 + 0.001 * i, 3) for i in range(1001)]), "message"),
     ("ros-quote-unknown-method",
-     MOTIONS + '"{speed: 5.0, drift_angle: 0.0, wave_heading: 3.14159, wave_frequencies: [0.5], method: asn}"'),
+     MOTIONS + '"{speed: 5.0, drift_angle: 0.0, wave_heading: 3.14159, wave_frequencies: [0.5], method: asn}"',
+     "message"),
     ("ros-quote-grid-too-large",
-     OPERABILITY % (yaml_list([round(i * 3.141592653589793 / 180.0, 6) for i in range(360)]), "[]")),
-    ("ros-quote-speed-nan", OPERABILITY % ("[]", "[.nan]")),
-    ("ros-quote-speed-too-high", OPERABILITY % ("[]", "[5.0, 1.0e+6]")),
+     OPERABILITY % (yaml_list([round(i * 3.141592653589793 / 180.0, 6) for i in range(360)]), "[]"), "message"),
+    ("ros-quote-speed-nan", OPERABILITY % ("[]", "[.nan]"), "message"),
+    ("ros-quote-speed-too-high", OPERABILITY % ("[]", "[5.0, 1.0e+6]"), "message"),
     ("ros-quote-reload-bad-hull",
      "rosparam set /drift_seakeeping_node/hull/draft -1.0 && rosservice call /drift_seakeeping_node/reload"
-     " && rosparam set /drift_seakeeping_node/hull/draft 9.5"),
-]
+     " && rosparam set /drift_seakeeping_node/hull/draft 9.5", "message"),
+    ("ros-quote-heading-nan", 'rostopic pub -1 /heading std_msgs/Float64 "data: .nan"', "rejected"),
+    ("ros-quote-topic-speed-too-high", 'rostopic pub -1 /speed std_msgs/Float64 "data: 1.0e+6"', "rejected"),
+], "ros-navigation": [
+    ("ros-quote-odometry-nan", ODOMETRY % ("base_link", UNIT_YAW, ".nan"), "rejected"),
+    ("ros-quote-odometry-zero-quaternion", ODOMETRY % ("base_link", "{}", "0.8"), "rejected"),
+    ("ros-quote-odometry-unknown-frame", ODOMETRY % ("ins", UNIT_YAW, "0.8"), "rejected"),
+]}
 
 TOPIC_FIELDS = ["method", "speed", "drift_angle", "heading", "wave_heading", "has_significant", "velocity_source",
                 "low_speed"]
@@ -132,6 +147,20 @@ def keep_fields(text, fields):
         if keep:
             out.append(line)
     return "\n".join(out)
+
+
+def next_rejection(log, offset, timeout=TIMEOUT):
+    """The reason of the first "input rejected: " line the node writes into `log` after `offset`."""
+    marker = "input rejected: "
+    deadline = time.monotonic() + timeout
+    while time.monotonic() < deadline:
+        with open(log, errors="replace") as f:
+            f.seek(offset)
+            for line in f.read().splitlines():
+                if marker in line:
+                    return re.sub(r"\x1b\[[0-9;]*m", "", line[line.index(marker) + len(marker):])  # colours
+        time.sleep(0.05)
+    raise RuntimeError(f"no '{marker}' line in {log} within {timeout} s")
 
 
 class Inbox:
@@ -248,9 +277,16 @@ def main():
             text = ""
             for command, fields, accept in steps:
                 text += "$ " + command + "\n" + session.run(command, fields, accept)
-            if name == SESSIONS[0][0]:
-                for quote, command in QUOTE_STEPS:
+            last_rejection = 0.0
+            for quote, command, source in QUOTE_STEPS.get(name, []):
+                if source == "message":
                     blocks[quote] = yaml.safe_load(session.run(command, ["message"], None))["message"]
+                    continue
+                time.sleep(max(0.0, last_rejection + 1.2 - time.monotonic()))  # past the WARN's throttle
+                offset = os.path.getsize(log)
+                session.run(command, None, None)
+                blocks[quote] = next_rejection(log, offset)
+                last_rejection = time.monotonic()
             session.close()
             blocks[name] = text
             stop_process(launch, "roslaunch")

@@ -374,6 +374,14 @@ QUOTED = [
      "grid.speeds[1] must be at most 41.4337 m/s (Froude number 1 for L = 175 m), got 1e+06 m/s",
      ros_block("ros-quote-speed-too-high")),
     ("docs/ROS_INTERFACE.md", "~hull.draft: must be > 0 m, got -1.0", ros_block("ros-quote-reload-bad-hull")),
+    ("docs/ROS_INTERFACE.md", "heading: must be a finite angle ...", ros_block("ros-quote-heading-nan")),
+    ("docs/ROS_INTERFACE.md", "speed must be at most ...", ros_block("ros-quote-topic-speed-too-high")),
+    ("docs/ROS_INTERFACE.md", "odometry twist.twist.linear.y: must be finite, got -nan",
+     ros_block("ros-quote-odometry-nan")),
+    ("docs/ROS_INTERFACE.md", "odometry pose.pose.orientation: zero quaternion (no orientation)",
+     ros_block("ros-quote-odometry-zero-quaternion")),
+    ("docs/ROS_INTERFACE.md", "odometry child_frame_id 'ins': no transform to 'base_link': ...",
+     ros_block("ros-quote-odometry-unknown-frame")),
 ]
 
 
