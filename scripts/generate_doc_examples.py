@@ -109,7 +109,8 @@ def wamit_radiation_limit_rows(cli, work):
 
 def service_request_through_cli(cli, work):
     """ROS_INTERFACE.md's first ~compute_motions call (U = 5 m/s, drift 0.1 rad, mu = 3.14159 rad,
-    omega 0.5 and 0.6 rad/s, asm) as `motions` computes it: the service runs the same model."""
+    omega 0.5 and 0.6 rad/s, asm) as `motions` computes it: the service runs the same model, and
+    its response in the ros-session block is checked against these numbers."""
     degrees = 180.0 / 3.141592653589793
     out = run(cli, ["motions", "--hull", S175, "--speed", "5", "--drift-deg", repr(0.1 * degrees), "--heading-deg",
                     repr(3.14159 * degrees), "--omega", "0.5,0.6", "--method", "asm", "--no-cache"])
@@ -117,6 +118,17 @@ def service_request_through_cli(cli, work):
     header, values = rows[0], rows[1:]
     keep = ["omega", "omega_e", "heave_amp", "heave_phase_deg", "pitch_amp", "pitch_phase_deg"]
     index = [header.index(k) for k in keep]
+    # the node's answer to the same call (ros-session) must agree to the digits printed here
+    service = yaml.safe_load(ROS["blocks"].block("ros-session").split("$ ")[1].split("\n", 1)[1])
+    for row_index, row in enumerate(values):
+        for mode in ("heave", "pitch"):
+            amplitude = service[mode + "_amplitude"][row_index]
+            phase = service[mode + "_phase"][row_index] * degrees
+            cli_amplitude = float(row[header.index(mode + "_amp")])
+            cli_phase = float(row[header.index(mode + "_phase_deg")])
+            if abs(amplitude - cli_amplitude) > 1e-7 * abs(amplitude) or abs(phase - cli_phase) > 1e-4:
+                raise RuntimeError(f"the service's {mode} at omega {row[header.index('omega')]} ({amplitude}, {phase} deg) is not the "
+                                   f"CLI's ({cli_amplitude}, {cli_phase} deg)")
     return "".join(",".join(row[i] for i in index) + "\n" for row in [header] + values)
 
 
