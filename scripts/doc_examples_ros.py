@@ -96,6 +96,13 @@ QUOTE_STEPS = {"ros-session": [
     ("ros-quote-reload-bad-hull",
      "rosparam set /drift_seakeeping_node/hull/draft -1.0 && rosservice call /drift_seakeeping_node/reload"
      " && rosparam set /drift_seakeeping_node/hull/draft 9.5", "message"),
+    ("ros-quote-reload-unknown-point",
+     'rosparam set /drift_seakeeping_node/criteria "[{quantity: rms_vertical_acceleration, point: mast, '
+     'limit: 0.15, unit: g}]" && rosservice call /drift_seakeeping_node/reload'
+     " && rosparam set /drift_seakeeping_node/criteria nordforsk_1987", "message"),
+    ("ros-quote-reload-point-without-z",  # the last reload: the points stay broken
+     'rosparam set /drift_seakeeping_node/points "[{name: bridge, x: 26.25, y: 0.0, z: 27.4}, '
+     '{name: bow, x: 175.0, y: 0.0}]" && rosservice call /drift_seakeeping_node/reload', "message"),
     ("ros-quote-heading-nan", 'rostopic pub -1 /heading std_msgs/Float64 "data: .nan"', "rejected"),
     ("ros-quote-topic-speed-too-high", 'rostopic pub -1 /speed std_msgs/Float64 "data: 1.0e+6"', "rejected"),
 ], "ros-navigation": [

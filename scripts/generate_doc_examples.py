@@ -127,7 +127,8 @@ def service_request_through_cli(cli, work):
             cli_amplitude = float(row[header.index(mode + "_amp")])
             cli_phase = float(row[header.index(mode + "_phase_deg")])
             if abs(amplitude - cli_amplitude) > 1e-7 * abs(amplitude) or abs(phase - cli_phase) > 1e-4:
-                raise RuntimeError(f"the service's {mode} at omega {row[header.index('omega')]} ({amplitude}, {phase} deg) is not the "
+                omega = row[header.index("omega")]
+                raise RuntimeError(f"the service's {mode} at omega {omega} ({amplitude}, {phase} deg) is not the "
                                    f"CLI's ({cli_amplitude}, {cli_phase} deg)")
     return "".join(",".join(row[i] for i in index) + "\n" for row in [header] + values)
 
@@ -386,6 +387,9 @@ QUOTED = [
      "grid.speeds[1] must be at most 41.4337 m/s (Froude number 1 for L = 175 m), got 1e+06 m/s",
      ros_block("ros-quote-speed-too-high")),
     ("docs/ROS_INTERFACE.md", "~hull.draft: must be > 0 m, got -1.0", ros_block("ros-quote-reload-bad-hull")),
+    ("docs/ROS_INTERFACE.md", "~points[1].z: missing", ros_block("ros-quote-reload-point-without-z")),
+    ("docs/ROS_INTERFACE.md", "~criteria[0].point: unknown point 'mast' ...",
+     ros_block("ros-quote-reload-unknown-point")),
     ("docs/ROS_INTERFACE.md", "heading: must be a finite angle ...", ros_block("ros-quote-heading-nan")),
     ("docs/ROS_INTERFACE.md", "speed must be at most ...", ros_block("ros-quote-topic-speed-too-high")),
     ("docs/ROS_INTERFACE.md", "odometry twist.twist.linear.y: must be finite, got -nan",
