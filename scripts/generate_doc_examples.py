@@ -276,10 +276,14 @@ def ros_block(name):
 
 
 def bad_input_error(cli, work, name, edit, command=("hydrostatics",)):
-    """The error the CLI gives on config/s175.yaml changed by `edit` (edited_s175, NAME.yaml): its
-    stderr without the CLI's own prefix ("drift_seakeeping_cli <command>: [error: ]NAME.yaml: ").
-    The run must fail."""
+    """The error the CLI gives on config/s175.yaml changed by `edit` (edited_s175, NAME.yaml)."""
     edited_s175(work, name, edit)
+    return hull_file_error(cli, work, name, command)
+
+
+def hull_file_error(cli, work, name, command=("hydrostatics",)):
+    """The error the CLI gives on the hull file NAME.yaml of the work directory: its stderr without
+    the CLI's own prefix ("drift_seakeeping_cli <command>: [error: ]NAME.yaml: "). The run must fail."""
     result = subprocess.run([cli] + list(command) + ["--hull", name + ".yaml"], cwd=work, capture_output=True,
                             text=True)
     if result.returncode == 0:
@@ -345,6 +349,64 @@ HULL_ERRORS = [
      MOTIONS_ONE_FREQUENCY),
 ]
 
+
+
+def box_triangles(length=100.0, breadth=20.0, depth=10.0):
+    """The closed surface of a box (x 0 .. length, y +-breadth/2, z 0 .. depth), 12 triangles with
+    their vertices counter-clockwise seen from outside."""
+    x, y, z = (0.0, length), (-breadth / 2, breadth / 2), (0.0, depth)
+
+    def corner(i, j, k):
+        return (x[i], y[j], z[k])
+    quads = [((0, 0, 0), (0, 1, 0), (1, 1, 0), (1, 0, 0)), ((0, 0, 1), (1, 0, 1), (1, 1, 1), (0, 1, 1)),
+             ((0, 0, 0), (1, 0, 0), (1, 0, 1), (0, 0, 1)), ((0, 1, 0), (0, 1, 1), (1, 1, 1), (1, 1, 0)),
+             ((0, 0, 0), (0, 0, 1), (0, 1, 1), (0, 1, 0)), ((1, 0, 0), (1, 1, 0), (1, 1, 1), (1, 0, 1))]
+    triangles = []
+    for a, b, c, d in quads:
+        triangles += [(corner(*a), corner(*b), corner(*c)), (corner(*a), corner(*c), corner(*d))]
+    return triangles
+
+
+def write_ascii_stl(path, triangles):
+    with open(path, "w") as f:
+        f.write("solid box\n")
+        for triangle in triangles:
+            f.write(" facet normal 0 0 0\n  outer loop\n")
+            f.writelines("   vertex %r %r %r\n" % p for p in triangle)
+            f.write("  endloop\n endfacet\n")
+        f.write("endsolid box\n")
+
+
+def mesh_error(name, triangles, placement="draft: 5.0", units="m", mass="lcg: 50.0, kg: 5.0",
+               radii="{roll: 7.0, pitch: 25.0, yaw: 26.0}"):
+    """The CLI's error on a hull file NAME.yaml with the mesh NAME.stl of `triangles` (None: no
+    file), both written into the work directory."""
+    def make(cli, work):
+        if triangles is not None:
+            write_ascii_stl(os.path.join(work, name + ".stl"), triangles)
+        with open(os.path.join(work, name + ".yaml"), "w") as f:
+            f.write(f"hull: {{name: box, mesh: {name}.stl, units: {units}, {placement}}}\n"
+                    f"mass: {{{mass}, radii_of_gyration: {radii}}}\n")
+        return hull_file_error(cli, work, name)
+    return make
+
+
+def flipped(triangle):
+    return tuple(reversed(triangle))
+
+
+BOX = box_triangles()
+MESH_ERRORS = [  # the 100 m x 20 m x 10 m box barge as a mesh, at 5 m draft
+    mesh_error("open_mesh", BOX[:-1]),
+    mesh_error("flipped_triangle", BOX[:-1] + [flipped(BOX[-1])]),
+    mesh_error("inside_out", [flipped(t) for t in BOX]),
+    mesh_error("above_waterline", BOX, placement="origin: [0.0, 0.0, -1.0]"),
+    mesh_error("below_waterline", BOX, placement="origin: [0.0, 0.0, 11.0]"),
+    # read as millimetres: draft, LCG, KG and radii scaled to match, the displacement that of the barge
+    mesh_error("millimetres", BOX, placement="draft: 0.005", units="mm",
+               mass="displacement: 1.025e+7, lcg: 0.05, kg: 0.005", radii="{roll: 0.007, pitch: 0.025, yaw: 0.026}"),
+    mesh_error("missing", None),
+]
 
 
 def zero_half_breadths(tree):
@@ -441,6 +503,7 @@ EXAMPLES = {
     "sea-state-estimate": sea_state_estimate,
     "hull-errors": error_list(HULL_ERRORS),
     "criteria-errors": error_list(CRITERIA_ERRORS),
+    "mesh-errors": lambda cli, work: "".join(make(cli, work) for make in MESH_ERRORS),
     "model-options-defaults": default_model_options,
     "model-options-header": model_options_header,
     "annotated-hull-hydrostatics": annotated_hull_hydrostatics,
