@@ -15,7 +15,8 @@ place; with --check nothing is written and the exit status is 1 when a block dif
 code produces now (ctest runs it so: test_doc_examples), with a diff on stdout.
 
 Error messages are the CLI's own on bad inputs written into a temporary directory (config/s175.yaml
-with one field changed: bad_input_error), never typed by hand. The node's outputs (ROS_INTERFACE.md)
+with one field changed: bad_input_error; small STL meshes of a box: mesh_error), never typed by
+hand. The node's outputs (ROS_INTERFACE.md)
 come from scripts/doc_examples_ros.py: the documented commands against the launch files on a roscore
 of its own on a free port, started at once and run while the CLI examples are generated (about 15 s).
 Messages quoted inside sentences are not rewritten but checked (QUOTED): each must stand in its
