@@ -14,15 +14,41 @@ the file or lines of its output that the block shows. Without --check the blocks
 place; with --check nothing is written and the exit status is 1 when a block differs from what the
 code produces now (ctest runs it so: test_doc_examples), with a diff on stdout.
 
+Error messages are the CLI's own on bad inputs written into a temporary directory (config/s175.yaml
+with one field changed: bad_input_error; small STL meshes of a box: mesh_error), never typed by
+hand. The node's outputs (ROS_INTERFACE.md)
+come from scripts/doc_examples_ros.py: the documented commands against the launch files on a roscore
+of its own on a free port, started at once and run while the CLI examples are generated (about 15 s).
+Messages quoted inside sentences are not rewritten but checked (QUOTED): each must stand in its
+document and match what the code prints now.
+
+Not generated, on purpose:
+  * measurements: benchmark figures and timings (docs/PERFORMANCE.md, "Latency" in
+    ROS_INTERFACE.md, CPU times and memory quoted elsewhere), taken on a shared, loaded machine;
+    they vary from run to run and describe the machine as much as the code;
+  * the sea-state estimator's benchmark table (SEA_STATE_ESTIMATION.md, section 4): the output of
+    `drift_seakeeping_bench sea_state`, which runs for about 12 minutes;
+  * test results quoted with their tolerances (docs/VALIDATION.md and the figures other pages
+    quote with the test that checks them): the tests check them;
+  * what is not an output: commands, YAML inputs, formulas, and message templates with
+    placeholders (N, ..., <hull>);
+  * node outputs that differ from run to run: the topic predictions' RAOs and significant
+    amplitudes (drift lattice or exact cuts, depending on how far the background fill has got),
+    diagnostics with ages and times, log lines with stamps.
+
 usage: scripts/generate_doc_examples.py [--check] [--cli PATH]
 """
 import argparse
 import difflib
+import json
 import os
 import re
+import shlex
 import subprocess
 import sys
 import tempfile
+
+import yaml  # Debian's python3-yaml, which the ROS build needs too
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 DEFAULT_CLI = os.path.join(ROOT, "build", "devel", "lib", "drift_seakeeping", "drift_seakeeping_cli")
@@ -64,6 +90,16 @@ def wamit_info_lines(prefixes):
     return make
 
 
+def wamit_grid_ends(cli, work):
+    """The header and the first and last rows of the roll-damping table of the default .info: the
+    ends of the default frequency grid (the last one the highest resolved encounter frequency)."""
+    wamit_info_lines(("hull",))(cli, work)  # makes the file set
+    lines = read(os.path.join(work, "wamit", "S-175_U0.00_drift0.0.info")).splitlines()
+    header = [line for line in lines if line.startswith("# period_s heading_deg omega omega_e")]
+    rows = [line for line in lines if line.startswith("roll_damping:")]
+    return "".join(line + "\n" for line in header + [rows[0], rows[-1]])
+
+
 def wamit_radiation_limit_rows(cli, work):
     """The first rows of the default .1 (the PER = -1 and PER = 0 rows of sway and heave)."""
     wamit_info_lines(("hull",))(cli, work)  # makes the file set
@@ -74,7 +110,8 @@ def wamit_radiation_limit_rows(cli, work):
 
 def service_request_through_cli(cli, work):
     """ROS_INTERFACE.md's first ~compute_motions call (U = 5 m/s, drift 0.1 rad, mu = 3.14159 rad,
-    omega 0.5 and 0.6 rad/s, asm) as `motions` computes it: the service runs the same model."""
+    omega 0.5 and 0.6 rad/s, asm) as `motions` computes it: the service runs the same model, and
+    its response in the ros-session block is checked against these numbers."""
     degrees = 180.0 / 3.141592653589793
     out = run(cli, ["motions", "--hull", S175, "--speed", "5", "--drift-deg", repr(0.1 * degrees), "--heading-deg",
                     repr(3.14159 * degrees), "--omega", "0.5,0.6", "--method", "asm", "--no-cache"])
@@ -82,6 +119,18 @@ def service_request_through_cli(cli, work):
     header, values = rows[0], rows[1:]
     keep = ["omega", "omega_e", "heave_amp", "heave_phase_deg", "pitch_amp", "pitch_phase_deg"]
     index = [header.index(k) for k in keep]
+    # the node's answer to the same call (ros-session) must agree to the digits printed here
+    service = yaml.safe_load(ROS["blocks"].block("ros-session").split("$ ")[1].split("\n", 1)[1])
+    for row_index, row in enumerate(values):
+        for mode in ("heave", "pitch"):
+            amplitude = service[mode + "_amplitude"][row_index]
+            phase = service[mode + "_phase"][row_index] * degrees
+            cli_amplitude = float(row[header.index(mode + "_amp")])
+            cli_phase = float(row[header.index(mode + "_phase_deg")])
+            if abs(amplitude - cli_amplitude) > 1e-7 * abs(amplitude) or abs(phase - cli_phase) > 1e-4:
+                omega = row[header.index("omega")]
+                raise RuntimeError(f"the service's {mode} at omega {omega} ({amplitude}, {phase} deg) is not the "
+                                   f"CLI's ({cli_amplitude}, {cli_phase} deg)")
     return "".join(",".join(row[i] for i in index) + "\n" for row in [header] + values)
 
 
@@ -98,6 +147,350 @@ def sea_state_estimate(cli, work):
     return run(cli, ["estimate-sea"] + ship + ["--motions", motions])
 
 
+def edited_s175(work, name, edit):
+    """config/s175.yaml changed by `edit` (a function of the loaded tree), written as NAME.yaml
+    into the work directory; returns its path."""
+    with open(S175) as f:
+        tree = yaml.safe_load(f)
+    edit(tree)
+    path = os.path.join(work, name + ".yaml")
+    with open(path, "w") as f:
+        yaml.safe_dump(tree, f, sort_keys=False)
+    return path
+
+
+MOTIONS_ONE_FREQUENCY = ("motions", "--omega", "0.5", "--no-cache")
+
+
+def model_header(cli, work, edit=None):
+    """The three # lines (method, model options, hash) that `motions` prints before its CSV, on
+    config/s175.yaml or, with `edit`, on that file changed by it (edited_s175)."""
+    hull = edited_s175(work, "edited_hull", edit) if edit else S175
+    out = run(cli, ["motions", "--hull", hull, "--omega", "0.5", "--method", "asm", "--no-cache"])
+    header = [line for line in out.splitlines() if line.startswith("#")]
+    return "".join(line + "\n" for line in header)
+
+
+def model_options_header(cli, work):
+    """MODEL_OPTIONS.md's "What a result records": the # lines of `motions` on config/s175.yaml."""
+    return model_header(cli, work)
+
+
+def default_model_options(cli, work, width=100):
+    """MODEL_OPTIONS.md's tree of every default: the model_options line of `motions` on
+    config/s175.yaml without its model: block, as YAML (one key per line down to the second level
+    of a group, the deeper ones as flow maps, wrapped at `width`)."""
+    header = model_header(cli, work, lambda tree: tree.pop("model"))
+    line = next(l for l in header.splitlines() if l.startswith("# model_options: "))
+    tree = {}
+    for item in line[len("# model_options: "):].split(", "):
+        key, value = item.split("=", 1)
+        node, path = tree, key.split(".")
+        for part in path[:-1]:
+            node = node.setdefault(part, {})
+        node[path[-1]] = value
+    out = ["model:"]
+    for group, keys in tree.items():
+        out.append(f"  {group}:")
+        for key, value in keys.items():
+            if not isinstance(value, dict):
+                out.append(f"    {key}: {value}")
+                continue
+            start = f"    {key}: {{"
+            items = [f"{k}: {v}" for k, v in value.items()]
+            text = start
+            for i, item in enumerate(items):
+                piece = item + (", " if i + 1 < len(items) else "}")
+                if len(text) + len(piece.rstrip()) > width and text != start:
+                    out.append(text.rstrip())
+                    text = " " * len(start)
+                text += piece
+            out.append(text)
+    text = "".join(l + "\n" for l in out)
+    given = model_header(cli, work, lambda tree: tree.update(yaml.safe_load(text)))
+    if given != header:  # the block, given as a model: block, must give these options back
+        raise RuntimeError(f"the generated model: block reads as other options:\n{given}")
+    return text
+
+
+def point_motions_criteria(cli, work):
+    """OPERABILITY.md's `point-motions` example: the criteria table after the point responses."""
+    out = run(cli, ["point-motions", "--hull", S175, "--hs", "3", "--tp", "10", "--heading-deg", "150", "--speed", "8",
+                    "--drift-deg", "5"])
+    return out[out.index("criterion,point,value,limit,ratio"):]
+
+
+def annotated_hull_hydrostatics(cli, work):
+    """HULL_FORMAT.md's annotated example: the YAML block after "## Annotated example" in that file,
+    run through `hydrostatics`; the header and the rows of its mass and floating position."""
+    text = read(os.path.join(ROOT, "docs", "HULL_FORMAT.md"))
+    start = text.index("```yaml\n", text.index("## Annotated example")) + len("```yaml\n")
+    hull = os.path.join(work, "my_ship.yaml")
+    with open(hull, "w") as f:
+        f.write(text[start:text.index("```\n", start)])
+    rows = run(cli, ["hydrostatics", "--hull", hull]).splitlines()
+    keep = ("#", "name,", "mass,", "displacement_mass,", "volume,", "lcb,", "lcg,", "kb,", "kg,", "gm_transverse,",
+            "block_coefficient,")
+    return "".join(row + "\n" for row in rows if row.startswith(keep))
+
+
+class RosBlocks:
+    """The node's example outputs (ROS_INTERFACE.md): scripts/doc_examples_ros.py, run once with the
+    devel space of the CLI's build sourced, on a roscore of its own. It starts at once and runs
+    while the CLI examples are generated."""
+
+    def __init__(self, cli, work):
+        devel = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(cli))))
+        self.log_dir = os.path.join(work, "ros")
+        os.makedirs(self.log_dir)
+        script = os.path.join(ROOT, "scripts", "doc_examples_ros.py")
+        command = (f"source {shlex.quote(os.path.join(devel, 'setup.bash'))} && "
+                   f"exec /usr/bin/python3 {shlex.quote(script)} --log-dir {shlex.quote(self.log_dir)}")
+        env = dict(os.environ, PATH="/usr/bin:/bin:" + os.environ.get("PATH", ""))
+        self.process = subprocess.Popen(["bash", "-c", command], cwd=ROOT, env=env, stdout=subprocess.PIPE,
+                                        stderr=subprocess.PIPE, text=True)
+        self.blocks = None
+
+    def block(self, name):
+        if self.blocks is None:
+            try:
+                out, err = self.process.communicate(timeout=300)
+            except subprocess.TimeoutExpired:
+                self.process.kill()  # not reached in practice: every wait of the script is bounded
+                raise RuntimeError(f"doc_examples_ros.py did not finish in 300 s (logs: {self.log_dir})")
+            if self.process.returncode != 0:
+                raise RuntimeError(f"doc_examples_ros.py failed ({self.process.returncode}), logs in "
+                                   f"{self.log_dir}:\n{err}")
+            self.blocks = json.loads(out)
+        return self.blocks[name]
+
+    def close(self):
+        if self.process.poll() is None:
+            self.process.communicate()
+
+
+ROS = {}  # the RosBlocks of this run
+
+
+def ros_block(name):
+    return lambda cli, work: ROS["blocks"].block(name)
+
+
+def bad_input_error(cli, work, name, edit, command=("hydrostatics",)):
+    """The error the CLI gives on config/s175.yaml changed by `edit` (edited_s175, NAME.yaml)."""
+    edited_s175(work, name, edit)
+    return hull_file_error(cli, work, name, command)
+
+
+def hull_file_error(cli, work, name, command=("hydrostatics",)):
+    """The error the CLI gives on the hull file NAME.yaml of the work directory: its stderr without
+    the CLI's own prefix ("drift_seakeeping_cli <command>: [error: ]NAME.yaml: "). The run must fail."""
+    result = subprocess.run([cli] + list(command) + ["--hull", name + ".yaml"], cwd=work, capture_output=True,
+                            text=True)
+    if result.returncode == 0:
+        raise RuntimeError(f"{name}: the CLI accepted the bad input")
+    lines = [line for line in result.stderr.splitlines() if line.strip()]
+    prefix = re.compile(r"^drift_seakeeping_cli [a-z-]+: (error: )?" + re.escape(name) + r"\.yaml: ")
+    if len(lines) != 1 or not prefix.match(lines[0]):
+        raise RuntimeError(f"{name}: unexpected stderr:\n{result.stderr}")
+    return prefix.sub("", lines[0]) + "\n"
+
+
+def error_list(cases):
+    """One line per case (name, edit[, command]) of bad_input_error, in the given order."""
+    def make(cli, work):
+        return "".join(bad_input_error(cli, work, *case) for case in cases)
+    return make
+
+
+def section(tree, i):
+    return tree["hull"]["sections"][i]
+
+
+def keep_points(station, keep):
+    """Keeps the points of a station for which keep(y, z) is true."""
+    points = [(y, z) for y, z in zip(station["y"], station["z"]) if keep(y, z)]
+    station["y"], station["z"] = [y for y, _ in points], [z for _, z in points]
+
+
+def offsets_table_with_null_inside(tree):
+    """HULL_FORMAT.md's offsets_table example with a null above a station's lowest point."""
+    del tree["hull"]["sections"], tree["hull"]["bilge_keels"]
+    tree["hull"]["offsets_table"] = {"stations_x": [0.0, 10.0, 20.0], "waterlines_z": [0.0, 1.0, 2.0, 3.0],
+                                     "half_breadths": [[None, 0.0, 1.0, 2.0], [0.0, 3.0, None, 4.0],
+                                                       [0.0, 0.5, 1.0, 1.5]]}
+
+
+def setter(*path_and_value):
+    """An edit that sets tree[path...] = value."""
+    *path, value = path_and_value
+
+    def edit(tree):
+        node = tree
+        for key in path[:-1]:
+            node = node.setdefault(key, {})
+        node[path[-1]] = value
+    return edit
+
+
+HULL_ERRORS = [
+    ("unknown_key", lambda t: t["hull"].update(draught=t["hull"].pop("draft"))),
+    ("z_decreases", lambda t: section(t, 5)["z"].__setitem__(4, 0.4)),
+    ("negative_half_breadth", lambda t: section(t, 4)["y"].__setitem__(1, -0.5)),
+    ("one_section", lambda t: t["hull"].__setitem__("sections", t["hull"]["sections"][10:11])),
+    ("draft_above_sections", setter("hull", "draft", 12.0)),
+    ("section_below_draft", lambda t: keep_points(section(t, 7), lambda y, z: z <= 8.0)),
+    ("null_inside_table", offsets_table_with_null_inside),
+    ("negative_displacement", setter("mass", "displacement", -1.0)),
+    ("zero_radius", setter("mass", "radii_of_gyration", "roll", 0.0)),
+    ("kg_too_high", setter("mass", "kg", 40.0)),
+    ("lcg_outside", setter("mass", "lcg", 200.0)),
+    ("bilge_keel_above_draft", lambda t: t["hull"]["bilge_keels"]["stations"][1].__setitem__("z", 10.0)),
+    ("unknown_roll_damping_model", setter("model", "formulation", "roll_damping", "model", "ikedaa"),
+     MOTIONS_ONE_FREQUENCY),
+]
+
+
+
+def box_triangles(length=100.0, breadth=20.0, depth=10.0):
+    """The closed surface of a box (x 0 .. length, y +-breadth/2, z 0 .. depth), 12 triangles with
+    their vertices counter-clockwise seen from outside."""
+    x, y, z = (0.0, length), (-breadth / 2, breadth / 2), (0.0, depth)
+
+    def corner(i, j, k):
+        return (x[i], y[j], z[k])
+    quads = [((0, 0, 0), (0, 1, 0), (1, 1, 0), (1, 0, 0)), ((0, 0, 1), (1, 0, 1), (1, 1, 1), (0, 1, 1)),
+             ((0, 0, 0), (1, 0, 0), (1, 0, 1), (0, 0, 1)), ((0, 1, 0), (0, 1, 1), (1, 1, 1), (1, 1, 0)),
+             ((0, 0, 0), (0, 0, 1), (0, 1, 1), (0, 1, 0)), ((1, 0, 0), (1, 1, 0), (1, 1, 1), (1, 0, 1))]
+    triangles = []
+    for a, b, c, d in quads:
+        triangles += [(corner(*a), corner(*b), corner(*c)), (corner(*a), corner(*c), corner(*d))]
+    return triangles
+
+
+def write_ascii_stl(path, triangles):
+    with open(path, "w") as f:
+        f.write("solid box\n")
+        for triangle in triangles:
+            f.write(" facet normal 0 0 0\n  outer loop\n")
+            f.writelines("   vertex %r %r %r\n" % p for p in triangle)
+            f.write("  endloop\n endfacet\n")
+        f.write("endsolid box\n")
+
+
+def mesh_error(name, triangles, placement="draft: 5.0", units="m", mass="lcg: 50.0, kg: 5.0",
+               radii="{roll: 7.0, pitch: 25.0, yaw: 26.0}"):
+    """The CLI's error on a hull file NAME.yaml with the mesh NAME.stl of `triangles` (None: no
+    file), both written into the work directory."""
+    def make(cli, work):
+        if triangles is not None:
+            write_ascii_stl(os.path.join(work, name + ".stl"), triangles)
+        with open(os.path.join(work, name + ".yaml"), "w") as f:
+            f.write(f"hull: {{name: box, mesh: {name}.stl, units: {units}, {placement}}}\n"
+                    f"mass: {{{mass}, radii_of_gyration: {radii}}}\n")
+        return hull_file_error(cli, work, name)
+    return make
+
+
+def flipped(triangle):
+    return tuple(reversed(triangle))
+
+
+BOX = box_triangles()
+MESH_ERRORS = [  # the 100 m x 20 m x 10 m box barge as a mesh, at 5 m draft
+    mesh_error("open_mesh", BOX[:-1]),
+    mesh_error("flipped_triangle", BOX[:-1] + [flipped(BOX[-1])]),
+    mesh_error("inside_out", [flipped(t) for t in BOX]),
+    mesh_error("above_waterline", BOX, placement="origin: [0.0, 0.0, -1.0]"),
+    mesh_error("below_waterline", BOX, placement="origin: [0.0, 0.0, 11.0]"),
+    # read as millimetres: draft, LCG, KG and radii scaled to match, the displacement that of the barge
+    mesh_error("millimetres", BOX, placement="draft: 0.005", units="mm",
+               mass="displacement: 1.025e+7, lcg: 0.05, kg: 0.005", radii="{roll: 0.007, pitch: 0.025, yaw: 0.026}"),
+    mesh_error("missing", None),
+]
+
+
+def zero_half_breadths(tree):
+    for station in tree["hull"]["sections"]:
+        station["y"] = [0.0] * len(station["y"])
+    del tree["hull"]["bilge_keels"]
+
+
+def cli_error(args):
+    """The stderr of a CLI run that must fail."""
+    def make(cli, work):
+        result = subprocess.run([cli] + args, cwd=ROOT, capture_output=True, text=True)
+        if result.returncode == 0:
+            raise RuntimeError(f"{' '.join(args)}: the CLI accepted the bad input")
+        return result.stderr
+    return make
+
+
+# Messages quoted inside a sentence rather than in a block: each quotation must stand, as written
+# (line breaks count as spaces), in its document and match what the code prints for the input
+# given here ("..." in a quotation stands for any text). They are checked, not rewritten.
+QUOTED = [
+    ("README.md", "start:stop:step", cli_error(["motions", "--hull", S175, "--omega", "0:10:350", "--no-cache"])),
+    ("docs/HULL_FORMAT.md", "hull.draught: unknown field (allowed: name, ...)",
+     lambda cli, work: bad_input_error(cli, work, *HULL_ERRORS[0])),
+    ("docs/HULL_FORMAT.md", "hull: the displaced volume is 0.0 m^3 ...",
+     lambda cli, work: bad_input_error(cli, work, "zero_half_breadths", zero_half_breadths)),
+    ("docs/MODEL_OPTIONS.md", "model.discretisation.strips: must be an integer in [4, 400], got 2",
+     lambda cli, work: bad_input_error(cli, work, "two_strips", setter("model", "discretisation", "strips", 2),
+                                       MOTIONS_ONE_FREQUENCY)),
+    # the node's messages (scripts/doc_examples_ros.py, QUOTE_STEPS)
+    ("docs/ROS_INTERFACE.md",
+     "wave_frequencies: at most 1000 frequencies per request (~max_request_frequencies), got 1001",
+     ros_block("ros-quote-too-many-frequencies")),
+    ("docs/ROS_INTERFACE.md", "method: unknown method 'asn' ...", ros_block("ros-quote-unknown-method")),
+    ("docs/ROS_INTERFACE.md", "grid: 360 headings x 6 speeds = 2160 cells, at most 216 are allowed",
+     ros_block("ros-quote-grid-too-large")),
+    ("docs/ROS_INTERFACE.md", "grid.speeds: must be finite and >= 0 m/s, got -nan", ros_block("ros-quote-speed-nan")),
+    ("docs/ROS_INTERFACE.md",
+     "grid.speeds[1] must be at most 41.4337 m/s (Froude number 1 for L = 175 m), got 1e+06 m/s",
+     ros_block("ros-quote-speed-too-high")),
+    ("docs/ROS_INTERFACE.md", "~hull.draft: must be > 0 m, got -1.0", ros_block("ros-quote-reload-bad-hull")),
+    ("docs/ROS_INTERFACE.md", "~points[1].z: missing", ros_block("ros-quote-reload-point-without-z")),
+    ("docs/ROS_INTERFACE.md", "~criteria[0].point: unknown point 'mast' ...",
+     ros_block("ros-quote-reload-unknown-point")),
+    ("docs/ROS_INTERFACE.md", "heading: must be a finite angle ...", ros_block("ros-quote-heading-nan")),
+    ("docs/ROS_INTERFACE.md", "speed must be at most ...", ros_block("ros-quote-topic-speed-too-high")),
+    ("docs/ROS_INTERFACE.md", "odometry twist.twist.linear.y: must be finite, got -nan",
+     ros_block("ros-quote-odometry-nan")),
+    ("docs/ROS_INTERFACE.md", "odometry pose.pose.orientation: zero quaternion (no orientation)",
+     ros_block("ros-quote-odometry-zero-quaternion")),
+    ("docs/ROS_INTERFACE.md", "odometry child_frame_id 'ins': no transform to 'base_link': ...",
+     ros_block("ros-quote-odometry-unknown-frame")),
+]
+
+
+def check_quotations(cli, work):
+    """The QUOTED quotations that are missing from their document or do not match the code's output."""
+    failures = []
+    for document, quotation, make in QUOTED:
+        if quotation not in " ".join(read(os.path.join(ROOT, document)).split()):  # across line breaks
+            failures.append(f"{document}: the quotation '{quotation}' is no longer in the document")
+            continue
+        output = make(cli, work)
+        pattern = ".*?".join(re.escape(part) for part in quotation.split("..."))
+        if not re.search(pattern, output):
+            failures.append(f"{document}: '{quotation}' does not match what the code prints:\n{output}")
+    return failures
+
+
+POINT_MOTIONS = ("point-motions", "--hs", "3", "--tp", "10")
+CRITERIA_ERRORS = [
+    ("unknown_point", setter("criteria", [{"quantity": "rms_vertical_acceleration", "point": "mast", "limit": 0.15,
+                                           "unit": "g"}]), POINT_MOTIONS),
+    ("zero_limit", setter("criteria", [{"quantity": "rms_roll", "limit": 6.0},
+                                       {"quantity": "rms_pitch", "limit": 0.0}]), POINT_MOTIONS),
+    ("criterion_without_point", setter("criteria", [{"quantity": "rms_lateral_acceleration", "limit": 0.12,
+                                                     "unit": "g"}]), POINT_MOTIONS),
+    ("default_criteria_without_bow", lambda t: t.__setitem__("points", [p for p in t["points"] if p["name"] != "bow"]),
+     POINT_MOTIONS),
+]
+
+
 EXAMPLES = {
     "ros-compute-motions": service_request_through_cli,
     "gazebo-vrx-classic": gazebo_file("_usv_gazebo_plugin.sdf"),
@@ -107,7 +500,17 @@ EXAMPLES = {
     "gazebo-constants": gazebo_file("_constants.csv"),
     "wamit-info-limits": wamit_info_lines(("limit_rows_1", "kramers_kronig_residual")),
     "wamit-limit-rows": wamit_radiation_limit_rows,
+    "wamit-grid-ends": wamit_grid_ends,
     "sea-state-estimate": sea_state_estimate,
+    "hull-errors": error_list(HULL_ERRORS),
+    "criteria-errors": error_list(CRITERIA_ERRORS),
+    "mesh-errors": lambda cli, work: "".join(make(cli, work) for make in MESH_ERRORS),
+    "model-options-defaults": default_model_options,
+    "model-options-header": model_options_header,
+    "annotated-hull-hydrostatics": annotated_hull_hydrostatics,
+    "point-motions-criteria": point_motions_criteria,
+    "ros-session": ros_block("ros-session"),
+    "ros-navigation": ros_block("ros-navigation"),
 }
 
 BLOCK = re.compile(r"(<!-- generated by scripts/generate_doc_examples.py: (?P<name>[a-z0-9-]+) -->\n"
@@ -128,38 +531,48 @@ def main():
     args = parser.parse_args()
     stale, used = 0, set()
     with tempfile.TemporaryDirectory(prefix="doc_examples_") as work:
-        cache = {}
-        for path in documents():
-            text = read(path)
+        ROS["blocks"] = RosBlocks(args.cli, work)
+        try:
+            cache = {}
+            for path in documents():
+                text = read(path)
 
-            def replace(match):
-                nonlocal stale
-                name = match.group("name")
-                if name not in EXAMPLES:
-                    raise RuntimeError(f"{os.path.relpath(path, ROOT)}: unknown generated block '{name}'")
-                used.add(name)
-                if name not in cache:
-                    cache[name] = EXAMPLES[name](args.cli, work)
-                body = cache[name]
-                if body != match.group("body"):
-                    stale += 1
-                    sys.stdout.writelines(difflib.unified_diff(
-                        match.group("body").splitlines(True), body.splitlines(True),
-                        f"{os.path.relpath(path, ROOT)} ({name}, documented)", f"{name} (generated)"))
-                return match.group(1) + body + match.group(4)
+                def replace(match):
+                    nonlocal stale
+                    name = match.group("name")
+                    if name not in EXAMPLES:
+                        raise RuntimeError(f"{os.path.relpath(path, ROOT)}: unknown generated block '{name}'")
+                    used.add(name)
+                    if name not in cache:
+                        cache[name] = EXAMPLES[name](args.cli, work)
+                    body = cache[name]
+                    if body != match.group("body"):
+                        stale += 1
+                        sys.stdout.writelines(difflib.unified_diff(
+                            match.group("body").splitlines(True), body.splitlines(True),
+                            f"{os.path.relpath(path, ROOT)} ({name}, documented)", f"{name} (generated)"))
+                    return match.group(1) + body + match.group(4)
 
-            new = BLOCK.sub(replace, text)
-            if not args.check and new != text:
-                with open(path, "w") as f:
-                    f.write(new)
+                new = BLOCK.sub(replace, text)
+                if not args.check and new != text:
+                    with open(path, "w") as f:
+                        f.write(new)
+            failures = check_quotations(args.cli, work)
+            for failure in failures:
+                print(failure)
+        finally:
+            ROS["blocks"].close()
     unused = sorted(set(EXAMPLES) - used)
     if unused:
         print(f"generated blocks defined but not in any document: {', '.join(unused)}")
         return 1
+    if failures:
+        print(f"{len(failures)} quotation(s) in the prose differ from the code: correct them by hand")
+        return 1
     if args.check and stale:
         print(f"{stale} generated block(s) differ from the code: run scripts/generate_doc_examples.py")
         return 1
-    print(f"{len(used)} generated blocks {'checked' if args.check else 'written'}")
+    print(f"{len(used)} generated blocks {'checked' if args.check else 'written'}, {len(QUOTED)} quotations checked")
     return 0
 
 
