@@ -98,13 +98,20 @@ class DriftLattice {
   std::size_t builtNodes() const;
   std::size_t cachedBytes() const;
 
-  /// Memo of node results: the model's ship-axis coefficients of node `index` at (speed U, ship-
-  /// axis wave heading mu, wave frequency omega), so that a drift change at an unchanged speed and
-  /// heading costs only the weighted sums. At most kMaxMemoPerNode entries per node (about 0.7 kB
-  /// each); a full node memo is cleared.
+  /// One node's result at one (U, mu, omega), in ship axes: the method's coefficients and forces,
+  /// and the ship-axis terms the model adds to them apart (the consistent ASM's free-surface cross
+  /// flow, DriftMethod::addsFreeSurfaceCrossFlow; zero for other methods).
+  struct NodeResult {
+    ShipCoefficients coefficients;
+    ShipCoefficients added_in_ship_axes;
+  };
+  /// Memo of node results of node `index` at (speed U, ship-axis wave heading mu, wave frequency
+  /// omega), so that a drift change at an unchanged speed and heading costs only the weighted
+  /// sums. At most kMaxMemoPerNode entries per node (about 1.4 kB each); a full node memo is
+  /// cleared.
   static constexpr std::size_t kMaxMemoPerNode = 1024;
-  bool recall(int index, double speed, double heading, double omega, ShipCoefficients& out) const;
-  void remember(int index, double speed, double heading, double omega, const ShipCoefficients& coefficients);
+  bool recall(int index, double speed, double heading, double omega, NodeResult& out) const;
+  void remember(int index, double speed, double heading, double omega, const NodeResult& result);
 
  private:
   std::size_t slot(int index) const { return static_cast<std::size_t>(index + nodes_per_side_); }
@@ -116,7 +123,7 @@ class DriftLattice {
   std::vector<std::unique_ptr<SectionDatabase>> nodes_;  // slot(i), i = -K..K
   std::atomic<bool> filling_{false};
   mutable std::mutex memo_mutex_;
-  std::vector<std::map<std::array<double, 3>, ShipCoefficients>> memo_;  // slot(i)
+  std::vector<std::map<std::array<double, 3>, NodeResult>> memo_;  // slot(i)
 };
 
 }  // namespace drift_seakeeping::core

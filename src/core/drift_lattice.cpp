@@ -102,7 +102,7 @@ std::size_t DriftLattice::cachedBytes() const {
   return bytes;
 }
 
-bool DriftLattice::recall(int index, double speed, double heading, double omega, ShipCoefficients& out) const {
+bool DriftLattice::recall(int index, double speed, double heading, double omega, NodeResult& out) const {
   std::lock_guard<std::mutex> lock(memo_mutex_);
   const auto& memo = memo_.at(slot(index));
   const auto it = memo.find({speed, heading, omega});
@@ -111,11 +111,11 @@ bool DriftLattice::recall(int index, double speed, double heading, double omega,
   return true;
 }
 
-void DriftLattice::remember(int index, double speed, double heading, double omega, const ShipCoefficients& coefficients) {
+void DriftLattice::remember(int index, double speed, double heading, double omega, const NodeResult& result) {
   std::lock_guard<std::mutex> lock(memo_mutex_);
   auto& memo = memo_.at(slot(index));
   if (memo.size() >= kMaxMemoPerNode) memo.clear();
-  memo[{speed, heading, omega}] = coefficients;
+  memo[{speed, heading, omega}] = result;
 }
 
 }  // namespace drift_seakeeping::core

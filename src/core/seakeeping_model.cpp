@@ -389,8 +389,8 @@ struct SeakeepingModel::Impl {
 
   NativeCoefficients native(StripMethod method, const ShipCondition& condition, SectionDatabase& db, double omega,
                             double encounter_frequency, const SeakeepingOptions& options) const {
-    NativeCoefficients out = stencil.empty() ? nativeExact(method, condition, db, omega, encounter_frequency, options)
-                                             : latticeNative(method, omega, encounter_frequency, options);
+    if (!stencil.empty()) return latticeNative(method, omega, encounter_frequency, options);  // with its cross flow
+    NativeCoefficients out = nativeExact(method, condition, db, omega, encounter_frequency, options);
     if (addsCrossFlow(method, condition, options))
       out.cross_flow = crossFlowInShipAxes(condition, omega, out.encounter_frequency);
     return out;
@@ -492,6 +492,11 @@ struct SeakeepingModel::Impl {
       reference.prepare(all_frequencies, cancel);
       storeNewNodes(reference);
     }
+    if (driftMethod(method).addsFreeSurfaceCrossFlow(options)) {  // the nodes' cross flow (latticeNative)
+      SectionDatabase& cross_flow = crossFlowStrips();
+      cross_flow.prepare(all_frequencies, cancel);
+      storeNewNodes(cross_flow);
+    }
     stencil = std::move(nodes);
     return stencil.front().database;
   }
@@ -503,14 +508,21 @@ struct SeakeepingModel::Impl {
   // exact cuts. The node results depend on (U, mu, omega) only and are memoised: a drift change
   // at an unchanged speed and heading is the weighted sum. Should a node meet the waves with the
   // other sign of omega_e (following seas, omega_e -> 0), every node is evaluated at the
-  // request's omega_e instead.
+  // request's omega_e instead. The free-surface cross flow of a method that adds it is each node's
+  // too (at its beta_k, u_k, tau_k and omega_e), weighted apart and kept in ship axes.
   NativeCoefficients latticeNative(StripMethod method, double omega, double encounter_frequency,
                                    const SeakeepingOptions& options) const {
     const DriftMethod& drift_method = driftMethod(method);
     const ShipCondition& c = stencil_condition;
-    auto shipAxes = [&](const DriftStencilNode& n, double node_encounter) {
-      return transformed(nativeExact(method, atNode(n), *n.database, omega, node_encounter, options).zeroth,
-                         drift_method.toShipAxes(n.drift_angle, options));
+    // a node's result in ship axes at its condition (U, beta_k, mu) and encounter frequency
+    auto nodeResult = [&](const DriftStencilNode& n, double node_encounter) {
+      const ShipCondition at = atNode(n);
+      const NativeCoefficients exact = nativeExact(method, at, *n.database, omega, node_encounter, options);
+      DriftLattice::NodeResult result;
+      result.coefficients = transformed(exact.zeroth, drift_method.toShipAxes(n.drift_angle, options));
+      if (addsCrossFlow(method, at, options))
+        result.added_in_ship_axes = crossFlowInShipAxes(at, omega, exact.encounter_frequency);
+      return result;
     };
     std::vector<double> node_encounter;
     bool same_sign = true;
@@ -518,22 +530,24 @@ struct SeakeepingModel::Impl {
       node_encounter.push_back(model.encounterFrequency(method, atNode(n), omega));
       same_sign = same_sign && (node_encounter.back() < 0.0) == (encounter_frequency < 0.0);
     }
-    ShipCoefficients ship;
+    ShipCoefficients ship, added;
     for (size_t k = 0; k < stencil.size(); ++k) {
       const DriftStencilNode& n = stencil[k];
-      ShipCoefficients node;
+      DriftLattice::NodeResult node;
       if (!same_sign) {
-        node = shipAxes(n, encounter_frequency);
+        node = nodeResult(n, encounter_frequency);
       } else if (!lattice->recall(n.index, c.speed, c.wave_heading, omega, node)) {
-        node = shipAxes(n, node_encounter[k]);
+        node = nodeResult(n, node_encounter[k]);
         lattice->remember(n.index, c.speed, c.wave_heading, omega, node);
       }
-      addWeighted(ship, n.weight, node);
+      addWeighted(ship, n.weight, node.coefficients);
+      addWeighted(added, n.weight, node.added_in_ship_axes);
     }
     const double section_frequency = sectionFrequency(encounter_frequency);
     NativeCoefficients out;
     out.encounter_frequency = encounter_frequency < 0.0 ? -section_frequency : section_frequency;
     out.zeroth = transformed(ship, drift_method.toShipAxes(c.drift_angle, options).transpose());
+    out.cross_flow = added;  // interpolated like the rest (smooth in beta, zero at beta = 0)
     return out;
   }
 
