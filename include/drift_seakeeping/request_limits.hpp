@@ -49,6 +49,16 @@ struct RequestLimits {
   /// speeds. Every cell is an irregular-sea response at the points (cost linear in the count;
   /// 360 x 6 cells take 15-38 s).
   std::size_t max_operability_cells = 216;
+  /// Largest estimated cost of the exact section solves of one request at the doors (the CLI's
+  /// motions and coefficients, the node's ~compute_motions and ~compute_coefficients), in solves
+  /// of one ordinary strip section at 24 panels (exactSolveCost). A frequency met at |omega_e|
+  /// below two steps of the section lattice (following seas near omega_e = 0; every frequency
+  /// with frequency_step 0) is solved exactly on every strip, once per frequency, while all
+  /// others interpolate on the few lattice nodes the encounter limit allows. 4500 are 15 such
+  /// frequencies of drift_correction on 30 strips (about 0.27 s of CPU, measured), 60 of asm,
+  /// 150 of strip: with 1000 frequencies a fresh S-175 model then needs at most about 1.1 s of
+  /// CPU (docs/RELIABILITY.md, section 2).
+  double max_exact_solve_cost = 4500.0;
 };
 
 // Limits of the sea state (wave_spectrum.hpp) [m, s, -].
@@ -94,6 +104,19 @@ void checkAngle(double angle, const std::string& field);
 /// Highest |omega_e| [rad/s] the sections of a hull resolve (min_panels_per_wave_length).
 double maxEncounterFrequency(double waterline_breadth, double draft, int panels, double gravity,
                              const RequestLimits& limits);
+/// Relative CPU cost of one exact section solve of a strip under a method, the ordinary strip's
+/// radiation and diffraction solve being 1 (measured on the S-175, docs/RELIABILITY.md): asm 2.5
+/// (the oblique cut with its two lever modes and the ordinary strip of the zero-speed residue),
+/// drift_correction 10 (the cross-flow quadrature of the free surface).
+double exactSolveWeight(StripMethod method);
+/// Estimated cost [ordinary strip solves at 24 panels] of `exact_frequencies` frequencies solved
+/// exactly on `strips` strips of `panels` panels, in `databases` strip sets (the stencil of the
+/// drift lattice, else 1). The panel factor (panels / 24)^2 is that of the influence matrices.
+double exactSolveCost(StripMethod method, std::size_t exact_frequencies, int strips, int panels, int databases);
+/// Refuses, naming `field`, a request whose exactSolveCost is above limits.max_exact_solve_cost;
+/// `exact_below` [rad/s] is the |omega_e| under which the sections are solved exactly.
+void checkExactSolveCost(StripMethod method, std::size_t exact_frequencies, double exact_below, int strips, int panels,
+                         int databases, const RequestLimits& limits, const std::string& field = "wave_frequencies");
 /// Sea state: Hs [m], Tp [s], spreading exponent s [-], each within the limits above; `path`
 /// prefixes the field names ("sea_state" -> "sea_state.significant_wave_height: ...").
 void checkSeaState(double significant_wave_height, double peak_period, double spreading_exponent,

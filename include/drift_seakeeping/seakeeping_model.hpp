@@ -246,6 +246,15 @@ class SeakeepingModel {
   /// model's limits, the Froude number, the drift angle of the method and the highest encounter
   /// frequency the sections resolve. coefficients() and motions() call it first.
   void checkRequest(StripMethod method, const ShipCondition& condition, const std::vector<double>& omegas) const;
+  /// The cost bound of the doors (CLI motions and coefficients, the node's services), after
+  /// checkRequest: refuses, naming wave_frequencies, a request whose exact section solves
+  /// (exactSolveFrequencies) cost more than limits.max_exact_solve_cost (request_limits.hpp).
+  /// The core's own callers (irregular sea, operability) are bounded by their own limits.
+  void checkRequestCost(StripMethod method, const ShipCondition& condition, const std::vector<double>& omegas) const;
+  /// How many distinct section frequencies of a request are solved exactly, not interpolated:
+  /// those met at |omega_e| below two steps of the section lattice (all with frequency_step 0).
+  std::size_t exactSolveFrequencies(StripMethod method, const ShipCondition& condition,
+                                    const std::vector<double>& omegas) const;
   /// Highest |omega_e| [rad/s] this model's sections resolve (maxEncounterFrequency()).
   double maxEncounterFrequency() const;
   /// The frequencies of `omegas` [rad/s] whose encounter frequency under the method and condition

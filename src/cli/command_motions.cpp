@@ -180,6 +180,7 @@ std::optional<Prepared> prepare(int argc, char** argv, const std::string& comman
     for (const ShipCondition& c : request.conditions) {
       request.case_omegas.push_back(frequenciesOf(request, *model, c));
       model->checkRequest(request.method, c, request.case_omegas.back());
+      model->checkRequestCost(request.method, c, request.case_omegas.back());
     }
   } catch (const std::invalid_argument& e) {
     throw UsageError(withResolvedOnlyHint(e.what()));

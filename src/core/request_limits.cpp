@@ -87,6 +87,39 @@ double maxEncounterFrequency(double waterline_breadth, double draft, int panels,
   return std::sqrt(gravity * wavenumber);  // deep water: omega_e^2 = g K
 }
 
+double exactSolveWeight(StripMethod method) {
+  switch (method) {
+    case StripMethod::kStrip:
+      return 1.0;
+    case StripMethod::kAlternativeStrip:
+      return 2.5;
+    case StripMethod::kDriftCorrection:
+      return 10.0;
+  }
+  return 10.0;
+}
+
+double exactSolveCost(StripMethod method, std::size_t exact_frequencies, int strips, int panels, int databases) {
+  const double panel_factor = (panels / 24.0) * (panels / 24.0);
+  return static_cast<double>(exact_frequencies) * strips * panel_factor * std::max(1, databases) *
+         exactSolveWeight(method);
+}
+
+void checkExactSolveCost(StripMethod method, std::size_t exact_frequencies, double exact_below, int strips, int panels,
+                         int databases, const RequestLimits& limits, const std::string& field) {
+  const double cost = exactSolveCost(method, exact_frequencies, strips, panels, databases);
+  if (cost <= limits.max_exact_solve_cost) return;
+  const double per_frequency = exactSolveCost(method, 1, strips, panels, databases);
+  const auto allowed = static_cast<std::size_t>(std::floor(limits.max_exact_solve_cost / per_frequency));
+  throw std::invalid_argument(field + ": " + std::to_string(exact_frequencies) +
+                              " frequencies meet the ship at |omega_e| below " + text(exact_below) +
+                              " rad/s, where every strip is solved exactly; " + methodName(method) + " on " +
+                              std::to_string(strips) + " strips of " + std::to_string(panels) + " panels allows " +
+                              std::to_string(allowed) + " per request (estimated cost " + text(cost) + ", at most " +
+                              text(limits.max_exact_solve_cost) +
+                              " strip solves); split the request or take fewer frequencies near omega_e = 0");
+}
+
 void checkSeaState(double significant_wave_height, double peak_period, double spreading_exponent,
                    const std::string& path) {
   const std::string prefix = path.empty() ? "" : path + ".";

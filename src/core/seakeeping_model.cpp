@@ -8,6 +8,7 @@
 #include <iterator>
 #include <list>
 #include <map>
+#include <set>
 #include <stdexcept>
 
 #include <Eigen/Eigenvalues>
@@ -633,6 +634,25 @@ void SeakeepingModel::checkRequest(StripMethod method, const ShipCondition& c, c
           " panels per encounter wave length at " + std::to_string(options_.section.panels.panels) +
           " panels; lower the speed or the frequency, or use more panels)");
   }
+}
+
+std::size_t SeakeepingModel::exactSolveFrequencies(StripMethod method, const ShipCondition& c,
+                                                   const std::vector<double>& omegas) const {
+  std::set<double> exact;  // SectionDatabase::interpolated(): from two lattice steps up
+  for (double omega : omegas) {
+    const double w = impl_->sectionFrequency(encounterFrequency(method, c, omega));
+    if (!(w >= 2.0 * impl_->frequency_step) || impl_->frequency_step <= 0.0) exact.insert(w);
+  }
+  return exact.size();
+}
+
+void SeakeepingModel::checkRequestCost(StripMethod method, const ShipCondition& c,
+                                       const std::vector<double>& omegas) const {
+  const DriftLattice* lattice = impl_->lattice.get();
+  const bool on_lattice = lattice && &driftMethod(method) == driftLatticeMethod() && lattice->covers(c.drift_angle);
+  const int databases = on_lattice ? static_cast<int>(lattice->weights(c.drift_angle).size()) : 1;
+  checkExactSolveCost(method, exactSolveFrequencies(method, c, omegas), 2.0 * impl_->frequency_step,
+                      options_.strip_count, options_.section.panels.panels, databases, options_.limits);
 }
 
 StripSet SeakeepingModel::strips(StripMethod method, double drift_angle) {

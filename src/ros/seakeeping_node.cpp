@@ -126,6 +126,13 @@ std::string age(const ros::Time& now, const ros::Time& then) {
   return then.isZero() ? "never" : std::to_string((now - then).toSec());
 }
 
+// The core's request checks and the cost bound of the doors (request_limits.hpp).
+void checkedRequestCost(const SeakeepingModel& model, StripMethod method,
+                        const ShipCondition& condition, const std::vector<double>& omegas) {
+  model.checkRequest(method, condition, omegas);
+  model.checkRequestCost(method, condition, omegas);
+}
+
 // A service request may carry at most ~max_request_frequencies frequencies.
 void checkRequestSize(size_t count, int max_count) {
   if (count > static_cast<size_t>(max_count))
@@ -550,9 +557,12 @@ bool SeakeepingNode::onComputeCoefficients(::drift_seakeeping::ComputeCoefficien
   answer("compute_coefficients", response, [&] {
     checkRequestSize(request.wave_frequencies.size(), s->max_request_frequencies);
     timedServiceCall([&] {
-      toMessage(service_model_.get()->coefficients(methodOf(request.method, s->method), conditionOf(request),
-                                                   frequenciesOf(request), &cancel_),
-                response);
+      const auto model = service_model_.get();
+      const StripMethod method = methodOf(request.method, s->method);
+      const ShipCondition condition = conditionOf(request);
+      const std::vector<double> omegas = frequenciesOf(request);
+      checkedRequestCost(*model, method, condition, omegas);
+      toMessage(model->coefficients(method, condition, omegas, &cancel_), response);
     });
   });
   return true;
@@ -564,9 +574,12 @@ bool SeakeepingNode::onComputeMotions(::drift_seakeeping::ComputeMotions::Reques
   answer("compute_motions", response, [&] {
     checkRequestSize(request.wave_frequencies.size(), s->max_request_frequencies);
     timedServiceCall([&] {
-      toMessage(service_model_.get()->motions(methodOf(request.method, s->method), conditionOf(request),
-                                              frequenciesOf(request), &cancel_),
-                response);
+      const auto model = service_model_.get();
+      const StripMethod method = methodOf(request.method, s->method);
+      const ShipCondition condition = conditionOf(request);
+      const std::vector<double> omegas = frequenciesOf(request);
+      checkedRequestCost(*model, method, condition, omegas);
+      toMessage(model->motions(method, condition, omegas, &cancel_), response);
     });
   });
   return true;

@@ -75,12 +75,38 @@ std::vector<double> frequenciesToTheLimit(const SeakeepingModel& model, StripMet
   return omegas;
 }
 
+// 1000 frequencies (max_frequencies) up to the limit, as many of them solved exactly as the
+// cost bound of the doors accepts (checkRequestCost: following seas near omega_e = 0), the rest
+// spread over the interpolated range.
+std::vector<double> worstAcceptedThousand(const SeakeepingModel& model, StripMethod method, const ShipCondition& c) {
+  std::vector<double> exact, interpolated;
+  for (double w = 0.05; w < 20.0; w += 0.0001) {
+    if (std::abs(model.encounterFrequency(method, c, w)) > model.maxEncounterFrequency()) break;
+    (model.exactSolveFrequencies(method, c, {w}) == 1 ? exact : interpolated).push_back(w);
+  }
+  std::size_t allowed = 0;  // the most exact frequencies the bound accepts
+  for (std::size_t n = 1; n <= exact.size(); ++n) {
+    try {
+      model.checkRequestCost(method, c, std::vector<double>(exact.begin(), exact.begin() + n));
+      allowed = n;
+    } catch (const std::invalid_argument&) {
+      break;
+    }
+  }
+  std::vector<double> omegas;
+  for (std::size_t i = 0; i < allowed; ++i) omegas.push_back(exact[i * exact.size() / allowed]);
+  const std::size_t rest = model.options().limits.max_frequencies - allowed;
+  for (std::size_t i = 0; i < rest; ++i) omegas.push_back(interpolated[i * interpolated.size() / rest]);
+  return omegas;
+}
+
 struct Measured {
   bool ok = false;
   double cpu = 0.0, wall = 0.0, megabytes = 0.0, top_omega = 0.0, top_encounter = 0.0;
+  int frequencies = 0, exact = 0;
 };
 
-Measured runInChild(const Case& k) {
+Measured runInChild(const Case& k, bool thousand = false) {
   int pipe_fd[2];
   if (pipe(pipe_fd) != 0) return {};
   const pid_t pid = fork();
@@ -93,7 +119,11 @@ Measured runInChild(const Case& k) {
       c.speed = k.froude * std::sqrt(s175().water.gravity * s175().hull.length_between_perpendiculars);
       c.wave_heading = k.heading_deg * kPi / 180.0;
       c.drift_angle = k.drift_deg * kPi / 180.0;
-      const std::vector<double> omegas = frequenciesToTheLimit(model, k.method, c);
+      const std::vector<double> omegas =
+          thousand ? worstAcceptedThousand(model, k.method, c) : frequenciesToTheLimit(model, k.method, c);
+      model.checkRequestCost(k.method, c, omegas);  // accepted at the doors
+      m.frequencies = static_cast<int>(omegas.size());
+      m.exact = static_cast<int>(model.exactSolveFrequencies(k.method, c, omegas));
       const auto start = std::chrono::steady_clock::now();
       const MotionSet motions = model.motions(k.method, c, omegas);
       m.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -137,6 +167,23 @@ TEST(BoundedCost, EveryAcceptedS175RequestStaysWithinTimeAndMemory) {
     EXPECT_TRUE(m.ok) << methodName(k.method) << " Fn " << k.froude;
     EXPECT_LT(m.cpu, kCpuBudget) << methodName(k.method) << " Fn " << k.froude << " mu " << k.heading_deg;
     EXPECT_LT(m.megabytes, kMemoryBudget) << methodName(k.method) << " Fn " << k.froude;
+  }
+}
+
+// The worst requests the doors accept (CLI motions, the node's ~compute_motions): 1000
+// frequencies in following seas at Fn = 1, beta 30 deg, with as many of them near omega_e = 0
+// (solved exactly) as the cost bound allows (request_limits.hpp, max_exact_solve_cost).
+TEST(BoundedCost, ThousandFrequenciesWithTheMostExactSolvesStayWithinTimeAndMemory) {
+  for (StripMethod method : {StripMethod::kStrip, StripMethod::kAlternativeStrip, StripMethod::kDriftCorrection}) {
+    const Case k{method, 1.0, 0.0, method == StripMethod::kStrip ? 0.0 : 30.0};
+    const Measured m = runInChild(k, true);
+    std::printf("%-16s 1000 frequencies, %d exact: cpu %.2f s, wall %.2f s, peak %.0f MB\n", methodName(method).c_str(),
+                m.exact, m.cpu, m.wall, m.megabytes);
+    EXPECT_TRUE(m.ok) << methodName(method);
+    EXPECT_EQ(m.frequencies, 1000) << methodName(method);
+    EXPECT_EQ(m.exact, method == StripMethod::kDriftCorrection ? 15 : method == StripMethod::kStrip ? 150 : 60);
+    EXPECT_LT(m.cpu, kCpuBudget) << methodName(method);
+    EXPECT_LT(m.megabytes, kMemoryBudget) << methodName(method);
   }
 }
 

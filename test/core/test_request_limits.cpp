@@ -134,6 +134,74 @@ TEST(RequestLimits, EncounterFrequenciesBeyondThePanelResolutionAreRefused) {
   EXPECT_NEAR(SeakeepingModel(s175(), fine).maxEncounterFrequency(), std::sqrt(2.0) * limit, 1e-12 * limit);
 }
 
+// 1000 frequencies from 0.05 rad/s to where omega_e leaves the resolved range, U 41.4 m/s (Fn 1),
+// beta 30 deg, following seas: 306 of them meet the ship below two lattice steps and would each be
+// solved exactly on every strip (20 s of wall time on the node before the cost bound).
+std::vector<double> followingSeasAtTheFroudeLimit(StripMethod method, const ShipCondition& c) {
+  std::vector<double> omegas;
+  for (int i = 0; i < 1000; ++i) {
+    const double omega = 0.05 + 0.00115 * i;
+    if (std::abs(model().encounterFrequency(method, c, omega)) <= model().maxEncounterFrequency()) omegas.push_back(omega);
+  }
+  return omegas;
+}
+
+TEST(RequestLimits, ExactSolveCostIsBoundedPerMethod) {
+  const RequestLimits limits;
+  // 30 strips of 24 panels: 15 exact frequencies of drift_correction, 60 of asm, 150 of strip
+  const std::pair<StripMethod, std::size_t> allowed[] = {
+      {StripMethod::kDriftCorrection, 15}, {StripMethod::kAlternativeStrip, 60}, {StripMethod::kStrip, 150}};
+  for (const auto& [method, count] : allowed) {
+    EXPECT_EQ(errorOf([&] { checkExactSolveCost(method, count, 0.19, 30, 24, 1, limits); }), "") << methodName(method);
+    const std::string error = errorOf([&] { checkExactSolveCost(method, count + 1, 0.19, 30, 24, 1, limits); });
+    EXPECT_EQ(error.rfind("wave_frequencies: " + std::to_string(count + 1) + " frequencies meet the ship", 0), 0u)
+        << error;
+    EXPECT_NE(error.find("allows " + std::to_string(count) + " per request"), std::string::npos) << error;
+    EXPECT_NE(error.find("at most 4500 strip solves"), std::string::npos) << error;
+  }
+  // linear in the strips and the drift lattice's strip sets, quadratic in the panels
+  EXPECT_DOUBLE_EQ(exactSolveCost(StripMethod::kStrip, 10, 60, 24, 1), 2.0 * exactSolveCost(StripMethod::kStrip, 10, 30, 24, 1));
+  EXPECT_DOUBLE_EQ(exactSolveCost(StripMethod::kStrip, 10, 30, 48, 1), 4.0 * exactSolveCost(StripMethod::kStrip, 10, 30, 24, 1));
+  EXPECT_DOUBLE_EQ(exactSolveCost(StripMethod::kAlternativeStrip, 10, 30, 24, 4),
+                   4.0 * exactSolveCost(StripMethod::kAlternativeStrip, 10, 30, 24, 1));
+}
+
+TEST(RequestLimits, ManyFrequenciesNearZeroEncounterAreRefusedNamingWaveFrequencies) {
+  ShipCondition c;
+  c.speed = 41.4;
+  c.drift_angle = 30.0 * kPi / 180.0;
+  c.wave_heading = 0.0;
+  for (StripMethod method : {StripMethod::kDriftCorrection, StripMethod::kAlternativeStrip, StripMethod::kStrip}) {
+    const std::vector<double> omegas = followingSeasAtTheFroudeLimit(method, c);
+    EXPECT_EQ(refusal(method, c, omegas), "") << "inside the request limits";
+    EXPECT_GT(model().exactSolveFrequencies(method, c, omegas), 150u) << methodName(method);
+    const std::string error = errorOf([&] { model().checkRequestCost(method, c, omegas); });
+    EXPECT_EQ(error.rfind("wave_frequencies: ", 0), 0u) << error;
+    EXPECT_NE(error.find("below 0.186"), std::string::npos) << error;
+  }
+  EXPECT_EQ(model().exactSolveFrequencies(StripMethod::kDriftCorrection, c,
+                                          followingSeasAtTheFroudeLimit(StripMethod::kDriftCorrection, c)),
+            306u);
+  // head seas: every frequency interpolates, 1000 of them are accepted
+  std::vector<double> head;
+  for (int i = 0; i < 1000; ++i) head.push_back(0.3 + 0.0007 * i);
+  EXPECT_EQ(model().exactSolveFrequencies(StripMethod::kDriftCorrection, headSeas(10.0, 0.5), head), 0u);
+  EXPECT_EQ(errorOf([&] { model().checkRequestCost(StripMethod::kDriftCorrection, headSeas(10.0, 0.5), head); }), "");
+  // every frequency is exact without a lattice
+  SeakeepingOptions exact = drift_seakeeping_test::s175Options();
+  exact.frequency_step = 0.0;
+  const SeakeepingModel without_lattice(s175(), exact);
+  const std::vector<double> sixteen(head.begin(), head.begin() + 16);
+  EXPECT_EQ(without_lattice.exactSolveFrequencies(StripMethod::kDriftCorrection, headSeas(10.0, 0.5), sixteen), 16u);
+  EXPECT_NE(errorOf([&] { without_lattice.checkRequestCost(StripMethod::kDriftCorrection, headSeas(10.0, 0.5), sixteen); }),
+            "");
+  EXPECT_EQ(errorOf([&] {
+              without_lattice.checkRequestCost(StripMethod::kDriftCorrection, headSeas(10.0, 0.5),
+                                               std::vector<double>(head.begin(), head.begin() + 15));
+            }),
+            "");
+}
+
 TEST(RequestLimits, SeaStateLimitsNameTheField) {
   EXPECT_EQ(errorOf([] { checkSeaState(2.0, 8.0, 0.0, "sea_state"); }), "");
   std::string error = errorOf([] { checkSeaState(1e308, 8.0, 0.0, "sea_state"); });
