@@ -4,7 +4,7 @@
 //
 // SIGINT/SIGTERM (Ctrl-C, roslaunch) first cancel the running computations, then request the
 // ROS shutdown: roscpp's shutdown waits for service callbacks in progress, so a long computation
-// must end before it can finish. A restarted master is handled by MasterWatchdog.
+// must end before it can finish. `rosnode kill` (no signal) cancels them when the shutdown starts. A restarted master is handled by MasterWatchdog.
 #include <atomic>
 #include <csignal>
 
@@ -23,6 +23,14 @@ std::atomic<drift_seakeeping::ros_interface::SeakeepingNode*> g_node{nullptr};
 void onShutdownSignal(int) {
   if (auto* node = g_node.load()) node->cancelComputations();
   ros::requestShutdown();                    // a flag, as roscpp's own SIGINT handler does
+}
+
+// Returns once the ROS shutdown has begun. `rosnode kill` calls the node's shutdown XML-RPC,
+// which sends no signal: roscpp's ros::shutdown() then waits for the service callbacks in
+// progress before ros::ok() turns false, so the computations must be cancelled as soon as it
+// starts (ros::isShuttingDown()), not when ros::waitForShutdown() returns.
+void waitForShutdownStart() {
+  while (ros::ok() && !ros::isShuttingDown()) ros::WallDuration(0.02).sleep();
 }
 
 }  // namespace
@@ -54,8 +62,9 @@ int main(int argc, char** argv) {
                             master_check_period);
     ros::AsyncSpinner spinner(2);  // inputs, tf and diagnostics timers; services have their own
     spinner.start();
-    ros::waitForShutdown();
+    waitForShutdownStart();
     node.cancelComputations();  // also after `rosnode kill` (no signal)
+    ros::waitForShutdown();
     g_node = nullptr;
   } catch (const std::exception& e) {
     g_node = nullptr;

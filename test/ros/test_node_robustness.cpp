@@ -5,7 +5,8 @@
 //  * dynamic_reconfigure changes method and sea state, refuses an unknown spectrum;
 //  * a long service computation delays neither a topic prediction nor other inputs (own model),
 //    and /diagnostics goes WARN when it runs past ~computation_budget;
-//  * SIGINT during that computation cancels it: the process exits with status 0 within 1 s.
+//  * SIGINT during that computation cancels it: the process exits with status 0 within 1 s;
+//  * so does `rosnode kill` (the shutdown XML-RPC, no signal) during ~compute_operability.
 // Every wait is bounded and waits for an event; nothing sleeps for a fixed time.
 #include <gtest/gtest.h>
 
@@ -22,7 +23,9 @@
 #include <thread>
 
 #include <diagnostic_msgs/DiagnosticArray.h>
+#include <ros/network.h>
 #include <ros/ros.h>
+#include <xmlrpcpp/XmlRpc.h>
 #include <std_msgs/Float64.h>
 #include <dynamic_reconfigure/Reconfigure.h>
 #include <std_srvs/Trigger.h>
@@ -362,6 +365,54 @@ TEST(RobustOperability, GridAboveTheCapIsRefusedAndSigintEndsAComputationWithinO
   ASSERT_NE(status, -1) << "the node did not exit within 40 s of SIGINT";
   std::printf("node exited %.3f s after SIGINT during compute_operability\n", waited);
   EXPECT_LE(waited, 1.0) << "the node must exit within 1 s of SIGINT";
+  EXPECT_TRUE(WIFEXITED(status)) << "killed by signal " << (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
+  client.join();
+}
+
+// `rosnode kill`: the node's shutdown XML-RPC, as rosnode calls it (caller id, reason).
+bool callShutdownXmlRpc(const std::string& node) {
+  XmlRpc::XmlRpcValue args, result, payload;
+  args[0] = ros::this_node::getName();
+  args[1] = node;
+  if (!ros::master::execute("lookupNode", args, result, payload, true)) return false;
+  std::string host;
+  uint32_t port = 0;
+  if (!ros::network::splitURI(static_cast<std::string>(payload), host, port)) return false;
+  XmlRpc::XmlRpcClient client(host.c_str(), static_cast<int>(port), "/");
+  XmlRpc::XmlRpcValue request, response;
+  request[0] = ros::this_node::getName();
+  request[1] = std::string("test_node_robustness: rosnode kill");
+  return client.execute("shutdown", request, response);
+}
+
+// After the tests above: a node of its own. `rosnode kill` sends no signal; the node still ends a
+// polar in progress within 1 s (it used to compute the polar to its end first).
+TEST(RobustOperability, RosnodeKillEndsAComputationWithinOneSecond) {
+  const pid_t pid = startNode();
+  ASSERT_GT(pid, 0);
+  ASSERT_TRUE(ros::service::waitForService(kNode + "/compute_operability", ros::Duration(60.0)));
+  // the default grid of a short-crested sea (9 directions per cell) with the drift correction on
+  // a cold model: tens of seconds
+  drift_seakeeping::ComputeOperability call;
+  call.request.sea_state.significant_wave_height = 3.0;
+  call.request.sea_state.peak_period = 10.0;
+  call.request.sea_state.spreading_exponent = 2.0;
+  call.request.method = "drift_correction";
+  call.request.drift_angle = 0.1;
+  std::atomic<bool> returned{false};
+  std::thread client([&] {
+    ros::service::call(kNode + "/compute_operability", call);
+    returned = true;
+  });
+  ros::WallDuration(1.0).sleep();  // into the computation (asserted just below)
+  ASSERT_FALSE(returned.load()) << "the computation ended before rosnode kill: " << call.response.message;
+  ASSERT_TRUE(callShutdownXmlRpc(kNode));
+  double waited = 0.0;
+  const int status = waitForExit(pid, 40.0, &waited);
+  if (status == -1) kill(pid, SIGKILL), waitpid(pid, nullptr, 0);
+  ASSERT_NE(status, -1) << "the node did not exit within 40 s of rosnode kill";
+  std::printf("node exited %.3f s after rosnode kill during compute_operability\n", waited);
+  EXPECT_LE(waited, 1.0) << "the node must exit within 1 s of rosnode kill";
   EXPECT_TRUE(WIFEXITED(status)) << "killed by signal " << (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
   client.join();
 }
