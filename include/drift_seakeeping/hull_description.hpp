@@ -125,6 +125,15 @@ struct Hydrostatics;      // hydrostatics.hpp
 std::vector<std::string> hullConsistencyWarnings(const HullDescription& description, const Hull& hull,
                                                  const Hydrostatics& hydrostatics);
 
+/// Findings that make a description grossly implausible, one sentence each starting with the
+/// field: a given mass more than 20 % from rho V (`mass.displacement`); an LCG so far from the
+/// LCB that the static trim (LCG - LCB) / GM_L would lift or sink an end by more than half the
+/// draft (`mass.lcg`); GM_T below 0 (the hull capsizes) or above the waterline breadth
+/// (`mass.kg`). Each is also a consistency warning (beyond 1 %, or a GM_T <= 0) except the last.
+/// The node refuses such a hull at load unless ~accept_implausible_hull is set
+/// (docs/ROS_INTERFACE.md).
+std::vector<std::string> implausibleHullFindings(const HullDescription& description, const Hydrostatics& hydrostatics);
+
 /// Refuses a hull that cannot float upright (path "hull" / "mass.kg"): zero displaced volume
 /// (e.g. every half-breadth 0), zero waterplane area (no roll or heave restoring) or GM_T = 0
 /// (|GM_T| < 1e-3 B: neutral in roll, no natural roll frequency). A negative GM_T is only a

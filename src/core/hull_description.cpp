@@ -13,6 +13,10 @@ namespace {
 // Relative tolerances of the consistency warnings (mass and LCG against the hull).
 constexpr double kMassWarningFraction = 0.01;  // |m - rho V| / (rho V)
 constexpr double kLcgWarningFraction = 0.01;   // |LCG - LCB| / Lpp
+// Gross implausibility (implausibleHullFindings): the given mass 20 % from rho V; a static trim
+// that lifts or sinks an end by more than half the draft; GM_T below 0 or above the breadth.
+constexpr double kImplausibleMassFraction = 0.2;
+constexpr double kImplausibleEndDraftFraction = 0.5;
 // Bilge-keel attachment points farther than this fraction of the breadth from the hull surface
 // give a warning.
 constexpr double kBilgeKeelDistanceFraction = 0.02;
@@ -34,19 +38,20 @@ HullExtent extentOf(const HullGeometry& hull) {
   return e;
 }
 
-// Points at the same height form a horizontal run (a flat bottom, a shelf); one that turns back
-// on itself would make a wall of zero thickness.
+// Points at the same height form a horizontal run (a flat bottom, a shelf). A run goes on in the
+// horizontal direction of the contour before it: one that turns back, on itself or on the face
+// that led to it (y 0, 8, 3 at z 0, 1, 1), folds the half-breadth contour into a wall or a fin
+// of zero thickness, whose faces the panels cannot tell apart.
 void checkHorizontalRuns(const HullSection& section, const std::string& path) {
-  double direction = 0.0;
+  double direction = 0.0;  // sign of the last non-zero step in y
   for (size_t k = 1; k < section.y.size(); ++k) {
-    if (section.z[k] != section.z[k - 1]) {
-      direction = 0.0;
-      continue;
-    }
     const double step = section.y[k] - section.y[k - 1];
-    if (step * direction < 0.0)
-      throw ConfigError(indexPath(path + ".y", k) + ": the points at height z = " + numberText(section.z[k]) +
-                        " m turn back on themselves (" + stationText(section.x) + ")");
+    const bool horizontal = section.z[k] == section.z[k - 1];
+    if (horizontal && step * direction < 0.0)
+      throw ConfigError(indexPath(path + ".y", k) + ": the horizontal run at z = " + numberText(section.z[k]) +
+                        " m turns back (y " + numberText(section.y[k - 1]) + " -> " + numberText(section.y[k]) +
+                        " m after the contour ran the other way), folding the section onto itself (" +
+                        stationText(section.x) + ")");
     if (step != 0.0) direction = step;
   }
 }
@@ -338,6 +343,37 @@ std::vector<std::string> hullConsistencyWarnings(const HullDescription& descript
                          " m from the hull surface at x = " + numberText(keels[i].x) + " m");
   }
   return warnings;
+}
+
+std::vector<std::string> implausibleHullFindings(const HullDescription& description, const Hydrostatics& hs) {
+  const MassProperties& mass = description.mass;
+  const double draft = description.hull.draft;
+  const double lpp = description.hull.length_between_perpendiculars;
+  std::vector<std::string> findings;
+  const double rho_v = hs.displacement_mass;
+  if (mass.displacement_given && std::abs(mass.displacement_mass - rho_v) > kImplausibleMassFraction * rho_v)
+    findings.push_back("mass.displacement: " + numberText(mass.displacement_mass) + " kg is " +
+                       numberText(100.0 * (mass.displacement_mass - rho_v) / rho_v) + " % from rho V = " +
+                       numberText(rho_v) + " kg of the hull at its draft (V " + numberText(hs.volume) +
+                       " m3): more than " + numberText(100.0 * kImplausibleMassFraction) +
+                       " %, the hull would not float at its draft");
+  // static trim angle (LCG - LCB) / GM_L lifts one end and sinks the other by Lpp/2 times it
+  const double end_draft_change = hs.gm_longitudinal > 0.0 ? 0.5 * lpp * std::abs(mass.lcg - hs.lcb) / hs.gm_longitudinal
+                                                           : 0.0;
+  if (end_draft_change > kImplausibleEndDraftFraction * draft)
+    findings.push_back("mass.lcg: " + numberText(mass.lcg) + " m is " + numberText(mass.lcg - hs.lcb) +
+                       " m from the LCB " + numberText(hs.lcb) + " m: the static trim (GM_L " +
+                       numberText(hs.gm_longitudinal) + " m) would move the ends by " + numberText(end_draft_change) +
+                       " m, more than half the draft " + numberText(draft) + " m");
+  if (hs.gm_transverse < 0.0)
+    findings.push_back("mass.kg: " + numberText(mass.kg) + " m gives GM_T = " + numberText(hs.gm_transverse) +
+                       " m (KM_T = " + numberText(hs.km_transverse) +
+                       " m): the hull capsizes, it has no upright equilibrium to linearise about");
+  if (hs.gm_transverse > hs.max_waterline_breadth)
+    findings.push_back("mass.kg: " + numberText(mass.kg) + " m gives GM_T = " + numberText(hs.gm_transverse) +
+                       " m, more than the waterline breadth " + numberText(hs.max_waterline_breadth) +
+                       " m (KM_T = " + numberText(hs.km_transverse) + " m)");
+  return findings;
 }
 
 void validateHullGeometry(const HullGeometry& hull) {

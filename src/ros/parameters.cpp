@@ -10,6 +10,8 @@
 #include <ros/param.h>
 
 #include "drift_seakeeping/conventions.hpp"
+#include "drift_seakeeping/hull.hpp"
+#include "drift_seakeeping/hydrostatics.hpp"
 #include "drift_seakeeping/mesh_import.hpp"
 #include "drift_seakeeping/model_options.hpp"
 #include "drift_seakeeping/operability.hpp"
@@ -37,7 +39,7 @@ const std::vector<std::string> kParameters = {
     // written by dynamic_reconfigure (cfg/Seakeeping.cfg); the node reads ~sea_state
     "sea_state_significant_wave_height", "sea_state_peak_period", "sea_state_mean_direction", "sea_state_spectrum",
     "sea_state_jonswap_gamma", "sea_state_spreading_exponent",
-    "points", "criteria", "operability", "polar_period"};  // hull-file keys of the operability stage (operability.hpp)
+    "points", "criteria", "operability", "polar_period", "accept_implausible_hull"};  // hull-file keys of the operability stage (operability.hpp)
 
 // Path of the private namespace in the tree: messages name the parameter, parseNodeOptions adds "~".
 const std::string kTopLevel = "";
@@ -243,10 +245,25 @@ void collectUnknown(const ConfigNode& params, NodeOptions& o) {
       o.warnings.push_back("~" + key + ": unknown parameter, ignored");
 }
 
+// A grossly implausible hull (core::implausibleHullFindings) is refused naming the field, unless
+// ~accept_implausible_hull is set: then its findings make the model diagnostic WARN.
+void judgeHullPlausibility(const ConfigNode& params, NodeOptions& o) {
+  if (const ConfigNode* node = params.find("accept_implausible_hull"))
+    o.accept_implausible_hull = node->asBool("accept_implausible_hull");
+  const Hull hull(o.hull.hull);
+  const Hydrostatics hydrostatics = computeHydrostatics(hull, o.hull.mass, o.hull.water);
+  for (const std::string& finding : implausibleHullFindings(o.hull, hydrostatics)) {
+    if (!o.accept_implausible_hull)
+      throw ConfigError(finding + " (set ~accept_implausible_hull: true to use this hull anyway)");
+    o.implausible_hull.push_back(finding + " (accepted: ~accept_implausible_hull)");
+  }
+}
+
 NodeOptions parseUnprefixed(const ConfigNode& params) {
   if (!params.isMap()) throw ConfigError("parameters: expected a map of private parameters, got " + params.typeName());
   NodeOptions o;
   o.hull = parseHull(params);
+  judgeHullPlausibility(params, o);
   // ~model: the core's options schema (docs/MODEL_OPTIONS.md), with the roll-damping model of a
   // deprecated ~mass/roll_damping; ~strip_count and ~threads are the short forms of
   // ~model/discretisation/strips and ~model/resources/threads

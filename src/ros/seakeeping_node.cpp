@@ -270,6 +270,7 @@ SeakeepingNode::SeakeepingNode(const ros::NodeHandle& nh, const ros::NodeHandle&
   clock_.inputPending(monotonicNow());  // the start-up prediction
   ROS_INFO_STREAM("drift_seakeeping_node configuration:\n" << describe(options_));
   for (const std::string& w : options_.warnings) ROS_WARN("%s", w.c_str());
+  for (const std::string& w : options_.implausible_hull) ROS_WARN("hull: %s", w.c_str());
   const std::shared_ptr<SeakeepingModel> model = model_.get();  // its hull's consistency warnings
   for (const std::string& w : model->warnings()) ROS_WARN("hull: %s", w.c_str());
   advertise();
@@ -643,6 +644,7 @@ bool SeakeepingNode::reload(std::string& message) {
     return false;
   }
   for (const std::string& w : next.warnings) ROS_WARN("~reload: %s", w.c_str());
+  for (const std::string& w : next.implausible_hull) ROS_WARN("~reload: hull: %s", w.c_str());
   const std::shared_ptr<SeakeepingModel> model = model_.get();  // the new model
   for (const std::string& w : model->warnings()) ROS_WARN("~reload: hull: %s", w.c_str());
   return true;
@@ -848,7 +850,9 @@ void SeakeepingNode::diagnoseModel(diagnostic_updater::DiagnosticStatusWrapper& 
   const HullDescription& h = s->hull;
   const std::shared_ptr<SeakeepingModel> model = model_.get();
   const Hydrostatics hydro = model->hydrostatics();
-  const HealthVerdict hull = hullVerdict(model->warnings());
+  std::vector<std::string> findings = s->implausible_hull;  // accepted by ~accept_implausible_hull: first
+  findings.insert(findings.end(), model->warnings().begin(), model->warnings().end());
+  const HealthVerdict hull = hullVerdict(findings);
   if (hull.warn) {
     status.summary(diagnostic_updater::DiagnosticStatusWrapper::WARN, hull.message);
   } else {
@@ -862,7 +866,7 @@ void SeakeepingNode::diagnoseModel(diagnostic_updater::DiagnosticStatusWrapper& 
   status.add("method", methodName(s->method));
   status.add("strip_count", s->model.strip_count);
   status.add("wave frequencies", s->wave_frequencies.size());
-  status.add("hull warnings", model->warnings().size());
+  status.add("hull warnings", findings.size());
 }
 
 void SeakeepingNode::diagnosePredictions(diagnostic_updater::DiagnosticStatusWrapper& status) {

@@ -243,7 +243,12 @@ TEST(HullDescription, ErrorsNameTheFieldAndStation) {
       {sectionsYaml(first + "    - {x: 5, y: [0, 2, 0, 1], z: [0, 0.5, 1, 3]}\n" + last),
        "hull.sections[1].y: the half-breadth returns to 0 at z = 1.0 m above a wider part (station x = 5.0 m)"},
       {sectionsYaml(first + "    - {x: 10, y: [0, 2, 1, 2], z: [0, 0, 0, 3]}\n"),
-       "hull.sections[1].y[2]: the points at height z = 0.0 m turn back on themselves (station x = 10.0 m)"},
+       "hull.sections[1].y[2]: the horizontal run at z = 0.0 m turns back (y 2.0 -> 1.0 m after the contour ran the "
+       "other way), folding the section onto itself (station x = 10.0 m)"},
+      // a run that turns back on the face before it: a fin of zero thickness at (8, 1)
+      {sectionsYaml(first + "    - {x: 10, y: [0, 8, 3, 12, 12.7], z: [0, 1, 1, 5, 11]}\n"),
+       "hull.sections[1].y[2]: the horizontal run at z = 1.0 m turns back (y 8.0 -> 3.0 m after the contour ran the "
+       "other way), folding the section onto itself (station x = 10.0 m)"},
       {smallHullYaml(two_sections, "", "  draught: 2.0\n"), "hull.draught: unknown field (allowed: name, "},
       {base + "wind: {speed: 3}\n", "wind: unknown field (allowed: hull, mass, water, points, criteria, operability, model)"},
       {replaced(base, "draft: 2.0", "draft: deep"), "hull.draft: expected a number, got a string"},

@@ -321,6 +321,42 @@ TEST(NodeOptions, HullErrorsKeepTheCorePathWithTilde) {
   EXPECT_EQ(message.rfind("~hull.draft:", 0), 0u) << message;
 }
 
+// The S-175 of the launch parameters with one mass field replaced.
+ConfigNode withMass(const std::string& key, double value) {
+  ConfigNode params = launchParameters();
+  ConfigNode mass = *params.find("mass");
+  mass.set(key, ConfigNode::number(value));
+  params.set("mass", mass);
+  return params;
+}
+
+TEST(NodeOptions, ImplausibleHullsAreRefusedUnlessAccepted) {
+  const std::pair<ConfigNode, std::string> cases[] = {
+      {withMass("displacement", 1.5 * 24609600.0), "~mass.displacement: "},  // 50 % above rho V
+      {withMass("lcg", 60.0), "~mass.lcg: 60.0 m is "},                          // 25 m aft of the LCB
+      {withMass("kg", 11.0), "~mass.kg: 11.0 m gives GM_T = -0.45"},            // capsizes
+  };
+  for (const auto& [params, prefix] : cases) {
+    const std::string message = errorOf<ConfigError>([&] { parseNodeOptions(params); });
+    EXPECT_EQ(message.rfind(prefix, 0), 0u) << message;
+    EXPECT_NE(message.find("set ~accept_implausible_hull: true"), std::string::npos) << message;
+    ConfigNode accepted = params;
+    accepted.set("accept_implausible_hull", ConfigNode::boolean(true));
+    const NodeOptions o = parseNodeOptions(accepted);
+    EXPECT_TRUE(o.accept_implausible_hull);
+    ASSERT_EQ(o.implausible_hull.size(), 1u) << prefix;
+    EXPECT_EQ(o.implausible_hull.front().rfind(prefix.substr(1), 0), 0u) << o.implausible_hull.front();
+    for (const std::string& w : o.warnings) EXPECT_EQ(w.find("unknown parameter"), std::string::npos) << w;
+  }
+  // the shipped hulls are plausible
+  for (const char* file : {"s175.yaml", "box_barge.yaml", "wigley_i.yaml", "wigley_iii.yaml"}) {
+    ConfigNode params = loadYamlFile(kConfigDir + "/node.yaml");
+    const ConfigNode hull = loadYamlFile(kConfigDir + "/" + file);
+    for (const std::string& key : hull.keys()) params.set(key, *hull.find(key));
+    EXPECT_TRUE(parseNodeOptions(toConfigNode(toXmlRpc(params), "")).implausible_hull.empty()) << file;
+  }
+}
+
 TEST(NodeOptions, MissingHullIsNamed) {
   EXPECT_EQ(errorOf<ConfigError>([] { parseNodeOptions(loadYamlFile(kConfigDir + "/node.yaml")); }), "~hull: missing");
 }

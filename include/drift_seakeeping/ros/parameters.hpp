@@ -101,6 +101,11 @@ struct NodeOptions {
   /// sea-state and drift changes in between are coalesced into the next one. 0: after every
   /// change. Keeps the polar's CPU (about 1 s per polar for the S-175) off most predictions.
   double polar_period = 10.0;
+  /// ~accept_implausible_hull: use a grossly implausible hull (core::implausibleHullFindings)
+  /// instead of refusing it at load; its findings then make the model diagnostic WARN.
+  bool accept_implausible_hull = false;
+  /// The implausible-hull findings accepted by ~accept_implausible_hull (empty otherwise).
+  std::vector<std::string> implausible_hull;
   /// Non-fatal findings (unknown top-level parameters); the hull's consistency warnings are the
   /// model's (core::SeakeepingModel::warnings).
   std::vector<std::string> warnings;
