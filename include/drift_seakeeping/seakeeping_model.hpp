@@ -251,8 +251,9 @@ class SeakeepingModel {
   /// (exactSolveFrequencies) cost more than limits.max_exact_solve_cost (request_limits.hpp).
   /// The core's own callers (irregular sea, operability) are bounded by their own limits.
   void checkRequestCost(StripMethod method, const ShipCondition& condition, const std::vector<double>& omegas) const;
-  /// How many distinct section frequencies of a request are solved exactly, not interpolated:
-  /// those met at |omega_e| below two steps of the section lattice (all with frequency_step 0).
+  /// How many frequencies of a request are solved exactly, not interpolated: those met at
+  /// |omega_e| below two steps of the section lattice (all with frequency_step 0), each one solve
+  /// of every strip (also those whose |omega_e| is floored to the same section frequency).
   std::size_t exactSolveFrequencies(StripMethod method, const ShipCondition& condition,
                                     const std::vector<double>& omegas) const;
   /// Highest |omega_e| [rad/s] this model's sections resolve (maxEncounterFrequency()).

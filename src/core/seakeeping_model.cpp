@@ -8,7 +8,6 @@
 #include <iterator>
 #include <list>
 #include <map>
-#include <set>
 #include <stdexcept>
 
 #include <Eigen/Eigenvalues>
@@ -638,12 +637,12 @@ void SeakeepingModel::checkRequest(StripMethod method, const ShipCondition& c, c
 
 std::size_t SeakeepingModel::exactSolveFrequencies(StripMethod method, const ShipCondition& c,
                                                    const std::vector<double>& omegas) const {
-  std::set<double> exact;  // SectionDatabase::interpolated(): from two lattice steps up
+  std::size_t exact = 0;  // SectionDatabase::interpolated(): from two lattice steps up
   for (double omega : omegas) {
     const double w = impl_->sectionFrequency(encounterFrequency(method, c, omega));
-    if (!(w >= 2.0 * impl_->frequency_step) || impl_->frequency_step <= 0.0) exact.insert(w);
+    if (!(w >= 2.0 * impl_->frequency_step) || impl_->frequency_step <= 0.0) ++exact;  // one solve each
   }
-  return exact.size();
+  return exact;
 }
 
 void SeakeepingModel::checkRequestCost(StripMethod method, const ShipCondition& c,

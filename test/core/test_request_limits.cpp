@@ -182,6 +182,14 @@ TEST(RequestLimits, ManyFrequenciesNearZeroEncounterAreRefusedNamingWaveFrequenc
   EXPECT_EQ(model().exactSolveFrequencies(StripMethod::kDriftCorrection, c,
                                           followingSeasAtTheFroudeLimit(StripMethod::kDriftCorrection, c)),
             306u);
+  // frequencies within 2e-6 rad/s of omega_e = 0 share one floored section frequency but are
+  // each solved once: every one counts
+  std::vector<double> at_zero;
+  const double root = Water().gravity / (c.speed * std::cos(c.drift_angle));  // omega_e = 0
+  for (int k = 0; k < 20; ++k) at_zero.push_back(root + 1e-7 * k);
+  for (double w : at_zero) ASSERT_LT(std::abs(model().encounterFrequency(StripMethod::kDriftCorrection, c, w)), 1e-5);
+  EXPECT_EQ(model().exactSolveFrequencies(StripMethod::kDriftCorrection, c, at_zero), 20u);
+  EXPECT_NE(errorOf([&] { model().checkRequestCost(StripMethod::kDriftCorrection, c, at_zero); }), "");
   // head seas: every frequency interpolates, 1000 of them are accepted
   std::vector<double> head;
   for (int i = 0; i < 1000; ++i) head.push_back(0.3 + 0.0007 * i);
