@@ -133,6 +133,13 @@ if(CATKIN_ENABLE_TESTING)
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/generate_doc_examples.py --check
             --cli $<TARGET_FILE:drift_seakeeping_cli>)
   set_tests_properties(test_doc_examples PROPERTIES TIMEOUT 600)
+  # the cost bound of the doors covers the variants of `motions --spread`: 16 frequencies near
+  # omega_e = 0 are within asm's bound but not within the drift correction's (docs/RELIABILITY.md)
+  add_test(NAME test_cli_spread_cost_bound
+    COMMAND $<TARGET_FILE:drift_seakeeping_cli> motions --hull ${DS_CONFIG_DIR}/s175.yaml --method asm --speed 41.4
+            --drift-deg 30 --heading-deg 0 --omega 0.05:0.125:0.005 --no-cache --spread)
+  set_tests_properties(test_cli_spread_cost_bound PROPERTIES
+    PASS_REGULAR_EXPRESSION "wave_frequencies: 16 frequencies meet the ship .* drift_correction on 30 strips of 24 panels allows 15 per request")
   # ROS node tests: gtests without a master (parameters, conversions, input tracker) and rostests
   # of the running node (each .test starts its own master).
   catkin_add_gtest(test_ros_parameters test/ros/test_ros_parameters.cpp)

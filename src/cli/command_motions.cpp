@@ -154,6 +154,21 @@ void warnRollDamping(const ShipCondition& c, const MotionSet& motions) {
   std::cerr << " rad/s\n";
 }
 
+// --spread also computes the variants of the uncertainty band (motion_spread.hpp): each one the
+// band takes (within its method's limits, at the frequencies it resolves) must be within the cost
+// bound of the doors too.
+void checkSpreadCost(const SeakeepingModel& model, const ShipCondition& c, const std::vector<double>& omegas) {
+  for (const SpreadVariant& v : spreadVariants()) {
+    const std::vector<double> resolved = model.resolvedFrequencies(v.method, c, omegas);
+    try {
+      model.checkRequest(v.method, c, resolved);
+    } catch (const std::invalid_argument&) {
+      continue;  // not part of the band (variantMotions)
+    }
+    model.checkRequestCost(v.method, c, resolved);
+  }
+}
+
 // The request and model of `motions` / `coefficients`, or nothing after --help.
 struct Prepared {
   Request request;
@@ -181,6 +196,7 @@ std::optional<Prepared> prepare(int argc, char** argv, const std::string& comman
       request.case_omegas.push_back(frequenciesOf(request, *model, c));
       model->checkRequest(request.method, c, request.case_omegas.back());
       model->checkRequestCost(request.method, c, request.case_omegas.back());
+      if (request.spread) checkSpreadCost(*model, c, request.case_omegas.back());
     }
   } catch (const std::invalid_argument& e) {
     throw UsageError(withResolvedOnlyHint(e.what()));
