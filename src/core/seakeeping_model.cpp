@@ -700,6 +700,25 @@ void SeakeepingModel::checkRequest(StripMethod method, const ShipCondition& c, c
   }
 }
 
+std::size_t SeakeepingModel::exactSolveFrequencies(StripMethod method, const ShipCondition& c,
+                                                   const std::vector<double>& omegas) const {
+  std::size_t exact = 0;  // SectionDatabase::interpolated(): from two lattice steps up
+  for (double omega : omegas) {
+    const double w = impl_->sectionFrequency(encounterFrequency(method, c, omega));
+    if (!(w >= 2.0 * impl_->frequency_step) || impl_->frequency_step <= 0.0) ++exact;  // one solve each
+  }
+  return exact;
+}
+
+void SeakeepingModel::checkRequestCost(StripMethod method, const ShipCondition& c,
+                                       const std::vector<double>& omegas) const {
+  const DriftLattice* lattice = impl_->lattice.get();
+  const bool on_lattice = lattice && &driftMethod(method) == driftLatticeMethod() && lattice->covers(c.drift_angle);
+  const int databases = on_lattice ? static_cast<int>(lattice->weights(c.drift_angle).size()) : 1;
+  checkExactSolveCost(method, exactSolveFrequencies(method, c, omegas), 2.0 * impl_->frequency_step,
+                      options_.strip_count, options_.section.panels.panels, databases, options_.limits);
+}
+
 StripSet SeakeepingModel::strips(StripMethod method, double drift_angle) {
   const double drift = driftMethod(method).cutAngle(drift_angle);
   return buildStrips(*hull_, drift, options_.strip_count, description_.mass.lcg);

@@ -126,6 +126,13 @@ std::string age(const ros::Time& now, const ros::Time& then) {
   return then.isZero() ? "never" : std::to_string((now - then).toSec());
 }
 
+// The core's request checks and the cost bound of the doors (request_limits.hpp).
+void checkedRequestCost(const SeakeepingModel& model, StripMethod method,
+                        const ShipCondition& condition, const std::vector<double>& omegas) {
+  model.checkRequest(method, condition, omegas);
+  model.checkRequestCost(method, condition, omegas);
+}
+
 // A service request may carry at most ~max_request_frequencies frequencies.
 void checkRequestSize(size_t count, int max_count) {
   if (count > static_cast<size_t>(max_count))
@@ -263,6 +270,7 @@ SeakeepingNode::SeakeepingNode(const ros::NodeHandle& nh, const ros::NodeHandle&
   clock_.inputPending(monotonicNow());  // the start-up prediction
   ROS_INFO_STREAM("drift_seakeeping_node configuration:\n" << describe(options_));
   for (const std::string& w : options_.warnings) ROS_WARN("%s", w.c_str());
+  for (const std::string& w : options_.implausible_hull) ROS_WARN("hull: %s", w.c_str());
   const std::shared_ptr<SeakeepingModel> model = model_.get();  // its hull's consistency warnings
   for (const std::string& w : model->warnings()) ROS_WARN("hull: %s", w.c_str());
   advertise();
@@ -550,9 +558,12 @@ bool SeakeepingNode::onComputeCoefficients(::drift_seakeeping::ComputeCoefficien
   answer("compute_coefficients", response, [&] {
     checkRequestSize(request.wave_frequencies.size(), s->max_request_frequencies);
     timedServiceCall([&] {
-      toMessage(service_model_.get()->coefficients(methodOf(request.method, s->method), conditionOf(request),
-                                                   frequenciesOf(request), &cancel_),
-                response);
+      const auto model = service_model_.get();
+      const StripMethod method = methodOf(request.method, s->method);
+      const ShipCondition condition = conditionOf(request);
+      const std::vector<double> omegas = frequenciesOf(request);
+      checkedRequestCost(*model, method, condition, omegas);
+      toMessage(model->coefficients(method, condition, omegas, &cancel_), response);
     });
   });
   return true;
@@ -564,9 +575,12 @@ bool SeakeepingNode::onComputeMotions(::drift_seakeeping::ComputeMotions::Reques
   answer("compute_motions", response, [&] {
     checkRequestSize(request.wave_frequencies.size(), s->max_request_frequencies);
     timedServiceCall([&] {
-      toMessage(service_model_.get()->motions(methodOf(request.method, s->method), conditionOf(request),
-                                              frequenciesOf(request), &cancel_),
-                response);
+      const auto model = service_model_.get();
+      const StripMethod method = methodOf(request.method, s->method);
+      const ShipCondition condition = conditionOf(request);
+      const std::vector<double> omegas = frequenciesOf(request);
+      checkedRequestCost(*model, method, condition, omegas);
+      toMessage(model->motions(method, condition, omegas, &cancel_), response);
     });
   });
   return true;
@@ -630,6 +644,7 @@ bool SeakeepingNode::reload(std::string& message) {
     return false;
   }
   for (const std::string& w : next.warnings) ROS_WARN("~reload: %s", w.c_str());
+  for (const std::string& w : next.implausible_hull) ROS_WARN("~reload: hull: %s", w.c_str());
   const std::shared_ptr<SeakeepingModel> model = model_.get();  // the new model
   for (const std::string& w : model->warnings()) ROS_WARN("~reload: hull: %s", w.c_str());
   return true;
@@ -835,7 +850,9 @@ void SeakeepingNode::diagnoseModel(diagnostic_updater::DiagnosticStatusWrapper& 
   const HullDescription& h = s->hull;
   const std::shared_ptr<SeakeepingModel> model = model_.get();
   const Hydrostatics hydro = model->hydrostatics();
-  const HealthVerdict hull = hullVerdict(model->warnings());
+  std::vector<std::string> findings = s->implausible_hull;  // accepted by ~accept_implausible_hull: first
+  findings.insert(findings.end(), model->warnings().begin(), model->warnings().end());
+  const HealthVerdict hull = hullVerdict(findings);
   if (hull.warn) {
     status.summary(diagnostic_updater::DiagnosticStatusWrapper::WARN, hull.message);
   } else {
@@ -849,7 +866,7 @@ void SeakeepingNode::diagnoseModel(diagnostic_updater::DiagnosticStatusWrapper& 
   status.add("method", methodName(s->method));
   status.add("strip_count", s->model.strip_count);
   status.add("wave frequencies", s->wave_frequencies.size());
-  status.add("hull warnings", model->warnings().size());
+  status.add("hull warnings", findings.size());
 }
 
 void SeakeepingNode::diagnosePredictions(diagnostic_updater::DiagnosticStatusWrapper& status) {
