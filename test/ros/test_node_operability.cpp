@@ -214,13 +214,15 @@ TEST_F(NodeOperability, TopicsHeadingChangeAndAlarm) {
 TEST_F(NodeOperability, PolarKeepsComingUnderSustainedDriftChanges) {
   // drift changes every 0.3 s, as long as the test runs: each used to cancel the running polar, so
   // no polar for a new drift angle came while the changes went on. At its own rate (~polar_period
-  // 10 s) the polar in progress finishes and the next one takes the latest drift angle.
+  // 10 s) the polar in progress finishes and the next one takes the latest drift angle. A polar
+  // takes about 4 s of CPU (docs/PERFORMANCE.md, "Operability polar"); the wait allows for a
+  // machine loaded 10 times over, as the shared test machine can be.
   Inbox<ds::OperabilityMap> polar(nh_, "operability");
   ros::Publisher drift = nh_.advertise<std_msgs::Float64>("drift_angle", 10);
   ASSERT_TRUE(waitForSubscriber(drift, 10.0));
   std::atomic<bool> done{false};
   std::thread changes([&] {
-    for (int k = 1; !done.load() && k < 200; ++k) {
+    for (int k = 1; !done.load() && k < 400; ++k) {
       std_msgs::Float64 beta;
       beta.data = 0.01 * (k % 7 + 1);  // 0.01 ... 0.07 rad, each more than the threshold from the last
       drift.publish(beta);
@@ -228,11 +230,11 @@ TEST_F(NodeOperability, PolarKeepsComingUnderSustainedDriftChanges) {
     }
   });
   const bool came = polar.waitFor(
-      [](const ds::OperabilityMap& m) { return m.drift_angle >= 0.01 - 1e-12 && m.drift_angle <= 0.07 + 1e-12; }, 40.0,
+      [](const ds::OperabilityMap& m) { return m.drift_angle >= 0.01 - 1e-12 && m.drift_angle <= 0.07 + 1e-12; }, 90.0,
       nullptr, polar.count());
   done = true;
   changes.join();
-  EXPECT_TRUE(came) << "no polar for the changing drift angle within 40 s of sustained changes";
+  EXPECT_TRUE(came) << "no polar for the changing drift angle within 90 s of sustained changes";
 }
 
 }  // namespace
