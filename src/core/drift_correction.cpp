@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "drift_seakeeping/green_function.hpp"
+#include "drift_seakeeping/quadrature.hpp"
 
 namespace drift_seakeeping::core {
 namespace {
@@ -13,48 +14,18 @@ namespace {
 using cd = std::complex<double>;
 using Eigen::Vector2d;
 
-// Gauss-Legendre rule of n points on [-1, 1]: nodes by Newton's method on the Legendre
-// recurrence (Abramowitz and Stegun 25.4.29: w_i = 2 / ((1 - x_i^2) P_n'(x_i)^2)).
-struct GaussRule {
-  std::vector<double> nodes, weights;
-};
-
-GaussRule gaussLegendre(int n) {
-  GaussRule rule;
-  rule.nodes.resize(n);
-  rule.weights.resize(n);
-  for (int i = 0; i < n; ++i) {
-    double x = -std::cos(kPi * (i + 0.75) / (n + 0.5)), derivative = 1.0;  // ascending start values
-    for (int iteration = 0; iteration < 100; ++iteration) {
-      double p0 = 1.0, p1 = x;
-      for (int k = 2; k <= n; ++k) {
-        const double p2 = ((2.0 * k - 1.0) * x * p1 - (k - 1.0) * p0) / k;
-        p0 = p1;
-        p1 = p2;
-      }
-      derivative = n * (x * p1 - p0) / (x * x - 1.0);
-      const double dx = p1 / derivative;
-      x -= dx;
-      if (std::abs(dx) < 1e-16) break;
-    }
-    rule.nodes[i] = x;
-    rule.weights[i] = 2.0 / ((1.0 - x * x) * derivative * derivative);
-  }
-  return rule;
-}
-
 // The integrand G(P; eta) dphi0/deta oscillates like exp(-2iK eta), a full period per half wave
 // length. By the Gauss remainder (Abramowitz and Stegun 25.4.30) for exp(2iK eta) over a segment
 // of length L, i.e. exp(i KL t) on [-1, 1], 6 points resolve half a wave length (KL = pi) to
 // 1.4e-6 and 12 points 1.5 wave lengths (KL = 3 pi) to 7e-8 of the segment length: the graded
 // segments near the body use the first, the long uniform ones further out the second, 8 instead of
 // 12 points per wave length.
-const GaussRule& shortSegmentRule() {
-  static const GaussRule rule = gaussLegendre(6);
+const GaussLegendreRule& shortSegmentRule() {
+  static const GaussLegendreRule rule = gaussLegendreRule(6);
   return rule;
 }
-const GaussRule& longSegmentRule() {
-  static const GaussRule rule = gaussLegendre(12);
+const GaussLegendreRule& longSegmentRule() {
+  static const GaussLegendreRule rule = gaussLegendreRule(12);
   return rule;
 }
 constexpr double kShortSegment = 0.5;  // [wave lengths]: longest segment of the 6-point rule
@@ -67,7 +38,7 @@ struct FreeSurfaceQuadrature {
   double outer_minus = 0.0, outer_plus = 0.0;
 };
 
-void addGaussSegment(FreeSurfaceQuadrature& q, double a, double b, const GaussRule& rule) {
+void addGaussSegment(FreeSurfaceQuadrature& q, double a, double b, const GaussLegendreRule& rule) {
   for (size_t i = 0; i < rule.nodes.size(); ++i) {
     q.eta.push_back(0.5 * (a + b) + 0.5 * (b - a) * rule.nodes[i]);
     q.weight.push_back(0.5 * (b - a) * rule.weights[i]);

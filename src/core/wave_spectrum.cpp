@@ -18,6 +18,7 @@
 #include <string>
 
 #include "drift_seakeeping/conventions.hpp"
+#include "drift_seakeeping/quadrature.hpp"
 #include "drift_seakeeping/request_limits.hpp"
 
 namespace drift_seakeeping::core {
@@ -44,17 +45,10 @@ void validate(const SeaSpectrum& sea) {
   }
 }
 
-/// Composite 8-point Gauss-Legendre quadrature of fn over [a, b] with `intervals` panels.
+/// Integral of fn over [a, b] by the 8-point Gauss-Legendre rule on `intervals` equal intervals.
 double integrate(const std::function<double(double)>& fn, double a, double b, int intervals) {
-  static const double x[4] = {0.1834346424956498, 0.5255324099163290, 0.7966664774136267, 0.9602898564975363};
-  static const double w[4] = {0.3626837833783620, 0.3137066458778873, 0.2223810344533745, 0.1012285362903763};
-  const double h = (b - a) / intervals;
-  double sum = 0.0;
-  for (int i = 0; i < intervals; ++i) {
-    const double mid = a + (i + 0.5) * h;
-    for (int j = 0; j < 4; ++j) sum += w[j] * (fn(mid - 0.5 * h * x[j]) + fn(mid + 0.5 * h * x[j]));
-  }
-  return 0.5 * h * sum;
+  static const GaussLegendreRule rule = gaussLegendreRule(8);
+  return integrateComposite(fn, a, b, intervals, rule);
 }
 
 double peakFrequency(const SeaSpectrum& sea) { return 2.0 * kPi / sea.peak_period; }
