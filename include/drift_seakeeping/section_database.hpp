@@ -88,8 +88,6 @@ class SectionDatabase {
   std::size_t cachedNodes() const;
   std::size_t cachedBytes() const;
 
-  /// Lattice spacing [rad/s] (0: exact solves, no lattice).
-  double frequencyStep() const { return step_; }
   /// The solved lattice nodes by index n (omega_n = n step), every strip's data (for the
   /// persistent cache, section_cache.hpp).
   std::map<int, std::vector<SectionFrequencyData>> solvedNodes() const;

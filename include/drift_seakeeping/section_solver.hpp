@@ -101,7 +101,6 @@ class SectionSolver {
   SectionHydrodynamics solve(const Factorisation& factorisation, double omega, const Water& water) const;
 
   const SectionPanels& panels() const { return *panels_; }
-  std::shared_ptr<const SectionPanels> sharedPanels() const { return panels_; }
   const Eigen::Vector2d& rollAxis() const { return roll_axis_; }
   /// Generalised normals n_j (sway, heave, roll) at the panel mid-points.
   const Eigen::Matrix<double, Eigen::Dynamic, 3>& generalisedNormals() const { return normals_; }

@@ -120,11 +120,6 @@ MasterWatchdog::~MasterWatchdog() {
   thread_.join();
 }
 
-int MasterWatchdog::recoveries() const {
-  std::lock_guard<std::mutex> lock(mutex_);
-  return recoveries_;
-}
-
 void MasterWatchdog::loop() {
   std::unique_lock<std::mutex> lock(mutex_);
   while (!stopping_) {
@@ -167,8 +162,6 @@ void MasterWatchdog::recover() {
   ROS_WARN("a ROS master is back at %s (pid %d): restored the parameters of %s and re-registered %d publications, "
            "%d subscriptions and %d services",
            ros::master::getURI().c_str(), master_pid_, namespace_.c_str(), publications, subscriptions, services);
-  std::lock_guard<std::mutex> lock(mutex_);
-  ++recoveries_;
 }
 
 }  // namespace ros_interface

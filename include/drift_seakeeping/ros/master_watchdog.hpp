@@ -30,9 +30,6 @@ class MasterWatchdog {
   MasterWatchdog(const MasterWatchdog&) = delete;
   MasterWatchdog& operator=(const MasterWatchdog&) = delete;
 
-  /// Number of completed re-registrations (for tests and diagnostics).
-  int recoveries() const;
-
  private:
   void loop();
   void check();
@@ -46,10 +43,9 @@ class MasterWatchdog {
   int master_pid_ = -1;             // worker thread only; -1 = master lost or not seen yet
   bool lost_ = false;               // worker thread only
 
-  mutable std::mutex mutex_;
+  std::mutex mutex_;
   std::condition_variable wake_;
   bool stopping_ = false;
-  int recoveries_ = 0;
   std::thread thread_;
 };
 
