@@ -5,7 +5,7 @@
 //                         omega_phi = sqrt(C44 / (I44 + A44(omega_phi))) (encounter frequency,
 //                         coefficients of the current method and condition); the viscous part
 //                         max(0, B44_total - B44_wave(omega_phi)) is used at every frequency.
-//   ikeda                 Ikeda's components (roll_damping.hpp) from the ordinary strips, at each
+//   ikeda                 Ikeda's components (ikeda_roll_damping.hpp) from the ordinary strips, at each
 //                         encounter frequency, linearised at the roll amplitude
 //                         phi_a = |xi4| * linearization_wave_amplitude (iterated to consistency),
 //                         or at the fixed roll_amplitude when one is given. Known limits (keel
@@ -21,7 +21,7 @@
 #include "drift_seakeeping/hull_description.hpp"
 #include "drift_seakeeping/hydrostatics.hpp"
 #include "drift_seakeeping/motion_solver.hpp"
-#include "drift_seakeeping/roll_damping.hpp"
+#include "drift_seakeeping/ikeda_roll_damping.hpp"
 #include "drift_seakeeping/strip_sections.hpp"
 
 namespace drift_seakeeping::core {

@@ -19,7 +19,7 @@
 #include <stdexcept>
 
 #include "drift_seakeeping/conventions.hpp"
-#include "drift_seakeeping/roll_damping.hpp"
+#include "drift_seakeeping/ikeda_roll_damping.hpp"
 #include "drift_seakeeping/viscous_roll_damping.hpp"
 #include "test_data.hpp"
 #include "test_models.hpp"

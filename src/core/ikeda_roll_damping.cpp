@@ -11,7 +11,7 @@
 //          created by bilge keels. J. Kansai SNA 161, 165.
 //   [ITTC] ITTC Recommended Procedure 7.5-02-07-04.5 (2011) Numerical estimation of roll damping.
 //   [J92]  Journee, J.M.J. (1992) Quick strip theory calculations in ship design (Lewis bounds).
-#include "drift_seakeeping/roll_damping.hpp"
+#include "drift_seakeeping/ikeda_roll_damping.hpp"
 
 #include <algorithm>
 #include <cmath>

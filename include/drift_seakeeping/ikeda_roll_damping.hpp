@@ -1,4 +1,5 @@
-// Viscous roll damping: Ikeda's component method and the fraction-of-critical model.
+// Viscous roll damping: Ikeda's component method and the fraction-of-critical model (the model
+// chosen for the equations of motion and its use there: viscous_roll_damping.hpp).
 //
 // Everything here is an EQUIVALENT LINEAR damping coefficient B44 [N m s/rad] about the roll axis
 // (through G), valid at one roll frequency omega [rad/s] and one roll amplitude phi_a [rad]:
