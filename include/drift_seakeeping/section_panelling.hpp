@@ -3,6 +3,7 @@
 // base distribution is too coarse (docs/SECTION_SOLVER.md, "Panels").
 #pragma once
 
+#include <cstddef>
 #include <vector>
 
 #include <Eigen/Core>
@@ -81,5 +82,76 @@ struct SectionPanels {
 
 /// Resamples a validated contour into panels (waterline clustering, corners kept).
 SectionPanels makePanels(const SectionContour& validated_contour, const PanelOptions& options);
+
+/// The stages of the panel placer of makePanels(), one validated piece at a time
+/// (docs/SECTION_SOLVER.md, "Panels"):
+///   1. polylineOf: the piece's points in arc length, its fixed points (waterline ends, corners)
+///      and the input segments kept straight;
+///   2. basePositions: the base panels of each run between fixed points, clustered towards the
+///      run's ends;
+///   3. refinedPositions (user-drawn pieces, wantsRefinement): shorter panels where the base ones
+///      turn too much, along long straight sides and near the waterline for short waves;
+///   4. verticesAt: the panel vertices at those arc lengths, along the piece's shape.
+/// Exposed for their unit tests (test_section_panelling).
+namespace panelling {
+
+/// A validated piece prepared for panelling.
+struct PiecePolyline {
+  /// Input points [m]; a closed piece's start at its first corner and end with its first point again.
+  std::vector<Eigen::Vector2d> points;
+  std::vector<double> arc;              ///< arc length of each point from the first [m]
+  std::vector<bool> straight;           ///< per input segment (point i to i + 1): kept a straight line
+  std::vector<size_t> fixed;            ///< points kept as vertices, ascending: first 0, last the end
+  bool closed = false;                  ///< a fully submerged loop
+  bool smooth_loop = false;             ///< a closed piece without corners (its panels stay uniform)
+
+  double length() const { return arc.back(); }  ///< [m]
+};
+
+/// Arc-length positions [m] of the panel vertices of each run between consecutive fixed points:
+/// run r from arc[fixed[r]] to arc[fixed[r + 1]], both ends included.
+using RunPositions = std::vector<std::vector<double>>;
+
+/// Stage 1; `panels`: the piece's base panel count (corners closer than 0.75 of a base panel to a
+/// sharper neighbour are dropped).
+PiecePolyline polylineOf(const ContourPiece& validated_piece, int panels, const PanelOptions& options);
+/// Stage 2: `panels` (at least one per run) base panels, their ends at the fixed points.
+RunPositions basePositions(const PiecePolyline& piece, int panels, const PanelOptions& options);
+/// Whether the options ask for stage 3.
+bool wantsRefinement(const PanelOptions& options);
+/// Stage 3 from the base positions of `panels` panels: every run whose panels the targets shorten
+/// is placed anew with at least its base count; the others keep their base positions.
+RunPositions refinedPositions(const PiecePolyline& piece, int panels, const PanelOptions& options,
+                              const RunPositions& base);
+/// Stage 4: the vertices [m] (a closed piece's first one not repeated at the end).
+std::vector<Eigen::Vector2d> verticesAt(const PiecePolyline& piece, const RunPositions& positions,
+                                        const PanelOptions& options);
+
+/// The sample intervals on which stage 3 evaluates its target panel lengths: a uniform grid of
+/// 16 intervals per base panel merged with the base vertices, over [0, total].
+struct SampleGrid {
+  std::vector<double> edges;        ///< interval ends [m], ascending from 0 to total
+  std::vector<double> mid, len;     ///< mid-point and length of each interval [m]
+  std::vector<double> base_length;  ///< length of the base panel holding each interval [m]
+  double total = 0.0;               ///< the piece's length [m]
+
+  size_t size() const { return mid.size(); }
+};
+
+SampleGrid sampleGrid(const RunPositions& base, double total, int panels);
+/// Panel lengths [m] per interval: scale times the targets, spread so that they grow by at most
+/// `growth` per metre of arc length (h(s) <= h(s') + growth |s - s'|; a closed piece wraps around),
+/// and never longer than the base panels.
+std::vector<double> gradedPanelLengths(const SampleGrid& grid, const std::vector<double>& target, double scale,
+                                       double growth, bool closed);
+/// The number of panels of those lengths: the integral of ds / h.
+double panelCount(const SampleGrid& grid, const std::vector<double>& lengths);
+/// `count` panels from at.front() to `end` with equal shares of the integral of ds / h, given as
+/// its running sum `cum` at the arc lengths `at` (cum.front() = 0; at.back() is `end` up to the
+/// sampling's merge tolerance): the vertex positions, both ends included.
+std::vector<double> equidistributed(const std::vector<double>& at, const std::vector<double>& cum, int count,
+                                    double end);
+
+}  // namespace panelling
 
 }  // namespace drift_seakeeping::core
