@@ -42,6 +42,20 @@ const std::vector<std::string> kParameters = {
 // Path of the private namespace in the tree: messages name the parameter, parseNodeOptions adds "~".
 const std::string kTopLevel = "";
 
+// ~key as a number (`fallback` when it is absent) that must be > 0 (positiveOr) or >= 0
+// (nonNegativeOr), `unit` named in the message otherwise (requirePositive, requireNonNegative).
+double positiveOr(const ConfigNode& params, const std::string& key, double fallback, const std::string& unit) {
+  const double value = numberOr(params, key, kTopLevel, fallback);
+  requirePositive(value, key, unit);
+  return value;
+}
+
+double nonNegativeOr(const ConfigNode& params, const std::string& key, double fallback, const std::string& unit) {
+  const double value = numberOr(params, key, kTopLevel, fallback);
+  requireNonNegative(value, key, unit);
+  return value;
+}
+
 // rosparam loads YAML with PyYAML (YAML 1.1), which reads floats with an exponent but no dot or
 // no exponent sign (24609.6e3, 1e3) as strings; the YAML front end (src/yaml) reads them as
 // numbers. Converting exactly these strings keeps both front ends' trees identical.
@@ -192,8 +206,7 @@ void parseFrames(const ConfigNode& params, NodeOptions& o) {
   o.world_frame = frameOr(params, "world_frame", o.world_frame);
   o.base_frame = frameOr(params, "base_frame", o.base_frame);
   o.frame_id = frameOr(params, "frame_id", o.base_frame);
-  o.tf_rate = numberOr(params, "tf_rate", kTopLevel, o.tf_rate);
-  requirePositive(o.tf_rate, "tf_rate", " Hz");
+  o.tf_rate = positiveOr(params, "tf_rate", o.tf_rate, " Hz");
 }
 
 void parseTimes(const ConfigNode& params, NodeOptions& o) {
@@ -201,10 +214,8 @@ void parseTimes(const ConfigNode& params, NodeOptions& o) {
   o.max_prediction_age = numberOr(params, "max_prediction_age", kTopLevel, o.max_prediction_age);
   o.computation_budget = numberOr(params, "computation_budget", kTopLevel, o.computation_budget);
   checkRuntimeTimes(o);
-  o.diagnostic_period = numberOr(params, "diagnostic_period", kTopLevel, o.diagnostic_period);
-  requirePositive(o.diagnostic_period, "diagnostic_period", " s");
-  o.master_check_period = numberOr(params, "master_check_period", kTopLevel, o.master_check_period);
-  requirePositive(o.master_check_period, "master_check_period", " s");
+  o.diagnostic_period = positiveOr(params, "diagnostic_period", o.diagnostic_period, " s");
+  o.master_check_period = positiveOr(params, "master_check_period", o.master_check_period, " s");
 }
 
 NavigationInput parseNavigationInput(const ConfigNode& params) {
@@ -227,14 +238,10 @@ void parseNavigation(const ConfigNode& params, NodeOptions& o) {
   if (o.use_current && o.navigation_input == NavigationInput::kTopics)
     throw ConfigError("use_current: needs ~navigation_input odometry or twist (the Float64 speed and drift_angle "
                       "are taken as through the water)");
-  o.low_speed_guard = numberOr(params, "low_speed_guard", kTopLevel, o.low_speed_guard);
-  requireNonNegative(o.low_speed_guard, "low_speed_guard", " m/s");
-  o.velocity_time_constant = numberOr(params, "velocity_time_constant", kTopLevel, o.velocity_time_constant);
-  requireNonNegative(o.velocity_time_constant, "velocity_time_constant", " s");
-  o.max_input_age = numberOr(params, "max_input_age", kTopLevel, o.max_input_age);
-  requirePositive(o.max_input_age, "max_input_age", " s");
-  o.max_current_age = numberOr(params, "max_current_age", kTopLevel, o.max_current_age);
-  requirePositive(o.max_current_age, "max_current_age", " s");
+  o.low_speed_guard = nonNegativeOr(params, "low_speed_guard", o.low_speed_guard, " m/s");
+  o.velocity_time_constant = nonNegativeOr(params, "velocity_time_constant", o.velocity_time_constant, " s");
+  o.max_input_age = positiveOr(params, "max_input_age", o.max_input_age, " s");
+  o.max_current_age = positiveOr(params, "max_current_age", o.max_current_age, " s");
 }
 
 void collectUnknown(const ConfigNode& params, NodeOptions& o) {
@@ -270,8 +277,7 @@ NodeOptions parseUnprefixed(const ConfigNode& params) {
     throw ConfigError(e.what());  // "method: unknown method ..."
   }
   o.wave_frequencies = parseFrequencies(params);
-  o.speed = numberOr(params, "speed", kTopLevel, o.speed);
-  requireNonNegative(o.speed, "speed", " m/s");
+  o.speed = nonNegativeOr(params, "speed", o.speed, " m/s");
   o.initial_heading = wrapAngle(checkedAngle(numberOr(params, "initial_heading", kTopLevel, o.initial_heading),
                                              "initial_heading"));
   o.sea_state = parseSeaState(params);
@@ -283,8 +289,7 @@ NodeOptions parseUnprefixed(const ConfigNode& params) {
   o.max_request_frequencies =
       integerOr(params, "max_request_frequencies", o.max_request_frequencies, 1, kMaxRequestFrequencies);
   parseNavigation(params, o);
-  o.polar_period = numberOr(params, "polar_period", kTopLevel, o.polar_period);
-  requireNonNegative(o.polar_period, "polar_period", " s");
+  o.polar_period = nonNegativeOr(params, "polar_period", o.polar_period, " s");
   if (params.has("points") || params.has("criteria"))
     o.operability = std::make_shared<const SeakeepingSetup>(parseSeakeepingSetup(params, o.hull));
   else
