@@ -10,17 +10,28 @@ what the tool prints:
                                     does), then str(response)
   rostopic pub -1 TOPIC TYPE ARGS   a latched publisher, the message filled by
                                     genpy.message.fill_message_args with rostopic's `now` and
-                                    `auto` keys; prints nothing
+                                    `auto` keys (and `future`, now + 100 s, which rostopic does
+                                    not have); prints nothing
+  rostopic pub -r RATE TOPIC TYPE ARGS
+                                    the same at RATE per second (`now` anew each time) in the
+                                    background, until the other parts of the command are done
   rostopic echo -n 1 TOPIC          genpy.message.strify_message of the first message on TOPIC
-                                    that reflects the inputs published before (a latched topic
-                                    holds the last prediction, which may still be the one before
-                                    them); then `---`, as rostopic prints
+                                    (since the session started) that reflects the inputs published
+                                    before (a latched topic holds the last prediction, which may
+                                    still be the one before them) or shows the state a quotation
+                                    needs; then `---`, as rostopic prints
   rosparam set NAME VALUE           rospy.set_param (VALUE read as YAML)
+  dynparam set NODE NAME VALUE      dynamic_reconfigure.client.Client.update_configuration (the
+                                    node's ~set_parameters service), VALUE read as YAML; used for
+                                    refused values only: the answer must hold the value kept
 
 A command joined by `&&` runs its parts in order. A step may keep only some top-level fields of
 the output (the others are left out and the block says so). Prints one JSON object: block name ->
 "$ command" lines, each followed by its output; and, for QUOTE_STEPS, name -> the response's
-message or the node's reason for refusing an input (ROS_INTERFACE.md quotes them in its prose).
+message, the node's reason for refusing an input or a printed /diagnostics message (the docs quote
+them in their prose); and the node's FATAL line when it starts on a bad parameter (STARTUP_FATAL)
+and its ERROR line when the master goes away (MASTER_LOST, after the last session's steps: the
+roscore is stopped while the node runs).
 
 Run with the package's devel space sourced (generate_doc_examples.py does so):
   scripts/doc_examples_ros.py --log-dir DIR
@@ -35,9 +46,11 @@ import sys
 import threading
 import time
 
+import dynamic_reconfigure.client
 import genpy
 import rosgraph
 import roslib.message
+import roslib.packages
 import rospy
 import rosservice
 import std_msgs.msg
@@ -77,11 +90,23 @@ ODOMETRY = ('rostopic pub -1 /odometry/filtered nav_msgs/Odometry "{header: {sta
             'child_frame_id: %s, pose: {pose: {orientation: %s}}, twist: {twist: {linear: {x: 6.0, y: %s}}}}"')
 UNIT_YAW = "{z: 0.3428978, w: 0.9393727}"
 
-# Commands whose output only backs a message quoted in the prose of ROS_INTERFACE.md (checked by
+with open(os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "config", "s175.yaml")) as f:
+    S175_MASS = yaml.safe_load(f)["mass"]
+FUTURE = 100.0  # s: `future` in a published message is the stamp this far after now
+
+
+def status(name, start):
+    """Accepts a DiagnosticArray whose status `<node>: name` has a message starting with `start`
+    (the echo prints the first such message of the session: the inbox holds them all)."""
+    return lambda m: any(s.name.endswith(": " + name) and s.message.startswith(start) for s in m.status)
+
+
+# Commands whose output only backs a message quoted in the prose of the docs (checked by
 # generate_doc_examples.py, QUOTED), run after the steps of their session: (name, command, source),
 # source "message" for the message of the (last) service response, "rejected" for the reason of
 # the node's next "input rejected: " log line (a WARN throttled to one a second, so these steps
-# are spaced by more than that)
+# are spaced by more than that), "reconfigure" for the reason of its next "dynamic_reconfigure
+# refused" WARN, or, for an echo, the acceptance test of the message printed
 QUOTE_STEPS = {"ros-session": [
     ("ros-quote-too-many-frequencies",
      MOTIONS + '"{speed: 5.0, drift_angle: 0.0, wave_heading: 3.14159, wave_frequencies: %s}"'
@@ -93,6 +118,12 @@ QUOTE_STEPS = {"ros-session": [
      OPERABILITY % (yaml_list([round(i * 3.141592653589793 / 180.0, 6) for i in range(360)]), "[]"), "message"),
     ("ros-quote-speed-nan", OPERABILITY % ("[]", "[.nan]"), "message"),
     ("ros-quote-speed-too-high", OPERABILITY % ("[]", "[5.0, 1.0e+6]"), "message"),
+    ("ros-quote-operability-hs-too-high",
+     OPERABILITY.replace("significant_wave_height: 3.0", "significant_wave_height: 31.0") % ("[]", "[]"), "message"),
+    ("ros-quote-operability-drift-too-large",
+     OPERABILITY.replace("drift_angle: 0.0", "drift_angle: 1.0") % ("[]", "[]"), "message"),
+    ("ros-quote-operability-unknown-method",
+     OPERABILITY.replace("drift_angle: 0.0", "drift_angle: 0.0, method: asn") % ("[]", "[]"), "message"),
     ("ros-quote-reload-bad-hull",
      "rosparam set /drift_seakeeping_node/hull/draft -1.0 && rosservice call /drift_seakeeping_node/reload"
      " && rosparam set /drift_seakeeping_node/hull/draft 9.5", "message"),
@@ -100,16 +131,45 @@ QUOTE_STEPS = {"ros-session": [
      'rosparam set /drift_seakeeping_node/criteria "[{quantity: rms_vertical_acceleration, point: mast, '
      'limit: 0.15, unit: g}]" && rosservice call /drift_seakeeping_node/reload'
      " && rosparam set /drift_seakeeping_node/criteria nordforsk_1987", "message"),
+    ("ros-quote-reload-implausible-lcg",
+     "rosparam set /drift_seakeeping_node/mass/lcg 60.0 && rosservice call /drift_seakeeping_node/reload"
+     " && rosparam set /drift_seakeeping_node/mass/lcg %r" % S175_MASS["lcg"], "message"),
+    ("ros-quote-diagnostics-hull-warnings",  # 5 % heavier, LCG 3 m aft: consistency warnings, not implausible
+     "rosparam set /drift_seakeeping_node/mass/displacement %r && rosparam set /drift_seakeeping_node/mass/lcg %r"
+     " && rosservice call /drift_seakeeping_node/reload && rostopic echo -n 1 /diagnostics"
+     % (1.05 * S175_MASS["displacement"], S175_MASS["lcg"] - 3.0), status("model", "model valid with 2 ")),
     ("ros-quote-reload-point-without-z",  # the last reload: the points stay broken
      'rosparam set /drift_seakeeping_node/points "[{name: bridge, x: 26.25, y: 0.0, z: 27.4}, '
      '{name: bow, x: 175.0, y: 0.0}]" && rosservice call /drift_seakeeping_node/reload', "message"),
     ("ros-quote-heading-nan", 'rostopic pub -1 /heading std_msgs/Float64 "data: .nan"', "rejected"),
     ("ros-quote-topic-speed-too-high", 'rostopic pub -1 /speed std_msgs/Float64 "data: 1.0e+6"', "rejected"),
+    ("ros-quote-reconfigure-nan", "dynparam set /drift_seakeeping_node heading_threshold .nan", "reconfigure"),
+    ("ros-quote-reconfigure-spectrum", "dynparam set /drift_seakeeping_node sea_state_spectrum bretschneider",
+     "reconfigure"),
+    ("ros-quote-diagnostics", "rostopic echo -n 1 /diagnostics", status("predictions", "last prediction published")),
+    ("ros-quote-diagnostics-polar-pending", "rostopic echo -n 1 /diagnostics",
+     status("operability", "operability polar being computed")),
+    ("ros-quote-diagnostics-within-budget", "rostopic echo -n 1 /diagnostics",  # not while a prediction runs long
+     status("computations", "computations within budget")),
 ], "ros-navigation": [
     ("ros-quote-odometry-nan", ODOMETRY % ("base_link", UNIT_YAW, ".nan"), "rejected"),
     ("ros-quote-odometry-zero-quaternion", ODOMETRY % ("base_link", "{}", "0.8"), "rejected"),
     ("ros-quote-odometry-unknown-frame", ODOMETRY % ("ins", UNIT_YAW, "0.8"), "rejected"),
+    ("ros-quote-odometry-future",
+     ODOMETRY.replace("stamp: now", "stamp: future") % ("base_link", UNIT_YAW, "0.8"), "rejected"),
+    ("ros-quote-diagnostics-fresh-odometry",
+     ODOMETRY.replace("pub -1", "pub -r 10") % ("base_link", UNIT_YAW, "0.8") + " && rostopic echo -n 1 /diagnostics",
+     status("navigation", "navigation inputs fresh")),
+    ("ros-quote-diagnostics-stale-odometry", "rostopic echo -n 1 /diagnostics", status("navigation", "stale input")),
 ]}
+
+# The first /diagnostics message of a session, before its steps (ros-navigation: no odometry yet)
+FIRST_DIAGNOSTICS = {"ros-navigation": "ros-quote-diagnostics-before-odometry"}
+
+# The node started on its own, with config/node.yaml and config/s175.yaml as the default launch
+# loads them and one bad parameter: it must exit with status 1 after one FATAL line.
+STARTUP_FATAL = ("ros-quote-startup-fatal", "wave_frequencies", {"min": 0.2, "max": 1.6, "step": -0.1})
+MASTER_LOST = "ros-quote-master-lost"
 
 TOPIC_FIELDS = ["method", "speed", "drift_angle", "heading", "wave_heading", "has_significant", "velocity_source",
                 "low_speed"]
@@ -156,9 +216,8 @@ def keep_fields(text, fields):
     return "\n".join(out)
 
 
-def next_rejection(log, offset, timeout=TIMEOUT):
-    """The reason of the first "input rejected: " line the node writes into `log` after `offset`."""
-    marker = "input rejected: "
+def next_rejection(log, offset, marker="input rejected: ", timeout=TIMEOUT):
+    """What follows `marker` in the first line with it that the node writes into `log` after `offset`."""
     deadline = time.monotonic() + timeout
     while time.monotonic() < deadline:
         with open(log, errors="replace") as f:
@@ -206,41 +265,80 @@ class Session:
     def __init__(self):
         self.publishers = []
         self.inboxes = {}
+        self.reconfigure_clients = {}
+
+    def publisher(self, topic, message_class):
+        """A latched publisher of `topic` that the node subscribes to."""
+        publisher = rospy.Publisher(topic, message_class, latch=True, queue_size=1)
+        deadline = time.monotonic() + TIMEOUT
+        while publisher.get_num_connections() == 0:  # the node's subscriber
+            if time.monotonic() > deadline:
+                raise RuntimeError(f"nobody subscribes to {topic}")
+            time.sleep(0.05)
+        self.publishers.append(publisher)
+        return publisher
+
+    @staticmethod
+    def message(message_class, args):
+        """A message filled from rostopic pub's YAML arguments, with its keys now, auto, future."""
+        message = message_class()
+        now = rospy.get_rostime()
+        genpy.message.fill_message_args(message, [yaml.safe_load(a) for a in args],
+                                        keys={"now": now, "auto": std_msgs.msg.Header(stamp=now),
+                                              "future": now + rospy.Duration(FUTURE)})
+        return message
 
     def run(self, command, fields, accept):
         outputs = []
-        for part in command.split(" && "):
-            words = shlex.split(part)
-            if words[:2] == ["rosservice", "call"]:
-                _, response = rosservice.call_service(words[2], [yaml.safe_load(a) for a in words[3:]])
-                outputs.append(keep_fields(str(response), fields))
-            elif words[:3] == ["rostopic", "pub", "-1"]:
-                message_class = roslib.message.get_message_class(words[4])
-                publisher = rospy.Publisher(words[3], message_class, latch=True, queue_size=1)
-                deadline = time.monotonic() + TIMEOUT
-                while publisher.get_num_connections() == 0:  # the node's subscriber
-                    if time.monotonic() > deadline:
-                        raise RuntimeError(f"nobody subscribes to {words[3]}")
-                    time.sleep(0.05)
-                message = message_class()
-                now = rospy.get_rostime()
-                genpy.message.fill_message_args(message, [yaml.safe_load(a) for a in words[5:]],
-                                                keys={"now": now, "auto": std_msgs.msg.Header(stamp=now)})
-                publisher.publish(message)
-                self.publishers.append(publisher)
-            elif words[:4] == ["rostopic", "echo", "-n", "1"]:
-                inbox = self.inboxes[words[4]]
-                message = inbox.wait_for(accept or (lambda m: True))
-                outputs.append(keep_fields(genpy.message.strify_message(message), fields) + "\n---")
-            elif words[:2] == ["rosparam", "set"]:
-                rospy.set_param(words[2], yaml.safe_load(words[3]))
-            else:
-                raise RuntimeError(f"unsupported command: {part}")
+        stop = threading.Event()
+        background = []
+        try:
+            for part in command.split(" && "):
+                self.run_part(part, fields, accept, outputs, stop, background)
+        finally:
+            stop.set()
+            for thread in background:
+                thread.join()
         return "".join(output + "\n" for output in outputs)
 
-    def subscribe(self, steps):
-        for command, _, _ in steps:
-            words = shlex.split(command)
+    def run_part(self, part, fields, accept, outputs, stop, background):
+        words = shlex.split(part)
+        if words[:3] == ["rostopic", "pub", "-r"]:
+            message_class = roslib.message.get_message_class(words[5])
+            publisher = self.publisher(words[4], message_class)
+            period = 1.0 / float(words[3])
+
+            def publish():
+                while not stop.is_set():
+                    publisher.publish(self.message(message_class, words[6:]))
+                    stop.wait(period)
+            background.append(threading.Thread(target=publish, daemon=True))
+            background[-1].start()
+        elif words[:2] == ["rosservice", "call"]:
+            _, response = rosservice.call_service(words[2], [yaml.safe_load(a) for a in words[3:]])
+            outputs.append(keep_fields(str(response), fields))
+        elif words[:3] == ["rostopic", "pub", "-1"]:
+            message_class = roslib.message.get_message_class(words[4])
+            self.publisher(words[3], message_class).publish(self.message(message_class, words[5:]))
+        elif words[:4] == ["rostopic", "echo", "-n", "1"]:
+            inbox = self.inboxes[words[4]]
+            message = inbox.wait_for(accept or (lambda m: True))
+            outputs.append(keep_fields(genpy.message.strify_message(message), fields) + "\n---")
+        elif words[:2] == ["rosparam", "set"]:
+            rospy.set_param(words[2], yaml.safe_load(words[3]))
+        elif words[:2] == ["dynparam", "set"]:
+            if words[2] not in self.reconfigure_clients:
+                self.reconfigure_clients[words[2]] = dynamic_reconfigure.client.Client(words[2], timeout=TIMEOUT)
+            value = yaml.safe_load(words[4])
+            answer = self.reconfigure_clients[words[2]].update_configuration({words[3]: value})
+            if answer[words[3]] == value or answer[words[3]] != answer[words[3]]:  # taken, or NaN
+                raise RuntimeError(f"{part}: the node answered {answer[words[3]]!r}, not the value it keeps")
+        else:
+            raise RuntimeError(f"unsupported command: {part}")
+
+    def subscribe(self, commands):
+        for part in [part for command in commands for part in command.split(" && ")]:
+            words = shlex.split(part)
             if words[:4] == ["rostopic", "echo", "-n", "1"] and words[4] not in self.inboxes:
                 kind = topic_type(words[4])
                 self.inboxes[words[4]] = Inbox(words[4], roslib.message.get_message_class(kind))
@@ -250,6 +348,35 @@ class Session:
             publisher.unregister()
         for inbox in self.inboxes.values():
             inbox.subscriber.unregister()
+        for client in self.reconfigure_clients.values():
+            client.close()
+
+
+def startup_fatal(log_dir):
+    """The FATAL line of the node started on STARTUP_FATAL's parameters (it must exit with status 1)."""
+    _, name, value = STARTUP_FATAL
+    root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+    parameters = {}
+    for config in ("node.yaml", "s175.yaml"):
+        with open(os.path.join(root, "config", config)) as f:
+            parameters.update(yaml.safe_load(f))
+    parameters[name] = value
+    rospy.set_param(NODE, parameters)
+    binary = roslib.packages.find_node("drift_seakeeping", "drift_seakeeping_node")[0]
+    log = os.path.join(log_dir, "startup-fatal.log")
+    with open(log, "w") as out:
+        node = subprocess.Popen([binary, "__name:=" + NODE[1:]], stdout=out, stderr=subprocess.STDOUT)
+        try:
+            code = node.wait(timeout=TIMEOUT)
+        except subprocess.TimeoutExpired:
+            stop_process(node, "drift_seakeeping_node")
+            raise RuntimeError(f"the node did not exit on the bad parameter ~{name} (see {log})")
+    rospy.delete_param(NODE)
+    with open(log, errors="replace") as f:
+        lines = [re.sub(r"\x1b\[[0-9;]*m", "", line) for line in f.read().splitlines() if "FATAL" in line]
+    if code != 1 or len(lines) != 1:
+        raise RuntimeError(f"the node on the bad parameter ~{name} exited with {code}, FATAL lines {lines} (see {log})")
+    return lines[0][lines[0].index("]: ") + 3:] if "]: " in lines[0] else lines[0]
 
 
 def main():
@@ -270,6 +397,7 @@ def main():
                 raise RuntimeError(f"roscore did not come up (see {args.log_dir}/roscore.log)")
             time.sleep(0.1)
         rospy.init_node("rosservice", anonymous=True)  # as rosservice.call_service initialises it
+        blocks[STARTUP_FATAL[0]] = startup_fatal(args.log_dir)
         for name, launch_args, steps in SESSIONS:
             if rospy.has_param(NODE):
                 rospy.delete_param(NODE)  # each session starts from its launch file's parameters
@@ -280,22 +408,40 @@ def main():
             except rospy.ROSException:
                 raise RuntimeError(f"the node did not come up (see {log})")
             session = Session()
-            session.subscribe(steps)
+            quote_steps = QUOTE_STEPS.get(name, [])
+            session.subscribe([step[0] for step in steps] + [step[1] for step in quote_steps] +
+                              (["rostopic echo -n 1 /diagnostics"] if name in FIRST_DIAGNOSTICS else []))
+            if name in FIRST_DIAGNOSTICS:
+                blocks[FIRST_DIAGNOSTICS[name]] = genpy.message.strify_message(
+                    session.inboxes["/diagnostics"].wait_for(lambda m: True))
             text = ""
             for command, fields, accept in steps:
                 text += "$ " + command + "\n" + session.run(command, fields, accept)
             last_rejection = 0.0
-            for quote, command, source in QUOTE_STEPS.get(name, []):
+            for quote, command, source in quote_steps:
                 if source == "message":
                     blocks[quote] = yaml.safe_load(session.run(command, ["message"], None))["message"]
-                    continue
-                time.sleep(max(0.0, last_rejection + 1.2 - time.monotonic()))  # past the WARN's throttle
-                offset = os.path.getsize(log)
-                session.run(command, None, None)
-                blocks[quote] = next_rejection(log, offset)
-                last_rejection = time.monotonic()
+                elif source == "reconfigure":
+                    offset = os.path.getsize(log)
+                    session.run(command, None, None)
+                    blocks[quote] = next_rejection(log, offset, "dynamic_reconfigure refused, the node keeps its "
+                                                               "settings: ")
+                elif callable(source):
+                    blocks[quote] = session.run(command, None, source)
+                else:
+                    time.sleep(max(0.0, last_rejection + 1.2 - time.monotonic()))  # past the WARN's throttle
+                    offset = os.path.getsize(log)
+                    session.run(command, None, None)
+                    blocks[quote] = next_rejection(log, offset)
+                    last_rejection = time.monotonic()
             session.close()
             blocks[name] = text
+            if name == SESSIONS[-1][0]:  # the master goes away under the running node
+                offset = os.path.getsize(log)
+                stop_process(core, "roscore")
+                core = None
+                marker = "lost the ROS master at "
+                blocks[MASTER_LOST] = marker + next_rejection(log, offset, marker)
             stop_process(launch, "roslaunch")
             launch = None
     finally:

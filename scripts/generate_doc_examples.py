@@ -20,7 +20,11 @@ hand. The node's outputs (ROS_INTERFACE.md)
 come from scripts/doc_examples_ros.py: the documented commands against the launch files on a roscore
 of its own on a free port, started at once and run while the CLI examples are generated (about 15 s).
 Messages quoted inside sentences are not rewritten but checked (QUOTED): each must stand in its
-document and match what the code prints now.
+document and match what the code prints now; a template's placeholders (N, <hull>) and numbers that
+vary from run to run (stamps, ages) are checked as patterns. The node's quoted messages come from
+doc_examples_ros.py too: refusals of services, topics, ~reload and dynamic_reconfigure, the FATAL
+line of a start on a bad parameter, the ERROR line when the master goes away, and the statuses of
+a /diagnostics message.
 
 Not generated, on purpose:
   * measurements: benchmark figures and timings (docs/PERFORMANCE.md, "Latency" in
@@ -30,11 +34,14 @@ Not generated, on purpose:
     `drift_seakeeping_bench sea_state`, which runs for about 12 minutes;
   * test results quoted with their tolerances (docs/VALIDATION.md and the figures other pages
     quote with the test that checks them): the tests check them;
-  * what is not an output: commands, YAML inputs, formulas, and message templates with
-    placeholders (N, ..., <hull>);
+  * what is not an output: commands, YAML inputs, formulas;
   * node outputs that differ from run to run: the topic predictions' RAOs and significant
     amplitudes (drift lattice or exact cuts, depending on how far the background fill has got),
-    diagnostics with ages and times, log lines with stamps.
+    whole diagnostics with ages and times (their quoted statuses are checked as patterns);
+  * the diagnostics statuses of states a short run does not reach (an overdue prediction, a failed
+    one, a computation over budget, stale or missing currents, a clock that jumped back, a present
+    cell outside the operable set): ROS_INTERFACE.md describes them as templates, and their
+    pure functions are unit-tested (test_node_health, test_navigation_input).
 
 usage: scripts/generate_doc_examples.py [--check] [--cli PATH]
 """
@@ -352,10 +359,11 @@ HULL_ERRORS = [
 
 
 
-def box_triangles(length=100.0, breadth=20.0, depth=10.0):
-    """The closed surface of a box (x 0 .. length, y +-breadth/2, z 0 .. depth), 12 triangles with
-    their vertices counter-clockwise seen from outside."""
-    x, y, z = (0.0, length), (-breadth / 2, breadth / 2), (0.0, depth)
+def box_triangles(length=100.0, breadth=20.0, depth=10.0, x0=0.0, y0=None):
+    """The closed surface of a box (x x0 .. x0 + length, y y0 .. y0 + breadth, by default
+    +-breadth/2, z 0 .. depth), 12 triangles with their vertices counter-clockwise seen from outside."""
+    y0 = -breadth / 2 if y0 is None else y0
+    x, y, z = (x0, x0 + length), (y0, y0 + breadth), (0.0, depth)
 
     def corner(i, j, k):
         return (x[i], y[j], z[k])
@@ -381,9 +389,12 @@ def write_ascii_stl(path, triangles):
 def mesh_error(name, triangles, placement="draft: 5.0", units="m", mass="lcg: 50.0, kg: 5.0",
                radii="{roll: 7.0, pitch: 25.0, yaw: 26.0}"):
     """The CLI's error on a hull file NAME.yaml with the mesh NAME.stl of `triangles` (None: no
-    file), both written into the work directory."""
+    file; a string: the file's text), both written into the work directory."""
     def make(cli, work):
-        if triangles is not None:
+        if isinstance(triangles, str):
+            with open(os.path.join(work, name + ".stl"), "w") as f:
+                f.write(triangles)
+        elif triangles is not None:
             write_ascii_stl(os.path.join(work, name + ".stl"), triangles)
         with open(os.path.join(work, name + ".yaml"), "w") as f:
             f.write(f"hull: {{name: box, mesh: {name}.stl, units: {units}, {placement}}}\n"
@@ -406,7 +417,13 @@ MESH_ERRORS = [  # the 100 m x 20 m x 10 m box barge as a mesh, at 5 m draft
     # read as millimetres: draft, LCG, KG and radii scaled to match, the displacement that of the barge
     mesh_error("millimetres", BOX, placement="draft: 0.005", units="mm",
                mass="displacement: 1.025e+7, lcg: 0.05, kg: 0.005", radii="{roll: 0.007, pitch: 0.025, yaw: 0.026}"),
+    # two boxes that touch along one vertical edge (x 50, y 0), used by four triangles
+    mesh_error("shared_edge", box_triangles(50.0, 10.0, 10.0, y0=-10.0) + box_triangles(50.0, 10.0, 10.0, x0=50.0, y0=0.0),
+               mass="lcg: 50.0, kg: 5.0"),
+    # two closed boxes that cross each other (a plus sign seen from above)
+    mesh_error("crossing_boxes", BOX + box_triangles(20.0, 60.0, 10.0, x0=40.0)),
     mesh_error("missing", None),
+    mesh_error("unreadable", "not a mesh\n"),
 ]
 
 
@@ -426,15 +443,64 @@ def cli_error(args):
     return make
 
 
+MESH_ERROR_TEXT = {}  # work directory -> the mesh-errors block
+
+
+def mesh_errors(cli, work):
+    """The CLI's errors on MESH_ERRORS, one a line (the mesh-errors block of HULL_FORMAT.md)."""
+    if work not in MESH_ERROR_TEXT:
+        MESH_ERROR_TEXT[work] = "".join(make(cli, work) for make in MESH_ERRORS)
+    return MESH_ERROR_TEXT[work]
+
+
+def gm_zero(tree):
+    """config/s175.yaml with KG at the transverse metacentre (KM = KB + BM of `hydrostatics`)."""
+    rows = dict(line.split(",")[:2] for line in run(CLI["path"], ["hydrostatics", "--hull", S175]).splitlines()
+                if not line.startswith("#") and "," in line)
+    tree["mass"]["kg"] = float(rows["kg"]) + float(rows["gm_transverse"])
+
+
+def section_folding_back(tree):
+    """RELIABILITY.md's contour whose horizontal run at z = 1 m turns back (y 0, 8, 3, 12, 12.7 at
+    z 0, 1, 1, 5, 11) as the midship station of config/s175.yaml."""
+    station = section(tree, len(tree["hull"]["sections"]) // 2)
+    station["y"], station["z"] = [0.0, 8.0, 3.0, 12.0, 12.7], [0.0, 1.0, 1.0, 5.0, 11.0]
+
+
+CLI = {}  # "path": the CLI of this run
+NUMBER = r"-?(?:\d+(?:\.\d*)?|\.\d+)(?:e[+-]?\d+)?"  # as C++ streams print them
+NUMBERS = "any number"  # a placeholder of QUOTED: every number of the quotation stands for any number
+MESH_TEMPLATES = [  # HULL_FORMAT.md's list of the mesh errors, with N and K for the numbers
+    "N open edges (used by only one triangle): the mesh must be closed",
+    "N edges join triangles of opposite orientation (flipped normals)",
+    "N edges are shared by more than two triangles",
+    "the enclosed volume is ... (<= 0): the normals point into the hull",
+    "the mesh lies entirely above the waterline", "entirely below the waterline",
+    "the waterline intersects itself",
+    "the displaced volume ... is K times the given displacement ...: wrong units suspected (hull.units)",
+    "no such mesh file", "cannot read ...",
+]
+
 # Messages quoted inside a sentence rather than in a block: each quotation must stand, as written
 # (line breaks count as spaces), in its document and match what the code prints for the input
-# given here ("..." in a quotation stands for any text). They are checked, not rewritten.
+# given here ("..." in a quotation stands for any text). An optional fourth element maps the
+# placeholders of a quotation (whole words such as N or <hull>) to the regular expressions they
+# stand for; NUMBERS makes every number of the quotation match any number (stamps, ages). They
+# are checked, not rewritten.
 QUOTED = [
     ("README.md", "start:stop:step", cli_error(["motions", "--hull", S175, "--omega", "0:10:350", "--no-cache"])),
     ("docs/HULL_FORMAT.md", "hull.draught: unknown field (allowed: name, ...)",
      lambda cli, work: bad_input_error(cli, work, *HULL_ERRORS[0])),
     ("docs/HULL_FORMAT.md", "hull: the displaced volume is 0.0 m^3 ...",
      lambda cli, work: bad_input_error(cli, work, "zero_half_breadths", zero_half_breadths)),
+    ("docs/RELIABILITY.md", "hull: the displaced volume is 0.0 m^3 ...",
+     lambda cli, work: bad_input_error(cli, work, "zero_half_breadths", zero_half_breadths)),
+    ("docs/RELIABILITY.md", "mass.kg: the transverse metacentric height GM_T = ... is zero",
+     lambda cli, work: bad_input_error(cli, work, "gm_zero", gm_zero)),
+    ("docs/RELIABILITY.md", "hull.sections[i].y[2]: the horizontal run at z = 1.0 m turns back (y 8.0 -> 3.0 m "
+     "after the contour ran the other way), folding the section onto itself",
+     lambda cli, work: bad_input_error(cli, work, "section_folding_back", section_folding_back), {"i": r"\d+"}),
+] + [("docs/HULL_FORMAT.md", template, mesh_errors, {"N": r"\d+", "K": NUMBER}) for template in MESH_TEMPLATES] + [
     ("docs/MODEL_OPTIONS.md", "model.discretisation.strips: must be an integer in [4, 400], got 2",
      lambda cli, work: bad_input_error(cli, work, "two_strips", setter("model", "discretisation", "strips", 2),
                                        MOTIONS_ONE_FREQUENCY)),
@@ -443,6 +509,10 @@ QUOTED = [
      "wave_frequencies: at most 1000 frequencies per request (~max_request_frequencies), got 1001",
      ros_block("ros-quote-too-many-frequencies")),
     ("docs/ROS_INTERFACE.md", "method: unknown method 'asn' ...", ros_block("ros-quote-unknown-method")),
+    ("docs/ROS_INTERFACE.md", "wave_frequencies[1] must be ...", ros_block("ros-session")),
+    ("docs/ROS_INTERFACE.md", "sea_state.significant_wave_height: ...", ros_block("ros-quote-operability-hs-too-high")),
+    ("docs/ROS_INTERFACE.md", "drift_angle ...", ros_block("ros-quote-operability-drift-too-large")),
+    ("docs/ROS_INTERFACE.md", "method: unknown method", ros_block("ros-quote-operability-unknown-method")),
     ("docs/ROS_INTERFACE.md", "grid: 360 headings x 6 speeds = 2160 cells, at most 216 are allowed",
      ros_block("ros-quote-grid-too-large")),
     ("docs/ROS_INTERFACE.md", "grid.speeds: must be finite and >= 0 m/s, got -nan", ros_block("ros-quote-speed-nan")),
@@ -461,18 +531,63 @@ QUOTED = [
      ros_block("ros-quote-odometry-zero-quaternion")),
     ("docs/ROS_INTERFACE.md", "odometry child_frame_id 'ins': no transform to 'base_link': ...",
      ros_block("ros-quote-odometry-unknown-frame")),
+    ("docs/ROS_INTERFACE.md", "odometry header.stamp: 1798130100.000 s is 100.000 s in the future ...",
+     ros_block("ros-quote-odometry-future"), {NUMBERS: None}),  # the stamps are those of the run
+    ("docs/ROS_INTERFACE.md", "invalid parameter ~wave_frequencies.step: must be > 0 rad/s, got -0.1 (private "
+     "namespace /drift_seakeeping_node); the node exits", ros_block("ros-quote-startup-fatal")),
+    ("docs/ROS_INTERFACE.md", "~mass.lcg: 60.0 m is -24.95048472 m from the LCB 84.95048472 m: the static trim "
+     "(GM_L 203.0142234 m) would move the ends by 10.7537658 m, more than half the draft 9.5 m (set "
+     "~accept_implausible_hull: true to use this hull anyway)", ros_block("ros-quote-reload-implausible-lcg")),
+    ("docs/ROS_INTERFACE.md", "heading_threshold: must be >= 0 rad, got -nan", ros_block("ros-quote-reconfigure-nan")),
+    ("docs/ROS_INTERFACE.md", "sea_state.spectrum: must be 'jonswap' or 'pierson_moskowitz', got 'bretschneider'",
+     ros_block("ros-quote-reconfigure-spectrum")),
+    ("docs/ROS_INTERFACE.md", "lost the ROS master at ...", ros_block("ros-quote-master-lost")),
+    # /diagnostics messages of the default launch (the first with the status quoted) and of the
+    # navigation launch (before any odometry, while it comes, after it stopped)
+    ("docs/ROS_INTERFACE.md", "last prediction published", ros_block("ros-quote-diagnostics")),
+    ("docs/ROS_INTERFACE.md", "computations within budget", ros_block("ros-quote-diagnostics-within-budget")),
+    ("docs/ROS_INTERFACE.md", "model valid: <hull>, method <m>", ros_block("ros-quote-diagnostics"),
+     {"<hull>": "S-175", "<m>": "asm"}),
+    ("docs/ROS_INTERFACE.md", "model valid with N hull warnings: <first>",
+     ros_block("ros-quote-diagnostics-hull-warnings"), {"N": "2", "<first>": r"mass\.displacement: \S.*"}),
+    ("docs/ROS_INTERFACE.md", "operability polar being computed", ros_block("ros-quote-diagnostics-polar-pending")),
+    ("docs/ROS_INTERFACE.md", "navigation inputs fresh, current applied / not applied",
+     ros_block("ros-quote-diagnostics-fresh-odometry"), {"applied / not applied": "(not )?applied"}),
+    ("docs/ROS_INTERFACE.md", "no odometry message accepted yet", ros_block("ros-quote-diagnostics-before-odometry")),
+    ("docs/ROS_INTERFACE.md", "stale input: the odometry velocity is 5.02 s old (max_input_age 1.00 s)",
+     ros_block("ros-quote-diagnostics-stale-odometry"), {NUMBERS: None}),  # the age is that of the run
 ]
+
+
+def quotation_pattern(quotation, placeholders):
+    """The regular expression of a quotation: "..." any text, each placeholder (a whole word of the
+    quotation, e.g. N, or <hull>) its pattern, NUMBERS any number; the rest literal."""
+    tokens = [re.escape("...")]
+    for name in sorted(placeholders, key=len, reverse=True):
+        tokens.append((r"(?<![\w.])" + NUMBER + r"(?![\w])") if name == NUMBERS else
+                      (r"(?<!\w)" + re.escape(name) + r"(?!\w)"))
+    pattern, end = "", 0
+    for match in re.finditer("|".join(f"({t})" for t in tokens), quotation):
+        pattern += re.escape(quotation[end:match.start()])
+        if match.group(0) == "...":
+            pattern += ".*?"
+        elif match.group(0) in placeholders:
+            pattern += f"(?:{placeholders[match.group(0)]})"
+        else:
+            pattern += f"(?:{NUMBER})"
+        end = match.end()
+    return pattern + re.escape(quotation[end:])
 
 
 def check_quotations(cli, work):
     """The QUOTED quotations that are missing from their document or do not match the code's output."""
     failures = []
-    for document, quotation, make in QUOTED:
+    for document, quotation, make, *placeholders in QUOTED:
         if quotation not in " ".join(read(os.path.join(ROOT, document)).split()):  # across line breaks
             failures.append(f"{document}: the quotation '{quotation}' is no longer in the document")
             continue
         output = make(cli, work)
-        pattern = ".*?".join(re.escape(part) for part in quotation.split("..."))
+        pattern = quotation_pattern(quotation, placeholders[0] if placeholders else {})
         if not re.search(pattern, output):
             failures.append(f"{document}: '{quotation}' does not match what the code prints:\n{output}")
     return failures
@@ -504,7 +619,7 @@ EXAMPLES = {
     "sea-state-estimate": sea_state_estimate,
     "hull-errors": error_list(HULL_ERRORS),
     "criteria-errors": error_list(CRITERIA_ERRORS),
-    "mesh-errors": lambda cli, work: "".join(make(cli, work) for make in MESH_ERRORS),
+    "mesh-errors": mesh_errors,
     "model-options-defaults": default_model_options,
     "model-options-header": model_options_header,
     "annotated-hull-hydrostatics": annotated_hull_hydrostatics,
@@ -512,6 +627,8 @@ EXAMPLES = {
     "ros-session": ros_block("ros-session"),
     "ros-navigation": ros_block("ros-navigation"),
 }
+
+NODE_BLOCKS = {"ros-compute-motions", "ros-session", "ros-navigation"}  # those that need doc_examples_ros.py
 
 BLOCK = re.compile(r"(<!-- generated by scripts/generate_doc_examples.py: (?P<name>[a-z0-9-]+) -->\n"
                    r"```[a-z]*\n)(?P<body>.*?)(```\n<!-- end of generated (?P=name) -->)", re.S)
@@ -529,11 +646,16 @@ def main():
     parser.add_argument("--check", action="store_true", help="compare only; exit 1 when a block is stale")
     parser.add_argument("--cli", default=DEFAULT_CLI, help="drift_seakeeping_cli binary")
     args = parser.parse_args()
+    CLI["path"] = args.cli
     stale, used = 0, set()
     with tempfile.TemporaryDirectory(prefix="doc_examples_") as work:
         ROS["blocks"] = RosBlocks(args.cli, work)
         try:
+            # the blocks of the CLI first, the node's last: they wait for doc_examples_ros.py
             cache = {}
+            names = {m.group("name") for path in documents() for m in BLOCK.finditer(read(path))}
+            for name in sorted(names & set(EXAMPLES), key=lambda name: name in NODE_BLOCKS):
+                cache[name] = EXAMPLES[name](args.cli, work)
             for path in documents():
                 text = read(path)
 
