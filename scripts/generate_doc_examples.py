@@ -39,9 +39,11 @@ Not generated, on purpose:
     amplitudes (drift lattice or exact cuts, depending on how far the background fill has got),
     whole diagnostics with ages and times (their quoted statuses are checked as patterns);
   * the diagnostics statuses of states a short run does not reach (an overdue prediction, a failed
-    one, a computation over budget, stale or missing currents, a clock that jumped back, a present
-    cell outside the operable set): ROS_INTERFACE.md describes them as templates, and their
-    pure functions are unit-tested (test_node_health, test_navigation_input).
+    one, a computation over budget, stale or missing currents, a stale separate heading, a clock
+    that jumped back, a finished or failed operability polar, a present cell outside the operable
+    set): ROS_INTERFACE.md gives them as templates, and their pure functions are unit-tested
+    (test_node_health, test_navigation_input);
+  * messages of other programs (HydroDyn's FATAL in INTEROP.md).
 
 usage: scripts/generate_doc_examples.py [--check] [--cli PATH]
 """
