@@ -62,6 +62,20 @@ void addWeighted(ShipCoefficients& sum, double weight, const ShipCoefficients& k
   sum.exciting_force += weight * k.exciting_force;
 }
 
+// A method's coefficients and forces of one frequency in ship axes, without the O(tau) terms of
+// the drift correction: `rotation` (DriftMethod::toShipAxes) applied to the strip-axis part, the
+// method's ship-axis terms (addShipAxisTerms, from the strip-axis coefficients) and the consistent
+// ASM's free-surface cross flow (already in ship axes). coefficients() and motionsAt() share it.
+ShipCoefficients inShipAxes(const DriftMethod& method, const SeakeepingOptions& options, const ShipCondition& condition,
+                            const NativeCoefficients& n, const Matrix6d& rotation) {
+  ShipCoefficients out = transformed(n.zeroth, rotation);
+  method.addShipAxisTerms(options, condition, n.encounter_frequency, n.zeroth, out.added_mass, out.damping);
+  out.added_mass += n.cross_flow.added_mass;
+  out.damping += n.cross_flow.damping;
+  out.exciting_force += n.cross_flow.exciting_force;
+  return out;
+}
+
 // The largest |eigenvalue| of a 5x5 complex matrix.
 double spectralRadius(const Matrix5cd& m) {
   return Eigen::ComplexEigenSolver<Matrix5cd>(m, false).eigenvalues().cwiseAbs().maxCoeff();
@@ -751,13 +765,11 @@ CoefficientSet SeakeepingModel::coefficients(StripMethod method, const ShipCondi
     f.validity_reason = validityReason(method, condition, f.encounter_frequency);
     f.outside_validity = !f.validity_reason.empty();
     const NativeCoefficients n = impl_->native(method, condition, db, omegas[i], f.encounter_frequency, options_);
-    f.added_mass = rotation * (n.zeroth.added_mass + n.tau * n.first_order.added_mass) * rotation.transpose();
-    f.damping = rotation * (n.zeroth.damping + n.tau * n.first_order.damping) * rotation.transpose();
-    driftMethod(method).addShipAxisTerms(options_, condition, n.encounter_frequency, n.zeroth, f.added_mass, f.damping);
-    f.exciting_force = rotation.cast<cd>() * (n.zeroth.exciting_force + n.tau * n.first_order.exciting_force);
-    f.added_mass += n.cross_flow.added_mass;
-    f.damping += n.cross_flow.damping;
-    f.exciting_force += n.cross_flow.exciting_force;
+    const ShipCoefficients ship = inShipAxes(driftMethod(method), options_, condition, n, rotation);
+    const ShipCoefficients first_order = transformed(n.first_order, rotation);  // zero without O(tau) terms
+    f.added_mass = ship.added_mass + n.tau * first_order.added_mass;
+    f.damping = ship.damping + n.tau * first_order.damping;
+    f.exciting_force = ship.exciting_force + n.tau * first_order.exciting_force;
     if (n.encounter_frequency < 0.0) f.exciting_force = f.exciting_force.conjugate();  // exp(+i|omega_e|t)
     if (impl_->usesEnergyRelation(condition, options_))
       f.damping = withEnergyRelationRotations(f.damping, impl_->energyRelation(omegas[i]));
@@ -787,13 +799,10 @@ FrequencyMotions SeakeepingModel::motionsAt(StripMethod method, const ShipCondit
   equations.mass = hydrostatics_.mass_matrix;
   equations.restoring = hydrostatics_.restoring;
   equations.encounter_frequency = omega_e;
-  equations.added_mass = rotation * n.zeroth.added_mass * rotation.transpose();
-  equations.damping = rotation * n.zeroth.damping * rotation.transpose();
-  drift_method.addShipAxisTerms(options, condition, omega_e, n.zeroth, equations.added_mass, equations.damping);
-  equations.force = withoutSurge(rotation.cast<cd>() * n.zeroth.exciting_force);
-  equations.added_mass += n.cross_flow.added_mass;  // the consistent ASM's cross flow (ship axes)
-  equations.damping += n.cross_flow.damping;
-  equations.force += withoutSurge(n.cross_flow.exciting_force);
+  const ShipCoefficients ship = inShipAxes(drift_method, options, condition, n, rotation);
+  equations.added_mass = ship.added_mass;
+  equations.damping = ship.damping;
+  equations.force = withoutSurge(ship.exciting_force);
   const bool first_order = drift_method.hasFirstOrderTerms();
   const bool coupled = options.drift_correction_solution == DriftCorrectionSolution::kCoupled;
   if (first_order && coupled) {
