@@ -291,13 +291,7 @@ struct SeakeepingModel::Impl {
   // u = U cos(beta) for the speed terms, v = U sin(beta) in tau = v omega_e / g.
   ShipCoefficients crossFlowInShipAxes(const ShipCondition& condition, double omega, double omega_e) const {
     const MethodFrame frame = lateralStreamFrame(condition);
-    StripSynthesisInput input;
-    input.omega = omega;
-    input.encounter_frequency = omega_e;
-    input.speed = frame.speed;
-    input.wave_heading = frame.heading;
-    input.diffraction = model.options_.diffraction;
-    input.longitudinal_froude_krylov = model.options_.longitudinal_froude_krylov;
+    const StripSynthesisInput input = synthesisInput(omega, omega_e, frame);
     const Water& water = model.description_.water;
     ShipCoefficients per_tau = firstOrderCoefficients(*drift_correction, drift_correction->at(std::abs(omega_e)), input,
                                                       model.options_.drift_terms, water, FirstOrderPart::kFreeSurfaceCrossFlow);
@@ -410,13 +404,9 @@ struct SeakeepingModel::Impl {
     return out;
   }
 
-  // native() on the method's own database (no lattice).
-  NativeCoefficients nativeExact(StripMethod method, const ShipCondition& condition, SectionDatabase& db, double omega,
-                                 double encounter_frequency, const SeakeepingOptions& options) const {
-    const MethodFrame frame = driftMethod(method).frame(condition);
-    const double section_frequency = sectionFrequency(encounter_frequency);
-    const double omega_e = encounter_frequency < 0.0 ? -section_frequency : section_frequency;
-    const std::vector<SectionFrequencyData> sections = db.at(section_frequency);
+  // The strip synthesis of wave frequency omega at the signed encounter frequency omega_e (as
+  // solved) in a method's frame, with the model's diffraction options.
+  StripSynthesisInput synthesisInput(double omega, double omega_e, const MethodFrame& frame) const {
     StripSynthesisInput input;
     input.omega = omega;
     input.encounter_frequency = omega_e;
@@ -424,6 +414,17 @@ struct SeakeepingModel::Impl {
     input.wave_heading = frame.heading;
     input.diffraction = model.options_.diffraction;
     input.longitudinal_froude_krylov = model.options_.longitudinal_froude_krylov;
+    return input;
+  }
+
+  // native() on the method's own database (no lattice).
+  NativeCoefficients nativeExact(StripMethod method, const ShipCondition& condition, SectionDatabase& db, double omega,
+                                 double encounter_frequency, const SeakeepingOptions& options) const {
+    const MethodFrame frame = driftMethod(method).frame(condition);
+    const double section_frequency = sectionFrequency(encounter_frequency);
+    const double omega_e = encounter_frequency < 0.0 ? -section_frequency : section_frequency;
+    const std::vector<SectionFrequencyData> sections = db.at(section_frequency);
+    const StripSynthesisInput input = synthesisInput(omega, omega_e, frame);
     NativeCoefficients out;
     out.encounter_frequency = omega_e;
     out.zeroth = integrateStrips(db, sections, input, model.description_.water);
