@@ -552,10 +552,11 @@ void SeakeepingNode::takeNavigationSample(const NavigationSample& sample, const 
 // ---------------------------------------------------------------------------------------------
 // Services
 
-bool SeakeepingNode::onComputeCoefficients(::drift_seakeeping::ComputeCoefficients::Request& request,
-                                           ::drift_seakeeping::ComputeCoefficients::Response& response) {
+template <class Request, class Response, class Compute>
+void SeakeepingNode::serveModelRequest(const char* service, const Request& request, Response& response,
+                                       Compute compute) {
   const auto s = settings();
-  answer("compute_coefficients", response, [&] {
+  answer(service, response, [&] {
     checkRequestSize(request.wave_frequencies.size(), s->max_request_frequencies);
     timedServiceCall([&] {
       const auto model = service_model_.get();
@@ -563,26 +564,28 @@ bool SeakeepingNode::onComputeCoefficients(::drift_seakeeping::ComputeCoefficien
       const ShipCondition condition = conditionOf(request);
       const std::vector<double> omegas = frequenciesOf(request);
       checkedRequestCost(*model, method, condition, omegas);
-      toMessage(model->coefficients(method, condition, omegas, &cancel_), response);
+      compute(*model, method, condition, omegas);
     });
   });
+}
+
+bool SeakeepingNode::onComputeCoefficients(::drift_seakeeping::ComputeCoefficients::Request& request,
+                                           ::drift_seakeeping::ComputeCoefficients::Response& response) {
+  serveModelRequest("compute_coefficients", request, response,
+                    [&](SeakeepingModel& model, StripMethod method, const ShipCondition& condition,
+                        const std::vector<double>& omegas) {
+                      toMessage(model.coefficients(method, condition, omegas, &cancel_), response);
+                    });
   return true;
 }
 
 bool SeakeepingNode::onComputeMotions(::drift_seakeeping::ComputeMotions::Request& request,
                                       ::drift_seakeeping::ComputeMotions::Response& response) {
-  const auto s = settings();
-  answer("compute_motions", response, [&] {
-    checkRequestSize(request.wave_frequencies.size(), s->max_request_frequencies);
-    timedServiceCall([&] {
-      const auto model = service_model_.get();
-      const StripMethod method = methodOf(request.method, s->method);
-      const ShipCondition condition = conditionOf(request);
-      const std::vector<double> omegas = frequenciesOf(request);
-      checkedRequestCost(*model, method, condition, omegas);
-      toMessage(model->motions(method, condition, omegas, &cancel_), response);
-    });
-  });
+  serveModelRequest("compute_motions", request, response,
+                    [&](SeakeepingModel& model, StripMethod method, const ShipCondition& condition,
+                        const std::vector<double>& omegas) {
+                      toMessage(model.motions(method, condition, omegas, &cancel_), response);
+                    });
   return true;
 }
 

@@ -133,6 +133,10 @@ class SeakeepingNode {
   /// Runs one service computation on the service model with its budget bookkeeping.
   template <class Compute>
   void timedServiceCall(Compute compute);
+  /// compute_coefficients and compute_motions: the request's size and cost limits, then
+  /// `compute(model, method, condition, omegas)` on the service model, answered into `response`.
+  template <class Request, class Response, class Compute>
+  void serveModelRequest(const char* service, const Request& request, Response& response, Compute compute);
   double monotonicNow() const;
 
   // worker
