@@ -49,7 +49,7 @@ constexpr double kMinSectionSize = 1e-6;  // [m]
 // against radiated energy) is off by 0.2 % at 1 deg, 0.8 % at 0.3 deg, 7 % at 0.1 deg and 44 % at 0.03 deg
 // with 60 panels, where the sway added mass turns negative; 200 panels hold 0.4 % to 0.1 deg.
 // Below kMinFaceAngle (0.57 deg, no hull section or drift cut comes near it) a spike is refused.
-// Found by fuzz_section_geometry (22 Dec, eight crashes in a 15 min campaign): contours folding
+// Found by fuzz_section_geometry (eight crashes in a 15 min campaign): contours folding
 // back on themselves at a vertex passed every check, then the solver threw "singular".
 constexpr double kMinClearance = 1e-5;  // smallest gap between faces, as a fraction of the section size
 constexpr double kMinFaceAngle = 1e-2;  // [rad] smallest angle between the two faces at a vertex (0.57 deg)
