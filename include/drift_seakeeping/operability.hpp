@@ -13,6 +13,7 @@
 // cell only re-assembles the strips at its encounter frequencies (docs/PERFORMANCE.md).
 #pragma once
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -57,6 +58,10 @@ struct OperabilityRequest {
   /// Also evaluate the polar of every model variant of the uncertainty band (motion_spread.hpp)
   /// and mark the cells whose verdict differs between them (OperabilityPolar::uncertain).
   bool mark_uncertain = false;
+  /// Optional: called before each cell (also the cells of the band's variants), e.g. to let more
+  /// urgent calls on the same model go first (the node's predictions, prediction_priority.hpp).
+  /// The polar does not depend on it.
+  std::function<void()> before_cell;
 };
 
 /// Throws std::invalid_argument naming the field: empty or non-finite grid.headings, grid.speeds

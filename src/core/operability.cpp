@@ -108,6 +108,7 @@ OperabilityPolar operabilityPolar(SeakeepingModel& model, const std::vector<Resp
       condition.speed = polar.speeds[s];
       condition.drift_angle = request.drift_per_heading.empty() ? request.drift_angle : request.drift_per_heading[h];
       condition.wave_heading = sea.mean_direction;
+      if (request.before_cell) request.before_cell();
       const PointSeaResponse response =
           pointSeaResponse(model, request.method, condition, sea, points, request.sea_options, cancel,
                            request.formulation ? &*request.formulation : nullptr);

@@ -71,10 +71,12 @@ OperabilityPolar sectorsInput(const Msg& msg) {
 }
 
 // `mark_uncertain`: also the polars of the uncertainty band's variants (OperabilityPolar::uncertain).
+// Each cell waits first while a motion prediction holds a claim on `priority`.
 OperabilityPolar computePolar(SeakeepingModel& model, const SeakeepingSetup& setup, StripMethod method,
                               const SeaState& sea, double drift_angle, OperabilityGrid grid, bool mark_uncertain,
-                              const CancellationToken* cancel) {
+                              PredictionPriority& priority, const CancellationToken* cancel) {
   OperabilityRequest request;
+  request.before_cell = [&priority, cancel] { priority.yieldToPredictions(cancel); };
   request.method = method;
   request.mark_uncertain = mark_uncertain;
   request.sea = toSeaSpectrum(sea, kPi);
@@ -234,7 +236,7 @@ void OperabilityPublisher::polarLoop() {
       const OperabilityPolar polar =
           computePolar(*model_.get(), *options_.operability, options_.method, inputs.sea_state,
                        inputs.drift_angle, nodeGrid(*options_.operability, options_), options_.publish_spread,
-                       &cancel_);
+                       model_.priority(), &cancel_);
       Msg msg = polarMessage(polar, options_.method, inputs.drift_angle, inputs.sea_state, inputs.stamp);
       msg.header.frame_id = options_.frame_id;
       msg.sea_state = stamped(inputs.sea_state, inputs.sea_state_stamp);
@@ -265,7 +267,7 @@ bool OperabilityPublisher::onCompute(::drift_seakeeping::ComputeOperability::Req
     if (!request.speeds.empty()) grid.speeds = request.speeds;
     const OperabilityPolar polar = computePolar(*model_.get(), *options_.operability, method, sea,
                                                 request.drift_angle, grid, request.mark_uncertain,
-                                                &service_cancel_);
+                                                model_.priority(), &service_cancel_);
     response.polar = polarMessage(polar, method, request.drift_angle, sea, ros::Time::now());
     response.polar.header.frame_id = options_.frame_id;
     response.success = true;
@@ -298,6 +300,7 @@ void OperabilityPublisher::diagnose(diagnostic_updater::DiagnosticStatusWrapper&
   status.add("present worst criterion", present_worst_criterion_);
   status.add("polar computation time [s]", last_polar_time_);
   status.add("polar pending", pending_);
+  status.add("polar cells that waited for a prediction", model_.priority().yields());
   status.add("last polar error", last_error_);
 }
 

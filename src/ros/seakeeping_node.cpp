@@ -736,6 +736,7 @@ void SeakeepingNode::workerLoop() {
       inputs = tracker_.takePending();
       clock_.predictionStarted(monotonicNow());
     }
+    const PredictionPriority::Claim prediction_first = model_.priority().claim();  // the polar waits between cells
     predict(inputs);
   }
 }

@@ -4,6 +4,8 @@
 //  * the polar at zero drift is mirror symmetric in heading (symmetric hull, centre-line points);
 //  * at zero speed the roll criterion limits the cells where the roll RAO peaks (beam seas with
 //    the spectral peak at the roll resonance), and roll is negligible in head seas;
+//  * the hook before each cell (the node's yield to its predictions) runs once per cell, also for
+//    the band's variants, and leaves the polar bit-identical;
 //  * bad input names the field.
 #include <gtest/gtest.h>
 
@@ -225,6 +227,26 @@ TEST(Operability, DriftTableOfOneValueEqualsTheHeldDrift) {
     }
   const size_t roll = 3;
   EXPECT_GT(std::abs(a.ratio(3, 0, roll) - b.ratio(3, 0, roll)), 1e-3 * a.ratio(3, 0, roll));
+}
+
+TEST(Operability, HookBeforeEachCellLeavesThePolarUnchanged) {
+  const SeakeepingSetup setup = s175Setup();
+  OperabilityRequest plain = smallRequest(10.0);
+  plain.drift_angle = 3.0 * kPi / 180.0;
+  plain.mark_uncertain = true;
+  OperabilityRequest hooked = plain;
+  size_t calls = 0;
+  hooked.before_cell = [&calls] { ++calls; };
+  const OperabilityPolar a = operabilityPolar(s175(), setup.points, setup.criteria, plain);
+  const OperabilityPolar b = operabilityPolar(s175(), setup.points, setup.criteria, hooked);
+  const size_t cells = a.headings.size() * a.speeds.size();
+  // the request's polar and at least one variant of the band (each cell once per polar)
+  EXPECT_GE(calls, 2 * cells);
+  EXPECT_EQ(calls % cells, 0u);
+  EXPECT_EQ(a.ratios, b.ratios);  // bit-identical: the hook only decides when a cell runs
+  EXPECT_EQ(a.values, b.values);
+  EXPECT_EQ(a.operable, b.operable);
+  EXPECT_EQ(a.uncertain, b.uncertain);
 }
 
 TEST(Operability, SectorsWrapThroughZero) {

@@ -9,8 +9,10 @@
 // ~polar_period, with the latest sea state and drift angle (the changes in between are
 // coalesced). A running polar is not cancelled by newer inputs (at 1 Hz input it would never
 // finish), only at shutdown. A heading or speed change re-publishes the last polar with the new
-// present cell without waiting. Model calls are serialised by the model, so a running polar
-// delays a motion prediction by one cell at most.
+// present cell without waiting. Model calls are serialised by the model, and each polar cell
+// (also of ~compute_operability) first waits while a motion prediction holds a claim on the
+// model's priority (prediction_priority.hpp), so a running polar delays a motion prediction by its
+// present cell at most.
 #pragma once
 
 #include <chrono>

@@ -10,6 +10,9 @@
 // lets it go (at the latest in replace() or in the destructor, when no computation holds it).
 // The fill runs at a lower scheduling priority (kFillNiceIncrement, its worker threads inherit
 // it), so that predictions and service calls, which need the same cores, come first.
+//
+// priority() is the rule between the model's callers: the node's motion predictions hold a claim
+// on it and its background operability polar yields to them between cells (prediction_priority.hpp).
 #pragma once
 
 #include <sys/resource.h>
@@ -24,6 +27,7 @@
 
 #include "drift_seakeeping/cancellation.hpp"
 #include "drift_seakeeping/hull_description.hpp"
+#include "drift_seakeeping/ros/prediction_priority.hpp"
 #include "drift_seakeeping/seakeeping_model.hpp"
 
 namespace drift_seakeeping {
@@ -48,6 +52,9 @@ class SharedModel {
     std::lock_guard<std::mutex> lock(mutex_);
     return std::shared_ptr<core::SeakeepingModel>(current_, &current_->model);  // keeps the fill alive too
   }
+  /// Predictions before background work on this model (prediction_priority.hpp); it outlives
+  /// replace(), which swaps the model only.
+  PredictionPriority& priority() { return priority_; }
   /// Builds a model of `description` and, when that succeeds, uses it from the next get() on;
   /// throws std::exception (and keeps the current model) when the hull cannot be meshed.
   void replace(const core::HullDescription& description, const core::SeakeepingOptions& options) {
@@ -96,6 +103,7 @@ class SharedModel {
 
   mutable std::mutex mutex_;  // current_ (the pointer, not the model)
   std::shared_ptr<Running> current_;
+  PredictionPriority priority_;
 };
 
 }  // namespace ros_interface
