@@ -151,7 +151,9 @@ TEST(RequestLimits, ExactSolveCostIsBoundedPerMethod) {
   // 30 strips of 24 panels: 15 exact frequencies of drift_correction, 60 of asm, 150 of strip
   const std::pair<StripMethod, std::size_t> allowed[] = {
       {StripMethod::kDriftCorrection, 15}, {StripMethod::kAlternativeStrip, 60}, {StripMethod::kStrip, 150}};
-  for (const auto& [method, count] : allowed) {
+  for (const auto& entry : allowed) {
+    const StripMethod method = entry.first;  // named copies: lambdas may not capture structured bindings in C++17
+    const std::size_t count = entry.second;
     EXPECT_EQ(errorOf([&] { checkExactSolveCost(method, count, 0.19, 30, 24, 1, limits); }), "") << methodName(method);
     const std::string error = errorOf([&] { checkExactSolveCost(method, count + 1, 0.19, 30, 24, 1, limits); });
     EXPECT_EQ(error.rfind("wave_frequencies: " + std::to_string(count + 1) + " frequencies meet the ship", 0), 0u)
