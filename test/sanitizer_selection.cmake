@@ -11,5 +11,7 @@ set(DS_SANITIZER_SKIP_BINARIES
 # Single tests left out of a binary's sanitizer run (gtest names; DS_SANITIZER_SKIP_<binary>).
 set(DS_SANITIZER_SKIP_test_drift_lattice
   DriftLattice.InterpolatedRaosAgainstExactCutsBetweenTheNodes)   # 63 lattice-vs-exact comparisons; the lattice: the other DriftLattice tests
+set(DS_SANITIZER_SKIP_test_bounded_cost
+  BoundedCost.ThousandFrequenciesWithTheMostExactSolvesStayWithinTimeAndMemory)   # 1000-frequency requests at the exact-solve limit; the limit: test_request_limits, worst requests: the other BoundedCost test
 set(DS_SANITIZER_SKIP_test_irregular_sea
   IrregularSea.MatchesDenseIntegrationOfTheRaos)   # a 2001-frequency reference; irregularSeaResponse: the other IrregularSea tests
