@@ -133,6 +133,22 @@ void printWarnings(const std::vector<std::string>& warnings) {
   for (const std::string& warning : warnings) std::cerr << "warning: " << warning << "\n";
 }
 
+const char* const kAcceptImplausibleHull = "accept-implausible-hull";
+const char* const kAcceptImplausibleHullHelp =
+    "  --accept-implausible-hull  use a hull whose mass, LCG or GM is grossly implausible (refused\n"
+    "                          without it, naming the field; docs/HULL_FORMAT.md)\n";
+
+void checkModelHull(const Arguments& args, const core::SeakeepingModel& model) {
+  const bool accept = args.has(kAcceptImplausibleHull);
+  std::vector<std::string> accepted;
+  for (const std::string& finding : implausibleHullFindings(model.description(), model.hydrostatics())) {
+    if (!accept) throw std::invalid_argument(finding + " (pass --accept-implausible-hull to use this hull anyway)");
+    accepted.push_back(finding + " (accepted: --accept-implausible-hull)");
+  }
+  printWarnings(model.warnings());
+  printWarnings(accepted);
+}
+
 namespace {
 
 // The flag of each model option the CLI sets (for error messages).

@@ -63,6 +63,15 @@ HullDescription loadHullArgument(const Arguments& args);
 /// Prints each warning on stderr as "warning: <text>".
 void printWarnings(const std::vector<std::string>& warnings);
 
+/// The switch of every command that builds a model (its name without "--"), and its help line.
+extern const char* const kAcceptImplausibleHull;
+extern const char* const kAcceptImplausibleHullHelp;
+/// A model's hull before use: a grossly implausible one (core::implausibleHullFindings: mass
+/// against rho V, LCG against LCB, the sign and size of GM) is refused with the finding, which
+/// names the field, unless --accept-implausible-hull is given (then each finding is a warning);
+/// the model's consistency warnings are printed (printWarnings). Throws std::invalid_argument.
+void checkModelHull(const Arguments& args, const core::SeakeepingModel& model);
+
 /// The model options of a command (docs/MODEL_OPTIONS.md): the `model:` block of the --hull file,
 /// then the flags mapped onto the same tree (--strips, --panels, --frequency-step, --no-rotation,
 /// --lateral-speed-squared, --diffraction, --wave-damping, --threads; only those the command knows) and validated

@@ -52,7 +52,7 @@ const char* kHelp =
 
 const std::set<std::string> kKnown = {"hull",   "format", "out",   "name",     "binary", "speed",
                                       "drift-deg", "headings", "method", "omega", "periods", "ulen",
-                                      "strips", "panels", "frequency-step", "threads", "help"};
+                                      "strips", "panels", "frequency-step", "threads", "help", kAcceptImplausibleHull};
 
 std::string conditionName(const std::string& base, double speed, double drift_deg) {
   char text[64];
@@ -90,7 +90,7 @@ WamitRequest wamitRequestFrom(const Arguments& args, const SeakeepingModel& mode
 int exportWamit(const Arguments& args) {
   const std::string out = args.text("out");
   SeakeepingModel model(loadHullArgument(args), optionsFrom(args));
-  printWarnings(model.warnings());
+  checkModelHull(args, model);
   WamitRequest request = wamitRequestFrom(args, model);
   const std::vector<double> speeds = args.has("speed") ? args.numberList("speed") : std::vector<double>{0.0};
   const std::vector<double> drifts =
@@ -145,7 +145,7 @@ int exportStl(const Arguments& args) {
 int exportGazebo(const Arguments& args) {
   const std::string out = args.text("out");
   SeakeepingModel model(loadHullArgument(args), optionsFrom(args));
-  printWarnings(model.warnings());
+  checkModelHull(args, model);
   const StripMethod method = methodArgument(args);
   const double speed = args.number("speed", 0.0), drift_deg = args.number("drift-deg", 0.0);
   if (std::abs(drift_deg) >= 90.0) throw UsageError("--drift-deg must lie between -90 and 90");
@@ -175,9 +175,9 @@ int exportGazebo(const Arguments& args) {
 }
 
 int runExport(int argc, char** argv) {
-  const Arguments args(argc, argv, 2, kKnown, {"binary", "help"});
+  const Arguments args(argc, argv, 2, kKnown, {"binary", "help", kAcceptImplausibleHull});
   if (args.has("help")) {
-    std::cout << kHelp;
+    std::cout << kHelp << kAcceptImplausibleHullHelp;
     return 0;
   }
   const std::string format = args.text("format");

@@ -58,12 +58,13 @@ std::string optionsHelp() {
          "  --threads N             worker threads (default " + std::to_string(defaults.threads) + ")\n"
          "  --cache-dir DIR         section lattice cache directory (default $XDG_CACHE_HOME/drift_seakeeping,\n"
          "                          else ~/.cache/drift_seakeeping; docs/CACHE_FORMAT.md)\n"
-         "  --no-cache              neither read nor write section cache files\n";
+         "  --no-cache              neither read nor write section cache files\n" +
+         kAcceptImplausibleHullHelp;
 }
 
 const std::set<std::string> kKnown = {"hull", "speed", "heading-deg", "drift-deg", "method", "omega", "strips",
                                       "panels", "frequency-step", "no-rotation", "lateral-speed-squared", "diffraction", "wave-damping",
-                                      "roll-damping", "asm-variant", "drift-correction-solution", "threads", "help", "wavelength-lpp", "cache-dir", "no-cache", "resolved-only", "spread"};
+                                      "roll-damping", "asm-variant", "drift-correction-solution", "threads", "help", "wavelength-lpp", "cache-dir", "no-cache", "resolved-only", "spread", kAcceptImplausibleHull};
 
 // One call: a deck of conditions (every speed x heading x drift angle) at the same frequencies.
 struct Request {
@@ -80,7 +81,7 @@ std::unique_ptr<SeakeepingModel> modelFrom(const Arguments& args) {
   if (args.has("cache-dir") && args.has("no-cache")) throw UsageError("--cache-dir and --no-cache exclude each other");
   if (!args.has("no-cache")) options.cache.directory = args.text("cache-dir", defaultSectionCacheDirectory());
   auto model = std::make_unique<SeakeepingModel>(loadHullArgument(args), options);
-  printWarnings(model->warnings());
+  checkModelHull(args, *model);
   return model;
 }
 
@@ -176,7 +177,7 @@ struct Prepared {
 };
 
 std::optional<Prepared> prepare(int argc, char** argv, const std::string& command, const char* output_help) {
-  const Arguments args(argc, argv, 2, kKnown, {"no-rotation", "lateral-speed-squared", "no-cache", "help", "resolved-only", "spread"});
+  const Arguments args(argc, argv, 2, kKnown, {"no-rotation", "lateral-speed-squared", "no-cache", "help", "resolved-only", "spread", kAcceptImplausibleHull});
   if (args.has("help")) {
     std::cout << "usage: drift_seakeeping_cli " << command << " --hull FILE.yaml [options]\n"
               << optionsHelp() << output_help;

@@ -87,7 +87,7 @@ Loaded load(const Arguments& args) {
     throw ConfigError(path + ": " + e.what());
   }
   out.model = std::make_unique<SeakeepingModel>(description, options);
-  printWarnings(out.model->warnings());
+  checkModelHull(args, *out.model);
   return out;
 }
 
@@ -128,11 +128,11 @@ int runOperability(int argc, char** argv) {
   const Arguments args(argc, argv, 2,
                        {"hull", "hs", "tp", "spectrum", "gamma", "spreading", "drift-deg", "method", "frequencies",
                         "directions", "duration", "threads", "headings", "speeds", "speed-count", "heading-deg",
-                        "speed", "png", "output", "drift-table-deg", "spread", "help"},
-                       {"help", "spread"});
+                        "speed", "png", "output", "drift-table-deg", "spread", "help", kAcceptImplausibleHull},
+                       {"help", "spread", kAcceptImplausibleHull});
   if (args.has("help")) {
     std::cout << "usage: drift_seakeeping_cli operability --hull FILE.yaml --hs H --tp T [options]\n"
-              << kSeaHelp
+              << kSeaHelp << kAcceptImplausibleHullHelp
               << "  --headings LIST         wave headings mu [deg] (180 head seas): a,b,c or start:stop:step\n"
                  "                          (default 0:350:10)\n"
                  "  --speeds LIST           speeds [m/s] (default --speed-count values from 0 to the\n"
@@ -208,10 +208,10 @@ int runOperability(int argc, char** argv) {
 int runPointMotions(int argc, char** argv) {
   const Arguments args(argc, argv, 2,
                        {"hull", "hs", "tp", "spectrum", "gamma", "spreading", "drift-deg", "method", "frequencies",
-                        "directions", "duration", "threads", "heading-deg", "speed", "help"},
-                       {"help"});
+                        "directions", "duration", "threads", "heading-deg", "speed", "help", kAcceptImplausibleHull},
+                       {"help", kAcceptImplausibleHull});
   if (args.has("help")) {
-    std::cout << "usage: drift_seakeeping_cli point-motions --hull FILE.yaml --hs H --tp T [options]\n" << kSeaHelp
+    std::cout << "usage: drift_seakeeping_cli point-motions --hull FILE.yaml --hs H --tp T [options]\n" << kSeaHelp << kAcceptImplausibleHullHelp
               << "  --heading-deg MU        mean wave heading mu [deg] (default 180, head seas)\n"
                  "  --speed U               speed along the track [m/s] (default 0)\n"
                  "Output CSV: per point and response (body axes REP 103): RMS, significant single amplitude\n"

@@ -80,7 +80,7 @@ Ship shipFrom(const Arguments& args) {
   if (args.has("cache-dir") && args.has("no-cache")) throw UsageError("--cache-dir and --no-cache exclude each other");
   if (!args.has("no-cache")) options.cache.directory = args.text("cache-dir", defaultSectionCacheDirectory());
   s.model = std::make_unique<SeakeepingModel>(loadHullArgument(args), options);
-  printWarnings(s.model->warnings());
+  checkModelHull(args, *s.model);
   return s;
 }
 
@@ -89,11 +89,11 @@ const std::vector<MotionChannel> kAllChannels = {kChannelHeave, kChannelRoll, kC
 int runSimulate(int argc, char** argv) {
   const std::set<std::string> known = {"hull", "speed", "drift-deg", "method", "threads", "cache-dir", "no-cache",
                                        "sea", "duration", "rate", "seed", "noise-snr", "frequencies", "directions",
-                                       "output", "help"};
-  const Arguments args(argc, argv, 2, known, {"no-cache", "help"});
+                                       "output", "help", kAcceptImplausibleHull};
+  const Arguments args(argc, argv, 2, known, {"no-cache", "help", kAcceptImplausibleHull});
   if (args.has("help")) {
     std::cout << "usage: drift_seakeeping_cli simulate-motions --hull FILE.yaml --sea SEA.yaml [options]\n"
-              << kShipHelp
+              << kShipHelp << kAcceptImplausibleHullHelp
               << "  --sea SEA.yaml          the sea: hs, tp, heading_deg (mu, towards), gamma, spreading (cos-2s s,\n"
                  "                          0 long-crested), spectrum; or partitions: a list of such maps\n"
                  "  --duration S            record length [s] (default 1200)\n"
@@ -204,11 +204,11 @@ MotionRecord loadMotions(const std::string& file) {
 
 int runEstimate(int argc, char** argv) {
   const std::set<std::string> known = {"hull", "speed", "drift-deg", "method", "threads", "cache-dir", "no-cache",
-                                       "motions", "spectrum", "help"};
-  const Arguments args(argc, argv, 2, known, {"no-cache", "help"});
+                                       "motions", "spectrum", "help", kAcceptImplausibleHull};
+  const Arguments args(argc, argv, 2, known, {"no-cache", "help", kAcceptImplausibleHull});
   if (args.has("help")) {
     std::cout << "usage: drift_seakeeping_cli estimate-sea --hull FILE.yaml --motions FILE.csv [options]\n"
-              << kShipHelp
+              << kShipHelp << kAcceptImplausibleHullHelp
               << "  --motions FILE.csv      time,heave,roll,pitch[,sway][,yaw] [s, m, rad] at G, uniformly sampled\n"
                  "  --spectrum OUT.csv      also write the estimated directional spectrum (omega_rad_s,heading_deg,\n"
                  "                          density_m2s_rad2)\n"

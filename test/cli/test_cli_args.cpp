@@ -1,4 +1,5 @@
-// The CLI's list syntax and the hint on unresolved encounter frequencies (cli_args.hpp).
+// The CLI's list syntax, the hint on unresolved encounter frequencies and the refusal of a grossly
+// implausible hull (cli_args.hpp).
 #include <gtest/gtest.h>
 
 #include <string>
@@ -53,6 +54,34 @@ TEST(ResolvedOnlyHint, NamesTheFlagOnTheModelsOwnMessage) {
   EXPECT_NE(message.find("--resolved-only"), std::string::npos) << message;
   // other messages are left alone
   EXPECT_EQ(cli::withResolvedOnlyHint("speed: must be >= 0"), "speed: must be >= 0");
+}
+
+// A model-building command refuses a grossly implausible hull with the finding, which names the
+// field, and the switch that overrides it; with --accept-implausible-hull it goes on. Reference:
+// the S-175's own mass properties have no finding (the command goes on without the switch); half
+// its displacement is 50 % from rho V, beyond the 20 % of implausibleHullFindings.
+TEST(CliHull, ImplausibleHullIsRefusedUnlessAccepted) {
+  core::HullDescription description = core::loadHullDescription(std::string(DS_CONFIG_DIR) + "/s175.yaml");
+  const std::set<std::string> known = {cli::kAcceptImplausibleHull};
+  char program[] = "drift_seakeeping_cli", command[] = "motions", accept[] = "--accept-implausible-hull";
+  char* plain_argv[] = {program, command};
+  char* accept_argv[] = {program, command, accept};
+  const cli::Arguments plain(2, plain_argv, 2, known, known), accepting(3, accept_argv, 2, known, known);
+  EXPECT_NO_THROW(cli::checkModelHull(plain, core::SeakeepingModel(description)));
+
+  description.mass.displacement_mass *= 0.5;
+  description.mass.displacement_given = true;
+  const core::SeakeepingModel light(description);
+  std::string message;
+  try {
+    cli::checkModelHull(plain, light);
+  } catch (const std::invalid_argument& e) {
+    message = e.what();
+  }
+  ASSERT_FALSE(message.empty()) << "half the displacement should be refused";
+  EXPECT_EQ(message.rfind("mass.displacement:", 0), 0u) << message;
+  EXPECT_NE(message.find("--accept-implausible-hull"), std::string::npos) << message;
+  EXPECT_NO_THROW(cli::checkModelHull(accepting, light));
 }
 
 }  // namespace
