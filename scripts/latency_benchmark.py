@@ -155,7 +155,8 @@ def percentile(values, q):
 
 def summary(values_s):
     ms = [1000.0 * v for v in values_s]
-    return {"count": len(ms), "median_ms": percentile(ms, 50), "p99_ms": percentile(ms, 99), "max_ms": max(ms)}
+    return {"count": len(ms), "median_ms": percentile(ms, 50), "p99_ms": percentile(ms, 99), "max_ms": max(ms),
+            "samples_ms": [round(m, 3) for m in ms]}
 
 
 def measure_change(publisher, inbox, value, matches, timeout=10.0):

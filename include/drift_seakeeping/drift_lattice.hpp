@@ -60,6 +60,12 @@ struct DriftStencilNode {
   SectionDatabase* database = nullptr;  ///< the node's sections (owned by the lattice)
 };
 
+/// Whether a call stores the node results it computes in the lattice's memo. A caller that meets
+/// each (U, mu, omega) once, such as the operability polar (thousands of cells and spectral
+/// components per node, more than a node memoises), recalls but does not remember, so that it
+/// does not clear the entries of the predictions it runs beside.
+enum class NodeMemo { kRecallAndRemember, kRecallOnly };
+
 class DriftLattice {
  public:
   /// Makes the (unprepared) section database of the ASM cuts at a drift angle.

@@ -58,10 +58,11 @@ struct OperabilityRequest {
   /// Also evaluate the polar of every model variant of the uncertainty band (motion_spread.hpp)
   /// and mark the cells whose verdict differs between them (OperabilityPolar::uncertain).
   bool mark_uncertain = false;
-  /// Optional: called before each cell (also the cells of the band's variants), e.g. to let more
-  /// urgent calls on the same model go first (the node's predictions, prediction_priority.hpp).
-  /// The polar does not depend on it.
-  std::function<void()> before_cell;
+  /// Optional: called before each of the cells' model calls (one per quadrature direction, also
+  /// in the band's variants; PointSeaOptions::before_model_call), e.g. to let more urgent calls on
+  /// the same model go first (the node's predictions, prediction_priority.hpp). The polar does not
+  /// depend on it.
+  std::function<void()> before_model_call;
 };
 
 /// Throws std::invalid_argument naming the field: empty or non-finite grid.headings, grid.speeds

@@ -25,6 +25,7 @@
 
 #include <Eigen/Core>
 #include <complex>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -107,6 +108,12 @@ struct PointSeaOptions {
   int direction_count = 9;        ///< quadrature directions (short-crested seas only)
   double maximum_frequency = -1;  ///< short-wave cut-off [rad/s], < 0: shortWaveCutoff(model)
   double duration = 10800.0;      ///< [s] for the most probable maximum (3 h)
+  /// Whether the drift lattice memoises the node results of this integration (NodeMemo,
+  /// drift_lattice.hpp; the operability polar's cells do not).
+  NodeMemo lattice_memo = NodeMemo::kRecallAndRemember;
+  /// Optional: called before each model call (one per quadrature direction); the result does not
+  /// depend on it (OperabilityRequest::before_model_call).
+  std::function<void()> before_model_call;
 };
 
 /// Responses of the points and of the modes at G in a sea state.

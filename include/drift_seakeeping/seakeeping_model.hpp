@@ -243,8 +243,11 @@ class SeakeepingModel {
                               const CancellationToken* cancel = nullptr);
   /// `formulation` (optional) replaces the model options' formulation choices for this call only
   /// (the result's model_options is then the hash of the options with that choice).
+  /// `lattice_memo`: whether the drift lattice's node results of this call are memoised (NodeMemo,
+  /// drift_lattice.hpp); the results are the same either way.
   MotionSet motions(StripMethod method, const ShipCondition& condition, const std::vector<double>& omegas,
-                    const CancellationToken* cancel = nullptr, const FormulationChoice* formulation = nullptr);
+                    const CancellationToken* cancel = nullptr, const FormulationChoice* formulation = nullptr,
+                    NodeMemo lattice_memo = NodeMemo::kRecallAndRemember);
 
   /// Checks a request without the hull (finite values, |beta| < pi/2, strictly increasing
   /// frequencies, at most limits.max_frequencies of them); throws std::invalid_argument whose

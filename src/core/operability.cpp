@@ -95,6 +95,11 @@ OperabilityPolar operabilityPolar(SeakeepingModel& model, const std::vector<Resp
     polar.limits.push_back(c.limit);
   }
   const size_t cells = polar.headings.size() * polar.speeds.size();
+  // each cell meets its (U, mu, omega) once per polar, more of them than a lattice node memoises:
+  // recall the predictions' node results, do not replace them
+  PointSeaOptions sea_options = request.sea_options;
+  sea_options.lattice_memo = NodeMemo::kRecallOnly;
+  sea_options.before_model_call = request.before_model_call;
   polar.ratios.resize(cells * criteria.size());
   polar.values.resize(cells * criteria.size());
   polar.worst_ratio.resize(cells);
@@ -108,9 +113,8 @@ OperabilityPolar operabilityPolar(SeakeepingModel& model, const std::vector<Resp
       condition.speed = polar.speeds[s];
       condition.drift_angle = request.drift_per_heading.empty() ? request.drift_angle : request.drift_per_heading[h];
       condition.wave_heading = sea.mean_direction;
-      if (request.before_cell) request.before_cell();
       const PointSeaResponse response =
-          pointSeaResponse(model, request.method, condition, sea, points, request.sea_options, cancel,
+          pointSeaResponse(model, request.method, condition, sea, points, sea_options, cancel,
                            request.formulation ? &*request.formulation : nullptr);
       const std::vector<CriterionResult> results = evaluateCriteria(criteria, response);
       const size_t cell = polar.cell(h, s);

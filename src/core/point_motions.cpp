@@ -193,7 +193,8 @@ PointSeaResponse pointSeaResponse(SeakeepingModel& model, StripMethod method, co
         resolved_index.push_back(index[i]);
       }
     if (resolved.empty()) continue;
-    const MotionSet motions = model.motions(method, c, resolved, cancel, formulation);
+    if (options.before_model_call) options.before_model_call();
+    const MotionSet motions = model.motions(method, c, resolved, cancel, formulation, options.lattice_memo);
     for (size_t i = 0; i < resolved.size(); ++i)
       addFrequency(moments, motions.frequencies[i], offsets, c.wave_heading, g,
                    q.weights(static_cast<long>(d), resolved_index[i]));

@@ -132,6 +132,7 @@ struct SeakeepingModel::Impl {
   // prepared() with the mutex held, read by native() and radiationInShipAxes() during the call.
   std::vector<DriftStencilNode> stencil;
   ShipCondition stencil_condition;
+  NodeMemo stencil_memo = NodeMemo::kRecallAndRemember;  // the call's use of the lattice memo
 
   explicit Impl(SeakeepingModel& m) : model(m) {}
 
@@ -553,7 +554,7 @@ struct SeakeepingModel::Impl {
         node = nodeResult(n, encounter_frequency);
       } else if (!lattice->recall(n.index, c.speed, c.wave_heading, omega, node)) {
         node = nodeResult(n, node_encounter[k]);
-        lattice->remember(n.index, c.speed, c.wave_heading, omega, node);
+        if (stencil_memo == NodeMemo::kRecallAndRemember) lattice->remember(n.index, c.speed, c.wave_heading, omega, node);
       }
       addWeighted(ship, n.weight, node.coefficients);
       addWeighted(added, n.weight, node.added_in_ship_axes);
@@ -748,6 +749,7 @@ CoefficientSet SeakeepingModel::coefficients(StripMethod method, const ShipCondi
   checkRequest(method, condition, omegas);
   throwIfCancelled(cancel);
   std::lock_guard<std::mutex> lock(impl_->mutex);
+  impl_->stencil_memo = NodeMemo::kRecallAndRemember;
   SectionDatabase& db = impl_->prepared(method, condition, omegas, options_, cancel);
   CoefficientSet out;
   out.method = method;
@@ -851,11 +853,12 @@ FrequencyMotions SeakeepingModel::motionsAt(StripMethod method, const ShipCondit
 
 MotionSet SeakeepingModel::motions(StripMethod method, const ShipCondition& condition,
                                    const std::vector<double>& omegas, const CancellationToken* cancel,
-                                   const FormulationChoice* formulation) {
+                                   const FormulationChoice* formulation, NodeMemo lattice_memo) {
   checkRequest(method, condition, omegas);
   throwIfCancelled(cancel);
   const SeakeepingOptions options = formulation ? withFormulation(options_, *formulation) : options_;
   std::lock_guard<std::mutex> lock(impl_->mutex);
+  impl_->stencil_memo = lattice_memo;
   SectionDatabase& db = impl_->prepared(method, condition, omegas, options, cancel);
   // the fraction-of-critical model's constant viscous roll damping, from the method's own
   // coefficients at the natural roll frequency

@@ -76,7 +76,7 @@ OperabilityPolar computePolar(SeakeepingModel& model, const SeakeepingSetup& set
                               const SeaState& sea, double drift_angle, OperabilityGrid grid, bool mark_uncertain,
                               PredictionPriority& priority, const CancellationToken* cancel) {
   OperabilityRequest request;
-  request.before_cell = [&priority, cancel] { priority.yieldToPredictions(cancel); };
+  request.before_model_call = [&priority, cancel] { priority.yieldToPredictions(cancel); };
   request.method = method;
   request.mark_uncertain = mark_uncertain;
   request.sea = toSeaSpectrum(sea, kPi);
@@ -218,6 +218,7 @@ void OperabilityPublisher::publishPolarLocked() {
 }
 
 void OperabilityPublisher::polarLoop() {
+  lowerThisThreadsPriority();  // the polar is background work beside the predictions
   while (true) {
     InputState inputs;
     {
@@ -300,7 +301,7 @@ void OperabilityPublisher::diagnose(diagnostic_updater::DiagnosticStatusWrapper&
   status.add("present worst criterion", present_worst_criterion_);
   status.add("polar computation time [s]", last_polar_time_);
   status.add("polar pending", pending_);
-  status.add("polar cells that waited for a prediction", model_.priority().yields());
+  status.add("polar steps that waited for a prediction", model_.priority().yields());
   status.add("last polar error", last_error_);
 }
 

@@ -20,7 +20,10 @@
 #include <stdexcept>
 #include <thread>
 
+#include "drift_seakeeping/irregular_sea.hpp"
+#include "drift_seakeeping/operability.hpp"
 #include "drift_seakeeping/seakeeping_model.hpp"
+#include "drift_seakeeping/yaml_config.hpp"
 #include "test_models.hpp"
 
 using namespace drift_seakeeping::core;
@@ -200,6 +203,63 @@ TEST(DriftLattice, RequestsDuringTheBackgroundFillAreExactOrInterpolated) {
   fill.join();
   EXPECT_EQ(lattice.driftLattice()->builtNodes(), 21u);
   EXPECT_FALSE(lattice.driftLattice()->filling());
+}
+
+// The node's operability polar runs beside its predictions on the same model. Its cells ask for
+// more node results (cells x spectral frequencies per node) than a node memoises; were
+// they remembered, the full memo would be cleared and the next prediction at an unchanged speed
+// and heading would solve its node results again. The polar recalls but does not remember
+// (NodeMemo::kRecallOnly), so the prediction's entries survive it; a caller that remembers as
+// many entries clears them (the control). The prediction's result is the same either way.
+TEST(DriftLattice, ThePolarLeavesThePredictionsNodeResultsInTheMemo) {
+  SeakeepingOptions options = latticeOptions(1.0);
+  options.drift_lattice.range = degrees(3.0);
+  SeakeepingModel lattice(s175Description(), options);
+  lattice.fillDriftLattice();
+  ShipCondition c;
+  c.drift_angle = degrees(1.4);
+  c.wave_heading = degrees(150.0);
+  const std::vector<double> omegas = {0.5, 0.8};
+  const MotionSet before = lattice.motions(StripMethod::kAlternativeStrip, c, omegas);
+  const DriftLattice& memo = *lattice.driftLattice();
+  auto remembered = [&] {
+    DriftLattice::NodeResult result;
+    for (const DriftStencilNode& n : memo.weights(c.drift_angle))
+      for (double omega : omegas)
+        if (!memo.recall(n.index, c.speed, c.wave_heading, omega, result)) return false;
+    return true;
+  };
+  ASSERT_TRUE(remembered());
+
+  OperabilityRequest request;
+  request.method = StripMethod::kAlternativeStrip;
+  request.sea.significant_wave_height = 3.0;
+  request.sea.peak_period = 10.0;
+  request.sea.mean_direction = 0.0;
+  request.drift_angle = c.drift_angle;
+  for (int h = 0; h < 36; ++h) request.grid.headings.push_back(degrees(10.0 * h));
+  request.grid.speeds = {0.0};
+  request.sea_options.frequency_count = 120;
+  const SpectralQuadrature q = spectralQuadrature(request.sea, request.sea_options.frequency_count, 1);
+  const auto computed = std::count_if(q.frequencies.begin(), q.frequencies.end(),
+                                      [&](double omega) { return omega <= shortWaveCutoff(lattice); });
+  ASSERT_GT(request.grid.headings.size() * static_cast<size_t>(computed), DriftLattice::kMaxMemoPerNode);
+  const SeakeepingSetup setup =
+      parseSeakeepingSetup(loadYamlFile(std::string(DS_CONFIG_DIR) + "/s175.yaml"), lattice.description());
+  operabilityPolar(lattice, setup.points, setup.criteria, request);
+  EXPECT_TRUE(remembered()) << "the polar cleared the prediction's node results";
+  const MotionSet after = lattice.motions(StripMethod::kAlternativeStrip, c, omegas);
+  for (size_t i = 0; i < omegas.size(); ++i) EXPECT_EQ(after.frequencies[i].amplitude, before.frequencies[i].amplitude);
+
+  // control: as many node results remembered clear the memo
+  std::vector<double> many;
+  for (int i = 0; i < 41; ++i) many.push_back(0.3 + 0.02 * i);
+  for (double heading : request.grid.headings) {
+    ShipCondition other = c;
+    other.wave_heading = heading + degrees(5.0);
+    lattice.motions(StripMethod::kAlternativeStrip, other, many);
+  }
+  EXPECT_FALSE(remembered());
 }
 
 TEST(DriftLattice, WeightsAreOneSidedAndSumToOne) {

@@ -4,8 +4,8 @@
 //  * the polar at zero drift is mirror symmetric in heading (symmetric hull, centre-line points);
 //  * at zero speed the roll criterion limits the cells where the roll RAO peaks (beam seas with
 //    the spectral peak at the roll resonance), and roll is negligible in head seas;
-//  * the hook before each cell (the node's yield to its predictions) runs once per cell, also for
-//    the band's variants, and leaves the polar bit-identical;
+//  * the hook before each model call (the node's yield to its predictions) runs once per cell in a
+//    long-crested sea, also for the band's variants, and leaves the polar bit-identical;
 //  * bad input names the field.
 #include <gtest/gtest.h>
 
@@ -229,18 +229,19 @@ TEST(Operability, DriftTableOfOneValueEqualsTheHeldDrift) {
   EXPECT_GT(std::abs(a.ratio(3, 0, roll) - b.ratio(3, 0, roll)), 1e-3 * a.ratio(3, 0, roll));
 }
 
-TEST(Operability, HookBeforeEachCellLeavesThePolarUnchanged) {
+TEST(Operability, HookBeforeEachModelCallLeavesThePolarUnchanged) {
   const SeakeepingSetup setup = s175Setup();
   OperabilityRequest plain = smallRequest(10.0);
   plain.drift_angle = 3.0 * kPi / 180.0;
   plain.mark_uncertain = true;
   OperabilityRequest hooked = plain;
   size_t calls = 0;
-  hooked.before_cell = [&calls] { ++calls; };
+  hooked.before_model_call = [&calls] { ++calls; };
   const OperabilityPolar a = operabilityPolar(s175(), setup.points, setup.criteria, plain);
   const OperabilityPolar b = operabilityPolar(s175(), setup.points, setup.criteria, hooked);
   const size_t cells = a.headings.size() * a.speeds.size();
-  // the request's polar and at least one variant of the band (each cell once per polar)
+  // the request's polar and at least one variant of the band, each cell's one model call (a
+  // long-crested sea: one direction) once per polar
   EXPECT_GE(calls, 2 * cells);
   EXPECT_EQ(calls % cells, 0u);
   EXPECT_EQ(a.ratios, b.ratios);  // bit-identical: the hook only decides when a cell runs

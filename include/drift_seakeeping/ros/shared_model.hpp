@@ -8,7 +8,7 @@
 // filled on a background thread from its creation (SeakeepingModel::fillDriftLattice). replace()
 // cancels the old model's fill at once; the fill thread is joined when the last user of that model
 // lets it go (at the latest in replace() or in the destructor, when no computation holds it).
-// The fill runs at a lower scheduling priority (kFillNiceIncrement, its worker threads inherit
+// The fill runs at a lower scheduling priority (kBackgroundNiceIncrement, its worker threads inherit
 // it), so that predictions and service calls, which need the same cores, come first.
 //
 // priority() is the rule between the model's callers: the node's motion predictions hold a claim
@@ -33,9 +33,20 @@
 namespace drift_seakeeping {
 namespace ros_interface {
 
-/// Nice increment of the drift-lattice fill thread (and the workers it starts): CFS gives a
-/// nice-10 thread about a tenth of a nice-0 thread's share of a busy core.
-constexpr int kFillNiceIncrement = 10;
+/// Nice increment of the background threads, the drift-lattice fill and the operability polar
+/// (and the workers they start): CFS gives a nice-10 thread about a tenth of a nice-0 thread's
+/// share of a busy core, so the predictions keep the CPU they need.
+constexpr int kBackgroundNiceIncrement = 10;
+
+/// Raises the calling thread's nice value by kBackgroundNiceIncrement. Linux: the nice value is
+/// per thread (setpriority on the thread id), inherited by the threads this one creates; failing
+/// to lower it only costs latency, so it is not an error.
+inline void lowerThisThreadsPriority() {
+  const id_t thread = static_cast<id_t>(::syscall(SYS_gettid));
+  errno = 0;
+  const int current = ::getpriority(PRIO_PROCESS, thread);
+  if (errno == 0) ::setpriority(PRIO_PROCESS, thread, current + kBackgroundNiceIncrement);
+}
 
 class SharedModel {
  public:
@@ -84,14 +95,6 @@ class SharedModel {
           } catch (const std::exception&) {  // cancelled, or a node that cannot be cut: exact cuts there
           }
         });
-    }
-    // Linux: the nice value is per thread (setpriority on the thread id), inherited by the
-    // threads this one creates; failing to lower it only costs latency, so it is not an error
-    static void lowerThisThreadsPriority() {
-      const id_t thread = static_cast<id_t>(::syscall(SYS_gettid));
-      errno = 0;
-      const int current = ::getpriority(PRIO_PROCESS, thread);
-      if (errno == 0) ::setpriority(PRIO_PROCESS, thread, current + kFillNiceIncrement);
     }
     Running(const Running&) = delete;
     Running& operator=(const Running&) = delete;
