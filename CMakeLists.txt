@@ -49,7 +49,7 @@ if(YAML_SOURCES)
   set(DS_YAML_LIBRARY ${PROJECT_NAME}_yaml)
 endif()
 
-# Mesh hulls (src/mesh, docs/HULL_FORMAT.md): STL/OBJ/PLY through assimp into the core's
+# Mesh hulls (src/mesh, docs/reference/HULL_FORMAT.md): STL/OBJ/PLY through assimp into the core's
 # TriangleMesh (mesh_hull.hpp); also reads hull files whose hull is `mesh:` (needs the YAML lib).
 find_package(assimp REQUIRED)
 file(GLOB MESH_SOURCES CONFIGURE_DEPENDS src/mesh/*.cpp)
@@ -79,7 +79,7 @@ install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_
 install(DIRECTORY config launch docs DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 # ---------------------------------------------------------------------------------------------
-# ROS node: a thin layer over the core (src/ros, include/drift_seakeeping/ros, docs/ROS_INTERFACE.md).
+# ROS node: a thin layer over the core (src/ros, include/drift_seakeeping/ros, docs/reference/ROS_INTERFACE.md).
 # The core is in namespace drift_seakeeping::core, the generated messages in drift_seakeeping;
 # conversions.cpp is the one unit that turns core results into messages.
 file(GLOB ROS_SOURCES CONFIGURE_DEPENDS src/ros/*.cpp)
@@ -134,7 +134,7 @@ if(CATKIN_ENABLE_TESTING)
             --cli $<TARGET_FILE:drift_seakeeping_cli>)
   set_tests_properties(test_doc_examples PROPERTIES TIMEOUT 600)
   # the cost bound of the doors covers the variants of `motions --spread`: 16 frequencies near
-  # omega_e = 0 are within asm's bound but not within the drift correction's (docs/RELIABILITY.md)
+  # omega_e = 0 are within asm's bound but not within the drift correction's (docs/validation/RELIABILITY.md)
   add_test(NAME test_cli_spread_cost_bound
     COMMAND $<TARGET_FILE:drift_seakeeping_cli> motions --hull ${DS_CONFIG_DIR}/s175.yaml --method asm --speed 41.4
             --drift-deg 30 --heading-deg 0 --omega 0.05:0.125:0.005 --no-cache --spread)
@@ -186,7 +186,7 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest_gtest(test_node_spread test/ros/node_spread.test test/ros/test_node_spread.cpp)
   target_link_libraries(test_node_spread ${PROJECT_NAME}_ros ${DS_YAML_LIBRARY})
   target_compile_definitions(test_node_spread PRIVATE DS_CONFIG_DIR="${DS_CONFIG_DIR}")
-  # Fuzzing (docs/RELIABILITY.md): scripts/run_fuzz.sh build (run_tests.sh does it) makes
+  # Fuzzing (docs/validation/RELIABILITY.md): scripts/run_fuzz.sh build (run_tests.sh does it) makes
   # build-fuzz/; each fuzz target then runs DS_FUZZ_SECONDS under ASan/UBSan. A crash, leak, hang
   # or UB report fails the test. The same build holds every core gtest under ASan/UBSan: each runs
   # again as asan_<name> (a memory error, leak or UB report aborts it).
@@ -200,7 +200,7 @@ if(CATKIN_ENABLE_TESTING)
     set_tests_properties(${fuzz_target} PROPERTIES TIMEOUT 300)
   endforeach()
   # test/sanitizer_selection.cmake: the heavy physics sweeps the sanitizer re-run leaves out
-  # (they repeat at many more points code that other gtests run under ASan: docs/RELIABILITY.md)
+  # (they repeat at many more points code that other gtests run under ASan: docs/validation/RELIABILITY.md)
   include(test/sanitizer_selection.cmake)
   foreach(core_test_file ${CORE_TESTS})
     get_filename_component(core_test ${core_test_file} NAME_WE)

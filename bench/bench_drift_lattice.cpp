@@ -1,7 +1,7 @@
 // Benchmark of the ASM drift-angle lattice (drift_lattice.hpp) on the S-175: a drift change on a
 // filled lattice against a heading change on exact cuts (the exact path's warm case), 41
 // frequencies, U = 8 m/s, mu = 150 deg, 40 changes each; medians of the wall times and the mean
-// process CPU time (all threads). docs/PERFORMANCE.md, "Drift changes at interpolation cost".
+// process CPU time (all threads). docs/validation/PERFORMANCE.md, "Drift changes at interpolation cost".
 #include <cstdio>
 #include <ctime>
 #include <string>

@@ -1,6 +1,6 @@
 # Defaults of drift_seakeeping_node (loaded into the node's private namespace by
 # launch/drift_seakeeping.launch, next to the hull file). Units: SI, angles in rad; directions
-# and headings are ENU yaw angles (counter-clockwise from east). docs/ROS_INTERFACE.md has the
+# and headings are ENU yaw angles (counter-clockwise from east). docs/reference/ROS_INTERFACE.md has the
 # full parameter table.
 
 # Method of the topic predictions and of service requests with an empty method.
@@ -51,7 +51,7 @@ base_frame: base_link
 # frame_id: base_link            # default: base_frame
 tf_rate: 20.0                    # [Hz] heading look-ups with heading_source tf
 
-# Limits and health (docs/ROS_INTERFACE.md): frequencies per service request, /diagnostics WARN
+# Limits and health (docs/reference/ROS_INTERFACE.md): frequencies per service request, /diagnostics WARN
 # when an input change waits longer than max_prediction_age [s] for its prediction or a
 # computation runs longer than computation_budget [s]; master_check_period [s] of the master
 # watchdog (re-registration after a master restart).

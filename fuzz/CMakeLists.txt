@@ -1,4 +1,4 @@
-# Fuzz targets and sanitizer test build (docs/RELIABILITY.md). A separate CMake project, built
+# Fuzz targets and sanitizer test build (docs/validation/RELIABILITY.md). A separate CMake project, built
 # with clang by scripts/run_fuzz.sh into build-fuzz/ (not part of the catkin build):
 #   fuzz_hull_yaml          YAML text -> ConfigNode -> parseHullDescription (hull file parser)
 #   fuzz_contour_csv        contour CSV text -> parseContourCsv -> validatedContour -> makePanels

@@ -1,4 +1,4 @@
-<!-- drift_seakeeping_node with a hull file and the node defaults (docs/ROS_INTERFACE.md).
+<!-- drift_seakeeping_node with a hull file and the node defaults (docs/reference/ROS_INTERFACE.md).
      roslaunch drift_seakeeping drift_seakeeping.launch hull:=/path/hull.yaml method:=strip
      Parameters are loaded in order: node_config, hull (hull, mass, water,
      points, criteria, operability), then only those of the
@@ -6,7 +6,7 @@
      node_config, else the node's default"), so a user node_config is honoured for everything it
      sets and an explicit argument overrides it.
      respawn is off: the node recovers from a master restart itself (it restores its parameters and
-     re-registers, docs/ROS_INTERFACE.md "Failures"). -->
+     re-registers, docs/reference/ROS_INTERFACE.md "Failures"). -->
 <launch>
   <arg name="hull" default="$(find drift_seakeeping)/config/s175.yaml" doc="hull file (keys hull, mass, water; optional points, criteria, operability)"/>
   <arg name="node_config" default="$(find drift_seakeeping)/config/node.yaml" doc="node parameters"/>

@@ -1,5 +1,5 @@
 <!-- drift_seakeeping_node wired to a robot_localization-style navigation stack
-     (docs/ROS_INTERFACE.md, "Wiring into a navigation stack"):
+     (docs/reference/ROS_INTERFACE.md, "Wiring into a navigation stack"):
      * heading, speed and drift angle from nav_msgs/Odometry on odometry_topic (robot_localization's
        ekf_localization_node publishes /odometry/filtered: header.frame_id odom or map, child_frame_id
        base_link, twist in base_link);

@@ -14,7 +14,7 @@
 # pitch positive bow down, yaw positive bow to port (right-handed about x, y, z).
 std_msgs/Header header
 string method                     # "asm", "strip" or "drift_correction"
-string model_options              # hash of the model options the numbers were computed with (docs/MODEL_OPTIONS.md)
+string model_options              # hash of the model options the numbers were computed with (docs/reference/MODEL_OPTIONS.md)
 
 # Inputs this prediction was computed for
 float64 speed                     # U [m/s] speed through the water along the track, U = sqrt(u^2 + v^2)
@@ -40,7 +40,7 @@ float64[] pitch_phase             # [rad]
 float64[] yaw_amplitude           # |xi6| [rad/m]
 float64[] yaw_phase               # [rad]
 
-# The model's uncertainty band of the drift effect (docs/DRIFT_METHODS.md, "The uncertainty
+# The model's uncertainty band of the drift effect (docs/theory/DRIFT_METHODS.md, "The uncertainty
 # band"): per frequency the smallest and the largest amplitude [m/m, rad/m] over this prediction
 # and the model variants (asm consistent, asm with the speed-squared roll terms, drift_correction
 # coupled). Empty unless ~publish_spread is true; without drift they equal the amplitudes.
@@ -67,7 +67,7 @@ float64 significant_roll          # [rad]
 float64 significant_pitch         # [rad]
 float64 significant_yaw           # [rad]
 
-# Navigation inputs of this prediction (docs/ROS_INTERFACE.md, "Wiring into a navigation stack")
+# Navigation inputs of this prediction (docs/reference/ROS_INTERFACE.md, "Wiring into a navigation stack")
 string velocity_source            # "topics" (Float64 drift_angle, heading, speed), "odometry" or "twist"
 time velocity_stamp               # stamp of the velocity used: Odometry / TwistStamped header.stamp, or the
                                   # receipt time of the speed topic (0: the ~speed parameter)
@@ -85,4 +85,4 @@ bool low_speed                    # speed below ~low_speed_guard: drift_angle is
 bool[] outside_validity           # per frequency: the method is outside its documented validity
                                   # (drift_correction: v/(|omega_e| B) > 0.15, B the largest waterline
                                   # breadth, and with the perturbation solution where its series is
-                                  # not uniform; asm: |drift_angle| > 10 deg; docs/DRIFT_METHODS.md)
+                                  # not uniform; asm: |drift_angle| > 10 deg; docs/theory/DRIFT_METHODS.md)

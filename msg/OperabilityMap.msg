@@ -1,4 +1,4 @@
-# Operability polar for the present sea state and drift angle (docs/OPERABILITY.md section 4).
+# Operability polar for the present sea state and drift angle (docs/reference/OPERABILITY.md section 4).
 # Latched on operability: recomputed when the sea state or the drift angle crosses its threshold
 # (the polar does not depend on the heading or the speed, which are its axes); a heading or speed
 # change re-publishes it at once with the new present cell. Never contains NaN.
@@ -16,7 +16,7 @@ float64[] worst_ratio         # [heading][speed]
 int32[] worst_criterion       # index into criterion_names, [heading][speed]
 bool[] operable               # worst_ratio <= 1, [heading][speed]
 bool[] uncertain              # [heading][speed]: the verdict flips inside the drift effect's
-                              # uncertainty band (docs/OPERABILITY.md); empty unless asked for
+                              # uncertainty band (docs/reference/OPERABILITY.md); empty unless asked for
                               # (~publish_spread for the topic, mark_uncertain for the service)
 # Present condition (the node's inputs; filled by the node, not by the service)
 int32 present_heading_index   # nearest grid heading to the present mu (-1: not applicable)

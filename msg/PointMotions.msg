@@ -1,5 +1,5 @@
 # Responses at the hull file's points and the seakeeping criteria at the present condition, in the
-# present sea state (docs/OPERABILITY.md). Published latched on point_motions after every motion
+# present sea state (docs/reference/OPERABILITY.md). Published latched on point_motions after every motion
 # prediction, before the operability polar is (re)computed; never contains NaN.
 #
 # header.frame_id: the node's ~frame_id (REP 103 body frame). Point responses are in body axes

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Runs OpenFAST's HydroDyn driver (PotMod 1) on an unmodified WAMIT export of drift_seakeeping_cli
-# and compares what HydroDyn computes with the export's own values (docs/INTEROP.md, "Checking an
+# and compares what HydroDyn computes with the export's own values (docs/reference/INTEROP.md, "Checking an
 # export with OpenFAST HydroDyn"). Not part of the test command: it needs OpenFAST's HydroDyn driver,
 # which the package neither ships nor builds.
 #
@@ -20,7 +20,7 @@
 # Prints each comparison and exits 1 if one differs by more than its tolerance, a fraction of the
 # column's largest value: 1e-3 for the first three (the files carry 10 digits, HydroDyn reads
 # them as they are), 2e-2 for B (HydroDyn's convolution) and 5e-2 for A(omega) (HydroDyn rebuilds it
-# from A(inf) and B: the export's Kramers-Kronig residual). Figures: docs/INTEROP.md.
+# from A(inf) and B: the export's Kramers-Kronig residual). Figures: docs/reference/INTEROP.md.
 set -euo pipefail
 export PATH=/usr/bin:/bin:$PATH
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"

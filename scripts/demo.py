@@ -18,7 +18,7 @@ Starts its own roscore and the node (launch/drift_seakeeping.launch), then
      drift angles) and SEA_STATE_CANDIDATES (Hs 4 m, Tp 8 s for the S-175 at 5 m/s) in which they
      differ; it says which one it chose and why, prints the sectors and writes
      operability_drift<N>.png and .csv (NORDFORSK 1987 criteria; scripts/plot_operability.py,
-     docs/OPERABILITY.md),
+     docs/reference/OPERABILITY.md),
 and stops every process it started (by pid). Exits non-zero on any failure.
 
 Run after `source <build>/devel/setup.bash` with `export PATH=/usr/bin:/bin:$PATH`:
@@ -358,7 +358,7 @@ def main():
     csv_path = os.path.join(args.out, "sweep.csv")
     write_csv(results, csv_path)
     files = plot(results, args.out)
-    print("\nOperability polar (NORDFORSK 1987 criteria, docs/OPERABILITY.md):")
+    print("\nOperability polar (NORDFORSK 1987 criteria, docs/reference/OPERABILITY.md):")
     print(polar_sea_state)
     files += [write_polar(polar, drift, mu, speed, args.out) for drift, polar in polars]
     print(f"\nwrote {csv_path} and {len(files)} plots in {args.out}/ (ROS logs in {log_dir})")

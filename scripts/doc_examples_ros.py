@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""The node's example outputs of docs/ROS_INTERFACE.md, for scripts/generate_doc_examples.py.
+"""The node's example outputs of docs/reference/ROS_INTERFACE.md, for scripts/generate_doc_examples.py.
 
 Starts a roscore of its own on a free port, then for each session below the launch file it names,
 runs the session's commands against it and stops the launch again; at the end the roscore. Each

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Regenerates the example outputs quoted in README.md and docs/*.md from the code.
+"""Regenerates the example outputs quoted in README.md and docs/**/*.md from the code.
 
 Each generated block sits between two markers,
 
@@ -27,12 +27,12 @@ line of a start on a bad parameter, the ERROR line when the master goes away, an
 a /diagnostics message.
 
 Not generated, on purpose:
-  * measurements: benchmark figures and timings (docs/PERFORMANCE.md, "Latency" in
+  * measurements: benchmark figures and timings (docs/validation/PERFORMANCE.md, "Latency" in
     ROS_INTERFACE.md, CPU times and memory quoted elsewhere), taken on a shared, loaded machine;
     they vary from run to run and describe the machine as much as the code;
   * the sea-state estimator's benchmark table (SEA_STATE_ESTIMATION.md, section 4): the output of
     `drift_seakeeping_bench sea_state`, which runs for about 12 minutes;
-  * test results quoted with their tolerances (docs/VALIDATION.md and the figures other pages
+  * test results quoted with their tolerances (docs/validation/VALIDATION.md and the figures other pages
     quote with the test that checks them): the tests check them;
   * what is not an output: commands, YAML inputs, formulas;
   * node outputs that differ from run to run: the topic predictions' RAOs and significant
@@ -232,7 +232,7 @@ def point_motions_criteria(cli, work):
 def annotated_hull_hydrostatics(cli, work):
     """HULL_FORMAT.md's annotated example: the YAML block after "## Annotated example" in that file,
     run through `hydrostatics`; the header and the rows of its mass and floating position."""
-    text = read(os.path.join(ROOT, "docs", "HULL_FORMAT.md"))
+    text = read(os.path.join(ROOT, HULL_FORMAT))
     start = text.index("```yaml\n", text.index("## Annotated example")) + len("```yaml\n")
     hull = os.path.join(work, "my_ship.yaml")
     with open(hull, "w") as f:
@@ -489,74 +489,78 @@ MESH_TEMPLATES = [  # HULL_FORMAT.md's list of the mesh errors, with N and K for
 # placeholders of a quotation (whole words such as N or <hull>) to the regular expressions they
 # stand for; NUMBERS makes every number of the quotation match any number (stamps, ages). They
 # are checked, not rewritten.
+HULL_FORMAT = "docs/reference/HULL_FORMAT.md"
+MODEL_OPTIONS = "docs/reference/MODEL_OPTIONS.md"
+ROS_INTERFACE = "docs/reference/ROS_INTERFACE.md"
+RELIABILITY = "docs/validation/RELIABILITY.md"
 QUOTED = [
     ("README.md", "start:stop:step", cli_error(["motions", "--hull", S175, "--omega", "0:10:350", "--no-cache"])),
-    ("docs/HULL_FORMAT.md", "hull.draught: unknown field (allowed: name, ...)",
+    (HULL_FORMAT, "hull.draught: unknown field (allowed: name, ...)",
      lambda cli, work: bad_input_error(cli, work, *HULL_ERRORS[0])),
-    ("docs/HULL_FORMAT.md", "hull: the displaced volume is 0.0 m^3 ...",
+    (HULL_FORMAT, "hull: the displaced volume is 0.0 m^3 ...",
      lambda cli, work: bad_input_error(cli, work, "zero_half_breadths", zero_half_breadths)),
-    ("docs/RELIABILITY.md", "hull: the displaced volume is 0.0 m^3 ...",
+    (RELIABILITY, "hull: the displaced volume is 0.0 m^3 ...",
      lambda cli, work: bad_input_error(cli, work, "zero_half_breadths", zero_half_breadths)),
-    ("docs/RELIABILITY.md", "mass.kg: the transverse metacentric height GM_T = ... is zero",
+    (RELIABILITY, "mass.kg: the transverse metacentric height GM_T = ... is zero",
      lambda cli, work: bad_input_error(cli, work, "gm_zero", gm_zero)),
-    ("docs/RELIABILITY.md", "hull.sections[i].y[2]: the horizontal run at z = 1.0 m turns back (y 8.0 -> 3.0 m "
+    (RELIABILITY, "hull.sections[i].y[2]: the horizontal run at z = 1.0 m turns back (y 8.0 -> 3.0 m "
      "after the contour ran the other way), folding the section onto itself",
      lambda cli, work: bad_input_error(cli, work, "section_folding_back", section_folding_back), {"i": r"\d+"}),
-] + [("docs/HULL_FORMAT.md", template, mesh_errors, {"N": r"\d+", "K": NUMBER}) for template in MESH_TEMPLATES] + [
-    ("docs/MODEL_OPTIONS.md", "model.discretisation.strips: must be an integer in [4, 400], got 2",
+] + [(HULL_FORMAT, template, mesh_errors, {"N": r"\d+", "K": NUMBER}) for template in MESH_TEMPLATES] + [
+    (MODEL_OPTIONS, "model.discretisation.strips: must be an integer in [4, 400], got 2",
      lambda cli, work: bad_input_error(cli, work, "two_strips", setter("model", "discretisation", "strips", 2),
                                        MOTIONS_ONE_FREQUENCY)),
     # the node's messages (scripts/doc_examples_ros.py, QUOTE_STEPS)
-    ("docs/ROS_INTERFACE.md",
+    (ROS_INTERFACE,
      "wave_frequencies: at most 1000 frequencies per request (~max_request_frequencies), got 1001",
      ros_block("ros-quote-too-many-frequencies")),
-    ("docs/ROS_INTERFACE.md", "method: unknown method 'asn' ...", ros_block("ros-quote-unknown-method")),
-    ("docs/ROS_INTERFACE.md", "wave_frequencies[1] must be ...", ros_block("ros-session")),
-    ("docs/ROS_INTERFACE.md", "sea_state.significant_wave_height: ...", ros_block("ros-quote-operability-hs-too-high")),
-    ("docs/ROS_INTERFACE.md", "drift_angle ...", ros_block("ros-quote-operability-drift-too-large")),
-    ("docs/ROS_INTERFACE.md", "method: unknown method", ros_block("ros-quote-operability-unknown-method")),
-    ("docs/ROS_INTERFACE.md", "grid: 360 headings x 6 speeds = 2160 cells, at most 216 are allowed",
+    (ROS_INTERFACE, "method: unknown method 'asn' ...", ros_block("ros-quote-unknown-method")),
+    (ROS_INTERFACE, "wave_frequencies[1] must be ...", ros_block("ros-session")),
+    (ROS_INTERFACE, "sea_state.significant_wave_height: ...", ros_block("ros-quote-operability-hs-too-high")),
+    (ROS_INTERFACE, "drift_angle ...", ros_block("ros-quote-operability-drift-too-large")),
+    (ROS_INTERFACE, "method: unknown method", ros_block("ros-quote-operability-unknown-method")),
+    (ROS_INTERFACE, "grid: 360 headings x 6 speeds = 2160 cells, at most 216 are allowed",
      ros_block("ros-quote-grid-too-large")),
-    ("docs/ROS_INTERFACE.md", "grid.speeds: must be finite and >= 0 m/s, got -nan", ros_block("ros-quote-speed-nan")),
-    ("docs/ROS_INTERFACE.md",
+    (ROS_INTERFACE, "grid.speeds: must be finite and >= 0 m/s, got -nan", ros_block("ros-quote-speed-nan")),
+    (ROS_INTERFACE,
      "grid.speeds[1] must be at most 41.4337 m/s (Froude number 1 for L = 175 m), got 1e+06 m/s",
      ros_block("ros-quote-speed-too-high")),
-    ("docs/ROS_INTERFACE.md", "~hull.draft: must be > 0 m, got -1.0", ros_block("ros-quote-reload-bad-hull")),
-    ("docs/ROS_INTERFACE.md", "~points[1].z: missing", ros_block("ros-quote-reload-point-without-z")),
-    ("docs/ROS_INTERFACE.md", "~criteria[0].point: unknown point 'mast' ...",
+    (ROS_INTERFACE, "~hull.draft: must be > 0 m, got -1.0", ros_block("ros-quote-reload-bad-hull")),
+    (ROS_INTERFACE, "~points[1].z: missing", ros_block("ros-quote-reload-point-without-z")),
+    (ROS_INTERFACE, "~criteria[0].point: unknown point 'mast' ...",
      ros_block("ros-quote-reload-unknown-point")),
-    ("docs/ROS_INTERFACE.md", "heading: must be a finite angle ...", ros_block("ros-quote-heading-nan")),
-    ("docs/ROS_INTERFACE.md", "speed must be at most ...", ros_block("ros-quote-topic-speed-too-high")),
-    ("docs/ROS_INTERFACE.md", "odometry twist.twist.linear.y: must be finite, got -nan",
+    (ROS_INTERFACE, "heading: must be a finite angle ...", ros_block("ros-quote-heading-nan")),
+    (ROS_INTERFACE, "speed must be at most ...", ros_block("ros-quote-topic-speed-too-high")),
+    (ROS_INTERFACE, "odometry twist.twist.linear.y: must be finite, got -nan",
      ros_block("ros-quote-odometry-nan")),
-    ("docs/ROS_INTERFACE.md", "odometry pose.pose.orientation: zero quaternion (no orientation)",
+    (ROS_INTERFACE, "odometry pose.pose.orientation: zero quaternion (no orientation)",
      ros_block("ros-quote-odometry-zero-quaternion")),
-    ("docs/ROS_INTERFACE.md", "odometry child_frame_id 'ins': no transform to 'base_link': ...",
+    (ROS_INTERFACE, "odometry child_frame_id 'ins': no transform to 'base_link': ...",
      ros_block("ros-quote-odometry-unknown-frame")),
-    ("docs/ROS_INTERFACE.md", "odometry header.stamp: 1798130100.000 s is 100.000 s in the future ...",
+    (ROS_INTERFACE, "odometry header.stamp: 1798130100.000 s is 100.000 s in the future ...",
      ros_block("ros-quote-odometry-future"), {NUMBERS: None}),  # the stamps are those of the run
-    ("docs/ROS_INTERFACE.md", "invalid parameter ~wave_frequencies.step: must be > 0 rad/s, got -0.1 (private "
+    (ROS_INTERFACE, "invalid parameter ~wave_frequencies.step: must be > 0 rad/s, got -0.1 (private "
      "namespace /drift_seakeeping_node); the node exits", ros_block("ros-quote-startup-fatal")),
-    ("docs/ROS_INTERFACE.md", "~mass.lcg: 60.0 m is -24.95048472 m from the LCB 84.95048472 m: the static trim "
+    (ROS_INTERFACE, "~mass.lcg: 60.0 m is -24.95048472 m from the LCB 84.95048472 m: the static trim "
      "(GM_L 203.0142234 m) would move the ends by 10.7537658 m, more than half the draft 9.5 m (set "
      "~accept_implausible_hull: true to use this hull anyway)", ros_block("ros-quote-reload-implausible-lcg")),
-    ("docs/ROS_INTERFACE.md", "heading_threshold: must be >= 0 rad, got -nan", ros_block("ros-quote-reconfigure-nan")),
-    ("docs/ROS_INTERFACE.md", "sea_state.spectrum: must be 'jonswap' or 'pierson_moskowitz', got 'bretschneider'",
+    (ROS_INTERFACE, "heading_threshold: must be >= 0 rad, got -nan", ros_block("ros-quote-reconfigure-nan")),
+    (ROS_INTERFACE, "sea_state.spectrum: must be 'jonswap' or 'pierson_moskowitz', got 'bretschneider'",
      ros_block("ros-quote-reconfigure-spectrum")),
-    ("docs/ROS_INTERFACE.md", "lost the ROS master at ...", ros_block("ros-quote-master-lost")),
+    (ROS_INTERFACE, "lost the ROS master at ...", ros_block("ros-quote-master-lost")),
     # /diagnostics messages of the default launch (the first with the status quoted) and of the
     # navigation launch (before any odometry, while it comes, after it stopped)
-    ("docs/ROS_INTERFACE.md", "last prediction published", ros_block("ros-quote-diagnostics")),
-    ("docs/ROS_INTERFACE.md", "computations within budget", ros_block("ros-quote-diagnostics-within-budget")),
-    ("docs/ROS_INTERFACE.md", "model valid: <hull>, method <m>", ros_block("ros-quote-diagnostics"),
+    (ROS_INTERFACE, "last prediction published", ros_block("ros-quote-diagnostics")),
+    (ROS_INTERFACE, "computations within budget", ros_block("ros-quote-diagnostics-within-budget")),
+    (ROS_INTERFACE, "model valid: <hull>, method <m>", ros_block("ros-quote-diagnostics"),
      {"<hull>": "S-175", "<m>": "asm"}),
-    ("docs/ROS_INTERFACE.md", "model valid with N hull warnings: <first>",
+    (ROS_INTERFACE, "model valid with N hull warnings: <first>",
      ros_block("ros-quote-diagnostics-hull-warnings"), {"N": "2", "<first>": r"mass\.displacement: \S.*"}),
-    ("docs/ROS_INTERFACE.md", "operability polar being computed", ros_block("ros-quote-diagnostics-polar-pending")),
-    ("docs/ROS_INTERFACE.md", "navigation inputs fresh, current applied / not applied",
+    (ROS_INTERFACE, "operability polar being computed", ros_block("ros-quote-diagnostics-polar-pending")),
+    (ROS_INTERFACE, "navigation inputs fresh, current applied / not applied",
      ros_block("ros-quote-diagnostics-fresh-odometry"), {"applied / not applied": "(not )?applied"}),
-    ("docs/ROS_INTERFACE.md", "no odometry message accepted yet", ros_block("ros-quote-diagnostics-before-odometry")),
-    ("docs/ROS_INTERFACE.md", "stale input: the odometry velocity is 5.02 s old (max_input_age 1.00 s)",
+    (ROS_INTERFACE, "no odometry message accepted yet", ros_block("ros-quote-diagnostics-before-odometry")),
+    (ROS_INTERFACE, "stale input: the odometry velocity is 5.02 s old (max_input_age 1.00 s)",
      ros_block("ros-quote-diagnostics-stale-odometry"), {NUMBERS: None}),  # the age is that of the run
 ]
 
@@ -638,8 +642,8 @@ BLOCK = re.compile(r"(<!-- generated by scripts/generate_doc_examples.py: (?P<na
 
 def documents():
     paths = [os.path.join(ROOT, "README.md")]
-    docs = os.path.join(ROOT, "docs")
-    paths += sorted(os.path.join(docs, f) for f in os.listdir(docs) if f.endswith(".md"))
+    for directory, _, files in sorted(os.walk(os.path.join(ROOT, "docs"))):  # docs/ and its audiences' folders
+        paths += sorted(os.path.join(directory, f) for f in files if f.endswith(".md"))
     return paths
 
 

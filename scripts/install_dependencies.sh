@@ -22,7 +22,7 @@ PACKAGES=(
   python3-std-srvs python3-rosmsg python3-rosparam python3-rosnode python3-rospy python3-rosgraph
   libeigen3-dev libyaml-cpp-dev libassimp-dev   # mesh hulls (STL, OBJ, PLY)
   googletest libgtest-dev
-  clang-14 libclang-rt-14-dev        # libFuzzer, ASan, UBSan: scripts/run_fuzz.sh (docs/RELIABILITY.md)
+  clang-14 libclang-rt-14-dev        # libFuzzer, ASan, UBSan: scripts/run_fuzz.sh (docs/validation/RELIABILITY.md)
   python3-matplotlib python3-numpy   # plots written by scripts/plot_*.py
 )
 

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Latency benchmark of drift_seakeeping_node (docs/ROS_INTERFACE.md, "Latency").
+"""Latency benchmark of drift_seakeeping_node (docs/reference/ROS_INTERFACE.md, "Latency").
 
 Starts its own roscore on a free port and the node (launch/drift_seakeeping.launch, S-175, asm),
 then measures the time from publishing an input to receiving the prediction on motion_amplitudes:
@@ -10,7 +10,7 @@ then measures the time from publishing an input to receiving the prediction on m
 
 The node's topic model interpolates ASM drift changes on its drift lattice by default; for the
 cold case the script runs it with ~model/discretisation/asm_drift_lattice/enabled: false (exact
-cuts). With --drift-lattice it keeps the lattice (docs/MODEL_OPTIONS.md; docs/DRIFT_METHODS.md,
+cuts). With --drift-lattice it keeps the lattice (docs/reference/MODEL_OPTIONS.md; docs/theory/DRIFT_METHODS.md,
 "The drift-angle lattice") and, after --fill-wait
 seconds for its background fill it measures drift changes within |beta| <= 10 deg instead of the
 cold case: a first pass over the range (the lattice nodes meet this speed and heading for the

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Polar diagram of an operability CSV (drift_seakeeping_cli operability, docs/OPERABILITY.md).
+"""Polar diagram of an operability CSV (drift_seakeeping_cli operability, docs/reference/OPERABILITY.md).
 
     plot_operability.py polar.csv polar.png [--heading-deg MU] [--speed U] [--title TEXT]
 

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Validation and drift-effect plots for docs/VALIDATION.md, made from the CLI's output.
+"""Validation and drift-effect plots for docs/validation/VALIDATION.md, made from the CLI's output.
 
 Runs `drift_seakeeping_cli motions` (and `coefficients`) on config/s175.yaml, reads the VERES
 tables in test/data, and writes PNG figures to docs/figures (or --out).

@@ -20,7 +20,7 @@ set -u
 echo "== S-175 hydrostatics (drift_seakeeping_cli hydrostatics --hull config/s175.yaml)"
 "$BUILD/devel/lib/drift_seakeeping/drift_seakeeping_cli" hydrostatics --hull "$ROOT/config/s175.yaml" |
   grep -E '^(displacement_mass|lcb|kb|gm_transverse|gm_longitudinal|waterplane_area),'
-echo "== the ship as a wave buoy (simulate-motions, estimate-sea; docs/SEA_STATE_ESTIMATION.md)"
+echo "== the ship as a wave buoy (simulate-motions, estimate-sea; docs/theory/SEA_STATE_ESTIMATION.md)"
 mkdir -p "$OUT"
 printf 'hs: 3.0\ntp: 10.0\nheading_deg: 150\nspreading: 4\n' > "$OUT/sea.yaml"
 echo "true sea: Hs 3 m, Tp 10 s, waves towards mu = 150 deg, cos-2s s = 4 (spread 36 deg); 8 m/s, drift 5 deg"

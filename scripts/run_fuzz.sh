@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Fuzzing (docs/RELIABILITY.md). Builds fuzz/ with clang into build-fuzz/: the libFuzzer targets
+# Fuzzing (docs/validation/RELIABILITY.md). Builds fuzz/ with clang into build-fuzz/: the libFuzzer targets
 # under ASan + UBSan (-fno-sanitize-recover, so any UB report aborts), and runs them. A crash, a
 # leak, an UB report, a hang or a failing gtest gives a non-zero exit status.
 #   run_fuzz.sh build                    configure and build the fuzz targets in build-fuzz/
@@ -43,7 +43,7 @@ fuzz() {
                  -artifact_prefix="$artifacts")
   local run=()
   if [ -n "$seed" ]; then
-    # A given seed makes the run repeatable (ctest passes one: docs/RELIABILITY.md). libFuzzer's
+    # A given seed makes the run repeatable (ctest passes one: docs/validation/RELIABILITY.md). libFuzzer's
     # mutations then still depend on the address layout, so it runs with address-space
     # randomisation off where the kernel allows it (setarch -R; containers may refuse it).
     options+=(-seed="$seed")

@@ -4,7 +4,7 @@
 # non-zero exit status. scripts/run_tests.sh runs the same gtests under ASan + UBSan from the fuzz
 # build (build-fuzz/, ctest's asan_test_*) without the sweeps of test/sanitizer_selection.cmake;
 # this script builds and runs all of them, sweeps included, without the fuzz targets and their
-# coverage instrumentation (docs/RELIABILITY.md).
+# coverage instrumentation (docs/validation/RELIABILITY.md).
 set -euo pipefail
 export PATH=/usr/bin:/bin:/usr/sbin:/sbin:$PATH
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"

@@ -18,7 +18,7 @@ if [ "$quick" -eq 0 ]; then "$ROOT/scripts/install_dependencies.sh"; fi
 selection=()
 if [ "$quick" -eq 0 ]; then
   # the libFuzzer targets and the core gtests under ASan/UBSan (build-fuzz/); ctest runs each fuzz
-  # target for a bounded time as fuzz_* and each instrumented gtest as asan_test_* (docs/RELIABILITY.md).
+  # target for a bounded time as fuzz_* and each instrumented gtest as asan_test_* (docs/validation/RELIABILITY.md).
   "$ROOT/scripts/run_fuzz.sh" build
 else
   selection=(-LE 'fuzz|sanitizer|slow')

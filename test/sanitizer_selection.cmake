@@ -1,6 +1,6 @@
 # The core gtests' sanitizer re-run (ctest's asan_test_*, built in build-fuzz/ by
 # scripts/run_fuzz.sh) leaves out the heavy physics sweeps that only repeat, at many more points,
-# code that other gtests run under ASan + UBSan; docs/RELIABILITY.md ("Sanitizer gtests") says
+# code that other gtests run under ASan + UBSan; docs/validation/RELIABILITY.md ("Sanitizer gtests") says
 # which and why. Read by CMakeLists.txt (ctest registration) and fuzz/CMakeLists.txt (build).
 # The plain build runs every one of them (ctest's unit label).
 

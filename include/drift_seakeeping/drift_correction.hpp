@@ -19,7 +19,7 @@
 //                             diffraction force as the O(tau) part of the force potentials);
 //   roll body condition       m4 = -v n_z, so phi4 -> phi4 + (i tau / K) phi3: z1_l4 += (i/K) z_l3;
 //   convective pressure       p gains +rho v d(Phi)/dy; by default in its lateral-Tuck form
-//                             (int n_l dphi/dy ds -> -delta_l4 int n_3 phi ds, docs/DRIFT_METHODS.md):
+//                             (int n_l dphi/dy ds -> -delta_l4 int n_3 phi ds, docs/theory/DRIFT_METHODS.md):
 //                             z1_4j += -(i/K) z_3j, the transpose partner of the roll body condition;
 //                             directly z1_lj += -(i rho / K) int_C n_l d(phi_j)/dy ds,
 //                             d/dy = t_y d/ds + n_y d/dn on the contour (violates Timman-Newman).
@@ -42,7 +42,7 @@ namespace drift_seakeeping::core {
 /// 1.5e-2 for K B/2 >= 4 (test_drift_correction); S-175 RAOs move by less than 1.6e-4 of their
 /// peaks against a quadrature of 8 wave lengths graded from 0.002 breadths by 1.3. The size is
 /// bounded by construction whatever K or the options: at most 256 segments of the largest size
-/// and no segment shorter than 1/8192 of a run (drift_correction.cpp, docs/RELIABILITY.md).
+/// and no segment shorter than 1/8192 of a run (drift_correction.cpp, docs/validation/RELIABILITY.md).
 struct FreeSurfaceQuadratureOptions {
   double first_step = 0.03;  ///< first segment [section breadths]
   double growth = 2.0;       ///< ratio of neighbouring segments [-]
@@ -54,7 +54,7 @@ struct DriftCorrectionTerms {
   bool free_surface_cross_flow = true;  ///< phi1 from the inhomogeneous free-surface condition
   bool roll_body_condition = true;      ///< m4 = -v n_z: roll potential gains (i tau/K) phi3
   bool convective_pressure = true;      ///< -rho v int n_l d(phi)/dy ds on the section
-  /// The convective and stream pressures in their lateral-Tuck form (docs/DRIFT_METHODS.md,
+  /// The convective and stream pressures in their lateral-Tuck form (docs/theory/DRIFT_METHODS.md,
   /// "The lateral Tuck theorem"): -rho v int n_l dphi/dy ds -> -rho int m_l phi ds with the uniform
   /// lateral stream's m4 = -v n_z, i.e. only the roll row, -(i/K) z_3j (radiation) and
   /// (v/(i omega_e)) f_D3 (diffraction). The direct integration (false) also keeps the pressure of
@@ -114,7 +114,7 @@ CrossFlowSolution solveCrossFlow(const SectionSolver& solver, const SectionSolve
 Matrix3cd convectivePressureCoefficients(const SectionSolver& solver, const SectionHydrodynamics& zeroth,
                                          const Water& water);
 
-/// The convective pressure per unit tau in its lateral-Tuck form (docs/DRIFT_METHODS.md): the
+/// The convective pressure per unit tau in its lateral-Tuck form (docs/theory/DRIFT_METHODS.md): the
 /// roll row -(i/K) z_3j of the zeroth-order complex coefficients z (z_lj = -rho int phi_j n_l ds;
 /// the transpose partner of the roll body condition's column (i/K) z_l3), and with `line_terms`
 /// (DriftCorrectionTerms::lateral_tuck_line_terms) the waterline line terms

@@ -16,7 +16,7 @@ enum class FirstOrderPart {
   kAll,                  ///< every term `terms` switches on (the drift correction)
   kFreeSurfaceCrossFlow  ///< the free surface's share only: the cross-flow coefficients and the
                          ///< reciprocal first-order diffraction, no body-condition or stream-pressure
-                         ///< term (the consistent ASM, docs/DRIFT_METHODS.md)
+                         ///< term (the consistent ASM, docs/theory/DRIFT_METHODS.md)
 };
 
 /// 3D first-order coefficients and exciting force per unit tau (about the strip origin, ship

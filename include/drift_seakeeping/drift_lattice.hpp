@@ -1,4 +1,4 @@
-// ASM drift-angle lattice (docs/DRIFT_METHODS.md, "The drift-angle lattice"; docs/PERFORMANCE.md).
+// ASM drift-angle lattice (docs/theory/DRIFT_METHODS.md, "The drift-angle lattice"; docs/validation/PERFORMANCE.md).
 //
 // The section databases of ASM cut sets at drift angles beta_i = i h, |i| <= K (h the step,
 // K h the range), so that a drift change costs an interpolation instead of new cuts and new
@@ -8,7 +8,7 @@
 // heading mu - beta_i on node i), rotates it to ship axes and interpolates those coefficients and
 // forces with the weights below, before the viscous roll damping and the equations of motion.
 // Options: SeakeepingOptions::drift_lattice, the schema's discretisation.asm_drift_lattice
-// (docs/MODEL_OPTIONS.md).
+// (docs/reference/MODEL_OPTIONS.md).
 //
 // The stencil is one-sided in |beta|: four nodes with the sign of beta (node 0 included), never
 // spanning beta = 0. The exact ASM has a kink |beta| at zero drift: the track-axis extent of the
@@ -40,7 +40,7 @@ struct DriftLatticeOptions {
   /// ASM drift changes interpolate on the lattice (false: exact cuts at every drift angle).
   bool enabled = false;
   /// Step h [rad] between the lattice's drift angles (> 0). 1 deg: a finer step does not help,
-  /// the exact cuts are not smooth on that scale (docs/DRIFT_METHODS.md, "The drift-angle lattice").
+  /// the exact cuts are not smooth on that scale (docs/theory/DRIFT_METHODS.md, "The drift-angle lattice").
   double step = 1.0 * 3.14159265358979323846 / 180.0;
   /// Largest |beta| [rad] on the lattice; K = ceil(range / h) nodes on each side of zero. Drift
   /// angles beyond K h use exact cuts.

@@ -1,6 +1,6 @@
 // The three ways of treating a drifting ship (strip, asm, drift_correction) as objects behind one
 // small interface, and their registry. SeakeepingModel (seakeeping_model.cpp) asks the method
-// for everything that differs between them and branches on nothing else. docs/DRIFT_METHODS.md
+// for everything that differs between them and branches on nothing else. docs/theory/DRIFT_METHODS.md
 // describes each method in the same sections: frame, cuts, section solver, transformation to
 // ship axes, extra terms, validity limits; and how to add one.
 #pragma once
@@ -48,12 +48,12 @@ class DriftMethod {
   /// coefficients in strip axes. Default: none.
   virtual void addShipAxisTerms(const SeakeepingOptions& options, const ShipCondition& condition, double omega_e,
                                 const ShipCoefficients& strip_axes, Matrix6d& added_mass, Matrix6d& damping) const;
-  /// Zero-speed residue (options.asm_variant, docs/DRIFT_METHODS.md "The consistent ASM"): whether
+  /// Zero-speed residue (options.asm_variant, docs/theory/DRIFT_METHODS.md "The consistent ASM"): whether
   /// the model subtracts, at each frequency, the method's own coefficients and forces at U = 0
   /// (same omega, omega_e and heading) and adds those of the ordinary strips, so that what the
   /// cuts change at U = 0 is removed and only their speed-dependent part remains. Default: no.
   virtual bool removesZeroSpeedResidue(const SeakeepingOptions&) const { return false; }
-  /// Free-surface cross flow (options.asm_free_surface_cross_flow, docs/DRIFT_METHODS.md "The
+  /// Free-surface cross flow (options.asm_free_surface_cross_flow, docs/theory/DRIFT_METHODS.md "The
   /// consistent ASM"): whether the model adds, in ship axes, tau times the free-surface share of
   /// the O(tau) terms on the ordinary strips (FirstOrderPart::kFreeSurfaceCrossFlow, in the
   /// lateralStreamFrame of the condition), for a method whose own strips have no lateral stream

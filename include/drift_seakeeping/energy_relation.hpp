@@ -1,5 +1,5 @@
 // Newman's energy relation: the wave damping of a body at zero speed in deep water from its
-// exciting forces over all headings (docs/STRIP_THEORY.md, "Energy-relation wave damping").
+// exciting forces over all headings (docs/theory/STRIP_THEORY.md, "Energy-relation wave damping").
 //
 //   B_ij = k / (8 pi rho g C_g) Re int_0^2pi X_i(mu) conj(X_j(mu)) dmu,  C_g = g / (2 omega),
 //        = k omega / (4 pi rho g^2) Re int_0^2pi X_i conj(X_j) dmu,      k = omega^2 / g,
@@ -21,7 +21,7 @@
 namespace drift_seakeeping::core {
 
 /// How the model's wave damping of roll, pitch and yaw is obtained (formulation.wave_damping,
-/// docs/MODEL_OPTIONS.md): `strip` integrates the sections' 2D damping; `energy_relation`
+/// docs/reference/MODEL_OPTIONS.md): `strip` integrates the sections' 2D damping; `energy_relation`
 /// replaces B44, B55, B66 and their couplings with the other modes by Newman's energy relation on
 /// the ordinary strips' own exciting forces, at zero speed only.
 enum class WaveDamping { kStrip, kEnergyRelation };

@@ -1,5 +1,5 @@
 // The hull model: a smooth wetted surface interpolated from the offsets and its watertight,
-// mirror-symmetric triangulation (docs/SECTIONS.md).
+// mirror-symmetric triangulation (docs/theory/SECTIONS.md).
 //
 // Construction (steps 1-3 in the input axes of hull_description.hpp: half-breadth, height above
 // the base line; the mesh of step 4 in the hull frame of conventions.hpp):
@@ -123,7 +123,7 @@ class Hull {
   double waterlineHalfBreadth(double x) const;
 
   /// The smooth surface along one girth row (the curves the plane cuts of strip_sections.hpp
-  /// intersect, docs/SECTIONS.md section 3). For xAft() <= x <= xFore():
+  /// intersect, docs/theory/SECTIONS.md section 3). For xAft() <= x <= xFore():
   /// rowHalfBreadth(m, x) and rowHeight(m, x) are bitwise halfSection(x)[m] (half-breadth,
   /// height above the base line), `slope` receives d(half-breadth)/dx. `interval` is
   /// surfaceInterval(x), the interval between input sections that contains x.

@@ -1,7 +1,7 @@
 // Hull description: offsets (with the bilge keels), mass properties and water, as read from a
 // configuration tree (YAML file or ROS parameters, see config_node.hpp) or built in code.
 //
-// Input axes (docs/HULL_FORMAT.md): x [m] from the aft perpendicular (AP), forward positive;
+// Input axes (docs/reference/HULL_FORMAT.md): x [m] from the aft perpendicular (AP), forward positive;
 // half-breadth y [m] >= 0 of the symmetric hull (one side given); z [m] above the base line, up.
 // The hull module (hull.hpp) converts these into the REP 103 body axes of conventions.hpp
 // (x forward, y to port, z up from the still waterline).
@@ -74,7 +74,7 @@ struct HullDescription {
 };
 
 /// Parses a configuration tree with the keys `hull`, `mass` and (optional) `water`; see
-/// docs/HULL_FORMAT.md for the schema. The keys of the later stages (`points`, `criteria`,
+/// docs/reference/HULL_FORMAT.md for the schema. The keys of the later stages (`points`, `criteria`,
 /// `operability`: operability.hpp; `model`: model_options.hpp) are left to their parsers; other
 /// keys are errors. The deprecated `mass.roll_damping` (the layout before 22 Dec 2026) is still
 /// read: its `bilge_keels` become `hull.bilge_keels` (giving both is an error naming both), and
@@ -131,7 +131,7 @@ std::vector<std::string> hullConsistencyWarnings(const HullDescription& descript
 /// draft (`mass.lcg`); GM_T below 0 (the hull capsizes) or above the waterline breadth
 /// (`mass.kg`). Each is also a consistency warning (beyond 1 %, or a GM_T <= 0) except the last.
 /// The node refuses such a hull at load unless ~accept_implausible_hull is set
-/// (docs/ROS_INTERFACE.md).
+/// (docs/reference/ROS_INTERFACE.md).
 std::vector<std::string> implausibleHullFindings(const HullDescription& description, const Hydrostatics& hydrostatics);
 
 /// Refuses a hull that cannot float upright (path "hull" / "mass.kg"): zero displaced volume

@@ -2,14 +2,14 @@
 //
 // Everything is integrated over the closed hull mesh (hull.hpp): volume and centre of buoyancy
 // by the divergence theorem, waterplane moments exactly over the lid polygon. The hull's offsets
-// are thus used through the same surface as the strip sections (docs/SECTIONS.md).
+// are thus used through the same surface as the strip sections (docs/theory/SECTIONS.md).
 //
 // The 6x6 matrices refer to the centre of gravity G = (lcg, 0, kg - draft) in the REP 103 body
 // axes of conventions.hpp (x forward, y to port, z up), DOF order surge, sway, heave, roll, pitch,
 // yaw; heave up, roll starboard down, pitch bow down, yaw bow to port positive. With x, y, z
 // measured from G, V the displaced volume, waterplane integrals over the waterplane area A_w,
 // the linear hydrostatic and gravity restoring for small motions about G is (derived in
-// docs/HULL_FORMAT.md, "Restoring matrix"; the same as WAMIT's with the origin at G):
+// docs/reference/HULL_FORMAT.md, "Restoring matrix"; the same as WAMIT's with the origin at G):
 //   C33 = rho g A_w
 //   C34 = C43 = rho g Int y dA
 //   C35 = C53 = -rho g Int x dA

@@ -9,7 +9,7 @@
 // Sign convention (Ikeda's, kept internally): OG is the distance from the still waterline O DOWN
 // to the roll axis G, OG > 0 when G is below the waterline, OG < 0 when G is above it. In the
 // package's z-up axes (conventions.hpp) OG = -z_G. IkedaInput::roll_axis_below_waterline is OG.
-// Sources, choices for the doubtful items and validation: docs/ROLL_DAMPING.md.
+// Sources, choices for the doubtful items and validation: docs/theory/ROLL_DAMPING.md.
 #pragma once
 
 #include <functional>
@@ -48,7 +48,7 @@ struct IkedaInput {
   Water water;
   /// Add Kato's turbulent boundary-layer term 0.00814 (r_f^2 phi_a^2 omega / nu)^0.386 to the
   /// friction component. Off by default (laminar Kato, as ITTC 2011, Kawahara et al. 2011 and
-  /// VERES); see docs/ROLL_DAMPING.md.
+  /// VERES); see docs/theory/ROLL_DAMPING.md.
   bool turbulent_friction = false;
   /// Cache of Ikeda's eddy-making coefficient C_R of each section (parallel to `sections`; nullopt
   /// where the method does not apply), filled by withEddyCoefficients() for callers that evaluate

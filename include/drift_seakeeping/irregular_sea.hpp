@@ -1,6 +1,6 @@
 // Response of the ship in an irregular sea: RAOs of a method evaluated on the spectral quadrature
 // of the sea state (wave_spectrum.hpp) and integrated over the absolute wave frequency and the
-// wave directions, so overtaking following seas need no singular Jacobian (docs/SPECTRA.md
+// wave directions, so overtaking following seas need no singular Jacobian (docs/theory/SPECTRA.md
 // sections 3 and 5).
 #pragma once
 
@@ -31,7 +31,7 @@ double shortWaveCutoff(const SeakeepingModel& model);
 /// of the spectral tail. The frequencies go to motions() in batches of at most
 /// limits.max_frequencies. Each frequency is an ordinary RAO: with the
 /// ikeda roll-damping model its damping is linearised at |xi4(omega)| times the hull's
-/// linearization_wave_amplitude, not at the roll of this sea state (docs/SPECTRA.md section 5).
+/// linearization_wave_amplitude, not at the roll of this sea state (docs/theory/SPECTRA.md section 5).
 IrregularSeaResponse irregularSeaResponse(SeakeepingModel& model, StripMethod method, const ShipCondition& condition,
                                           const SeaSpectrum& sea, int frequency_count = 120, int direction_count = 15,
                                           double maximum_frequency = -1.0);

@@ -1,4 +1,4 @@
-// STL export of the package's own hull surface (docs/INTEROP.md).
+// STL export of the package's own hull surface (docs/reference/INTEROP.md).
 //
 // The mesh is the closed surface of the displaced volume (hull.hpp): wetted sides, end faces and
 // the waterplane lid at z = 0, in the hull frame of conventions.hpp (x from the AP forward, y to

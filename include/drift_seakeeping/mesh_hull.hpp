@@ -1,4 +1,4 @@
-// Hulls from closed triangle meshes (docs/HULL_FORMAT.md "Hull from a mesh", docs/INTEROP.md).
+// Hulls from closed triangle meshes (docs/reference/HULL_FORMAT.md "Hull from a mesh", docs/reference/INTEROP.md).
 //
 // The file reading (STL, OBJ, PLY through assimp) lives in the drift_seakeeping_mesh library
 // (src/mesh); this core part takes the triangles it produces:

@@ -1,4 +1,4 @@
-// Hull files whose hull is a triangle mesh (library drift_seakeeping_mesh, assimp; docs/HULL_FORMAT.md).
+// Hull files whose hull is a triangle mesh (library drift_seakeeping_mesh, assimp; docs/reference/HULL_FORMAT.md).
 //
 //   hull:
 //     name: S-175

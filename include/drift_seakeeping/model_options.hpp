@@ -1,4 +1,4 @@
-// The options of a SeakeepingModel as one schema (docs/MODEL_OPTIONS.md): the `model:` block of a
+// The options of a SeakeepingModel as one schema (docs/reference/MODEL_OPTIONS.md): the `model:` block of a
 // hull file, the node's ~model parameters and the CLI flags all become a ConfigNode tree that
 // parseModelOptions validates once, beside the hull parser (hull_description.hpp).
 //

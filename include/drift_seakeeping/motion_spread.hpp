@@ -1,4 +1,4 @@
-// The model's uncertainty band of the drift effect (docs/DRIFT_METHODS.md, "The uncertainty
+// The model's uncertainty band of the drift effect (docs/theory/DRIFT_METHODS.md, "The uncertainty
 // band"): per wave frequency, the smallest and the largest motion amplitude over a documented set
 // of model variants that are equally defensible for a drifting ship, and the result they were
 // asked for. The variants share the model's section databases; each adds a strip synthesis and a

@@ -1,4 +1,4 @@
-// The along-track part of the body normal on ASM's oblique cuts (docs/DRIFT_METHODS.md, "Oblique
+// The along-track part of the body normal on ASM's oblique cuts (docs/theory/DRIFT_METHODS.md, "Oblique
 // cuts: the complete pressure integration").
 //
 // On a cut perpendicular to the track at drift angle beta the hull's 3D normal N = (N_xi, N_s,

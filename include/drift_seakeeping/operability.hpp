@@ -1,16 +1,16 @@
 // Operability polar: for one sea state and drift angle, every criterion's ratio over a grid of
 // wave headings relative to the ship x speeds, the worst ratio and the criterion that sets it,
 // the operable cells (worst ratio <= 1) and the operable heading sectors at one speed
-// (docs/OPERABILITY.md section 4).
+// (docs/reference/OPERABILITY.md section 4).
 //
 // The grid heading is the relative wave heading mu of conventions.hpp (mean direction the waves
 // travel towards, from the ship x axis, CCW: 180 deg head seas, 0 following, 90 waves travelling
 // towards port). The drift angle is held at the given value over the whole grid unless a drift
 // angle per heading is given: in reality wind and wave drift change with heading and speed, so a
-// constant drift is exact only at the present cell (docs/OPERABILITY.md discusses it).
+// constant drift is exact only at the present cell (docs/reference/OPERABILITY.md discusses it).
 //
 // Cost: the section lattice of a drift angle is solved once (SeakeepingModel caches it); every
-// cell only re-assembles the strips at its encounter frequencies (docs/PERFORMANCE.md).
+// cell only re-assembles the strips at its encounter frequencies (docs/validation/PERFORMANCE.md).
 #pragma once
 
 #include <functional>
@@ -25,7 +25,7 @@
 namespace drift_seakeeping::core {
 
 /// Points, criteria and the service speed of a hull file (top-level keys `points`, `criteria`,
-/// `operability: {service_speed}`; docs/HULL_FORMAT.md).
+/// `operability: {service_speed}`; docs/reference/HULL_FORMAT.md).
 struct SeakeepingSetup {
   std::vector<ResponsePoint> points;
   std::vector<Criterion> criteria;

@@ -1,8 +1,8 @@
 // Responses at points of the ship: displacement, velocity and acceleration in body axes and the
 // relative vertical motion to the incident wave, as RAOs and as statistics in a sea state
-// (docs/OPERABILITY.md sections 1 and 2).
+// (docs/reference/OPERABILITY.md sections 1 and 2).
 //
-// Point input frame (the hull-input frame of docs/HULL_FORMAT.md, but y signed): x [m] from the
+// Point input frame (the hull-input frame of docs/reference/HULL_FORMAT.md, but y signed): x [m] from the
 // AP, forward positive; y [m] to PORT positive (0 on the centre plane; the hull's half-breadths
 // are unsigned, a point's y is not); z [m] above the base line. In body axes (REP 103) relative
 // to G: r = (x - LCG, y, z - KG).
@@ -119,7 +119,7 @@ struct PointSeaResponse {
 
 /// Statistics of every point response and G mode in `sea` (its mean_direction is the relative
 /// heading mu; the condition's wave_heading is ignored), by the quadrature of wave_spectrum.hpp
-/// over absolute frequency and direction (docs/SPECTRA.md section 3). Throws std::invalid_argument
+/// over absolute frequency and direction (docs/theory/SPECTRA.md section 3). Throws std::invalid_argument
 /// (bad sea or condition) like irregularSeaResponse.
 /// `formulation` (optional) as in SeakeepingModel::motions.
 PointSeaResponse pointSeaResponse(SeakeepingModel& model, StripMethod method, const ShipCondition& condition,

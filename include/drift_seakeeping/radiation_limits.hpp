@@ -1,5 +1,5 @@
 // The frequency limits of a method's radiation coefficients and their causality check
-// (docs/INTEROP.md, "Frequency limits").
+// (docs/reference/INTEROP.md, "Frequency limits").
 //
 // Infinite frequency: each strip's section with phi = 0 on the free surface
 // (SectionSolver::solveInfiniteFrequency, Green function ln r - ln r1), ASM's lever modes with the

@@ -1,11 +1,11 @@
-// The limits of every request the core accepts, in one place (docs/RELIABILITY.md).
+// The limits of every request the core accepts, in one place (docs/validation/RELIABILITY.md).
 //
 // The CLI, the ROS services, topics and parameters all reach the core through
 // SeakeepingModel::validateRequest / checkRequest and checkModelOptions / checkSeaState below, so
 // they refuse the same inputs with the same messages. Each limit is either physical (strip theory
 // is a slender-body theory for displacement ships) or a resolution limit of the discretisation
 // (the sections cannot represent waves shorter than about two panels); inside the limits every
-// request has a bounded cost (docs/RELIABILITY.md gives the measured worst cases).
+// request has a bounded cost (docs/validation/RELIABILITY.md gives the measured worst cases).
 #pragma once
 
 #include <cstddef>
@@ -36,7 +36,7 @@ struct RequestLimits {
   /// decay that constant panels can represent at all, three a first usable resolution; 3.5 also
   /// keeps the drift-correction cross-flow quadrature (points ~ B / lambda per node, cost ~
   /// omega_e^3 over the lattice) inside the 2 s budget of a request on two cores
-  /// (test_bounded_cost, docs/RELIABILITY.md). S-175 at 24 panels: |omega_e| <= 3.08 rad/s.
+  /// (test_bounded_cost, docs/validation/RELIABILITY.md). S-175 at 24 panels: |omega_e| <= 3.08 rad/s.
   /// More panels raise the highest frequency the model accepts.
   double min_panels_per_wave_length = 3.5;
   /// Most wave frequencies in one request (cost is linear in it).
@@ -57,7 +57,7 @@ struct RequestLimits {
   /// others interpolate on the few lattice nodes the encounter limit allows. 4500 are 15 such
   /// frequencies of drift_correction on 30 strips (about 0.27 s of CPU, measured), 60 of asm,
   /// 150 of strip: with 1000 frequencies a fresh S-175 model then needs at most about 1.1 s of
-  /// CPU (docs/RELIABILITY.md, section 2).
+  /// CPU (docs/validation/RELIABILITY.md, section 2).
   double max_exact_solve_cost = 4500.0;
 };
 
@@ -105,7 +105,7 @@ void checkAngle(double angle, const std::string& field);
 double maxEncounterFrequency(double waterline_breadth, double draft, int panels, double gravity,
                              const RequestLimits& limits);
 /// Relative CPU cost of one exact section solve of a strip under a method, the ordinary strip's
-/// radiation and diffraction solve being 1 (measured on the S-175, docs/RELIABILITY.md): asm 2.5
+/// radiation and diffraction solve being 1 (measured on the S-175, docs/validation/RELIABILITY.md): asm 2.5
 /// (the oblique cut with its two lever modes and the ordinary strip of the zero-speed residue),
 /// drift_correction 10 (the cross-flow quadrature of the free surface).
 double exactSolveWeight(StripMethod method);

@@ -1,5 +1,5 @@
 // The ship as a wave buoy: the directional wave spectrum estimated from the ship's measured
-// motions and its RAOs at the present speed and drift angle (docs/SEA_STATE_ESTIMATION.md).
+// motions and its RAOs at the present speed and drift angle (docs/theory/SEA_STATE_ESTIMATION.md).
 //
 // Method (the non-parametric Bayesian estimator of Iseki & Ohtsu 2000 and Nielsen 2006, 2017,
 // with the drift angle in the Doppler shift): Welch cross-spectra of the motions

@@ -1,6 +1,6 @@
 // The forward model of the sea-state estimator: the cross-spectra of the ship's motions on the
 // (positive) encounter frequency from a directional wave spectrum on absolute frequency x relative
-// direction (docs/SEA_STATE_ESTIMATION.md section 2):
+// direction (docs/theory/SEA_STATE_ESTIMATION.md section 2):
 //
 //   Phi_jk(omega_e) = sum_theta dtheta sum over the roots omega_r of |omega - a omega^2| = omega_e
 //                     of H_j(omega_r, theta) conj(H_k(omega_r, theta)) E(omega_r, theta) / |1 - 2 a omega_r|,

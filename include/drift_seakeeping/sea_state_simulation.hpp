@@ -2,7 +2,7 @@
 // with random, non-equidistant frequencies, Rayleigh-distributed amplitudes and random phases,
 // each moving the ship through its RAO (motion_raos.hpp) at the encounter frequency
 // omega_e = omega - k U cos(mu - beta). The generator of the sea-state benchmark and of
-// `drift_seakeeping_cli simulate-motions` (docs/SEA_STATE_ESTIMATION.md).
+// `drift_seakeeping_cli simulate-motions` (docs/theory/SEA_STATE_ESTIMATION.md).
 #pragma once
 
 #include <Eigen/Core>

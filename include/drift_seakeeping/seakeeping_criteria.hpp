@@ -1,5 +1,5 @@
 // Seakeeping criteria: limits on point responses and motions in a sea state, each reported as
-// value, limit and ratio value/limit (> 1 = exceeded). docs/OPERABILITY.md section 3.
+// value, limit and ratio value/limit (> 1 = exceeded). docs/reference/OPERABILITY.md section 3.
 //
 // Quantities (the `quantity` key of a `criteria` entry):
 //   rms_vertical_acceleration   RMS of acceleration_z at `point` [m/s^2]

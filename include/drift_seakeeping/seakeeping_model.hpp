@@ -53,12 +53,12 @@ std::string methodName(StripMethod method);
 /// Parses a method name; throws std::invalid_argument naming the unknown value.
 StripMethod parseMethod(const std::string& name);
 
-/// ASM variants (docs/DRIFT_METHODS.md, "The consistent ASM"): `seed` is the method as the
+/// ASM variants (docs/theory/DRIFT_METHODS.md, "The consistent ASM"): `seed` is the method as the
 /// dissertation defines it; `consistent` removes the oblique cuts' zero-speed residue from the
 /// coefficients and forces together, so that at U = 0 it equals the ordinary strip method, and
 /// adds the free-surface cross flow (SeakeepingOptions::asm_free_surface_cross_flow).
 enum class AsmVariant { kSeed, kConsistent };
-/// How the drift correction's equations are solved (docs/DRIFT_METHODS.md): `coupled` solves
+/// How the drift correction's equations are solved (docs/theory/DRIFT_METHODS.md): `coupled` solves
 /// [-w^2 (M + A0 + tau A1) + i w (B0 + tau B1 + B_v) + C] xi = F0 + tau F1 in one set; `perturbation`
 /// is Adnan and Yasukawa's expansion of the solution, xi = xi0 + tau xi1.
 enum class DriftCorrectionSolution { kCoupled, kPerturbation };
@@ -68,11 +68,11 @@ const char* asmVariantName(AsmVariant variant);
 const char* driftCorrectionSolutionName(DriftCorrectionSolution solution);
 
 /// The model's options. As a file, parameter or flag tree they are read and validated by
-/// parseModelOptions (model_options.hpp, docs/MODEL_OPTIONS.md).
+/// parseModelOptions (model_options.hpp, docs/reference/MODEL_OPTIONS.md).
 struct SeakeepingOptions {
   int strip_count = kDefaultStripCount;
   /// Section discretisation for the strips: 24 panels per section (S-175 RAOs within 1 % of
-  /// the peak of a 60-strip, 40-panel solution, see test_strip_convergence and docs/PERFORMANCE.md).
+  /// the peak of a 60-strip, 40-panel solution, see test_strip_convergence and docs/validation/PERFORMANCE.md).
   /// section.roll_axis is derived by the model (the axis through G, (0, KG - draft) in section
   /// axes) and must be left at (0, 0): the constructor refuses any other value.
   SectionSolverOptions section = defaultStripSectionOptions();
@@ -81,11 +81,11 @@ struct SeakeepingOptions {
   /// ASM: rotate the track-axis coefficients and forces to ship axes (T Z T^T, T F) and solve
   /// with ship-axis mass and restoring (FORMULATION.md §3.5, default). false is the "no rotation"
   /// variant for comparison: the track-axis coefficients are used as if the track axes were the
-  /// ship axes (docs/DRIFT_METHODS.md explains why rotating is the default).
+  /// ship axes (docs/theory/DRIFT_METHODS.md explains why rotating is the default).
   bool asm_rotate_to_ship_axes = true;
   /// ASM, rotated: keep the lateral-speed parts of the rotated track-axis pitch speed terms,
   /// sin^2(beta) (U/omega_e)^2 A33' = (v/omega_e)^2 A33' in A44 and (v/omega_e)^2 B33' in B44
-  /// (docs/DRIFT_METHODS.md, "The speed-squared terms"). Default false: the same STF
+  /// (docs/theory/DRIFT_METHODS.md, "The speed-squared terms"). Default false: the same STF
   /// U^2/omega_e^2 term overpredicts the Wigley's B55 1.5-2.5 times (VALIDATION.md), the
   /// drift correction has no such term (O(tau^2)), and at 10 deg, 15 kn they triple A44 and put
   /// B44 at 16 % of critical. The uv/omega_e^2 roll-pitch parts and the pitch's (u/omega_e)^2
@@ -96,7 +96,7 @@ struct SeakeepingOptions {
   AsmVariant asm_variant = AsmVariant::kConsistent;
   /// Consistent ASM: add the free-surface cross flow of the lateral stream v = U sin(beta) on the
   /// ordinary strips, tau times the drift correction's cross-flow coefficients and reciprocal
-  /// first-order diffraction (DriftMethod::addsFreeSurfaceCrossFlow, docs/DRIFT_METHODS.md, "The
+  /// first-order diffraction (DriftMethod::addsFreeSurfaceCrossFlow, docs/theory/DRIFT_METHODS.md, "The
   /// consistent ASM"): the O(beta) term the oblique cuts' 2D problem does not contain. No effect
   /// on the seed variant (the dissertation's method). It is the drift correction's cross-flow
   /// solution: drift_terms.free_surface_cross_flow false removes it from both methods.
@@ -107,25 +107,25 @@ struct SeakeepingOptions {
   /// Froude-Krylov pitch/yaw moments of the longitudinal pressure components (exact long-wave
   /// limits); false reproduces classical STF (and VERES).
   bool longitudinal_froude_krylov = true;
-  /// Wave damping of roll, pitch and yaw (energy_relation.hpp, docs/STRIP_THEORY.md): the strips'
+  /// Wave damping of roll, pitch and yaw (energy_relation.hpp, docs/theory/STRIP_THEORY.md): the strips'
   /// 2D damping (default) or, at U = 0, Newman's energy relation on the ordinary strips' exciting
   /// forces over 0-360 deg (B44, B55, B66 and their couplings); at U > 0 both are the strips'.
   WaveDamping wave_damping = WaveDamping::kStrip;
   DriftCorrectionTerms drift_terms;
   /// Viscous roll damping: the model and its parameters (viscous_roll_damping.hpp,
-  /// docs/ROLL_DAMPING.md); the bilge keels are part of the hull (HullGeometry::bilge_keels).
+  /// docs/theory/ROLL_DAMPING.md); the bilge keels are part of the hull (HullGeometry::bilge_keels).
   RollDampingOptions roll_damping;
   /// Worker threads for section solves and frequencies, 1..kMaxThreads (request_limits.hpp); a
   /// loop with fewer work items than threads starts one thread per item.
   int threads = 2;
   /// ASM strip sets kept in memory (one per recent drift angle), 1..kMaxCachedDriftAngles.
   int cached_drift_angles = 4;
-  /// ASM drift-angle lattice (drift_lattice.hpp, docs/DRIFT_METHODS.md): off by default (exact
+  /// ASM drift-angle lattice (drift_lattice.hpp, docs/theory/DRIFT_METHODS.md): off by default (exact
   /// cuts at every drift angle); when enabled, drift angles within its range interpolate between
   /// its cut sets, and those beyond use exact cuts. Only a method that opts in
   /// (DriftMethod::interpolatesOnDriftLattice: asm) uses it.
   DriftLatticeOptions drift_lattice;
-  /// Persistent section lattice files (section_cache.hpp, docs/CACHE_FORMAT.md); off unless
+  /// Persistent section lattice files (section_cache.hpp, docs/reference/CACHE_FORMAT.md); off unless
   /// cache.directory is set.
   SectionCacheOptions cache;
   /// Bytes of solved lattice nodes one section database keeps (the model has one for strip, one
@@ -135,7 +135,7 @@ struct SeakeepingOptions {
   /// data (137 kB each: 22 rad/s).
   std::size_t section_cache_bytes = 32u << 20;
   /// Request limits (Froude number, drift angle, resolved encounter frequency, frequencies per
-  /// request): request_limits.hpp, docs/RELIABILITY.md.
+  /// request): request_limits.hpp, docs/validation/RELIABILITY.md.
   RequestLimits limits;
 
   static SectionSolverOptions defaultStripSectionOptions();
@@ -159,7 +159,7 @@ struct ShipCondition {
   double wave_heading = kPi;  ///< mu [rad], from body +x to the wave travel direction, CCW
 };
 
-/// Validity limits of the drift methods (docs/DRIFT_METHODS.md, "Which method to use"), and the
+/// Validity limits of the drift methods (docs/theory/DRIFT_METHODS.md, "Which method to use"), and the
 /// reason codes of the per-frequency flag `outside_validity`.
 /// drift_correction: the body-condition and stream-pressure terms are O(v/(omega_e B)); beyond
 /// this ratio the O(tau) correction is no longer small (yaw grows without bound in long waves).

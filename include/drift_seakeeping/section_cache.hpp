@@ -1,5 +1,5 @@
 // Persistent section lattice: the solved lattice nodes of a SectionDatabase kept in a file so that
-// a later process on the same hull, options and method starts warm (format: docs/CACHE_FORMAT.md).
+// a later process on the same hull, options and method starts warm (format: docs/reference/CACHE_FORMAT.md).
 //
 // A file is named by a 64-bit hash of its key and holds the full key, so a hash collision or any
 // change of an input is detected by comparing keys. The key is everything the section data depend
@@ -26,7 +26,7 @@ namespace drift_seakeeping::core {
 /// Bump whenever a change of the section solver or of a node solver changes section data
 /// (part of every key; the spot check on loading is the safety net if it is forgotten).
 constexpr std::uint32_t kSectionSolverCodeVersion = 4;  // 4: hull-cut panels on a C1 cubic (follow_polyline); 3: cross-flow quadrature with 12-point segments
-/// Version of the file layout of docs/CACHE_FORMAT.md.
+/// Version of the file layout of docs/reference/CACHE_FORMAT.md.
 constexpr std::uint32_t kSectionCacheFormatVersion = 3;  // 3: cross-flow coefficients; 2: lever potentials of oblique cuts
 
 struct SectionCacheOptions {
@@ -49,7 +49,7 @@ std::string radiationNodeSolverTag();
 std::string obliqueCutNodeSolverTag();
 std::string firstOrderNodeSolverTag(const DriftCorrectionTerms& terms);
 
-/// The key of a lattice (bytes, see docs/CACHE_FORMAT.md) and the file name derived from it.
+/// The key of a lattice (bytes, see docs/reference/CACHE_FORMAT.md) and the file name derived from it.
 std::string sectionCacheKey(const StripSet& strips, const SectionSolverOptions& options, const Water& water,
                             double frequency_step, const std::string& node_solver_tag);
 std::string sectionCacheFileName(const std::string& key);
@@ -73,7 +73,7 @@ class SectionCacheFile {
   std::string key_;
 };
 
-/// Serialisation of a lattice (exposed for the tests of docs/CACHE_FORMAT.md).
+/// Serialisation of a lattice (exposed for the tests of docs/reference/CACHE_FORMAT.md).
 std::string encodeSectionLattice(const std::string& key, const std::map<int, std::vector<SectionFrequencyData>>& nodes);
 /// Decodes a file; throws std::runtime_error naming what is wrong (magic, version, key, length,
 /// checksum, strip count).

@@ -36,7 +36,7 @@ struct SectionFrequencyData {
   Matrix3cd first_order_coefficients = Matrix3cd::Zero();
   /// The free-surface cross flow's share of first_order_coefficients (-rho int phi1_j n_l ds,
   /// solveCrossFlow), kept apart for the consistent ASM, which adds only this term
-  /// (docs/DRIFT_METHODS.md, "The consistent ASM"); interpolated like first_order_coefficients.
+  /// (docs/theory/DRIFT_METHODS.md, "The consistent ASM"); interpolated like first_order_coefficients.
   Matrix3cd cross_flow_coefficients = Matrix3cd::Zero();
   PanelPotentials first_order_potentials;
   /// Drift correction only: the functionals of the diffraction potential of any incident wave

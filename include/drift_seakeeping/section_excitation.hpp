@@ -39,11 +39,11 @@ struct SectionExcitation {
   ///   m5 = i k cos(mu) rho g int_A (z - z_G) e^{kz - i k s sin mu} dA,
   ///   m6 = -i k cos(mu) rho g int_A s e^{kz - i k s sin mu} dA,
   /// and they make the Froude-Krylov moments consistent with the restoring C55 = rho g (I_L +
-  /// V (z_B - z_G)): pitch then tends to k zeta in long head waves (docs/STRIP_THEORY.md).
+  /// V (z_B - z_G)): pitch then tends to k zeta in long head waves (docs/theory/STRIP_THEORY.md).
   std::complex<double> longitudinal_pitch_moment = 0.0;
   std::complex<double> longitudinal_yaw_moment = 0.0;
   /// Along-strip-axis Froude-Krylov force per metre [N/m per m] of the same longitudinal pressure
-  /// components, by Gauss' theorem over the section (docs/DRIFT_METHODS.md, oblique cuts):
+  /// components, by Gauss' theorem over the section (docs/theory/DRIFT_METHODS.md, oblique cuts):
   ///   f_xi = i k cos(mu) rho g int_A e^{kz - i k s sin mu} dA.
   /// Strip theory drops it on ordinary strips (surge); an ASM cut needs it for the rotation.
   std::complex<double> along_track_force = 0.0;

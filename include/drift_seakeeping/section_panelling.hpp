@@ -1,6 +1,6 @@
 // The solver's panels of one 2D section: a validated contour (section_contour.hpp) resampled
 // into straight panels, clustered towards the waterline ends and corners and refined where the
-// base distribution is too coarse (docs/SECTION_SOLVER.md, "Panels").
+// base distribution is too coarse (docs/theory/SECTION_SOLVER.md, "Panels").
 #pragma once
 
 #include <cstddef>
@@ -28,7 +28,7 @@ struct PanelOptions {
   /// Turning angle [deg] above which an input point is kept as a corner vertex (chines, bilge
   /// corners). Between corners, straight input segments (collinear points, or a segment more than
   /// 4 times longer than its neighbours) are kept straight and the other stretches are resampled
-  /// along a monotone cubic through their points (docs/SECTION_SOLVER.md).
+  /// along a monotone cubic through their points (docs/theory/SECTION_SOLVER.md).
   double corner_angle_deg = 25.0;
   /// Interior waterline ("lid") points per surface-piercing piece where the interior relation is
   /// imposed to remove irregular frequencies (FORMULATION.md §2.4); 0 switches the remedy off.
@@ -38,11 +38,11 @@ struct PanelOptions {
   /// For contours that are plane cuts of a hull, whose points slide along the hull and whose
   /// segment lengths and turning angles change with the cut's position and drift angle: the
   /// panels, and with them the coefficients, then move smoothly with both (along the straight
-  /// segments a vertex's path kinks wherever it passes a point; docs/SECTION_SOLVER.md, "Hull
+  /// segments a vertex's path kinks wherever it passes a point; docs/theory/SECTION_SOLVER.md, "Hull
   /// cuts"). Only hard corners (corner_angle_deg, measured over a window) stay vertices.
   bool follow_polyline = false;
   /// Adaptive refinement of user-drawn pieces (not of hull cuts, follow_polyline; at most about
-  /// 3 times the base count per piece; docs/SECTION_SOLVER.md, "Panels"): where a base panel turns by more
+  /// 3 times the base count per piece; docs/theory/SECTION_SOLVER.md, "Panels"): where a base panel turns by more
   /// than this angle [deg] (a small bilge radius), its length is reduced so that it turns by at
   /// most this much; 0 switches the curvature refinement off.
   double max_turn_per_panel_deg = 10.0;
@@ -84,7 +84,7 @@ struct SectionPanels {
 SectionPanels makePanels(const SectionContour& validated_contour, const PanelOptions& options);
 
 /// The stages of the panel placer of makePanels(), one validated piece at a time
-/// (docs/SECTION_SOLVER.md, "Panels"):
+/// (docs/theory/SECTION_SOLVER.md, "Panels"):
 ///   1. polylineOf: the piece's points in arc length, its fixed points (waterline ends, corners)
 ///      and the input segments kept straight;
 ///   2. basePositions: the base panels of each run between fixed points, clustered towards the

@@ -1,5 +1,5 @@
 // Constant hydrodynamic coefficients for robot simulators from the frequency-domain strip theory
-// (docs/INTEROP.md "Simulator constants").
+// (docs/reference/INTEROP.md "Simulator constants").
 //
 // A constant-coefficient model is an approximation: added mass and damping of a ship depend on the
 // frequency of the motion (and on speed and drift), and one number per mode is right only near

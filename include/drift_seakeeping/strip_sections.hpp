@@ -1,5 +1,5 @@
 // Strip sections of a hull: ordinary transverse strips (drift angle 0) and the drift-angle cuts
-// of the Alternative Strip Method (FORMULATION.md §3.5, docs/SECTIONS.md).
+// of the Alternative Strip Method (FORMULATION.md §3.5, docs/theory/SECTIONS.md).
 //
 // The hull surface (hull.hpp) is cut by the vertical planes
 //     xi' = (x - x_ref) cos(beta) + y sin(beta) = const,
@@ -13,7 +13,7 @@
 // (midpoint rule) spanning the wetted hull's [min, max] of xi': equal strips, except that at a
 // drift angle the xi' extremes of a significant flat end face (transom, barge bow) are strip
 // boundaries too, with each interval between boundaries split into equal strips
-// (docs/SECTIONS.md section 2). A hull given by offsets is cut on its smooth surface, one point
+// (docs/theory/SECTIONS.md section 2). A hull given by offsets is cut on its smooth surface, one point
 // per girth row and side found by a 1D root search, so the cuts move smoothly with the plane and
 // with beta (section 3); a mesh hull (mesh_hull.hpp), or an offsets hull at |tan beta| times
 // Hull::maxRowSlope() >= 1 (where a row could meet a plane twice), is cut on its triangle mesh

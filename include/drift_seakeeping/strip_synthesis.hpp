@@ -13,7 +13,7 @@
 // potential is (-x + theta) times the heave potential, and Tuck's theorem turns the -U d/dx
 // pressure into the (x + theta) force lever). Unsymmetrical sections give every coupling; the
 // levers are built as matrices and multiplied, never listed by hand.
-// ASM's oblique cuts (docs/DRIFT_METHODS.md, "Oblique cuts"): the along-track normal
+// ASM's oblique cuts (docs/theory/DRIFT_METHODS.md, "Oblique cuts"): the along-track normal
 // q = tan(beta) n_s adds the surge lever tan(beta) e2 to L and R (f_xi = tan(beta) f_s), the
 // along-track Froude-Krylov force (Gauss) to F_surge, tan(beta) n_s cos mu to the lateral
 // diffraction slope, and the two lever modes of oblique_cuts.hpp to pitch and yaw.
@@ -50,7 +50,7 @@ struct ShipCoefficients {
 
 /// Force (6x3) and motion (3x6) lever matrices of a strip at position x with theta = U/(i omega_e).
 /// `along_track_slope` = tan(beta) of an ASM cut (0 for ordinary strips) adds the along-track
-/// (surge-row/column) part of the body normal, q = tan(beta) n_s (docs/DRIFT_METHODS.md).
+/// (surge-row/column) part of the body normal, q = tan(beta) n_s (docs/theory/DRIFT_METHODS.md).
 Eigen::Matrix<std::complex<double>, 6, 3> forceLevers(double x, std::complex<double> theta, double along_track_slope = 0.0);
 Eigen::Matrix<std::complex<double>, 3, 6> motionLevers(double x, std::complex<double> theta, double along_track_slope = 0.0);
 /// tan(beta) of the database's strip set [-]: q / n_s of its cuts.

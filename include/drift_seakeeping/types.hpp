@@ -1,5 +1,5 @@
 // The core's Eigen aliases and degree-of-freedom indices, in one place. What the axes and signs
-// mean is in conventions.hpp (REP 103 body axes about G, docs/CONVENTIONS.md).
+// mean is in conventions.hpp (REP 103 body axes about G, docs/reference/CONVENTIONS.md).
 #pragma once
 
 #include <complex>

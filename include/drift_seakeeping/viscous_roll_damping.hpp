@@ -1,5 +1,5 @@
 // Viscous roll damping of the ship in the equations of motion: the model chosen by the model
-// option formulation.roll_damping (RollDampingOptions, docs/MODEL_OPTIONS.md), with the bilge
+// option formulation.roll_damping (RollDampingOptions, docs/reference/MODEL_OPTIONS.md), with the bilge
 // keels of the hull description (hull.bilge_keels), applied to the ship-axis roll (4,4) entry.
 //   fraction_of_critical  B44_total = 2 kappa sqrt(C44 (I44 + A44)) at the natural roll frequency
 //                         omega_phi = sqrt(C44 / (I44 + A44(omega_phi))) (encounter frequency,
@@ -10,7 +10,7 @@
 //                         phi_a = |xi4| * linearization_wave_amplitude (iterated to consistency),
 //                         or at the fixed roll_amplitude when one is given. Known limits (keel
 //                         length rounded to whole strips; irregular seas linearised per frequency
-//                         at linearization_wave_amplitude): docs/ROLL_DAMPING.md section 6.
+//                         at linearization_wave_amplitude): docs/theory/ROLL_DAMPING.md section 6.
 //   none                  potential damping only.
 #pragma once
 
@@ -29,7 +29,7 @@ namespace drift_seakeeping::core {
 enum class RollDampingModel { kFractionOfCritical, kIkeda, kNone };
 
 /// How the viscous roll damping is modelled (FORMULATION.md §5): the model option group
-/// formulation.roll_damping (SeakeepingOptions::roll_damping, docs/MODEL_OPTIONS.md).
+/// formulation.roll_damping (SeakeepingOptions::roll_damping, docs/reference/MODEL_OPTIONS.md).
 struct RollDampingOptions {
   RollDampingModel model = RollDampingModel::kFractionOfCritical;
   double fraction_of_critical = 0.05;         ///< kappa [-] for kFractionOfCritical, in [0, 1)

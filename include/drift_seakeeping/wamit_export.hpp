@@ -1,4 +1,4 @@
-// Export of one (speed, drift angle) condition in WAMIT's numeric file formats (docs/INTEROP.md).
+// Export of one (speed, drift angle) condition in WAMIT's numeric file formats (docs/reference/INTEROP.md).
 //
 // Files of one set, all named <base>.<ext>:
 //   .1    added mass and radiation damping:   PER  I  J  Abar(I,J)  Bbar(I,J)

@@ -6,7 +6,7 @@
 // Responses are integrated over the ABSOLUTE wave frequency omega: every node carries S(omega)
 // D(theta) d omega d theta, and the caller evaluates its RAO at that node's encounter frequency.
 // Overtaking following seas, where up to three omega map onto one |omega_e|, therefore need no
-// Jacobian (which is singular at d omega_e / d omega = 0). Formulas and sources: docs/SPECTRA.md.
+// Jacobian (which is singular at d omega_e / d omega = 0). Formulas and sources: docs/theory/SPECTRA.md.
 #pragma once
 
 #include <Eigen/Core>

@@ -59,7 +59,7 @@ def main():
 # VERES check values for these sections (input.hyd): displacement 24 609.6 t, LCB 84.953 m from AP,
 # KB 5.207 m, Awp 3150.98 m2, Cb 0.569, Cw 0.709, Cm 0.966, GMt 0.996 m, GMl 204.436 m.
 #
-# Axes of this file (docs/HULL_FORMAT.md): x [m] from the aft perpendicular, forward positive;
+# Axes of this file (docs/reference/HULL_FORMAT.md): x [m] from the aft perpendicular, forward positive;
 # y half-breadth [m] of the symmetric hull; z [m] above the base line; even keel.
 hull:
   name: S-175
@@ -71,7 +71,7 @@ hull:
         ys = ", ".join(number(p[1]) for p in points)
         zs = ", ".join(number(p[2]) for p in points)
         out.write("    - x: %s\n      y: [%s]\n      z: [%s]\n" % (repr(x), ys, zs))
-    out.write("""  bilge_keels:                 # docs/HULL_FORMAT.md; used by Ikeda's roll damping
+    out.write("""  bilge_keels:                 # docs/reference/HULL_FORMAT.md; used by Ikeda's roll damping
     width: 0.35                 # m
     stations:                   # attachment points: x from AP, y half-breadth, z above base [m]
 """)
@@ -87,9 +87,9 @@ water:
   density: 1025.0              # kg/m3 (as in the VERES run)
   gravity: 9.81                # m/s2
   kinematic_viscosity: 1.19e-6 # m2/s, sea water at 15 C (roll damping only)
-model:                         # model options (docs/MODEL_OPTIONS.md); the rest are the defaults
+model:                         # model options (docs/reference/MODEL_OPTIONS.md); the rest are the defaults
   formulation:
-    roll_damping:              # docs/ROLL_DAMPING.md
+    roll_damping:              # docs/theory/ROLL_DAMPING.md
       model: ikeda
       fraction_of_critical: 0.05          # used only with model: fraction_of_critical
       linearization_wave_amplitude: 1.0   # m
@@ -97,7 +97,7 @@ model:                         # model options (docs/MODEL_OPTIONS.md); the rest
     out.write(POINTS)
 
 
-POINTS = """points:                      # docs/HULL_FORMAT.md "points": x from the AP, y to port, z above base [m]
+POINTS = """points:                      # docs/reference/HULL_FORMAT.md "points": x from the AP, y to port, z above base [m]
   # The sources give no deck or superstructure. Depth 15.4 m is the ITTC S-175 moulded depth
   # (ITTC Seakeeping Committee, S-175 comparative study); bridge height and position assumed for a
   # container ship of that era (accommodation aft, bridge deck ~ 12 m above the main deck).

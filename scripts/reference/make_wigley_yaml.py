@@ -116,14 +116,14 @@ water:
   density: 1000.0             # kg/m3, fresh water (towing tank)
   gravity: 9.81               # m/s2
   kinematic_viscosity: 1.14e-6  # m2/s, fresh water at 15 C
-model:                        # model options (docs/MODEL_OPTIONS.md); the rest are the defaults
+model:                        # model options (docs/reference/MODEL_OPTIONS.md); the rest are the defaults
   formulation:
-    roll_damping: {model: fraction_of_critical, fraction_of_critical: 0.05}   # docs/ROLL_DAMPING.md
+    roll_damping: {model: fraction_of_critical, fraction_of_critical: 0.05}   # docs/theory/ROLL_DAMPING.md
 """ % dict(kg=kg))
     out.write(POINTS)
 
 
-POINTS = """points:                      # docs/HULL_FORMAT.md "points": x from the AP, y to port, z above base [m]
+POINTS = """points:                      # docs/reference/HULL_FORMAT.md "points": x from the AP, y to port, z above base [m]
   # The model has no deck: its sections end at the waterline. Deck at 0.25 m above base (freeboard 0.0625 m) and a bridge 0.1 m above it at 0.2 L assumed.
   - {name: bridge, x: 0.6, y: 0.0, z: 0.35, assumed: true}
   - {name: bow, x: 3.0, y: 0.0, z: 0.25, assumed: true}        # FP, deck

@@ -8,7 +8,7 @@ centre plus wave-free multipoles, and the body condition on r = R is imposed in 
 least-squares sense (Gauss-Legendre weighted) on 0 < theta < pi/2.  The wave source and dipole
 (principal-value integrals) are evaluated with mpmath at `--dps` digits through the exponential
 integral, and that closed form is itself checked against direct mpmath quadrature of the
-principal-value integrals.  See docs/SEMICIRCLE_REFERENCE.md for the equations.
+principal-value integrals.  See docs/validation/SEMICIRCLE_REFERENCE.md for the equations.
 
 Coordinates used in this file (R = 1 throughout; results are non-dimensional):
     x horizontal, y DOWNWARD (depth), fluid in y > 0 outside r = 1,
@@ -568,7 +568,7 @@ def main():
             f.write("#   actual error is smaller still): " + ", ".join("%s %.0e" % (k, v) for k, v in est.items()) + "\n")
             f.write("#   energy balance holds to %.0e (rel.); no irregular frequencies (rows at xi = 1.818, 3.252 are regular).\n" % energy)
             f.write("# Regenerate: /usr/bin/python3 scripts/reference/semicircle_multipole.py --out test/data/semicircle_multipole_reference.csv\n")
-            f.write("# Documentation: docs/SEMICIRCLE_REFERENCE.md\n")
+            f.write("# Documentation: docs/validation/SEMICIRCLE_REFERENCE.md\n")
             f.write("xi,C33,N33,A3,C22,N22,A2\n")
             for r in rows:
                 f.write("%.3f," % r[0] + ",".join("%.8g" % v for v in r[1:]) + "\n")

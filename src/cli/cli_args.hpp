@@ -56,14 +56,14 @@ std::vector<double> parseNumberList(const std::string& text, const std::string& 
 /// sections cannot resolve (SeakeepingModel::checkRequest); otherwise unchanged.
 std::string withResolvedOnlyHint(const std::string& message);
 
-/// The hull file of --hull (docs/HULL_FORMAT.md). Its consistency warnings come from the model
+/// The hull file of --hull (docs/reference/HULL_FORMAT.md). Its consistency warnings come from the model
 /// (SeakeepingModel::warnings) or hullConsistencyWarnings: printWarnings them.
 HullDescription loadHullArgument(const Arguments& args);
 
 /// Prints each warning on stderr as "warning: <text>".
 void printWarnings(const std::vector<std::string>& warnings);
 
-/// The model options of a command (docs/MODEL_OPTIONS.md): the `model:` block of the --hull file,
+/// The model options of a command (docs/reference/MODEL_OPTIONS.md): the `model:` block of the --hull file,
 /// then the flags mapped onto the same tree (--strips, --panels, --frequency-step, --no-rotation,
 /// --lateral-speed-squared, --diffraction, --wave-damping, --threads; only those the command knows) and validated
 /// once by parseModelOptions. Errors name the flag and the field. Throws UsageError.

@@ -1,4 +1,4 @@
-// `drift_seakeeping_cli export`: the hull's results in other programs' formats (docs/INTEROP.md).
+// `drift_seakeeping_cli export`: the hull's results in other programs' formats (docs/reference/INTEROP.md).
 //   --format wamit  one WAMIT file set (.1 .3 .4 .hst .gdf .pot .info) per (speed, drift) condition
 //   --format stl    the closed hull mesh (hull frame, m), ASCII or --binary
 //   --format gazebo constant coefficients for VRX (Gazebo classic and gz), gz-sim Hydrodynamics and
@@ -31,7 +31,7 @@ const char* kHelp =
     "                          stl: the closed hull mesh <name>.stl (x from the AP, z up from the waterline, m)\n"
     "                          gazebo: constant coefficients for VRX (usv_gazebo_plugins on Gazebo classic,\n"
     "                          vrx::SimpleHydrodynamics on gz), gz-sim Hydrodynamics and uuv_simulator\n"
-    "                          (one --speed and --drift-deg; docs/INTEROP.md)\n"
+    "                          (one --speed and --drift-deg; docs/reference/INTEROP.md)\n"
     "  --out DIR               output directory (created)\n"
     "  --name BASE             file base name (default: the hull name; wamit adds _U<speed>_drift<deg>)\n"
     "  --binary                stl: binary instead of ASCII\n"
@@ -42,7 +42,7 @@ const char* kHelp =
     "  --method M              asm (default), strip or drift_correction\n"
     "  --omega LIST            wave frequencies [rad/s] (default: 59 from 1/30 to all of the highest encounter\n"
     "                          frequency the sections resolve, S-175 0.103-3.085, wide enough for the\n"
-    "                          Kramers-Kronig check of the .1 file, docs/INTEROP.md); the .1 file is\n"
+    "                          Kramers-Kronig check of the .1 file, docs/reference/INTEROP.md); the .1 file is\n"
     "                          evaluated at these as encounter frequencies; frequencies the sections cannot\n"
     "                          resolve at a speed and heading are left out (stderr, .info)\n"
     "  --periods P             wave (default): .3/.4 keyed by the wave period; encounter: by 2 pi/|omega_e|\n"

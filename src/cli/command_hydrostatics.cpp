@@ -17,7 +17,7 @@ namespace {
 
 const char* kHydrostaticsUsage =
     "usage: drift_seakeeping_cli hydrostatics --hull FILE.yaml\n"
-    "FILE.yaml: hull description (docs/HULL_FORMAT.md), e.g. config/s175.yaml.\n"
+    "FILE.yaml: hull description (docs/reference/HULL_FORMAT.md), e.g. config/s175.yaml.\n"
     "Output: CSV rows name,value,unit; lcb and lcf in m from the AP, kb and kg above the base line;\n"
     "restoring_ij and mass_ij are the 6x6 matrices about G (i, j = 1 surge ... 6 yaw; heave up, pitch\n"
     "bow down); only non-zero entries are printed. Warnings about the mass properties go to stderr.\n";

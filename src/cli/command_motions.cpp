@@ -20,7 +20,7 @@ namespace {
 
 std::string optionsHelp() {
   const SeakeepingOptions defaults;
-  return "  --hull FILE.yaml        hull description (docs/HULL_FORMAT.md)\n"
+  return "  --hull FILE.yaml        hull description (docs/reference/HULL_FORMAT.md)\n"
          "  --speed LIST            speed(s) through the water along the track [m/s] (default 0)\n"
          "  --heading-deg LIST      wave heading(s): from the ship's +x axis to the direction the waves travel,\n"
          "                          counter-clockwise seen from above (180 head seas, 0 following,\n"
@@ -35,7 +35,7 @@ std::string optionsHelp() {
          "  --resolved-only         leave out, per case, the frequencies whose encounter frequency the\n"
          "                          sections cannot resolve (named on stderr) instead of refusing them\n"
          "  --spread                motions: add <mode>_min and <mode>_max amplitude columns, the envelope\n"
-         "                          over the model variants of docs/DRIFT_METHODS.md (\"The uncertainty band\")\n"
+         "                          over the model variants of docs/theory/DRIFT_METHODS.md (\"The uncertainty band\")\n"
          "  --strips N              number of strips (default " + std::to_string(defaults.strip_count) + ")\n"
          "  --panels N              panels per section (default " + std::to_string(defaults.section.panels.panels) + ")\n"
          "  --frequency-step W      section lattice spacing [rad/s] (default 0.15 sqrt(g/B));\n"
@@ -43,7 +43,7 @@ std::string optionsHelp() {
          "  --no-rotation           ASM: solve in track axes instead of rotating to ship axes (the naive\n"
          "                          variant of published curves; needs --asm-variant seed)\n"
          "  --lateral-speed-squared ASM: keep (v/omega_e)^2 A33 in A44 and (v/omega_e)^2 B33 in B44\n"
-         "                          (default: left out, docs/DRIFT_METHODS.md)\n"
+         "                          (default: left out, docs/theory/DRIFT_METHODS.md)\n"
          "  --asm-variant V         ASM: consistent (the oblique cuts' zero-speed residue removed, the\n"
          "                          free-surface cross flow added) or seed (the method as defined) (default: the hull file's model block, else " +
          std::string(asmVariantName(defaults.asm_variant)) + ")\n"
@@ -52,12 +52,12 @@ std::string optionsHelp() {
          std::string(driftCorrectionSolutionName(defaults.drift_correction_solution)) + ")\n"
          "  --diffraction D         exact (default) or equivalent_depth (Yasukawa's NSM shortcut)\n"
          "  --wave-damping D        strip (default) or energy_relation: at U = 0, B44, B55, B66 and their\n"
-         "                          couplings from Newman's energy relation (docs/STRIP_THEORY.md)\n"
+         "                          couplings from Newman's energy relation (docs/theory/STRIP_THEORY.md)\n"
          "  --roll-damping M        viscous roll damping: ikeda, fraction_of_critical or none (default: the\n"
          "                          hull file's model.formulation.roll_damping, else fraction_of_critical)\n"
          "  --threads N             worker threads (default " + std::to_string(defaults.threads) + ")\n"
          "  --cache-dir DIR         section lattice cache directory (default $XDG_CACHE_HOME/drift_seakeeping,\n"
-         "                          else ~/.cache/drift_seakeeping; docs/CACHE_FORMAT.md)\n"
+         "                          else ~/.cache/drift_seakeeping; docs/reference/CACHE_FORMAT.md)\n"
          "  --no-cache              neither read nor write section cache files\n";
 }
 
@@ -209,7 +209,7 @@ int runMotions(int argc, char** argv) {
       prepare(argc, argv, "motions",
               "Output: translations m/m, rotations rad/m at G; phases in degrees relative to the\n"
               "incident wave elevation above G, time factor exp(+i omega_e t), positive = leads.\n"
-              "The CSV is preceded by '#' lines: the method, the model options (docs/MODEL_OPTIONS.md)\n"
+              "The CSV is preceded by '#' lines: the method, the model options (docs/reference/MODEL_OPTIONS.md)\n"
               "and their hash.\n");
   if (!prepared) return 0;
   const Request& request = prepared->request;
@@ -250,7 +250,7 @@ int runCoefficients(int argc, char** argv) {
       prepare(argc, argv, "coefficients",
               "Output: A_jk [kg, kg m, kg m^2], B_jk [kg/s, ...], F_j per m of wave amplitude [N/m, N m/m],\n"
               "j, k = 2 sway, 3 heave, 4 roll, 5 pitch, 6 yaw; REP 103 body axes about G.\n"
-              "The CSV is preceded by '#' lines: the method, the model options (docs/MODEL_OPTIONS.md)\n"
+              "The CSV is preceded by '#' lines: the method, the model options (docs/reference/MODEL_OPTIONS.md)\n"
               "and their hash.\n");
   if (!prepared) return 0;
   const Request& request = prepared->request;

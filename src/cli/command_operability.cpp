@@ -1,4 +1,4 @@
-// `drift_seakeeping_cli operability` (the polar of docs/OPERABILITY.md section 4, CSV, optional PNG
+// `drift_seakeeping_cli operability` (the polar of docs/reference/OPERABILITY.md section 4, CSV, optional PNG
 // by scripts/plot_operability.py) and `point-motions` (point statistics and criteria in one sea
 // state and condition, sections 2-3).
 #include <cmath>
@@ -24,7 +24,7 @@ using namespace drift_seakeeping::core;
 namespace {
 
 const char* kSeaHelp =
-    "  --hull FILE.yaml        hull description with points / criteria / operability (docs/HULL_FORMAT.md)\n"
+    "  --hull FILE.yaml        hull description with points / criteria / operability (docs/reference/HULL_FORMAT.md)\n"
     "  --hs H                  significant wave height [m] (required)\n"
     "  --tp T                  peak period [s] (required)\n"
     "  --spectrum S            jonswap (default) or pierson_moskowitz\n"
@@ -144,7 +144,7 @@ int runOperability(int argc, char** argv) {
                  "                          sector summary (default 180)\n"
                  "  --speed U               present speed [m/s] (default: the largest grid speed)\n"
                  "  --spread                also evaluate the model variants of the uncertainty band\n"
-                 "                          (docs/DRIFT_METHODS.md) and add a column uncertain: 1 where\n"
+                 "                          (docs/theory/DRIFT_METHODS.md) and add a column uncertain: 1 where\n"
                  "                          the verdict flips inside the band (about 3 times the cost)\n"
                  "  --output FILE.csv       write the CSV there instead of stdout\n"
                  "  --png FILE.png          also plot the polar (scripts/plot_operability.py, matplotlib)\n"

@@ -1,6 +1,6 @@
 // `drift_seakeeping_cli simulate-motions` (motions of the ship in a short-crested sea, CSV) and
 // `estimate-sea` (the directional sea state estimated from a motion record and the ship's RAOs;
-// docs/SEA_STATE_ESTIMATION.md).
+// docs/theory/SEA_STATE_ESTIMATION.md).
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -23,12 +23,12 @@ using namespace drift_seakeeping::core;
 namespace {
 
 const char* kShipHelp =
-    "  --hull FILE.yaml        hull description (docs/HULL_FORMAT.md)\n"
+    "  --hull FILE.yaml        hull description (docs/reference/HULL_FORMAT.md)\n"
     "  --speed U               speed through the water along the track [m/s] (default 0)\n"
     "  --drift-deg BETA        drift angle atan2(v, u), positive when moving towards port [deg] (default 0)\n"
     "  --method M              asm (default), strip or drift_correction\n"
     "  --threads N             worker threads (default 2)\n"
-    "  --cache-dir DIR         section lattice cache directory; --no-cache: none (docs/CACHE_FORMAT.md)\n";
+    "  --cache-dir DIR         section lattice cache directory; --no-cache: none (docs/reference/CACHE_FORMAT.md)\n";
 
 // One partition of a sea file: hs, tp [, heading_deg, gamma, spreading, spectrum].
 SeaSpectrum partitionFrom(const ConfigNode& node, const std::string& path) {
@@ -103,7 +103,7 @@ int runSimulate(int argc, char** argv) {
                  "  --frequencies N         frequency bins (random frequency in each, default 300)\n"
                  "  --directions N          direction bins of a spread partition (default 36)\n"
                  "  --output FILE.csv       write there instead of stdout\n"
-                 "Writes time,heave,roll,pitch,sway,yaw [s, m, rad] at G in body axes (docs/CONVENTIONS.md).\n";
+                 "Writes time,heave,roll,pitch,sway,yaw [s, m, rad] at G in body axes (docs/reference/CONVENTIONS.md).\n";
     return 0;
   }
   if (!args.has("sea")) throw UsageError("--sea is required");
@@ -213,8 +213,8 @@ int runEstimate(int argc, char** argv) {
                  "  --spectrum OUT.csv      also write the estimated directional spectrum (omega_rad_s,heading_deg,\n"
                  "                          density_m2s_rad2)\n"
                  "Prints hs_m,tp_s,mean_wave_heading_deg,spread_deg,abic,flags: mean_wave_heading_deg is the relative\n"
-                 "heading mu the waves travel towards (docs/CONVENTIONS.md); without an estimate the numbers are\n"
-                 "empty and flags say why (docs/SEA_STATE_ESTIMATION.md).\n";
+                 "heading mu the waves travel towards (docs/reference/CONVENTIONS.md); without an estimate the numbers are\n"
+                 "empty and flags say why (docs/theory/SEA_STATE_ESTIMATION.md).\n";
     return 0;
   }
   if (!args.has("motions")) throw UsageError("--motions is required");

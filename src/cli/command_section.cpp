@@ -24,7 +24,7 @@ std::string sectionUsage() {
          std::to_string(defaults.lid_points_per_piece) + "] [--roll-axis Y,Z]\n"
          "--panels N: base panel count; panels are added on small bilge radii, along straight\n"
          "sides and near the waterline for the shortest wave of --omega (adaptive refinement,\n"
-         "docs/SECTION_SOLVER.md), so the solver uses N or more, the same for every frequency.\n"
+         "docs/theory/SECTION_SOLVER.md), so the solver uses N or more, the same for every frequency.\n"
          "FILE.csv: header 'y,z', points in m, y to port, z up, z <= 0 in the water, from one\n"
          "waterline point to the other. Output: CSV per frequency, per unit length, roll about the\n"
          "roll axis; fp* = exciting force for waves travelling towards +y, fm* towards -y, per m of\n"

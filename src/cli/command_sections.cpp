@@ -25,7 +25,7 @@ const char* kSectionsUsage =
     "         [--reference-x LCG] [--contours DIR]\n"
     "Cuts the hull with --strips vertical planes perpendicular to the track, uniformly spaced over\n"
     "the hull (strip boundaries also at the ends of a large flat end face's oblique ramp, see\n"
-    "docs/SECTIONS.md) (the Alternative Strip Method; ordinary strips at --drift-deg 0). The drift angle is\n"
+    "docs/theory/SECTIONS.md) (the Alternative Strip Method; ordinary strips at --drift-deg 0). The drift angle is\n"
     "positive when the ship moves towards port (beta = atan2(v, u), REP 103 body axes).\n"
     "Output: CSV per strip: track_position (m along the track from the reference point, default the\n"
     "LCG), x_centerline (m from the AP where the plane crosses the centre plane), centerline_offset\n"

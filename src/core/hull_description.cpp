@@ -1,4 +1,4 @@
-// Hull description parsing and validation (see hull_description.hpp, docs/HULL_FORMAT.md).
+// Hull description parsing and validation (see hull_description.hpp, docs/reference/HULL_FORMAT.md).
 #include "drift_seakeeping/hull_description.hpp"
 
 #include <algorithm>
@@ -488,7 +488,7 @@ std::vector<std::string> deprecatedHullFileKeys(const ConfigNode& root) {
   if (deprecatedRollDampingNode(root))
     notes.push_back("mass.roll_damping: deprecated, still read; move model, fraction_of_critical, "
                     "linearization_wave_amplitude and roll_amplitude to model.formulation.roll_damping and "
-                    "bilge_keels to hull.bilge_keels (docs/MODEL_OPTIONS.md, docs/HULL_FORMAT.md)");
+                    "bilge_keels to hull.bilge_keels (docs/reference/MODEL_OPTIONS.md, docs/reference/HULL_FORMAT.md)");
   return notes;
 }
 

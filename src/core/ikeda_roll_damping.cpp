@@ -1,5 +1,5 @@
 // Viscous roll damping: Ikeda's component method and the fraction-of-critical model.
-// Formulas, sources and the choices made for the doubtful items: docs/ROLL_DAMPING.md.
+// Formulas, sources and the choices made for the doubtful items: docs/theory/ROLL_DAMPING.md.
 // Abbreviations of the sources cited below:
 //   [H81]  Himeno, Y. (1981) Prediction of ship roll damping - state of the art. Univ. Michigan
 //          NAME report 239.

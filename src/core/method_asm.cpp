@@ -1,4 +1,4 @@
-// The Alternative Strip Method: strips cut perpendicular to the track (docs/DRIFT_METHODS.md,
+// The Alternative Strip Method: strips cut perpendicular to the track (docs/theory/DRIFT_METHODS.md,
 // "asm").
 #include <cmath>
 

@@ -1,4 +1,4 @@
-// Adnan & Yasukawa's first-order lateral-drift correction (docs/DRIFT_METHODS.md,
+// Adnan & Yasukawa's first-order lateral-drift correction (docs/theory/DRIFT_METHODS.md,
 // "drift_correction").
 #include <cmath>
 

@@ -1,4 +1,4 @@
-// Ordinary strip theory (STF), the drift angle ignored (docs/DRIFT_METHODS.md, "strip").
+// Ordinary strip theory (STF), the drift angle ignored (docs/theory/DRIFT_METHODS.md, "strip").
 #include "drift_seakeeping/drift_method.hpp"
 
 namespace drift_seakeeping::core {

@@ -1,4 +1,4 @@
-// The model options schema (see model_options.hpp, docs/MODEL_OPTIONS.md).
+// The model options schema (see model_options.hpp, docs/reference/MODEL_OPTIONS.md).
 #include "drift_seakeeping/model_options.hpp"
 
 #include <cmath>

@@ -1,4 +1,4 @@
-// The model's uncertainty band (see motion_spread.hpp, docs/DRIFT_METHODS.md).
+// The model's uncertainty band (see motion_spread.hpp, docs/theory/DRIFT_METHODS.md).
 #include "drift_seakeeping/motion_spread.hpp"
 
 #include <algorithm>

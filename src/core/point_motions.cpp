@@ -126,7 +126,7 @@ ResponseStatisticsOne statisticsFromMoments(double m0, double m2, double duratio
 
 namespace {
 
-// |H|^2 weights accumulated per response: m0 and m2 in encounter frequency (docs/SPECTRA.md 3).
+// |H|^2 weights accumulated per response: m0 and m2 in encounter frequency (docs/theory/SPECTRA.md 3).
 struct Moments {
   Eigen::ArrayXd m0, m2;
   explicit Moments(long n) : m0(Eigen::ArrayXd::Zero(n)), m2(Eigen::ArrayXd::Zero(n)) {}

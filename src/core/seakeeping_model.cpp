@@ -112,7 +112,7 @@ SectionSolverOptions SeakeepingOptions::defaultStripSectionOptions() {
   // keep only hard corners (chines, a keel's V, a box's bilge). The S-175's mesh cuts turned by
   // up to 23-31 deg at one point of a smooth bilge or end section, so the 25 deg default for
   // user-drawn sections would switch corners on and off with the drift angle
-  // (docs/SECTION_SOLVER.md, "Hull cuts").
+  // (docs/theory/SECTION_SOLVER.md, "Hull cuts").
   options.panels.follow_polyline = true;
   options.panels.corner_angle_deg = kHullCutCornerAngleDeg;
   return options;
@@ -300,7 +300,7 @@ struct SeakeepingModel::Impl {
     return out;
   }
 
-  // --- the energy relation (energy_relation.hpp, docs/STRIP_THEORY.md) -------------------------
+  // --- the energy relation (energy_relation.hpp, docs/theory/STRIP_THEORY.md) -------------------------
   // formulation.wave_damping: energy_relation replaces the rotations' wave damping at U = 0 only
   // (Newman's relation is a zero-speed result); at U > 0 every method keeps its strips' damping.
   static bool usesEnergyRelation(const ShipCondition& condition, const SeakeepingOptions& options) {

@@ -1,4 +1,4 @@
-// Persistent section lattice (see section_cache.hpp and docs/CACHE_FORMAT.md).
+// Persistent section lattice (see section_cache.hpp and docs/reference/CACHE_FORMAT.md).
 #include "drift_seakeeping/section_cache.hpp"
 
 #include <unistd.h>

@@ -302,7 +302,7 @@ std::vector<int> fixedPointPanelIndices(const panelling::PiecePolyline& piece, i
 }
 
 // Adaptive refinement of user-drawn pieces (PanelOptions::max_turn_per_panel_deg, straight_density,
-// panel_growth; docs/SECTION_SOLVER.md, "Panels"): the base positions of each run are replaced,
+// panel_growth; docs/theory/SECTION_SOLVER.md, "Panels"): the base positions of each run are replaced,
 // run by run, where the target panel length falls below the base panel's:
 //   * curved stretches: a base panel that turns by tau > theta_max (the net turning of the input
 //     polygon at its points within the panel's length around it, or within the input segment's

@@ -147,7 +147,7 @@ SectionSolver::Factorisation SectionSolver::factorise(double wavenumber) const {
   // The normal equations square the condition number of D, so they lose accuracy long before the
   // Cholesky factorisation fails. LLT::rcond estimates 1 / cond(D^H D) = 1 / cond(D)^2 (1-norm
   // estimate, O(n^2) after the O(n^3) factorisation). Boxes and flared sections measured 6-50,
-  // a 1 deg keel fin ~600 (docs/SECTION_SOLVER.md, "Thin features"); below kMinNormalEquationsRcond (cond(D) above ~3e6) the answer would
+  // a 1 deg keel fin ~600 (docs/theory/SECTION_SOLVER.md, "Thin features"); below kMinNormalEquationsRcond (cond(D) above ~3e6) the answer would
   // carry errors up to cond(D)^2 * 1e-16 ~ 1e-3 and more, so the section is refused by name
   // instead (found by fuzz_section_geometry: slivers and spikes that passed validatedContour).
   if (f.normal_equations.info() != Eigen::Success || !(f.normal_equations.rcond() > kMinNormalEquationsRcond))

@@ -104,7 +104,7 @@ SimulatorConstants computeSimulatorConstants(SeakeepingModel& model, StripMethod
 }
 
 void writeVrxPlugin(std::ostream& out, const SimulatorConstants& c) {
-  out << "<!-- " << c.hull_name << ": drift_seakeeping constants (docs/INTEROP.md); constant coefficients are an\n"
+  out << "<!-- " << c.hull_name << ": drift_seakeeping constants (docs/reference/INTEROP.md); constant coefficients are an\n"
          "     approximation of frequency-dependent ones. usv_gazebo_dynamics_plugin: force = -Ma nudot - D nu,\n"
          "     positive magnitudes, link frame x fwd, y left, z up at G. Surge not from strip theory. -->\n"
          "<plugin name=\"usv_dynamics_wamv_dynamics_plugin\" filename=\"libusv_gazebo_dynamics_plugin.so\">\n"
@@ -115,7 +115,7 @@ void writeVrxPlugin(std::ostream& out, const SimulatorConstants& c) {
 }
 
 void writeVrxGzPlugin(std::ostream& out, const SimulatorConstants& c) {
-  out << "<!-- " << c.hull_name << ": drift_seakeeping constants (docs/INTEROP.md); constant coefficients are an\n"
+  out << "<!-- " << c.hull_name << ": drift_seakeeping constants (docs/reference/INTEROP.md); constant coefficients are an\n"
          "     approximation of frequency-dependent ones. VRX on gz, vrx::SimpleHydrodynamics: force = -Ma nudot\n"
          "     + C_A(nu) nu - D nu, positive magnitudes, link frame x fwd, y left, z up at G; every tag is written\n"
          "     (a missing one takes the plugin's non-zero default). Surge not from strip theory. -->\n"

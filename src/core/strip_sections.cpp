@@ -1,5 +1,5 @@
 // Ordinary and drift-angle (ASM) strip sections: plane cuts of the smooth hull surface, or of
-// its mesh (strip_sections.hpp, docs/SECTIONS.md sections 3 and 4).
+// its mesh (strip_sections.hpp, docs/theory/SECTIONS.md sections 3 and 4).
 #include "drift_seakeeping/strip_sections.hpp"
 
 #include <algorithm>
@@ -227,7 +227,7 @@ class MeshCutter {
   double plane_ = 0.0;
 };
 
-// Cuts the smooth hull surface of an offset hull (docs/SECTIONS.md section 3). The surface is
+// Cuts the smooth hull surface of an offset hull (docs/theory/SECTIONS.md section 3). The surface is
 // swept by the girth rows, curves (x, +-b_m(x), h_m(x)) from the aft to the fore end section, and
 // is linear in the girth between consecutive rows at every x. Going round the section from the
 // starboard waterline through the keel to the port waterline, the rows form the loop

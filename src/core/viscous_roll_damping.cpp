@@ -12,7 +12,7 @@ namespace {
 // Bilge-keel width and root distance from the roll axis at a strip, interpolated linearly along
 // the attachment stations; zero outside them. A strip whose mid-point lies within the stations
 // gets the keel over its full spacing, so the keel length is rounded to whole strips (known
-// limitation, docs/ROLL_DAMPING.md section 6).
+// limitation, docs/theory/ROLL_DAMPING.md section 6).
 void bilgeKeelAt(const BilgeKeels& keels, double x_from_ap, double draft, double roll_axis_height,
                  RollDampingSection& section) {
   if (keels.stations.size() < 1 || keels.width <= 0.0) return;

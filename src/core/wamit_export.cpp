@@ -1,4 +1,4 @@
-// WAMIT-format export of one condition (see wamit_export.hpp and docs/INTEROP.md).
+// WAMIT-format export of one condition (see wamit_export.hpp and docs/reference/INTEROP.md).
 #include "drift_seakeeping/wamit_export.hpp"
 
 #include <algorithm>
@@ -287,7 +287,7 @@ void writeWamitPotentialControl(std::ostream& out, const WamitExport& data, cons
 
 void writeWamitInfo(std::ostream& out, const WamitExport& data) {
   const bool wave = data.periods == WamitPeriods::kWave;
-  out << "# drift_seakeeping WAMIT-format export (docs/INTEROP.md)\n";
+  out << "# drift_seakeeping WAMIT-format export (docs/reference/INTEROP.md)\n";
   line(out, "hull: %s", data.hull_name.c_str());
   line(out, "method: %s", methodName(data.method).c_str());
   line(out, "speed_m_per_s: %.9g", data.speed);

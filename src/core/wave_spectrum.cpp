@@ -1,5 +1,5 @@
 // Wave spectra, their quadrature for irregular-sea responses, and response statistics.
-// Formulas and sources: docs/SPECTRA.md. Abbreviations:
+// Formulas and sources: docs/theory/SPECTRA.md. Abbreviations:
 //   [ITTC] 15th ITTC (1978) Seakeeping Committee: the two-parameter (Bretschneider) spectrum in
 //          Hs, Tp; also ITTC Recommended Procedure 7.5-02-07-02.1 Seakeeping experiments.
 //   [H73]  Hasselmann, K. et al. (1973) Measurements of wind-wave growth and swell decay during the

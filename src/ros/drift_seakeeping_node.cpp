@@ -1,5 +1,5 @@
 // drift_seakeeping_node: reads and validates the private parameters, then runs SeakeepingNode
-// (docs/ROS_INTERFACE.md). Exits with status 1 and one ROS_FATAL naming the parameter when the
+// (docs/reference/ROS_INTERFACE.md). Exits with status 1 and one ROS_FATAL naming the parameter when the
 // configuration is invalid.
 //
 // SIGINT/SIGTERM (Ctrl-C, roslaunch) first cancel the running computations, then request the

@@ -271,7 +271,7 @@ NodeOptions parseUnprefixed(const ConfigNode& params) {
   NodeOptions o;
   o.hull = parseHull(params);
   judgeHullPlausibility(params, o);
-  // ~model: the core's options schema (docs/MODEL_OPTIONS.md), with the roll-damping model of a
+  // ~model: the core's options schema (docs/reference/MODEL_OPTIONS.md), with the roll-damping model of a
   // deprecated ~mass/roll_damping; ~strip_count and ~threads are the short forms of
   // ~model/discretisation/strips and ~model/resources/threads
   const ConfigNode* model = params.find("model");
@@ -321,7 +321,7 @@ SeakeepingOptions nodeModelOptions() {
   SeakeepingOptions options;
   options.cache.asm_sets = false;  // one file per drift angle: not for a continuously changing estimate
   // the topic model interpolates ASM drift changes on the drift lattice, filled in the background
-  // from start-up (shared_model.hpp; within 0.3 % of exact cuts, docs/DRIFT_METHODS.md); the
+  // from start-up (shared_model.hpp; within 0.3 % of exact cuts, docs/theory/DRIFT_METHODS.md); the
   // services' model keeps exact cuts (serviceModelOptions)
   options.drift_lattice.enabled = true;
   // the node caps frequencies per request itself (~max_request_frequencies, runtime-changeable up

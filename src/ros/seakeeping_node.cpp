@@ -426,7 +426,7 @@ void SeakeepingNode::notifyIfPending() {
 }
 
 // ---------------------------------------------------------------------------------------------
-// Navigation inputs (docs/ROS_INTERFACE.md, "Wiring into a navigation stack")
+// Navigation inputs (docs/reference/ROS_INTERFACE.md, "Wiring into a navigation stack")
 
 void SeakeepingNode::subscribeNavigation(const ros::TransportHints& hints) {
   tf_listener_ = std::make_unique<tf2_ros::TransformListener>(tf_buffer_, nh_);
@@ -774,7 +774,7 @@ SeakeepingNode::PredictionRecord SeakeepingNode::computeAndPublish(const InputSt
     const std::vector<double> omegas = model->resolvedFrequencies(s->method, condition, s->wave_frequencies);
     if (omegas.size() < configured)
       ROS_WARN_THROTTLE(10.0, "prediction (%s): %zu of the %zu ~wave_frequencies left out, their encounter "
-                        "frequency is above what the sections resolve (docs/RELIABILITY.md)",
+                        "frequency is above what the sections resolve (docs/validation/RELIABILITY.md)",
                         describeInputs(inputs).c_str(), configured - omegas.size(), configured);
     if (omegas.empty()) throw std::invalid_argument("wave_frequencies: none is resolved at this speed and heading");
     const MotionSet raos = model->motions(s->method, condition, omegas, &cancel_);

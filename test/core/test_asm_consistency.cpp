@@ -1,4 +1,4 @@
-// Slicing invariance of the Alternative Strip Method (issue 8, docs/DRIFT_METHODS.md "Oblique
+// Slicing invariance of the Alternative Strip Method (issue 8, docs/theory/DRIFT_METHODS.md "Oblique
 // cuts: the complete pressure integration"). At zero speed the drift angle has no physical
 // meaning, so every ASM result must be the same for every beta up to the genuine O(beta^2)
 // approximation of 2D flow in oblique planes; in long waves the ship follows the wave at any beta.
@@ -149,7 +149,7 @@ TEST(AsmConsistency, LongWaveLimitsAtAnyDriftAngle) {
 
 TEST(AsmConsistency, LateralSpeedSquaredSwitchesDoWhatTheySay) {
   // ASM rotated to ship axes: sin^2(b) (U/omega_e)^2 {A33', B33'} = (v/omega_e)^2 {A33', B33'}
-  // enters the ship's roll when kept (docs/DRIFT_METHODS.md); left out (default) the roll
+  // enters the ship's roll when kept (docs/theory/DRIFT_METHODS.md); left out (default) the roll
   // coefficients of the consistent ASM stay at their straight-ahead values up to the remaining
   // speed-dependent parts of the rotated pitch terms (u v / omega_e^2; measured 0.14 % of A44 at
   // 5 deg, 2.2 % at 10 deg, <= 0.9 % of the kept increment in B44). The drift-free strip result is

@@ -1,19 +1,19 @@
 // Continuity of the exact Alternative Strip Method in the drift angle (issue 11 item 3). Every
 // step from the drift angle to the motions is a smooth function of beta on each side of zero: the
 // cut planes, the cuts of the smooth hull surface (one point per girth row, moving with the plane;
-// docs/SECTIONS.md section 3), the panels that follow them (PanelOptions::follow_polyline: a C1
+// docs/theory/SECTIONS.md section 3), the panels that follow them (PanelOptions::follow_polyline: a C1
 // cubic through the points, hard corners only) and the section solutions. A discrete switch of
 // the discretisation (a corner detected or not, a segment resampled straight or curved) showed as
 // a jump of the complex RAOs: 3e-6 rad/m of head-sea yaw (0.8 % of its peak) between 3.25 and 3.5
 // deg and 1-3 % of sway and yaw wherever a corner of one end strip switched; the cuts of the
 // piecewise-linear hull mesh, and panels placed along the cut polygon itself, left kinks wherever
-// a plane or a panel vertex passed a vertex (docs/PERFORMANCE.md, docs/DRIFT_METHODS.md).
+// a plane or a panel vertex passed a vertex (docs/validation/PERFORMANCE.md, docs/theory/DRIFT_METHODS.md).
 //
 // Independent reference: the smoothness of the physics itself. Over a step h a function of beta
 // with bounded derivatives has third differences h^3 z''', a kink (a jump K of the slope) gives
 // about h K and a jump J between two grid points third differences of J and 2J next to it. At
 // zero drift the exact ASM has a genuine kink in |beta| (the aft end of the strips moves with
-// |beta|, docs/DRIFT_METHODS.md, "One-sided stencil"), so the differences are taken on each side
+// |beta|, docs/theory/DRIFT_METHODS.md, "One-sided stencil"), so the differences are taken on each side
 // of zero, as the drift lattice interpolates. Second differences are no test: near the roll
 // resonance the drift-induced roll bends genuinely with beta.
 #include <gtest/gtest.h>

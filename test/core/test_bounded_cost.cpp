@@ -11,7 +11,7 @@
 // The assertion allows 5 s CPU, a margin for slow days: the worst case, drift_correction in
 // following seas at Fn = 1 (14 of its 40 frequencies meet the ship below two lattice steps and
 // are solved exactly), took 0.99 s CPU on 22 Dec and 4.3 s on 16 Dec, when the machine ran about
-// 3 times slower (docs/RELIABILITY.md records every case).
+// 3 times slower (docs/validation/RELIABILITY.md records every case).
 #include <gtest/gtest.h>
 
 #include <sys/resource.h>

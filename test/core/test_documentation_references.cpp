@@ -2,7 +2,7 @@
 // (a clone has nothing else): test names (a test/core or test/ros source of that name, or a test
 // registered under it in CMakeLists.txt, or a Python test function in test/), document paths under
 // docs/ and relative markdown links, figures under docs/figures, and no citation of the external
-// formulation note that the project started from (its content is docs/FORMULATION.md). The check is exact: any missing
+// formulation note that the project started from (its content is docs/theory/FORMULATION.md). The check is exact: any missing
 // target fails with the file and line that quotes it. Names followed by ".py" are tests of other
 // projects quoted as sources (our tests are C++ and rostest files), so they are not looked up.
 #include <gtest/gtest.h>
@@ -129,7 +129,7 @@ TEST(DocumentationReferences, QuotedFiguresExist) {
 }
 
 TEST(DocumentationReferences, NoCitationOfTheExternalTheoryNote) {
-  // The original note is not part of the repository; its content is docs/FORMULATION.md.
+  // The original note is not part of the repository; its content is docs/theory/FORMULATION.md.
   for (const Quote& q : findQuotes(quotingFiles(), std::regex("(?:^|[^A-Za-z_])(THEORY\\.md)"), 1))
-    ADD_FAILURE() << where(q) << ": cite docs/FORMULATION.md instead";
+    ADD_FAILURE() << where(q) << ": cite docs/theory/FORMULATION.md instead";
 }

@@ -1,5 +1,5 @@
 // The drift effect of the two drift methods made consistent with each other and with the ordinary
-// strip method (docs/DRIFT_METHODS.md, "The coupled drift correction", "The consistent ASM", "The
+// strip method (docs/theory/DRIFT_METHODS.md, "The coupled drift correction", "The consistent ASM", "The
 // uncertainty band"). Independent references: the strip method at U = 0 (where the drift angle
 // has no physical meaning, validated against VERES), each method against the other at speed
 // (ASM's cut geometry against the drift correction's O(tau) cross-flow terms: two different

@@ -8,7 +8,7 @@
 // 8 m/s and head seas at 0.5, 1 and 4 m/s (where the cuts of the hull mesh erred most), drift
 // angles next to zero (where the exact ASM has its |beta| kink), mid-range and
 // near the end of the range, on both sides. The 0.3 % holds in every case (kBound
-// below; docs/DRIFT_METHODS.md, "The drift-angle lattice").
+// below; docs/theory/DRIFT_METHODS.md, "The drift-angle lattice").
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -72,7 +72,7 @@ struct Worst {
 // deg step: largest 0.14 % (sway, U = 0, head seas, 0.3 deg), the head-sea lateral modes
 // (drift-induced, about 1e-4 of the heave RAO at U = 0) 0.03-0.14 % at U <= 1 m/s and below 0.03 %
 // at 4 and 8 m/s, everything else below 0.025 %. With the cuts of the hull mesh (before the
-// smooth cuts, docs/DRIFT_METHODS.md) the head-sea lateral modes were 2.5-2.8 % at U = 0, 11-22 %
+// smooth cuts, docs/theory/DRIFT_METHODS.md) the head-sea lateral modes were 2.5-2.8 % at U = 0, 11-22 %
 // at 0.5 m/s, 1.8-2.2 % at 1 m/s and 0.28-0.31 % at 4 m/s.
 constexpr double kBound = 3e-3;
 
@@ -128,7 +128,7 @@ Worst compareWithExactCuts(SeakeepingModel& lattice, double step_deg, bool check
 
 // The default step (DriftLatticeOptions::step, 1 deg) against exact cuts: within 0.3 % of each
 // peak for every mode and case (kBound above). Measured (S-175): see
-// docs/PERFORMANCE.md, "Drift changes at interpolation cost".
+// docs/validation/PERFORMANCE.md, "Drift changes at interpolation cost".
 TEST(DriftLattice, InterpolatedRaosAgainstExactCutsBetweenTheNodes) {
   const double step_deg = DriftLatticeOptions{}.step * 180.0 / kPi;
   SeakeepingModel lattice(s175Description(), latticeOptions(step_deg));
@@ -223,7 +223,7 @@ TEST(DriftLattice, WeightsAreOneSidedAndSumToOne) {
   EXPECT_THROW(DriftLattice(DriftLatticeOptions{true, 0.0, 1.0}, nullptr), std::invalid_argument);
 }
 
-// Measurement of other steps (run with --gtest_also_run_disabled_tests; docs/PERFORMANCE.md).
+// Measurement of other steps (run with --gtest_also_run_disabled_tests; docs/validation/PERFORMANCE.md).
 TEST(DriftLattice, DISABLED_MeasureSteps) {
   for (double step_deg : {0.5}) {
     SeakeepingModel lattice(s175Description(), latticeOptions(step_deg));

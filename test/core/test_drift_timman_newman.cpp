@@ -1,5 +1,5 @@
 // The drift correction's O(v) couplings against the forward-speed symmetry relations and against
-// ASM (issue 8 item 3, docs/DRIFT_METHODS.md "The lateral Tuck theorem").
+// ASM (issue 8 item 3, docs/theory/DRIFT_METHODS.md "The lateral Tuck theorem").
 // Timman-Newman: A_jk(U) = A_kj(-U), B_jk(U) = B_kj(-U). The O(v) sway-heave-roll couplings are
 // odd in the speed and carry no lever, so with zero-speed reciprocity the relation reads
 // A_jk(U) + A_kj(U) = A_jk(0) + A_kj(0) (likewise B). Beam seas relative to the track keep

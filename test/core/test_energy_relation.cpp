@@ -178,7 +178,7 @@ const int kCoefficientDof[] = {kRoll, kPitch, kYaw};
 // resonance, 0.30-0.40 rad/s), B55 0.97-1.48, B66 0.90-1.46; the bounds are these ranges widened
 // by 0.03-0.05. The strips' own 2D damping is 15-87 times the 3D value at 0.3 rad/s (B44 87,
 // B55 15, B66 65; asserted > 10) and within 10 % above 1 rad/s, where the relation on the strips'
-// forces is 8-21 % low for B44 (the table of docs/VALIDATION.md, "3D panel reference").
+// forces is 8-21 % low for B44 (the table of docs/validation/VALIDATION.md, "3D panel reference").
 TEST(EnergyRelation, S175RotationDampingAgainstThreeDimensionalReference) {
   const Reference& ref = reference();
   const std::vector<size_t> rows = ref.rows(180.0, 0.2);
@@ -238,7 +238,7 @@ TEST(EnergyRelation, WigleyRotationDampingAgainstThreeDimensionalReference) {
 
 // The option changes nothing but the rotations' damping at U = 0: the same added mass, exciting
 // forces and B22, B33, B23; and nothing at all at forward speed (Newman's relation is a
-// zero-speed result, docs/STRIP_THEORY.md). The damping it gives is symmetric and positive
+// zero-speed result, docs/theory/STRIP_THEORY.md). The damping it gives is symmetric and positive
 // semi-definite (a Gram matrix in the replaced rows; B22 and B33 of the strips exceed those of
 // the relation at low frequency).
 TEST(EnergyRelation, ChangesOnlyTheRotationsDampingAtZeroSpeed) {
@@ -276,7 +276,7 @@ TEST(EnergyRelation, ChangesOnlyTheRotationsDampingAtZeroSpeed) {
 // --- 3. regression: strip theory against the 3D reference -----------------------------------
 
 // Largest |strip| - |3D| of a motion RAO over omega 0.2-1.4 rad/s in % of the 3D peak of that
-// mode and heading (3D with surge, 6 DOF, as docs/VALIDATION.md), signed.
+// mode and heading (3D with surge, 6 DOF, as docs/validation/VALIDATION.md), signed.
 double raoGap(const MotionSet& motions, const std::vector<size_t>& rows, int mode, const char* column) {
   const Reference& ref = reference();
   double peak = 0.0, gap = 0.0;

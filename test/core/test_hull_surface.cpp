@@ -87,7 +87,7 @@ TEST(HullSurface, TaperedBoxVolumeIsExact) {
   }
 }
 
-// The girth rows the smooth plane cuts intersect (strip_sections.hpp, docs/SECTIONS.md section
+// The girth rows the smooth plane cuts intersect (strip_sections.hpp, docs/theory/SECTIONS.md section
 // 3) are the half-sections: bitwise halfSection(x)[m] at every x (the height clamp included), on
 // the shipped hulls and the hard-chine hull; their slope is the x-derivative of the half-breadth
 // (against central differences of 1e-4 m, whose truncation error is below 1e-7 for these cubics)

@@ -1,4 +1,4 @@
-// The model options schema (model_options.hpp, docs/MODEL_OPTIONS.md): one parser, errors that
+// The model options schema (model_options.hpp, docs/reference/MODEL_OPTIONS.md): one parser, errors that
 // name the field, nothing clamped, the same tree from a hull file's model block.
 #include <gtest/gtest.h>
 

@@ -53,7 +53,7 @@ TEST(SeakeepingCriteria, SlammingAndWetnessMatchHandCalculationForOneSpectrum) {
     m2 += q.weights(0, static_cast<long>(i)) * q.frequencies[i] * q.frequencies[i];
   }
   // Tolerances: the quadrature leaves 0.1 % of m0 and 2.5 % of m2 (the omega^-5 tail above
-  // 7.07 w_p, docs/SPECTRA.md 2) out; d ln P = F^2/(2 m0) dm0/m0 (+ v^2/(2 m2) dm2/m2): 0.2 % and
+  // 7.07 w_p, docs/theory/SPECTRA.md 2) out; d ln P = F^2/(2 m0) dm0/m0 (+ v^2/(2 m2) dm2/m2): 0.2 % and
   // 0.5 % + 1.6 %.
   EXPECT_NEAR(deckWetnessProbability(m0, 3.0), 0.011109, 0.006 * 0.011109);
   EXPECT_NEAR(slammingProbability(m0, m2, 2.0, 1.0), 0.071425, 0.025 * 0.071425);

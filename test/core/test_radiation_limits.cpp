@@ -1,4 +1,4 @@
-// Frequency limits of the radiation coefficients (radiation_limits.hpp, docs/INTEROP.md).
+// Frequency limits of the radiation coefficients (radiation_limits.hpp, docs/reference/INTEROP.md).
 //
 //  * the Kramers-Kronig transform against a causal kernel with a closed-form transform pair;
 //  * a half-cylinder (semicircular sections, radius R, length L) against the closed forms at

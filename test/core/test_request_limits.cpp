@@ -1,4 +1,4 @@
-// The request limits of the core (request_limits.hpp, docs/RELIABILITY.md): every physically
+// The request limits of the core (request_limits.hpp, docs/validation/RELIABILITY.md): every physically
 // meaningless or unresolvable input is refused with a message naming the field, in the one
 // check the CLI, the services and the topics share; degenerate hulls are refused at start-up.
 #include <gtest/gtest.h>
@@ -307,7 +307,7 @@ TEST(RequestLimits, HullWithoutWaterplaneIsRefused) {
 namespace drift_seakeeping::core {
 namespace {
 
-// The two inputs fuzz_section_geometry found (docs/RELIABILITY.md, fuzz/corpus seeds
+// The two inputs fuzz_section_geometry found (docs/validation/RELIABILITY.md, fuzz/corpus seeds
 // collinear_closed_triangle and huge_coordinates): both used to pass validatedContour, then the
 // solver threw "singular" or returned NaN coefficients.
 TEST(RequestLimits, FuzzFoundSectionsAreRefusedByTheGeometryCheck) {

@@ -6,7 +6,7 @@
 //    rounding (the grid, the prior and the data equations are mirror-symmetric);
 //  * a head-quartering sea at speed with drift: Hs, Tp and the mean direction of one 1-hour record
 //    within about twice the scatter the benchmark measures for such seas
-//    (docs/SEA_STATE_ESTIMATION.md), on the right side of the ship;
+//    (docs/theory/SEA_STATE_ESTIMATION.md), on the right side of the ship;
 //  * summariseSpectrum against the closed forms of a sampled cos-2s JONSWAP sea (Hs, Tp, mean
 //    direction; the circular spread sqrt(2 (1 - R)), R = s / (s + 1) for cos-2s);
 //  * "no estimate" for a low sea, a non-stationary record and pure noise.

@@ -1,4 +1,4 @@
-// The persistent section lattice (section_cache.hpp, docs/CACHE_FORMAT.md):
+// The persistent section lattice (section_cache.hpp, docs/reference/CACHE_FORMAT.md):
 //  * a model that loads the lattice from a file gives exactly (bit for bit) the results of a model
 //    that solves its sections, for every method; the reference is the uncached model itself;
 //  * the file's contents are what the second model uses (an altered node changes its results);

@@ -125,7 +125,7 @@ TEST(SectionGeometry, SolverHandlesSeveralPieces) {
   }
 }
 
-// Faces the panels cannot tell apart (docs/RELIABILITY.md, fuzz findings of 22 Dec): a contour
+// Faces the panels cannot tell apart (docs/validation/RELIABILITY.md, fuzz findings of 22 Dec): a contour
 // that folds back on itself (faces meeting at under 0.57 deg), faces of one piece or of two
 // pieces closer than 1e-5 of the section's size, and a plate thinner than 1e-7 of its girth
 // squared are refused with a message that names the place.

@@ -1,4 +1,4 @@
-// Panels of hull-mesh cuts (docs/SECTION_SOLVER.md, "Hull cuts"): a sliver segment does not make
+// Panels of hull-mesh cuts (docs/theory/SECTION_SOLVER.md, "Hull cuts"): a sliver segment does not make
 // a corner, and PanelOptions::follow_polyline puts every vertex on the input polygon.
 #include <gtest/gtest.h>
 

@@ -210,7 +210,7 @@ TEST(StraightSegments, DefaultDiscretisationMeetsHalfAPercent) {
 // omega = 1.72 is 0.62 % low: there b33 is 1/300 of its value at omega = 0.5 (the flat bottom,
 // 10 m down, barely radiates a 21 m wave), and the error sits in the waterline region, where the
 // wave part of the potential varies over 1/K = 3.3 m. The `section` command names the request's
-// shortest wave (PanelOptions::shortest_wave_number), which refines there (docs/SECTION_SOLVER.md):
+// shortest wave (PanelOptions::shortest_wave_number), which refines there (docs/theory/SECTION_SOLVER.md):
 // then every diagonal is within the 0.5 % at the three frequencies (measured: 0.42 %),
 // against the same kind of reference as above (good to 0.004 %); the heeled section too.
 TEST(StraightSegments, ShortestWaveRefinementMeetsHalfAPercentUprightAndHeeled) {

@@ -4,7 +4,7 @@
 // rad/s (lambda/L 0.29-8.8; the 12-panel comparison model resolves encounter frequencies up to
 // 2.18 rad/s only, request_limits.hpp). The reference is the same formulation, so the difference is the
 // discretisation error of the defaults. Tolerances, of each mode's peak over the sweep: 1 % for
-// sway, heave and pitch; 3 % for roll and yaw. Measured (docs/PERFORMANCE.md): roll 2.3 % of its
+// sway, heave and pitch; 3 % for roll and yaw. Measured (docs/validation/PERFORMANCE.md): roll 2.3 % of its
 // resonance peak in bow-quartering seas and yaw 2.0 % of its small beam-sea peak, both set by the
 // 30 strips (40 strips: 0.8 % and 0.7 %; 30 strips with 40 panels: 1.3 % and 2.0 %): the
 // lightly damped roll resonance magnifies the strip-count error of the roll inertia and damping

@@ -339,7 +339,7 @@ TEST(StripMethods, AsmRollDampingGainsTheLateralSpeedTerm) {
   // the roll potential's lateral-speed part (i v/omega_e) phi3, the same term the drift
   // correction's roll body condition carries at O(tau) in the couplings. The remainder of the
   // change (asymmetric cuts, O(b^2) geometry) stays below 6 % of it. The term is kept only when
-  // asked for (asm_lateral_speed_squared_damping, default off: docs/DRIFT_METHODS.md).
+  // asked for (asm_lateral_speed_squared_damping, default off: docs/theory/DRIFT_METHODS.md).
   SeakeepingOptions keep = drift_seakeeping_test::s175Options();
   keep.asm_lateral_speed_squared_damping = true;
   SeakeepingModel kept(s175Description(), keep);

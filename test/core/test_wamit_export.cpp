@@ -1,4 +1,4 @@
-// WAMIT-format export (wamit_export.hpp, docs/INTEROP.md) and STL export (mesh_export.hpp).
+// WAMIT-format export (wamit_export.hpp, docs/reference/INTEROP.md) and STL export (mesh_export.hpp).
 //
 // The files are read back by a small reader written here from the WAMIT User Manual v7.4 (chapter
 // 3 and sections 5.2, 5.6, 6.1), independently of the writer: it knows only the column order and

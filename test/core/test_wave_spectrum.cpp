@@ -1,5 +1,5 @@
 // Checks of the wave spectra, their quadrature and the response statistics against closed forms
-// and independent integrations (docs/SPECTRA.md):
+// and independent integrations (docs/theory/SPECTRA.md):
 //  * 4 sqrt(m0) = Hs by Simpson integration in log(omega) (not the u = 1.25 x^-4 rule of the code);
 //  * the Bretschneider cumulative energy exp(-1.25 (wp/w)^4) and m2 = m0 wp^2 sqrt(1.25 pi) [erf];
 //  * cos-2s spreading: unit integral, circular mean, the s = 1 closed form;

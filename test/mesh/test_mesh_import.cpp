@@ -95,7 +95,7 @@ TEST(MeshImport, S175StlRoundTripHydrostatics) {
 
 // RAOs of strip and asm at beta = 0 and 5 deg agree within 0.5 % of each mode's peak, roll within
 // 0.8 %. The two hulls are not cut alike: the offsets' strips are cuts of the smooth surface
-// (docs/SECTIONS.md section 3), the mesh hull's of its triangulation (four mesh stations per
+// (docs/theory/SECTIONS.md section 3), the mesh hull's of its triangulation (four mesh stations per
 // interval between offsets). Measured: sway, heave, pitch, yaw 0.02-0.13 %; roll, the mode most
 // sensitive to the sections near its resonance, 0.47 % (both methods, beta = 0) and 0.58 % (asm,
 // 5 deg).

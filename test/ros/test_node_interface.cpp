@@ -71,7 +71,7 @@ core::SeakeepingModel& reference() {
 
 // The node's topic model interpolates ASM drift changes on its drift lattice (on by default,
 // nodeModelOptions) once the background fill has built the stencil's cut sets, and takes exact
-// cuts before that (docs/DRIFT_METHODS.md, "The drift-angle lattice"): a topic prediction is
+// cuts before that (docs/theory/DRIFT_METHODS.md, "The drift-angle lattice"): a topic prediction is
 // either reference()'s or this filled lattice model's, to round-off.
 core::SeakeepingModel& latticeReference() {
   static std::unique_ptr<core::SeakeepingModel> model = [] {

@@ -215,7 +215,7 @@ TEST_F(NodeOperability, PolarKeepsComingUnderSustainedDriftChanges) {
   // drift changes every 0.3 s, as long as the test runs: each used to cancel the running polar, so
   // no polar for a new drift angle came while the changes went on. At its own rate (~polar_period
   // 10 s) the polar in progress finishes and the next one takes the latest drift angle. A polar
-  // takes about 4 s of CPU (docs/PERFORMANCE.md, "Operability polar"); the wait allows for a
+  // takes about 4 s of CPU (docs/validation/PERFORMANCE.md, "Operability polar"); the wait allows for a
   // machine loaded 10 times over, as the shared test machine can be.
   Inbox<ds::OperabilityMap> polar(nh_, "operability");
   ros::Publisher drift = nh_.advertise<std_msgs::Float64>("drift_angle", 10);

@@ -439,7 +439,7 @@ TEST(NodeOptions, HullFromAMeshFile) {
             std::string::npos);
 }
 
-// ~navigation_input and its settings (docs/ROS_INTERFACE.md, "Wiring into a navigation stack").
+// ~navigation_input and its settings (docs/reference/ROS_INTERFACE.md, "Wiring into a navigation stack").
 TEST(NavigationParameters, DefaultsAndValues) {
   const NodeOptions defaults = parseNodeOptions(hullOnly());
   EXPECT_EQ(defaults.navigation_input, NavigationInput::kTopics);
@@ -495,7 +495,7 @@ TEST(NavigationParameters, ErrorsNameTheParameter) {
   EXPECT_NE(o.warnings[0].find("~heading_source"), std::string::npos);
 }
 
-// ~points / ~criteria (operability, docs/ROS_INTERFACE.md): the hull file's keys through the
+// ~points / ~criteria (operability, docs/reference/ROS_INTERFACE.md): the hull file's keys through the
 // parameter server, errors naming the parameter, and no operability without them.
 TEST(NodeOptions, OperabilityPointsAndCriteria) {
   const NodeOptions o = parseNodeOptions(launchParameters());
@@ -514,7 +514,7 @@ TEST(NodeOptions, OperabilityPointsAndCriteria) {
   EXPECT_FALSE(parseNodeOptions(without).operability);
 }
 
-// The topic model's drift lattice (docs/DRIFT_METHODS.md, "The drift-angle lattice") is filled on
+// The topic model's drift lattice (docs/theory/DRIFT_METHODS.md, "The drift-angle lattice") is filled on
 // SharedModel's own thread; replace() hands out the new model at once (its fill starts anew) while
 // a holder of the old one keeps using it; the old fill is cancelled and joined with the old model.
 TEST(SharedModel, DriftLatticeFillRunsBesideTheModelAndEndsWithIt) {

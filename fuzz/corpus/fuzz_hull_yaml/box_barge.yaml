@@ -2,7 +2,7 @@
 #   volume L B T = 10 000 m3, KB = T/2 = 2.5 m, BM_T = B^2/(12 T) = 6.667 m, BM_L = L^2/(12 T) = 166.667 m,
 #   waterplane area L B = 2000 m2, LCB = LCF = 50 m from the aft end, Cb = Cm = Cw = Cp = 1.
 # Two identical sections close the barge with flat transom and bow faces.
-# Axes (docs/HULL_FORMAT.md): x [m] from the aft end, forward; y half-breadth [m]; z [m] above the base line.
+# Axes (docs/reference/HULL_FORMAT.md): x [m] from the aft end, forward; y half-breadth [m]; z [m] above the base line.
 hull:
   name: box barge
   length_between_perpendiculars: 100
@@ -18,10 +18,10 @@ mass:
 water:
   density: 1025.0
   gravity: 9.81
-model:                       # model options (docs/MODEL_OPTIONS.md); the rest are the defaults
+model:                       # model options (docs/reference/MODEL_OPTIONS.md); the rest are the defaults
   formulation:
-    roll_damping: {model: fraction_of_critical, fraction_of_critical: 0.05}   # docs/ROLL_DAMPING.md
-points:                      # docs/HULL_FORMAT.md "points": x from the AP, y to port, z above base [m]
+    roll_damping: {model: fraction_of_critical, fraction_of_critical: 0.05}   # docs/theory/ROLL_DAMPING.md
+points:                      # docs/reference/HULL_FORMAT.md "points": x from the AP, y to port, z above base [m]
   # Deck at the 10 m depth of the box; a deckhouse top 8 m above it at 0.1 L assumed.
   - {name: bridge, x: 10.0, y: 0.0, z: 18.0, assumed: true}
   - {name: bow, x: 100.0, y: 0.0, z: 10.0, assumed: true}        # FP, deck

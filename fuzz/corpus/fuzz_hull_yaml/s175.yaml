@@ -17,7 +17,7 @@
 # VERES check values for these sections (input.hyd): displacement 24 609.6 t, LCB 84.953 m from AP,
 # KB 5.207 m, Awp 3150.98 m2, Cb 0.569, Cw 0.709, Cm 0.966, GMt 0.996 m, GMl 204.436 m.
 #
-# Axes of this file (docs/HULL_FORMAT.md): x [m] from the aft perpendicular, forward positive;
+# Axes of this file (docs/reference/HULL_FORMAT.md): x [m] from the aft perpendicular, forward positive;
 # y half-breadth [m] of the symmetric hull; z [m] above the base line; even keel.
 hull:
   name: S-175
@@ -96,7 +96,7 @@ hull:
     - x: 175.0
       y: [0, 0.54, 0.66, 0.91, 1.05, 1.34, 1.32, 1.1, 0.82, 0.56, 0.35, 0.2, 0.1, 0.11, 0.28]
       z: [0.13, 0.25, 0.5, 0.75, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11]
-  bilge_keels:                 # docs/HULL_FORMAT.md; used by Ikeda's roll damping
+  bilge_keels:                 # docs/reference/HULL_FORMAT.md; used by Ikeda's roll damping
     width: 0.35                 # m
     stations:                   # attachment points: x from AP, y half-breadth, z above base [m]
       - {x: 61.25, y: 10.14, z: 2.00}
@@ -116,13 +116,13 @@ water:
   density: 1025.0              # kg/m3 (as in the VERES run)
   gravity: 9.81                # m/s2
   kinematic_viscosity: 1.19e-6 # m2/s, sea water at 15 C (roll damping only)
-model:                         # model options (docs/MODEL_OPTIONS.md); the rest are the defaults
+model:                         # model options (docs/reference/MODEL_OPTIONS.md); the rest are the defaults
   formulation:
-    roll_damping:              # docs/ROLL_DAMPING.md
+    roll_damping:              # docs/theory/ROLL_DAMPING.md
       model: ikeda
       fraction_of_critical: 0.05          # used only with model: fraction_of_critical
       linearization_wave_amplitude: 1.0   # m
-points:                      # docs/HULL_FORMAT.md "points": x from the AP, y to port, z above base [m]
+points:                      # docs/reference/HULL_FORMAT.md "points": x from the AP, y to port, z above base [m]
   # The sources give no deck or superstructure. Depth 15.4 m is the ITTC S-175 moulded depth
   # (ITTC Seakeeping Committee, S-175 comparative study); bridge height and position assumed for a
   # container ship of that era (accommodation aft, bridge deck ~ 12 m above the main deck).

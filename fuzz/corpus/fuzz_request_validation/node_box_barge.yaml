@@ -1,6 +1,6 @@
 # Defaults of drift_seakeeping_node (loaded into the node's private namespace by
 # launch/drift_seakeeping.launch, next to the hull file). Units: SI, angles in rad; directions
-# and headings are ENU yaw angles (counter-clockwise from east). docs/ROS_INTERFACE.md has the
+# and headings are ENU yaw angles (counter-clockwise from east). docs/reference/ROS_INTERFACE.md has the
 # full parameter table.
 
 # Wave frequencies of the published RAOs, omega [rad/s]: a list, or {min, max, step}.

@@ -1,4 +1,4 @@
-// Recovery of drift_seakeeping_node from a ROS master restart (docs/ROS_INTERFACE.md, failures).
+// Recovery of drift_seakeeping_node from a ROS master restart (docs/reference/ROS_INTERFACE.md, failures).
 //
 // roscpp registers publishers, subscribers and services with the master once; a restarted master
 // knows none of them, and the parameter server starts empty. The watchdog asks the master for its

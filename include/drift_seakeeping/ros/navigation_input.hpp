@@ -3,7 +3,7 @@
 // Eigen and no ROS: the node looks the tf2 transforms up and passes them in as RigidTransform, so
 // every formula here is tested without a master (test/ros/test_navigation_input.cpp).
 //
-// Frames and the velocity used (docs/ROS_INTERFACE.md, "Wiring into a navigation stack"):
+// Frames and the velocity used (docs/reference/ROS_INTERFACE.md, "Wiring into a navigation stack"):
 //   world W = ~world_frame, ENU (REP 105); body B = ~base_frame, REP 103 (x forward, y port, z up).
 //   The velocity is that of B's origin relative to the world (over ground), in B's axes, as the
 //   twist of nav_msgs/Odometry in child_frame_id is defined. A current c (the water's velocity in

@@ -1,4 +1,4 @@
-// The operability part of drift_seakeeping_node (docs/ROS_INTERFACE.md, "Operability"): latched
+// The operability part of drift_seakeeping_node (docs/reference/ROS_INTERFACE.md, "Operability"): latched
 // point_motions and operability topics, the ~compute_operability service and the /diagnostics
 // alarm when the present heading and speed lie outside the operable set.
 //

@@ -4,7 +4,7 @@
 // Every error is a ConfigError whose message starts with the parameter's private name, e.g.
 //   "~wave_frequencies.step: must be > 0 rad/s, got -0.1"
 //   "~hull.sections[3].z: values must not decrease (...)"  (the core's hull validation)
-// Parameter table with defaults, ranges and units: docs/ROS_INTERFACE.md.
+// Parameter table with defaults, ranges and units: docs/reference/ROS_INTERFACE.md.
 #pragma once
 
 #include <memory>
@@ -33,7 +33,7 @@ namespace ros_interface {
 /// the per-drift-angle ASM lattices are not cached on disk (one file per drift angle does not suit
 /// a continuously changing estimate), the core's cap on frequencies per request is lifted to
 /// 100000 (the node caps requests itself, ~max_request_frequencies) and the ASM drift lattice is
-/// enabled (the topic model interpolates drift changes, docs/DRIFT_METHODS.md; the services'
+/// enabled (the topic model interpolates drift changes, docs/theory/DRIFT_METHODS.md; the services'
 /// model has it off, serviceModelOptions).
 core::SeakeepingOptions nodeModelOptions();
 /// The options of the node's services' model: the topic model's (NodeOptions::model) without the
@@ -41,13 +41,13 @@ core::SeakeepingOptions nodeModelOptions();
 core::SeakeepingOptions serviceModelOptions(core::SeakeepingOptions options);
 
 enum class HeadingSource { kTopic, kTf };
-/// Where heading, speed and drift angle come from (docs/ROS_INTERFACE.md, "Wiring into a
+/// Where heading, speed and drift angle come from (docs/reference/ROS_INTERFACE.md, "Wiring into a
 /// navigation stack"): the std_msgs/Float64 topics, nav_msgs/Odometry, or TwistStamped + tf.
 enum class NavigationInput { kTopics, kOdometry, kTwist };
 
 /// The validated configuration of the node.
 struct NodeOptions {
-  core::HullDescription hull;  ///< ~hull, ~mass, ~water (docs/HULL_FORMAT.md)
+  core::HullDescription hull;  ///< ~hull, ~mass, ~water (docs/reference/HULL_FORMAT.md)
   /// The options of the topic model: ~model, ~strip_count, ~threads, ~section_cache_dir on top
   /// of nodeModelOptions (the services' model: serviceModelOptions of them).
   core::SeakeepingOptions model = nodeModelOptions();
@@ -94,7 +94,7 @@ struct NodeOptions {
   double velocity_time_constant = 0.0;   ///< ~velocity_time_constant [s] low-pass of U and beta; 0 off
   double max_input_age = 1.0;            ///< ~max_input_age [s]: older navigation inputs -> diagnostics WARN
   double max_current_age = 60.0;         ///< ~max_current_age [s]: older currents -> diagnostics WARN
-  /// ~points, ~criteria, ~operability (docs/OPERABILITY.md): null when neither ~points nor
+  /// ~points, ~criteria, ~operability (docs/reference/OPERABILITY.md): null when neither ~points nor
   /// ~criteria is set (then the node has no point_motions, operability or compute_operability).
   std::shared_ptr<const core::SeakeepingSetup> operability;
   /// ~polar_period [s]: at most one operability polar starts per period (start to start); the

@@ -1,5 +1,5 @@
 // Lets the node's motion predictions go before its background operability polar on the topic
-// model (docs/ROS_INTERFACE.md, "Latency").
+// model (docs/reference/ROS_INTERFACE.md, "Latency").
 //
 // The model serialises its calls with a std::mutex, which is not fair: the polar takes it again
 // for each of its cells straight after the last, so a prediction waiting for it can be kept out

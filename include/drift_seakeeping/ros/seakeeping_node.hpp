@@ -1,4 +1,4 @@
-// drift_seakeeping_node: a thin ROS layer over the core's SeakeepingModel (docs/ROS_INTERFACE.md).
+// drift_seakeeping_node: a thin ROS layer over the core's SeakeepingModel (docs/reference/ROS_INTERFACE.md).
 //
 // Threading: input callbacks (drift_angle, heading or tf, speed, sea_state) only validate, store
 // the value in the InputTracker and notify the worker thread, which computes the latest pending
@@ -6,7 +6,7 @@
 // call never delays the input callbacks. The worker and the services have a model each, so a long
 // service call never delays a prediction either. Each model keeps its section caches between
 // computations. Shutdown cancels running computations (CancellationToken). ~reload re-reads the
-// parameters (docs/ROS_INTERFACE.md, runtime changes). Takes (nh, pnh) and creates no handles of
+// parameters (docs/reference/ROS_INTERFACE.md, runtime changes). Takes (nh, pnh) and creates no handles of
 // its own.
 #pragma once
 

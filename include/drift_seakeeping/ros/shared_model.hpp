@@ -4,7 +4,7 @@
 // replace() swaps in a new one for the next call. The model itself serialises its computations
 // (seakeeping_model.hpp), so one SharedModel may serve several threads.
 //
-// A model with the ASM drift lattice (options.drift_lattice.enabled, docs/DRIFT_METHODS.md) is
+// A model with the ASM drift lattice (options.drift_lattice.enabled, docs/theory/DRIFT_METHODS.md) is
 // filled on a background thread from its creation (SeakeepingModel::fillDriftLattice). replace()
 // cancels the old model's fill at once; the fill thread is joined when the last user of that model
 // lets it go (at the latest in replace() or in the destructor, when no computation holds it).
