@@ -133,6 +133,9 @@ if(CATKIN_ENABLE_TESTING)
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/generate_doc_examples.py --check
             --cli $<TARGET_FILE:drift_seakeeping_cli>)
   set_tests_properties(test_doc_examples PROPERTIES TIMEOUT 600)
+  # the relative links of README.md, CHANGELOG.md and docs/**.md and every cited docs/ path resolve
+  add_test(NAME test_doc_links COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/check_doc_links.py)
+  set_tests_properties(test_doc_links PROPERTIES LABELS unit TIMEOUT 60)
   # the cost bound of the doors covers the variants of `motions --spread`: 16 frequencies near
   # omega_e = 0 are within asm's bound but not within the drift correction's (docs/validation/RELIABILITY.md)
   add_test(NAME test_cli_spread_cost_bound
