@@ -9,7 +9,8 @@
 // Sign convention (Ikeda's, kept internally): OG is the distance from the still waterline O DOWN
 // to the roll axis G, OG > 0 when G is below the waterline, OG < 0 when G is above it. In the
 // package's z-up axes (conventions.hpp) OG = -z_G. IkedaInput::roll_axis_below_waterline is OG.
-// Sources, choices for the doubtful items and validation: docs/theory/ROLL_DAMPING.md.
+// Sources and choices for the doubtful items: docs/theory/ROLL_DAMPING.md; validation:
+// docs/validation/ROLL_DAMPING_VALIDATION.md.
 #pragma once
 
 #include <functional>

@@ -1,5 +1,5 @@
 // Checks of the viscous roll damping (Ikeda's components, fraction of critical, linearisation)
-// against independent references; docs/theory/ROLL_DAMPING.md lists the references and the results:
+// against independent references; docs/validation/ROLL_DAMPING_VALIDATION.md lists the references and the results:
 //  * Ikeda (1978) Table 1 rectangular cylinder: eddy damping B*_E from his experiments;
 //  * VERES 4.02 (commercial strip theory) S-175 viscous roll damping, columns decoded in the data
 //    file header: Kato friction, the bilge-keel normal-force linear term, the linearised total;
@@ -388,7 +388,7 @@ TEST(IkedaS175, TotalNearResonanceMatchesVeres) {
   }
 }
 
-// The numbers quoted in docs/theory/ROLL_DAMPING.md (omega 0.35 rad/s, phi_a 0.1 rad), printed and bounded
+// The numbers quoted in docs/validation/ROLL_DAMPING_VALIDATION.md (omega 0.35 rad/s, phi_a 0.1 rad), printed and bounded
 // by their physics: the bulb sections (sigma > 1) are the only ones skipped, lift is the largest term
 // at 7.7 m/s, eddy is suppressed by speed.
 TEST(IkedaS175, ComponentsAtTheReportedCondition) {
