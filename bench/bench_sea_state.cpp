@@ -1,4 +1,5 @@
-// Benchmark of the sea-state estimator (sea_state_estimator.hpp, docs/theory/SEA_STATE_ESTIMATION.md) on
+// Benchmark of the sea-state estimator (sea_state_estimator.hpp, docs/theory/SEA_STATE_ESTIMATION.md;
+// its results: docs/validation/SEA_STATE_BENCHMARK.md) on
 // the S-175: 20-minute windows of motions simulated from the model's own RAOs (asm), sampled at
 // 2 Hz with white noise at SNR 20, estimated with the same RAOs. A reduced case set (the machine
 // allows no more): Hs 3 m, Tp 10 s JONSWAP, cos-2s s = 4 and long-crested, mu every 30 deg,

@@ -30,7 +30,7 @@ Not generated, on purpose:
   * measurements: benchmark figures and timings (docs/validation/PERFORMANCE.md, "Latency" in
     ROS_INTERFACE.md, CPU times and memory quoted elsewhere), taken on a shared, loaded machine;
     they vary from run to run and describe the machine as much as the code;
-  * the sea-state estimator's benchmark table (SEA_STATE_ESTIMATION.md, section 4): the output of
+  * the sea-state estimator's benchmark table (docs/validation/SEA_STATE_BENCHMARK.md): the output of
     `drift_seakeeping_bench sea_state`, which runs for about 12 minutes;
   * test results quoted with their tolerances (docs/validation/VALIDATION.md and the figures other pages
     quote with the test that checks them): the tests check them;
