@@ -1,9 +1,11 @@
 // Every test, document and figure that the code and the docs quote must exist in the repository
 // (a clone has nothing else): test names (a test/core or test/ros source of that name, or a test
-// registered under it in CMakeLists.txt, or a Python test function in test/), document paths under
-// docs/ and relative markdown links, figures under docs/figures, and no citation of the external
-// formulation note that the project started from (its content is docs/theory/FORMULATION.md). The check is exact: any missing
-// target fails with the file and line that quotes it. Names followed by ".py" are tests of other
+// registered under it in CMakeLists.txt, or a Python test function in test/), document paths
+// directly under docs/ and relative markdown links, figures under docs/figures, and no citation of
+// the external formulation note that the project started from (its content is
+// docs/theory/FORMULATION.md). Paths in docs/'s audience folders (docs/theory/, docs/reference/,
+// docs/validation/) are checked by scripts/check_doc_links.py (test_doc_links). The check is
+// exact: any missing target fails with the file and line that quotes it. Names followed by ".py" are tests of other
 // projects quoted as sources (our tests are C++ and rostest files), so they are not looked up.
 #include <gtest/gtest.h>
 
