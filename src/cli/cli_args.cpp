@@ -136,7 +136,7 @@ void printWarnings(const std::vector<std::string>& warnings) {
 const char* const kAcceptImplausibleHull = "accept-implausible-hull";
 const char* const kAcceptImplausibleHullHelp =
     "  --accept-implausible-hull  use a hull whose mass, LCG or GM is grossly implausible (refused\n"
-    "                          without it, naming the field; docs/HULL_FORMAT.md)\n";
+    "                          without it, naming the field; docs/reference/HULL_FORMAT.md)\n";
 
 void checkModelHull(const Arguments& args, const core::SeakeepingModel& model) {
   const bool accept = args.has(kAcceptImplausibleHull);
