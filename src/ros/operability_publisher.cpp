@@ -71,12 +71,17 @@ OperabilityPolar sectorsInput(const Msg& msg) {
 }
 
 // `mark_uncertain`: also the polars of the uncertainty band's variants (OperabilityPolar::uncertain).
-// Each cell waits first while a motion prediction holds a claim on `priority`.
+// Each model call waits first while a prediction holds a claim on `predictions` or a service call
+// on `services`.
 OperabilityPolar computePolar(SeakeepingModel& model, const SeakeepingSetup& setup, StripMethod method,
                               const SeaState& sea, double drift_angle, OperabilityGrid grid, bool mark_uncertain,
-                              PredictionPriority& priority, const CancellationToken* cancel) {
+                              PredictionPriority& predictions, PredictionPriority& services,
+                              const CancellationToken* cancel) {
   OperabilityRequest request;
-  request.before_model_call = [&priority, cancel] { priority.yieldToPredictions(cancel); };
+  request.before_model_call = [&predictions, &services, cancel] {
+    predictions.yieldToPredictions(cancel);
+    services.yieldToPredictions(cancel);
+  };
   request.method = method;
   request.mark_uncertain = mark_uncertain;
   request.sea = toSeaSpectrum(sea, kPi);
@@ -132,9 +137,10 @@ void fillPointMotions(::drift_seakeeping::PointMotions& msg, const SeakeepingSet
 
 }  // namespace
 
-OperabilityPublisher::OperabilityPublisher(ros::NodeHandle& nh, ros::NodeHandle& service_node, SharedModel& model,
+OperabilityPublisher::OperabilityPublisher(ros::NodeHandle& nh, ros::NodeHandle& service_node,
+                                           SharedModel& topic_model, SharedModel& polar_model,
                                            const NodeOptions& options)
-    : options_(options), model_(model) {
+    : options_(options), model_(topic_model), polar_model_(polar_model) {
   if (!options_.operability) throw std::invalid_argument("OperabilityPublisher: the node has no ~points / ~criteria");
   point_publisher_ = nh.advertise<::drift_seakeeping::PointMotions>("point_motions", 1, true);
   polar_publisher_ = nh.advertise<Msg>("operability", 1, true);
@@ -235,9 +241,9 @@ void OperabilityPublisher::polarLoop() {
     const auto start = std::chrono::steady_clock::now();
     try {
       const OperabilityPolar polar =
-          computePolar(*model_.get(), *options_.operability, options_.method, inputs.sea_state,
+          computePolar(*polar_model_.get(), *options_.operability, options_.method, inputs.sea_state,
                        inputs.drift_angle, nodeGrid(*options_.operability, options_), options_.publish_spread,
-                       model_.priority(), &cancel_);
+                       model_.priority(), polar_model_.priority(), &cancel_);
       Msg msg = polarMessage(polar, options_.method, inputs.drift_angle, inputs.sea_state, inputs.stamp);
       msg.header.frame_id = options_.frame_id;
       msg.sea_state = stamped(inputs.sea_state, inputs.sea_state_stamp);
@@ -266,9 +272,9 @@ bool OperabilityPublisher::onCompute(::drift_seakeeping::ComputeOperability::Req
     OperabilityGrid grid = nodeGrid(*options_.operability, options_);
     if (!request.headings.empty()) grid.headings = request.headings;
     if (!request.speeds.empty()) grid.speeds = request.speeds;
-    const OperabilityPolar polar = computePolar(*model_.get(), *options_.operability, method, sea,
+    const OperabilityPolar polar = computePolar(*polar_model_.get(), *options_.operability, method, sea,
                                                 request.drift_angle, grid, request.mark_uncertain,
-                                                model_.priority(), &service_cancel_);
+                                                model_.priority(), polar_model_.priority(), &service_cancel_);
     response.polar = polarMessage(polar, method, request.drift_angle, sea, ros::Time::now());
     response.polar.header.frame_id = options_.frame_id;
     response.success = true;
@@ -301,7 +307,8 @@ void OperabilityPublisher::diagnose(diagnostic_updater::DiagnosticStatusWrapper&
   status.add("present worst criterion", present_worst_criterion_);
   status.add("polar computation time [s]", last_polar_time_);
   status.add("polar pending", pending_);
-  status.add("polar steps that waited for a prediction", model_.priority().yields());
+  status.add("polar steps that waited for a prediction or a service call",
+             model_.priority().yields() + polar_model_.priority().yields());
   status.add("last polar error", last_error_);
 }
 

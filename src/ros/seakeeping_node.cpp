@@ -277,7 +277,7 @@ SeakeepingNode::SeakeepingNode(const ros::NodeHandle& nh, const ros::NodeHandle&
   if (options_.operability) {
     ros::NodeHandle service_node(pnh_);
     service_node.setCallbackQueue(&service_queue_);
-    operability_ = std::make_unique<OperabilityPublisher>(nh_, service_node, model_, options_);
+    operability_ = std::make_unique<OperabilityPublisher>(nh_, service_node, model_, service_model_, options_);
   }
   subscribe();
   setUpDiagnostics();
@@ -559,6 +559,7 @@ void SeakeepingNode::serveModelRequest(const char* service, const Request& reque
   answer(service, response, [&] {
     checkRequestSize(request.wave_frequencies.size(), s->max_request_frequencies);
     timedServiceCall([&] {
+      const PredictionPriority::Claim before_the_polar = service_model_.priority().claim();
       const auto model = service_model_.get();
       const StripMethod method = methodOf(request.method, s->method);
       const ShipCondition condition = conditionOf(request);
@@ -739,7 +740,7 @@ void SeakeepingNode::workerLoop() {
       inputs = tracker_.takePending();
       clock_.predictionStarted(monotonicNow());
     }
-    const PredictionPriority::Claim prediction_first = model_.priority().claim();  // the polar waits between cells
+    const PredictionPriority::Claim prediction_first = model_.priority().claim();  // the polar waits meanwhile
     predict(inputs);
   }
 }

@@ -9,10 +9,12 @@
 // ~polar_period, with the latest sea state and drift angle (the changes in between are
 // coalesced). A running polar is not cancelled by newer inputs (at 1 Hz input it would never
 // finish), only at shutdown. A heading or speed change re-publishes the last polar with the new
-// present cell without waiting. Model calls are serialised by the model, and each polar cell
-// (also of ~compute_operability) first waits while a motion prediction holds a claim on the
-// model's priority (prediction_priority.hpp), so a running polar delays a motion prediction by its
-// present cell at most.
+// present cell without waiting. The polars (the background one and ~compute_operability's) run
+// on the node's services model, not on the topic model of the predictions: a polar never holds
+// the lock a prediction needs. Before each of its model calls a polar waits while a prediction
+// holds a claim on the topic model's priority (the CPU is the predictions' first) or a service
+// call holds one on the services model's (prediction_priority.hpp), so a service call waits for
+// the polar's present model call at most.
 #pragma once
 
 #include <chrono>
@@ -38,9 +40,11 @@ namespace ros_interface {
 class OperabilityPublisher {
  public:
   /// Advertises point_motions and operability on `nh` (latched) and ~compute_operability on
-  /// `service_node` (the node's service queue). options.operability must be set.
-  OperabilityPublisher(ros::NodeHandle& nh, ros::NodeHandle& service_node, SharedModel& model,
-                       const NodeOptions& options);
+  /// `service_node` (the node's service queue). The point motions are computed on `topic_model`
+  /// (the predictions'), the polars on `polar_model` (the services'). options.operability must
+  /// be set.
+  OperabilityPublisher(ros::NodeHandle& nh, ros::NodeHandle& service_node, SharedModel& topic_model,
+                       SharedModel& polar_model, const NodeOptions& options);
   ~OperabilityPublisher();
   OperabilityPublisher(const OperabilityPublisher&) = delete;
   OperabilityPublisher& operator=(const OperabilityPublisher&) = delete;
@@ -61,7 +65,8 @@ class OperabilityPublisher {
   void publishPolarLocked();  // with mutex_ held: present cell from present_, then publish
 
   const NodeOptions& options_;
-  SharedModel& model_;  // the node's topic model
+  SharedModel& model_;        // the node's topic model: point motions
+  SharedModel& polar_model_;  // the node's services model: the polars
   ros::Publisher point_publisher_, polar_publisher_;
   ros::ServiceServer service_;
 

@@ -1,12 +1,13 @@
-// Lets the node's motion predictions go before its background operability polar on the topic
-// model (docs/reference/ROS_INTERFACE.md, "Latency").
+// Lets the node's urgent model calls go before its operability polars
+// (docs/reference/ROS_INTERFACE.md, "Latency"): each SharedModel has one; the motion predictions
+// claim the topic model's, the service calls the services' model's.
 //
-// The model serialises its calls with a std::mutex, which is not fair: the polar takes it again
-// for each of its cells straight after the last, so a prediction waiting for it can be kept out
-// for many cells (a few hundred ms at 1 Hz input on the loaded 2-core machine). A prediction holds
-// a Claim from the moment the worker takes its inputs until it is published; the polar calls
-// yieldToPredictions() before each cell, which waits while a claim is held. A prediction then waits
-// for the polar's present cell at most. The polar's results do not depend on when its cells run.
+// A model serialises its calls with a std::mutex, which is not fair: a polar takes it again for
+// each of its model calls straight after the last, so a caller waiting for it could be kept out
+// for many of them. An urgent caller holds a Claim for its whole computation; a polar calls
+// yieldToPredictions() before each model call, which waits while a claim is held. A service call
+// then waits for the polar's present model call at most, and a prediction (whose model the polar
+// does not use) has the cores to itself. The polar's results do not depend on when its calls run.
 #pragma once
 
 #include <chrono>

@@ -154,7 +154,7 @@ class SeakeepingNode {
 
   const NodeOptions options_;  // as started; settings_ holds what changed at runtime
   SharedModel model_;          // topic predictions (worker thread)
-  SharedModel service_model_;  // services, so that they never delay a prediction
+  SharedModel service_model_;  // services and operability polars: never the predictions' lock
   ros::NodeHandle nh_, pnh_;
   ros::CallbackQueue service_queue_;
   ros::AsyncSpinner service_spinner_;
