@@ -19,6 +19,7 @@
 
 #include "drift_seakeeping/motion_raos.hpp"
 #include "drift_seakeeping/sea_state_forward_model.hpp"
+#include "drift_seakeeping/sea_state_partitions.hpp"
 #include "drift_seakeeping/welch_spectra.hpp"
 
 namespace drift_seakeeping::core {
@@ -64,6 +65,8 @@ struct SeaStateEstimatorOptions {
   /// waves of frequency 1/a - omega < 3 omega (and by overtaking waves), so the motions cannot tell
   /// them apart; or when the mean direction is within 60 deg of the following direction.
   double max_folded_energy = 0.25;
+  /// The wave systems of the estimate (partitionSpectrum, sea_state_partitions.hpp).
+  PartitionOptions partitions;
 };
 
 struct SeaStateEstimate {
@@ -81,6 +84,9 @@ struct SeaStateEstimate {
   std::vector<std::string> flags;
   DirectionalGrid grid;
   Eigen::VectorXd spectrum;  ///< E [m^2 s/rad^2] at the grid nodes (DirectionalGrid::index)
+  /// The estimate's wave systems, largest Hs first (one for a single-peaked sea; empty without
+  /// an estimate).
+  std::vector<SpectrumPartition> partitions;
 };
 
 /// Hs, Tp, mean direction and spread of a grid spectrum (fills those fields of `out`).

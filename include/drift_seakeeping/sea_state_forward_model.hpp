@@ -72,6 +72,15 @@ Eigen::VectorXd sampleDirectionalSpectrum(const std::vector<SeaSpectrum>& partit
 /// m0 [m^2] of a grid spectrum: trapezoid in omega, dtheta per direction.
 double gridZerothMoment(const DirectionalGrid& grid, const Eigen::VectorXd& spectrum);
 
+/// The integral parameters of a grid spectrum.
+struct GridSpectrumSummary {
+  double significant_wave_height = 0.0;  ///< Hs = 4 sqrt(m0) [m]
+  double peak_period = 0.0;               ///< Tp [s] of the direction-integrated spectrum (parabolic peak)
+  double mean_direction = 0.0;            ///< circular mean of E [rad] in (-pi, pi]
+  double directional_spread = 0.0;        ///< circular standard deviation sqrt(2 (1 - R)) [rad]
+};
+GridSpectrumSummary summariseGridSpectrum(const DirectionalGrid& grid, const Eigen::VectorXd& spectrum);
+
 /// The forward model at fixed speed, drift angle and encounter frequencies: a linear map from the
 /// grid spectrum to the cross-spectra.
 struct CrossSpectrumModel {

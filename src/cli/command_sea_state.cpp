@@ -214,7 +214,8 @@ int runEstimate(int argc, char** argv) {
                  "                          density_m2s_rad2)\n"
                  "Prints hs_m,tp_s,mean_wave_heading_deg,spread_deg,abic,flags: mean_wave_heading_deg is the relative\n"
                  "heading mu the waves travel towards (docs/reference/CONVENTIONS.md); without an estimate the numbers are\n"
-                 "empty and flags say why (docs/theory/SEA_STATE_ESTIMATION.md).\n";
+                 "empty and flags say why (docs/theory/SEA_STATE_ESTIMATION.md). When the estimate holds more than one\n"
+                 "wave system, one row per system follows (largest Hs first, abic empty, flags partition_1, ...).\n";
     return 0;
   }
   if (!args.has("motions")) throw UsageError("--motions is required");
@@ -229,6 +230,12 @@ int runEstimate(int argc, char** argv) {
                 toDegrees(e.directional_spread), e.abic, joinFlags(e.flags).c_str());
   else
     std::printf(",,,,,%s\n", joinFlags(e.flags).c_str());
+  if (e.partitions.size() > 1)  // one row per wave system, its flag the partition's rank
+    for (size_t k = 0; k < e.partitions.size(); ++k) {
+      const GridSpectrumSummary& p = e.partitions[k].summary;
+      std::printf("%.4g,%.4g,%.4g,%.4g,,partition_%zu\n", p.significant_wave_height, p.peak_period,
+                  toDegrees(p.mean_direction), toDegrees(p.directional_spread), k + 1);
+    }
   if (args.has("spectrum")) {
     std::ofstream out(args.text("spectrum"));
     if (!out) throw UsageError("--spectrum: cannot write " + args.text("spectrum"));

@@ -69,31 +69,11 @@ std::string joinFlags(const std::vector<std::string>& flags) {
 }
 
 void summariseSpectrum(const DirectionalGrid& grid, const Eigen::VectorXd& spectrum, SeaStateEstimate& out) {
-  const int nf = grid.frequencyCount();
-  out.significant_wave_height = 4.0 * std::sqrt(std::max(0.0, gridZerothMoment(grid, spectrum)));
-  std::vector<double> s(nf, 0.0);
-  double c = 0.0, sn = 0.0, total = 0.0;
-  for (int d = 0; d < grid.direction_count; ++d) {
-    double e_d = 0.0;
-    for (int i = 0; i < nf; ++i) {
-      const double v = spectrum(grid.index(i, d)) * grid.directionStep();
-      s[i] += v;
-      e_d += v * ((i == 0 || i == nf - 1) ? 0.5 : 1.0);
-    }
-    c += e_d * std::cos(grid.direction(d));
-    sn += e_d * std::sin(grid.direction(d));
-    total += e_d;
-  }
-  const int peak = static_cast<int>(std::max_element(s.begin(), s.end()) - s.begin());
-  double omega_peak = grid.frequencies[peak];
-  if (peak > 0 && peak + 1 < nf) {  // vertex of the parabola through the three nodes
-    const double den = s[peak - 1] - 2.0 * s[peak] + s[peak + 1];
-    if (den < 0.0) omega_peak += 0.5 * (s[peak - 1] - s[peak + 1]) / den * grid.frequencyStep();
-  }
-  out.peak_period = 2.0 * kPi / omega_peak;
-  out.mean_direction = wrapAngle(std::atan2(sn, c));
-  const double resultant = total > 0.0 ? std::hypot(c, sn) / total : 0.0;
-  out.directional_spread = std::sqrt(std::max(0.0, 2.0 * (1.0 - resultant)));
+  const GridSpectrumSummary summary = summariseGridSpectrum(grid, spectrum);
+  out.significant_wave_height = summary.significant_wave_height;
+  out.peak_period = summary.peak_period;
+  out.mean_direction = summary.mean_direction;
+  out.directional_spread = summary.directional_spread;
 }
 
 SeaStateEstimator::SeaStateEstimator(RaoFunction raos, std::vector<MotionChannel> channels, double speed,
@@ -362,6 +342,7 @@ SeaStateEstimate SeaStateEstimator::estimate(const CrossSpectra& spectra) {
     out.valid = false;
     out.significant_wave_height = out.peak_period = out.mean_direction = out.directional_spread = nan;
   }
+  if (out.valid) out.partitions = partitionSpectrum(grid_, out.spectrum, options_.partitions);
   return out;
 }
 

@@ -79,6 +79,36 @@ double gridZerothMoment(const DirectionalGrid& grid, const Eigen::VectorXd& spec
   return m0 * grid.frequencyStep() * grid.directionStep();
 }
 
+GridSpectrumSummary summariseGridSpectrum(const DirectionalGrid& grid, const Eigen::VectorXd& spectrum) {
+  GridSpectrumSummary out;
+  const int nf = grid.frequencyCount();
+  out.significant_wave_height = 4.0 * std::sqrt(std::max(0.0, gridZerothMoment(grid, spectrum)));
+  std::vector<double> s(nf, 0.0);
+  double c = 0.0, sn = 0.0, total = 0.0;
+  for (int d = 0; d < grid.direction_count; ++d) {
+    double e_d = 0.0;
+    for (int i = 0; i < nf; ++i) {
+      const double v = spectrum(grid.index(i, d)) * grid.directionStep();
+      s[i] += v;
+      e_d += v * ((i == 0 || i == nf - 1) ? 0.5 : 1.0);
+    }
+    c += e_d * std::cos(grid.direction(d));
+    sn += e_d * std::sin(grid.direction(d));
+    total += e_d;
+  }
+  const int peak = static_cast<int>(std::max_element(s.begin(), s.end()) - s.begin());
+  double omega_peak = grid.frequencies[peak];
+  if (peak > 0 && peak + 1 < nf) {  // vertex of the parabola through the three nodes
+    const double den = s[peak - 1] - 2.0 * s[peak] + s[peak + 1];
+    if (den < 0.0) omega_peak += 0.5 * (s[peak - 1] - s[peak + 1]) / den * grid.frequencyStep();
+  }
+  out.peak_period = 2.0 * kPi / omega_peak;
+  out.mean_direction = wrapAngle(std::atan2(sn, c));
+  const double resultant = total > 0.0 ? std::hypot(c, sn) / total : 0.0;
+  out.directional_spread = std::sqrt(std::max(0.0, 2.0 * (1.0 - resultant)));
+  return out;
+}
+
 Eigen::MatrixXcd CrossSpectrumModel::crossSpectrum(std::size_t bin, const Eigen::VectorXd& spectrum) const {
   const Eigen::VectorXcd v = kernels.at(bin) * spectrum.cast<std::complex<double>>();
   Eigen::MatrixXcd out(channels, channels);
