@@ -13,6 +13,7 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <complex>
 #include <functional>
 #include <string>
 #include <vector>
@@ -21,15 +22,30 @@
 
 namespace drift_seakeeping::core {
 
-/// The channels of a motion record, in the order of its CSV columns (time,heave,roll,pitch,sway,yaw).
-enum MotionChannel : int { kChannelHeave = 0, kChannelRoll, kChannelPitch, kChannelSway, kChannelYaw };
-constexpr int kMotionChannelCount = 5;
-/// Column names, in channel order.
+/// The channels of a motion record, in the order of its CSV columns: the motions at G
+/// (time,heave,roll,pitch,sway,yaw [s, m, rad]) or what an inertial measurement unit at a point
+/// of the ship senses (time,ax,ay,az,wx,wy,wz): the dynamic specific force in body axes [m/s^2]
+/// (point_motions.hpp: f_x = a_x - g eta5, f_y = a_y + g eta4, f_z = a_z; the static -g of f_z
+/// left out) and the angular rate [rad/s] about the body axes (small angles: the rates of roll,
+/// pitch and yaw).
+enum MotionChannel : int {
+  kChannelHeave = 0, kChannelRoll, kChannelPitch, kChannelSway, kChannelYaw,
+  kChannelSpecificForceX, kChannelSpecificForceY, kChannelSpecificForceZ,
+  kChannelAngularRateX, kChannelAngularRateY, kChannelAngularRateZ
+};
+constexpr int kMotionChannelCount = 11;
+/// Column names, in channel order ("heave", ..., "yaw", "ax", "ay", "az", "wx", "wy", "wz").
 const std::array<std::string, kMotionChannelCount>& motionChannelNames();
-/// The index of a channel in the model's 5-DOF motion vectors (types.hpp MotionMode).
+/// The five motions at G and the six IMU channels, each in column order.
+const std::vector<MotionChannel>& motionChannelsAtG();
+const std::vector<MotionChannel>& imuChannels();
+bool isImuChannel(MotionChannel channel);
+/// The index of a motion channel in the model's 5-DOF motion vectors (types.hpp MotionMode); for
+/// an IMU channel, of the motion it measures (az heave, ay sway, wx roll, ...; ax: pitch).
 int motionModeOf(MotionChannel channel);
-/// +1 for the symmetric motions (heave, pitch), -1 for the antisymmetric ones (roll, sway, yaw):
-/// the sign of the RAO of a channel under the mirror mu -> -mu at zero drift.
+/// +1 for the symmetric responses (heave, pitch, ax, az, wy), -1 for the antisymmetric ones
+/// (roll, sway, yaw, ay, wx, wz): the sign of the RAO of a channel under the mirror mu -> -mu at
+/// zero drift (for an IMU on the centre plane).
 double mirrorSign(MotionChannel channel);
 
 /// RAOs of `channels` (rows, in that order) at the absolute wave frequencies `omegas` (columns, any
@@ -40,8 +56,16 @@ using RaoFunction = std::function<Eigen::MatrixXcd(double heading, const std::ve
 /// The model's RAOs by `method` at speed U [m/s] and drift angle beta [rad]. Frequencies above
 /// shortWaveCutoff(model) (irregular_sea.hpp) or met at an encounter frequency the sections do not
 /// resolve count as producing no motion (RAO 0), as in irregularSeaResponse; the others go to
-/// motions() sorted, without repeats, in batches of at most limits.max_frequencies.
+/// motions() sorted, without repeats, in batches of at most limits.max_frequencies. IMU channels
+/// are those of a sensor at `sensor` [m] from G in body axes (offsetFromCentreOfGravity).
 RaoFunction modelRaoFunction(SeakeepingModel& model, StripMethod method, double speed, double drift_angle,
-                             const std::vector<MotionChannel>& channels);
+                             const std::vector<MotionChannel>& channels,
+                             const Eigen::Vector3d& sensor = Eigen::Vector3d::Zero());
+
+/// The RAO of one channel at one frequency from the motions at G there (FrequencyMotions), for a
+/// sensor at `sensor` [m] from G, the wave heading mu [rad] and g [m/s^2]: the motion itself, or
+/// the specific force (pointRao) or the angular rate i |omega_e| eta (time factor exp(+i |omega_e| t)).
+std::complex<double> channelRao(MotionChannel channel, const FrequencyMotions& motions, const Eigen::Vector3d& sensor,
+                                double wave_heading, double gravity);
 
 }  // namespace drift_seakeeping::core

@@ -13,6 +13,7 @@
 
 #include "cli_args.hpp"
 #include "commands.hpp"
+#include "drift_seakeeping/point_motions.hpp"
 #include "drift_seakeeping/sea_state_estimator.hpp"
 #include "drift_seakeeping/sea_state_simulation.hpp"
 #include "drift_seakeeping/yaml_config.hpp"
@@ -84,12 +85,30 @@ Ship shipFrom(const Arguments& args) {
   return s;
 }
 
-const std::vector<MotionChannel> kAllChannels = {kChannelHeave, kChannelRoll, kChannelPitch, kChannelSway, kChannelYaw};
+// The record's channels and the sensor's offset from G [m]: the motions at G, or with --imu NAME
+// those of an IMU at the hull file's point NAME (docs/reference/HULL_FORMAT.md, points).
+struct Sensor {
+  std::vector<MotionChannel> channels = motionChannelsAtG();
+  Eigen::Vector3d offset = Eigen::Vector3d::Zero();
+};
+
+Sensor sensorFrom(const Arguments& args, const SeakeepingModel& model) {
+  Sensor s;
+  if (!args.has("imu")) return s;
+  const ConfigNode root = loadYamlFile(args.text("hull"));
+  const ConfigNode* list = root.find("points");
+  if (!list) throw UsageError("--imu " + args.text("imu") + ": the hull file has no points");
+  const std::vector<ResponsePoint> points = parseResponsePoints(*list, "points");
+  const ResponsePoint& point = points[findPoint(points, args.text("imu"), "--imu")];
+  s.channels = imuChannels();
+  s.offset = offsetFromCentreOfGravity(point, model.description().mass);
+  return s;
+}
 
 int runSimulate(int argc, char** argv) {
   const std::set<std::string> known = {"hull", "speed", "drift-deg", "method", "threads", "cache-dir", "no-cache",
                                        "sea", "duration", "rate", "seed", "noise-snr", "frequencies", "directions",
-                                       "output", "help", kAcceptImplausibleHull};
+                                       "output", "imu", "help", kAcceptImplausibleHull};
   const Arguments args(argc, argv, 2, known, {"no-cache", "help", kAcceptImplausibleHull});
   if (args.has("help")) {
     std::cout << "usage: drift_seakeeping_cli simulate-motions --hull FILE.yaml --sea SEA.yaml [options]\n"
@@ -103,6 +122,9 @@ int runSimulate(int argc, char** argv) {
                  "  --frequencies N         frequency bins (random frequency in each, default 300)\n"
                  "  --directions N          direction bins of a spread partition (default 36)\n"
                  "  --output FILE.csv       write there instead of stdout\n"
+                 "  --imu NAME              write what an IMU at the hull file's point NAME senses instead:\n"
+                 "                          time,ax,ay,az,wx,wy,wz, the dynamic specific force [m/s^2] and the\n"
+                 "                          angular rate [rad/s] in body axes\n"
                  "Writes time,heave,roll,pitch,sway,yaw [s, m, rad] at G in body axes (docs/reference/CONVENTIONS.md).\n";
     return 0;
   }
@@ -119,10 +141,12 @@ int runSimulate(int argc, char** argv) {
   if (options.frequency_count < 1 || options.direction_count < 1)
     throw UsageError("--frequencies and --directions must be >= 1");
   Ship ship = shipFrom(args);
-  const RaoFunction raos = modelRaoFunction(*ship.model, ship.method, ship.speed, ship.drift, kAllChannels);
+  const Sensor sensor = sensorFrom(args, *ship.model);
+  const RaoFunction raos = modelRaoFunction(*ship.model, ship.method, ship.speed, ship.drift, sensor.channels,
+                                            sensor.offset);
   const int samples = static_cast<int>(std::floor(duration * rate)) + 1;
-  Eigen::MatrixXd x = simulateMotions(waveComponents(sea, options), raos, kAllChannels.size(), ship.speed, ship.drift,
-                                      ship.model->description().water.gravity, rate, samples);
+  Eigen::MatrixXd x = simulateMotions(waveComponents(sea, options), raos, sensor.channels.size(), ship.speed,
+                                      ship.drift, ship.model->description().water.gravity, rate, samples);
   if (args.has("noise-snr")) addMeasurementNoise(x, args.number("noise-snr", 0.0), options.seed + 7919);
   std::ofstream file;
   if (args.has("output")) {
@@ -131,25 +155,30 @@ int runSimulate(int argc, char** argv) {
   }
   std::ostream& out = args.has("output") ? file : std::cout;
   out << "time";
-  for (const std::string& name : motionChannelNames()) out << "," << name;
+  for (MotionChannel c : sensor.channels) out << "," << motionChannelNames()[c];
   out << "\n";
-  char line[256];
+  char cell[32];
   for (int n = 0; n < samples; ++n) {
-    std::snprintf(line, sizeof line, "%.4f,%.9g,%.9g,%.9g,%.9g,%.9g\n", n / rate, x(n, 0), x(n, 1), x(n, 2), x(n, 3),
-                  x(n, 4));
-    out << line;
+    std::snprintf(cell, sizeof cell, "%.4f", n / rate);
+    out << cell;
+    for (Eigen::Index c = 0; c < x.cols(); ++c) {
+      std::snprintf(cell, sizeof cell, ",%.9g", x(n, c));
+      out << cell;
+    }
+    out << "\n";
   }
   return 0;
 }
 
-// A motion CSV: a header with time and at least heave, roll, pitch (sway, yaw used when present).
+// A motion CSV: a header with time and at least heave, roll, pitch (sway, yaw used when present),
+// or with an IMU the six columns ax, ay, az, wx, wy, wz.
 struct MotionRecord {
   std::vector<MotionChannel> channels;
   Eigen::MatrixXd values;
   double rate = 0.0;
 };
 
-MotionRecord loadMotions(const std::string& file) {
+MotionRecord loadMotions(const std::string& file, bool imu) {
   std::ifstream in(file);
   if (!in) throw UsageError("--motions: cannot read " + file);
   std::string line;
@@ -165,15 +194,18 @@ MotionRecord loadMotions(const std::string& file) {
   MotionRecord r;
   for (std::size_t i = 0; i < header.size(); ++i)
     if (header[i] == "time") time_column = static_cast<int>(i);
-  for (int c = 0; c < kMotionChannelCount; ++c)
+  for (MotionChannel c : imu ? imuChannels() : motionChannelsAtG())
     for (std::size_t i = 0; i < header.size(); ++i)
       if (header[i] == motionChannelNames()[c]) {
-        r.channels.push_back(static_cast<MotionChannel>(c));
+        r.channels.push_back(c);
         columns.push_back(static_cast<int>(i));
       }
-  if (time_column < 0 || r.channels.size() < 3 || r.channels[0] != kChannelHeave || r.channels[1] != kChannelRoll ||
-      r.channels[2] != kChannelPitch)
-    throw UsageError("--motions " + file + ": need the columns time,heave,roll,pitch (sway, yaw optional)");
+  const bool complete = imu ? r.channels.size() == imuChannels().size()
+                            : r.channels.size() >= 3 && r.channels[0] == kChannelHeave &&
+                                  r.channels[1] == kChannelRoll && r.channels[2] == kChannelPitch;
+  if (time_column < 0 || !complete)
+    throw UsageError("--motions " + file + (imu ? ": with --imu, need the columns time,ax,ay,az,wx,wy,wz"
+                                                : ": need the columns time,heave,roll,pitch (sway, yaw optional)"));
   std::vector<double> times;
   std::vector<std::vector<double>> rows;
   while (std::getline(in, line)) {
@@ -204,12 +236,14 @@ MotionRecord loadMotions(const std::string& file) {
 
 int runEstimate(int argc, char** argv) {
   const std::set<std::string> known = {"hull", "speed", "drift-deg", "method", "threads", "cache-dir", "no-cache",
-                                       "motions", "spectrum", "help", kAcceptImplausibleHull};
+                                       "motions", "spectrum", "imu", "help", kAcceptImplausibleHull};
   const Arguments args(argc, argv, 2, known, {"no-cache", "help", kAcceptImplausibleHull});
   if (args.has("help")) {
     std::cout << "usage: drift_seakeeping_cli estimate-sea --hull FILE.yaml --motions FILE.csv [options]\n"
               << kShipHelp << kAcceptImplausibleHullHelp
               << "  --motions FILE.csv      time,heave,roll,pitch[,sway][,yaw] [s, m, rad] at G, uniformly sampled\n"
+                 "  --imu NAME              the record is an IMU's at the hull file's point NAME:\n"
+                 "                          time,ax,ay,az,wx,wy,wz [s, m/s^2, rad/s] (as simulate-motions --imu writes)\n"
                  "  --spectrum OUT.csv      also write the estimated directional spectrum (omega_rad_s,heading_deg,\n"
                  "                          density_m2s_rad2)\n"
                  "Prints hs_m,tp_s,mean_wave_heading_deg,spread_deg,abic,flags: mean_wave_heading_deg is the relative\n"
@@ -219,10 +253,12 @@ int runEstimate(int argc, char** argv) {
     return 0;
   }
   if (!args.has("motions")) throw UsageError("--motions is required");
-  const MotionRecord record = loadMotions(args.text("motions"));
+  const MotionRecord record = loadMotions(args.text("motions"), args.has("imu"));
   Ship ship = shipFrom(args);
-  SeaStateEstimator estimator(modelRaoFunction(*ship.model, ship.method, ship.speed, ship.drift, record.channels),
-                              record.channels, ship.speed, ship.drift, ship.model->description().water.gravity);
+  const Sensor sensor = sensorFrom(args, *ship.model);
+  SeaStateEstimator estimator(
+      modelRaoFunction(*ship.model, ship.method, ship.speed, ship.drift, record.channels, sensor.offset),
+      record.channels, ship.speed, ship.drift, ship.model->description().water.gravity);
   const SeaStateEstimate e = estimator.estimate(record.values, record.rate);
   std::printf("hs_m,tp_s,mean_wave_heading_deg,spread_deg,abic,flags\n");
   if (e.valid)
