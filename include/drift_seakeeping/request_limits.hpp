@@ -13,10 +13,9 @@
 #include <vector>
 
 #include "drift_seakeeping/conventions.hpp"
+#include "drift_seakeeping/ship_condition.hpp"  // StripMethod, checkAngle, kMaxAngleMagnitude
 
 namespace drift_seakeeping::core {
-
-enum class StripMethod;  // seakeeping_model.hpp
 
 struct RequestLimits {
   /// Largest Froude number U / sqrt(g L) [-]. Strip theory assumes a displacement ship with a
@@ -72,10 +71,8 @@ constexpr double kMaxPeakPeriod = 40.0;
 /// long-crested to within 0.1 deg and cos^(2s) underflows.
 constexpr double kMaxSpreadingExponent = 1000.0;
 
-/// Largest magnitude of an angle [rad] taken before it is wrapped (headings, wave directions):
-/// 10 000 rad are 1592 turns, more than any unwrapped yaw a navigation stack accumulates, and
-/// wrapping keeps ~1e-12 rad of precision there; 1e17 rad wraps to an arbitrary angle.
-constexpr double kMaxAngleMagnitude = 1e4;
+// The angle magnitude before wrapping (kMaxAngleMagnitude, checkAngle) and the drift-angle rule
+// |beta| < pi/2 of every condition (driftAngleInRange): ship_condition.hpp.
 
 // Limits of the model options (SeakeepingOptions): they bound the memory of the section
 // solvers (dense panels x panels matrices per strip) and of the strip loops.
@@ -90,17 +87,14 @@ constexpr int kMaxCachedDriftAngles = 64;
 /// std::invalid_argument naming `field`.
 void checkSpeed(double speed, double length, double gravity, const RequestLimits& limits,
                 const std::string& field = "speed");
-/// drift angle beta [rad] of a method (|beta| < pi/2 always, <= max_drift_angle for asm and
-/// drift_correction).
+/// drift angle beta [rad] of a method (|beta| < pi/2 always, driftAngleInRange; <= max_drift_angle
+/// for asm and drift_correction).
 void checkDriftAngle(StripMethod method, double drift_angle, const RequestLimits& limits,
                      const std::string& field = "drift_angle");
 /// Wave frequencies [rad/s]: 1..max_frequencies values, finite, >= min_wave_frequency, each at most once (a
 /// repeated frequency only repeats work). Any order is accepted: results come in request order.
 void checkWaveFrequencies(const std::vector<double>& omegas, const RequestLimits& limits,
                           const std::string& field = "wave_frequencies");
-/// An angle [rad] before wrapping: finite and |angle| <= kMaxAngleMagnitude. Throws
-/// std::invalid_argument naming `field`.
-void checkAngle(double angle, const std::string& field);
 /// Highest |omega_e| [rad/s] the sections of a hull resolve (min_panels_per_wave_length).
 double maxEncounterFrequency(double waterline_breadth, double draft, int panels, double gravity,
                              const RequestLimits& limits);

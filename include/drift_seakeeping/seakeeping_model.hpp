@@ -37,6 +37,7 @@
 #include "drift_seakeeping/section_cache.hpp"
 #include "drift_seakeeping/request_limits.hpp"
 #include "drift_seakeeping/section_database.hpp"
+#include "drift_seakeeping/ship_condition.hpp"
 #include "drift_seakeeping/strip_sections.hpp"
 #include "drift_seakeeping/strip_synthesis.hpp"
 #include "drift_seakeeping/viscous_roll_damping.hpp"
@@ -45,8 +46,6 @@ namespace drift_seakeeping::core {
 
 /// Corner angle [deg] of the strips' panels (PanelOptions::corner_angle_deg for hull cuts).
 constexpr double kHullCutCornerAngleDeg = 60.0;
-
-enum class StripMethod { kStrip, kAlternativeStrip, kDriftCorrection };
 
 /// "strip", "asm", "drift_correction".
 std::string methodName(StripMethod method);
@@ -151,13 +150,6 @@ struct FormulationChoice {
 };
 /// `options` with the choice's members replaced.
 SeakeepingOptions withFormulation(const SeakeepingOptions& options, const FormulationChoice& choice);
-
-/// Operating condition.
-struct ShipCondition {
-  double speed = 0.0;         ///< U [m/s] through the water along the track, >= 0
-  double drift_angle = 0.0;   ///< beta [rad] = atan2(v, u), > 0 moving towards port, |beta| < pi/2
-  double wave_heading = kPi;  ///< mu [rad], from body +x to the wave travel direction, CCW
-};
 
 /// Validity limits of the drift methods (docs/DRIFT_METHODS.md, "Which method to use"), and the
 /// reason codes of the per-frequency flag `outside_validity`.
@@ -272,7 +264,8 @@ class SeakeepingModel {
   /// predictions use it: a fixed frequency list must not fail as a whole when the speed grows.
   std::vector<double> resolvedFrequencies(StripMethod method, const ShipCondition& condition,
                                           const std::vector<double>& omegas) const;
-  /// The parts of validateRequest: a speed U [m/s], a drift angle beta [rad], a whole condition.
+  /// The parts of validateRequest: a speed U [m/s], a drift angle beta [rad], a whole condition
+  /// (checkSpeedThroughWater, checkDriftAngleRange, checkShipCondition of ship_condition.hpp).
   static void validateSpeed(double speed);
   static void validateDriftAngle(double drift_angle);
   static void validateCondition(const ShipCondition& condition);

@@ -17,6 +17,7 @@
 #include "drift_seakeeping/hydrostatics.hpp"
 #include "drift_seakeeping/mesh_export.hpp"
 #include "drift_seakeeping/seakeeping_model.hpp"
+#include "drift_seakeeping/ship_condition.hpp"
 #include "drift_seakeeping/simulator_constants.hpp"
 #include "drift_seakeeping/wamit_export.hpp"
 
@@ -98,7 +99,7 @@ int exportWamit(const Arguments& args) {
   const std::string base = fileSafe(args.text("name", model.description().hull.name));
   for (double speed : speeds)
     for (double drift_deg : drifts) {
-      if (std::abs(drift_deg) >= 90.0) throw UsageError("--drift-deg must lie between -90 and 90");
+      if (!driftAngleInRange(toRadians(drift_deg))) throw UsageError("--drift-deg must lie between -90 and 90");
       request.speed = speed;
       request.drift_angle = toRadians(drift_deg);
       WamitExport data;
@@ -148,7 +149,7 @@ int exportGazebo(const Arguments& args) {
   printWarnings(model.warnings());
   const StripMethod method = methodArgument(args);
   const double speed = args.number("speed", 0.0), drift_deg = args.number("drift-deg", 0.0);
-  if (std::abs(drift_deg) >= 90.0) throw UsageError("--drift-deg must lie between -90 and 90");
+  if (!driftAngleInRange(toRadians(drift_deg))) throw UsageError("--drift-deg must lie between -90 and 90");
   SimulatorConstants constants;
   try {
     constants = computeSimulatorConstants(model, method, speed, toRadians(drift_deg));

@@ -12,6 +12,7 @@
 #include "commands.hpp"
 #include "drift_seakeeping/motion_spread.hpp"
 #include "drift_seakeeping/seakeeping_model.hpp"
+#include "drift_seakeeping/ship_condition.hpp"
 
 namespace drift_seakeeping {
 namespace cli {
@@ -95,7 +96,7 @@ Request requestFrom(const Arguments& args) {
   for (double speed : speeds)
     if (!(speed >= 0.0)) throw UsageError("--speed must be >= 0 m/s, got " + std::to_string(speed));
   for (double drift_deg : drifts_deg)
-    if (std::abs(drift_deg) >= 90.0) throw UsageError("--drift-deg must lie between -90 and 90");
+    if (!driftAngleInRange(toRadians(drift_deg))) throw UsageError("--drift-deg must lie between -90 and 90");
   for (double speed : speeds)
     for (double heading_deg : headings_deg)
       for (double drift_deg : drifts_deg) {

@@ -12,6 +12,7 @@
 #include "cli_args.hpp"
 #include "commands.hpp"
 #include "drift_seakeeping/operability.hpp"
+#include "drift_seakeeping/ship_condition.hpp"
 #include "drift_seakeeping/yaml_config.hpp"
 
 #ifndef DS_SCRIPTS_DIR
@@ -60,7 +61,7 @@ SeaArguments seaArguments(const Arguments& args) {
   if (!(s.sea.significant_wave_height > 0.0)) throw UsageError("--hs must be > 0 m");
   if (!(s.sea.peak_period > 0.0)) throw UsageError("--tp must be > 0 s");
   const double drift_deg = args.number("drift-deg", 0.0);
-  if (std::abs(drift_deg) >= 90.0) throw UsageError("--drift-deg must lie between -90 and 90");
+  if (!driftAngleInRange(toRadians(drift_deg))) throw UsageError("--drift-deg must lie between -90 and 90");
   s.drift_angle = toRadians(drift_deg);
   s.options.frequency_count = args.integer("frequencies", s.options.frequency_count);
   s.options.direction_count = args.integer("directions", s.options.direction_count);

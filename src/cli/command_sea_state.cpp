@@ -15,6 +15,7 @@
 #include "commands.hpp"
 #include "drift_seakeeping/sea_state_estimator.hpp"
 #include "drift_seakeeping/sea_state_simulation.hpp"
+#include "drift_seakeeping/ship_condition.hpp"
 #include "drift_seakeeping/yaml_config.hpp"
 
 namespace drift_seakeeping {
@@ -74,7 +75,7 @@ Ship shipFrom(const Arguments& args) {
   s.speed = args.number("speed", 0.0);
   if (!(s.speed >= 0.0)) throw UsageError("--speed must be >= 0 m/s");
   const double drift_deg = args.number("drift-deg", 0.0);
-  if (!(std::abs(drift_deg) < 90.0)) throw UsageError("--drift-deg must lie between -90 and 90");
+  if (!driftAngleInRange(toRadians(drift_deg))) throw UsageError("--drift-deg must lie between -90 and 90");
   s.drift = toRadians(drift_deg);
   SeakeepingOptions options = modelOptionsArgument(args);
   if (args.has("cache-dir") && args.has("no-cache")) throw UsageError("--cache-dir and --no-cache exclude each other");

@@ -11,6 +11,7 @@
 #include "commands.hpp"
 #include "contour_csv.hpp"
 #include "drift_seakeeping/hydrostatics.hpp"
+#include "drift_seakeeping/ship_condition.hpp"
 #include "drift_seakeeping/strip_sections.hpp"
 #include "drift_seakeeping/yaml_config.hpp"
 
@@ -56,7 +57,7 @@ int runSectionsCommand(int argc, char** argv) {
     return 0;
   }
   const double drift_deg = args.number("drift-deg", 0.0);
-  if (std::abs(drift_deg) >= 90.0) throw UsageError("--drift-deg must lie between -90 and 90");
+  if (!driftAngleInRange(toRadians(drift_deg))) throw UsageError("--drift-deg must lie between -90 and 90");
   const int strip_count = args.integer("strips", kDefaultStripCount);
   if (strip_count < 1 || strip_count > 100000) throw UsageError("--strips must be between 1 and 100000");
   const HullDescription description = loadHullArgument(args);

@@ -53,12 +53,12 @@ void validateOperabilityRequest(const OperabilityRequest& r) {
     if (!std::isfinite(h)) throw std::invalid_argument("grid.headings: must be finite, got " + numberText(h));
   for (double u : r.grid.speeds)
     if (!std::isfinite(u) || u < 0.0) throw std::invalid_argument("grid.speeds: must be finite and >= 0 m/s, got " + numberText(u));
-  SeakeepingModel::validateDriftAngle(r.drift_angle);
+  checkDriftAngleRange(r.drift_angle);
   if (!r.drift_per_heading.empty()) {
     if (r.drift_per_heading.size() != r.grid.headings.size())
       throw std::invalid_argument("drift_per_heading: " + std::to_string(r.drift_per_heading.size()) +
                                   " values for " + std::to_string(r.grid.headings.size()) + " headings");
-    for (double beta : r.drift_per_heading) SeakeepingModel::validateDriftAngle(beta);
+    for (double beta : r.drift_per_heading) checkDriftAngleRange(beta);
   }
 }
 

@@ -165,7 +165,7 @@ PointSeaResponse pointSeaResponse(SeakeepingModel& model, StripMethod method, co
   if (options.frequency_count < 2) throw std::invalid_argument("frequency_count: must be at least 2");
   if (!(options.duration > 0.0) || !std::isfinite(options.duration))
     throw std::invalid_argument("duration: must be > 0 s");
-  SeakeepingModel::validateCondition(ShipCondition{condition.speed, condition.drift_angle, sea.mean_direction});
+  checkShipCondition(ShipCondition{condition.speed, condition.drift_angle, sea.mean_direction});
   const double cutoff = options.maximum_frequency < 0.0 ? shortWaveCutoff(model) : options.maximum_frequency;
   const SpectralQuadrature q = spectralQuadrature(sea, options.frequency_count, options.direction_count);
   std::vector<Eigen::Vector3d> offsets;

@@ -15,7 +15,7 @@ namespace drift_seakeeping::core {
 using cd = std::complex<double>;
 
 Matrix6d infiniteFrequencyAddedMass(SeakeepingModel& model, StripMethod method, double drift_angle) {
-  SeakeepingModel::validateDriftAngle(drift_angle);
+  checkDriftAngleRange(drift_angle);
   const Water& water = model.description().water;
   // a database without a lattice only for its solvers (panels and Rankine matrices): nothing
   // is solved at a finite frequency

@@ -46,7 +46,7 @@ void checkSpeed(double speed, double length, double gravity, const RequestLimits
 }
 
 void checkDriftAngle(StripMethod method, double drift_angle, const RequestLimits& limits, const std::string& field) {
-  if (!std::isfinite(drift_angle) || std::abs(drift_angle) >= 0.5 * kPi)
+  if (!driftAngleInRange(drift_angle))
     throw std::invalid_argument(field + " must be a finite angle with |beta| < pi/2 rad, got " + text(drift_angle));
   if (driftMethod(method).limitsDriftAngle() && std::abs(drift_angle) > limits.max_drift_angle)
     throw std::invalid_argument(field + " must satisfy |beta| <= " + text(limits.max_drift_angle) + " rad (" +
@@ -72,12 +72,6 @@ void checkWaveFrequencies(const std::vector<double>& omegas, const RequestLimits
     if (omegas[order[k]] == omegas[order[k - 1]])
       throw std::invalid_argument(indexed(field, order[k]) + " = " + text(omegas[order[k]]) + " rad/s repeats " +
                                   indexed(field, order[k - 1]) + " (each frequency at most once)");
-}
-
-void checkAngle(double angle, const std::string& field) {
-  if (!std::isfinite(angle) || std::abs(angle) > kMaxAngleMagnitude)
-    throw std::invalid_argument(field + ": must be a finite angle of at most " + text(kMaxAngleMagnitude) +
-                                " rad in magnitude, got " + text(angle));
 }
 
 double maxEncounterFrequency(double waterline_breadth, double draft, int panels, double gravity,

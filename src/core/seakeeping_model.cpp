@@ -660,22 +660,11 @@ double SeakeepingModel::encounterFrequency(StripMethod method, const ShipConditi
   return drift_seakeeping::core::encounterFrequency(omega, c.speed, drift, c.wave_heading, description_.water.gravity);
 }
 
-void SeakeepingModel::validateSpeed(double speed) {
-  if (!std::isfinite(speed) || speed < 0.0)
-    throw std::invalid_argument("speed must be a finite number >= 0 m/s, got " + std::to_string(speed));
-}
+void SeakeepingModel::validateSpeed(double speed) { checkSpeedThroughWater(speed); }
 
-void SeakeepingModel::validateDriftAngle(double drift_angle) {
-  if (!std::isfinite(drift_angle) || std::abs(drift_angle) >= 0.5 * kPi)
-    throw std::invalid_argument("drift_angle must be a finite angle with |beta| < pi/2 rad, got " +
-                                std::to_string(drift_angle));
-}
+void SeakeepingModel::validateDriftAngle(double drift_angle) { checkDriftAngleRange(drift_angle); }
 
-void SeakeepingModel::validateCondition(const ShipCondition& c) {
-  validateSpeed(c.speed);
-  validateDriftAngle(c.drift_angle);
-  checkAngle(c.wave_heading, "wave_heading");
-}
+void SeakeepingModel::validateCondition(const ShipCondition& c) { checkShipCondition(c); }
 
 void SeakeepingModel::validateRequest(const ShipCondition& c, const std::vector<double>& omegas,
                                       const RequestLimits& limits) {

@@ -71,7 +71,7 @@ Matrix6d toNedBodyAxes(const Matrix6d& rep103) {
 SimulatorConstants computeSimulatorConstants(SeakeepingModel& model, StripMethod method, double speed,
                                              double drift_angle) {
   const ShipCondition beam = beamOfTrack(method, speed, drift_angle);
-  SeakeepingModel::validateCondition(beam);
+  checkShipCondition(beam);
   SimulatorConstants c;
   c.hull_name = model.description().hull.name;
   c.method = method;

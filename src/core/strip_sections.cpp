@@ -8,6 +8,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "drift_seakeeping/ship_condition.hpp"
+
 namespace drift_seakeeping::core {
 namespace {
 
@@ -507,7 +509,7 @@ std::vector<int> stripsPerInterval(const std::vector<double>& breakpoints, int s
 }
 
 void checkArguments(double drift_angle, double reference_x) {
-  if (!std::isfinite(drift_angle) || std::abs(drift_angle) >= 0.5 * kPi)
+  if (!driftAngleInRange(drift_angle))
     throw std::invalid_argument("strip sections: the drift angle must satisfy |beta| < pi/2, got " +
                                 std::to_string(drift_angle) + " rad");
   if (!std::isfinite(reference_x)) throw std::invalid_argument("strip sections: the reference x must be finite");

@@ -129,7 +129,7 @@ WamitExport computeWamitExport(SeakeepingModel& model, const WamitRequest& reque
     bool ok = r.periods == WamitPeriods::kEncounter || omega <= model.maxEncounterFrequency();
     for (double heading : r.headings) {
       const ShipCondition condition{r.speed, r.drift_angle, heading};
-      SeakeepingModel::validateCondition(condition);
+      checkShipCondition(condition);
       ok = ok && !model.resolvedFrequencies(r.method, condition, {omega}).empty();
     }
     (ok ? resolved : out.unresolved_omegas).push_back(omega);
@@ -140,7 +140,7 @@ WamitExport computeWamitExport(SeakeepingModel& model, const WamitRequest& reque
   r.omegas = resolved;
   for (double heading : r.headings) {
     const ShipCondition condition{r.speed, r.drift_angle, heading};
-    SeakeepingModel::validateCondition(condition);
+    checkShipCondition(condition);
     WamitHeading h;
     h.heading = heading;
     h.forces = model.coefficients(r.method, condition, r.omegas).frequencies;

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "drift_seakeeping/conventions.hpp"
+#include "drift_seakeeping/ship_condition.hpp"
 
 namespace drift_seakeeping {
 namespace ros_interface {
@@ -107,7 +108,7 @@ NavigationEstimate NavigationFilter::update(const NavigationSample& sample, cons
   const double weight = blendWeight(sample.stamp - last_stamp_);
   const double speed = speed_ + weight * (raw_speed - speed_);
   out.low_speed = out.astern || speed < settings_.low_speed_guard;
-  if (!out.low_speed && !(std::abs(raw_drift) < kPi / 2.0))
+  if (!out.low_speed && !driftAngleInRange(raw_drift))
     throw std::invalid_argument(sample.source + " velocity through the water (u " + text(u) + ", v " + text(v) +
                                 " m/s): |drift angle| " + text(std::abs(raw_drift)) +
                                 " rad >= pi/2 (astern or purely sideways), outside the model");
