@@ -27,8 +27,9 @@ LAYER_ORDER = [
     "solver",           # the 2D section solver and its Green function
     "database",         # the frequency lattice of solved sections and its files
     "synthesis",        # sectional forces and their integration over the strips; the equations
+    "method-terms",     # the terms one method adds: oblique cuts, O(tau) cross flow, drift lattice
     "options",          # the model options, their schema and the request limits
-    "methods",          # strip, asm, drift_correction: their frames, cuts and specific terms
+    "methods",          # the DriftMethod objects (frame, cuts, terms, limits) and their registry
     "model",            # the SeakeepingModel facade and its results
     "post-processing",  # what builds on the results: sea states, criteria, exports
 ]
@@ -42,6 +43,7 @@ LAYERS = {
     "interpolation": "foundation",
     "quadrature": "foundation",
     "exponential_integral": "foundation",
+    "ship_condition": "foundation",
     "hull_description": "hull",
     "section_contour": "hull",
     "hull": "hull",
@@ -63,13 +65,15 @@ LAYERS = {
     "energy_relation": "synthesis",
     "ikeda_roll_damping": "synthesis",
     "viscous_roll_damping": "synthesis",
+    "oblique_cuts": "method-terms",
+    "drift_correction": "method-terms",
+    "drift_correction_synthesis": "method-terms",
+    "drift_lattice": "method-terms",
+    "seakeeping_options": "options",
     "model_options": "options",
     "request_limits": "options",
-    "oblique_cuts": "methods",
-    "drift_correction": "methods",
-    "drift_correction_synthesis": "methods",
-    "drift_lattice": "methods",
     "drift_method": "methods",
+    "method_limits": "methods",
     "method_strip": "methods",
     "method_asm": "methods",
     "method_drift_correction": "methods",

@@ -8,9 +8,33 @@
 #include <string>
 #include <vector>
 
-#include "drift_seakeeping/seakeeping_model.hpp"
+#include "drift_seakeeping/seakeeping_options.hpp"
+#include "drift_seakeeping/ship_condition.hpp"
+#include "drift_seakeeping/strip_synthesis.hpp"
 
 namespace drift_seakeeping::core {
+
+/// "strip", "asm", "drift_correction".
+std::string methodName(StripMethod method);
+/// Parses a method name; throws std::invalid_argument naming the unknown value.
+StripMethod parseMethod(const std::string& name);
+
+/// Validity limits of the drift methods (docs/DRIFT_METHODS.md, "Which method to use"), and the
+/// reason codes of the per-frequency flag `outside_validity`.
+/// drift_correction: the body-condition and stream-pressure terms are O(v/(omega_e B)); beyond
+/// this ratio the O(tau) correction is no longer small (yaw grows without bound in long waves).
+constexpr double kDriftCorrectionLateralRatioLimit = 0.15;  ///< v / (|omega_e| B) [-]
+constexpr const char* kValidityLowEncounter = "drift_correction_low_encounter";
+/// drift_correction, perturbation solution: xi0 + tau xi1 are the first two terms of the Neumann
+/// series of (K0 + tau Z1)^-1 F, which is not uniform where the next term, tau^2 xi2 with
+/// K0 xi2 = -Z1 xi1, is not small against tau xi1 (near the roll resonance, where K0^-1 is large:
+/// the O(v) couplings detune the resonance instead). Flagged where |tau xi2| > this fraction of
+/// |xi1|, both in units of the wave (translations m/m, rotations over k).
+constexpr double kPerturbationSolutionLimit = 0.3;  ///< |tau xi2| / |xi1| [-]
+constexpr const char* kValidityPerturbation = "drift_correction_perturbation";
+/// asm: the documented range of the drift angle (slenderness along the track degrades).
+constexpr double kAsmDriftAngleLimit = 10.0 * kPi / 180.0;  ///< |beta| [rad]
+constexpr const char* kValidityDriftAngle = "asm_drift_angle";
 
 /// How a method sees the ship: the strip axis and what moves along and across it.
 struct MethodFrame {
@@ -71,8 +95,8 @@ class DriftMethod {
   virtual bool interpolatesOnDriftLattice() const { return false; }
   /// Validity limits: whether RequestLimits::max_drift_angle applies (request_limits.hpp)...
   virtual bool limitsDriftAngle() const = 0;
-  /// ... and the reason code of a result outside the documented validity (kValidity*,
-  /// seakeeping_model.hpp), or "". `max_waterline_breadth` B [m].
+  /// ... and the reason code of a result outside the documented validity (kValidity* above),
+  /// or "". `max_waterline_breadth` B [m].
   virtual std::string validityReason(const ShipCondition& condition, double encounter_frequency,
                                      double max_waterline_breadth) const = 0;
 };

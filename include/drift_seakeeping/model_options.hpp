@@ -22,7 +22,7 @@
 #include <string>
 
 #include "drift_seakeeping/config_node.hpp"
-#include "drift_seakeeping/seakeeping_model.hpp"
+#include "drift_seakeeping/seakeeping_options.hpp"
 
 namespace drift_seakeeping::core {
 

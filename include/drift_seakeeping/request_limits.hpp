@@ -1,7 +1,8 @@
 // The limits of every request the core accepts, in one place (docs/RELIABILITY.md).
 //
 // The CLI, the ROS services, topics and parameters all reach the core through
-// SeakeepingModel::validateRequest / checkRequest and checkModelOptions / checkSeaState below, so
+// SeakeepingModel::validateRequest / checkRequest and checkModelOptions / checkSeaState below (the
+// limits that depend on the method are method_limits.hpp's, the condition's own ship_condition.hpp's), so
 // they refuse the same inputs with the same messages. Each limit is either physical (strip theory
 // is a slender-body theory for displacement ships) or a resolution limit of the discretisation
 // (the sections cannot represent waves shorter than about two panels); inside the limits every
@@ -83,14 +84,13 @@ constexpr int kMaxPanels = 200;
 constexpr int kMaxThreads = 64;
 constexpr int kMaxCachedDriftAngles = 64;
 
+/// A number as the limits' messages print it (6 significant digits, "0.523599", "1e+06").
+std::string limitText(double value);
+
 /// speed U [m/s]: finite, >= 0 and at most max_froude_number sqrt(g L). Throws
 /// std::invalid_argument naming `field`.
 void checkSpeed(double speed, double length, double gravity, const RequestLimits& limits,
                 const std::string& field = "speed");
-/// drift angle beta [rad] of a method (|beta| < pi/2 always, driftAngleInRange; <= max_drift_angle
-/// for asm and drift_correction).
-void checkDriftAngle(StripMethod method, double drift_angle, const RequestLimits& limits,
-                     const std::string& field = "drift_angle");
 /// Wave frequencies [rad/s]: 1..max_frequencies values, finite, >= min_wave_frequency, each at most once (a
 /// repeated frequency only repeats work). Any order is accepted: results come in request order.
 void checkWaveFrequencies(const std::vector<double>& omegas, const RequestLimits& limits,
@@ -107,10 +107,6 @@ double exactSolveWeight(StripMethod method);
 /// exactly on `strips` strips of `panels` panels, in `databases` strip sets (the stencil of the
 /// drift lattice, else 1). The panel factor (panels / 24)^2 is that of the influence matrices.
 double exactSolveCost(StripMethod method, std::size_t exact_frequencies, int strips, int panels, int databases);
-/// Refuses, naming `field`, a request whose exactSolveCost is above limits.max_exact_solve_cost;
-/// `exact_below` [rad/s] is the |omega_e| under which the sections are solved exactly.
-void checkExactSolveCost(StripMethod method, std::size_t exact_frequencies, double exact_below, int strips, int panels,
-                         int databases, const RequestLimits& limits, const std::string& field = "wave_frequencies");
 /// Sea state: Hs [m], Tp [s], spreading exponent s [-], each within the limits above; `path`
 /// prefixes the field names ("sea_state" -> "sea_state.significant_wave_height: ...").
 void checkSeaState(double significant_wave_height, double peak_period, double spreading_exponent,

@@ -6,6 +6,7 @@
 #include <numeric>
 #include <stdexcept>
 
+#include "drift_seakeeping/method_limits.hpp"
 #include "drift_seakeeping/model_options.hpp"
 #include "drift_seakeeping/motion_spread.hpp"
 

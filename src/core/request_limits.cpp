@@ -6,9 +6,6 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "drift_seakeeping/drift_method.hpp"
-#include "drift_seakeeping/seakeeping_model.hpp"
-
 namespace drift_seakeeping::core {
 namespace {
 
@@ -35,6 +32,8 @@ void requireInteger(int value, int low, int high, const std::string& field) {
 
 }  // namespace
 
+std::string limitText(double value) { return text(value); }
+
 void checkSpeed(double speed, double length, double gravity, const RequestLimits& limits, const std::string& field) {
   if (!std::isfinite(speed) || speed < 0.0)
     throw std::invalid_argument(field + " must be a finite number >= 0 m/s, got " + text(speed));
@@ -43,15 +42,6 @@ void checkSpeed(double speed, double length, double gravity, const RequestLimits
     throw std::invalid_argument(field + " must be at most " + text(max_speed) + " m/s (Froude number " +
                                 text(limits.max_froude_number) + " for L = " + text(length) + " m), got " + text(speed) +
                                 " m/s");
-}
-
-void checkDriftAngle(StripMethod method, double drift_angle, const RequestLimits& limits, const std::string& field) {
-  if (!driftAngleInRange(drift_angle))
-    throw std::invalid_argument(field + " must be a finite angle with |beta| < pi/2 rad, got " + text(drift_angle));
-  if (driftMethod(method).limitsDriftAngle() && std::abs(drift_angle) > limits.max_drift_angle)
-    throw std::invalid_argument(field + " must satisfy |beta| <= " + text(limits.max_drift_angle) + " rad (" +
-                                text(limits.max_drift_angle * 180.0 / kPi) + " deg) for method " + methodName(method) +
-                                ", got " + text(drift_angle) + " rad");
 }
 
 void checkWaveFrequencies(const std::vector<double>& omegas, const RequestLimits& limits, const std::string& field) {
@@ -97,21 +87,6 @@ double exactSolveCost(StripMethod method, std::size_t exact_frequencies, int str
   const double panel_factor = (panels / 24.0) * (panels / 24.0);
   return static_cast<double>(exact_frequencies) * strips * panel_factor * std::max(1, databases) *
          exactSolveWeight(method);
-}
-
-void checkExactSolveCost(StripMethod method, std::size_t exact_frequencies, double exact_below, int strips, int panels,
-                         int databases, const RequestLimits& limits, const std::string& field) {
-  const double cost = exactSolveCost(method, exact_frequencies, strips, panels, databases);
-  if (cost <= limits.max_exact_solve_cost) return;
-  const double per_frequency = exactSolveCost(method, 1, strips, panels, databases);
-  const auto allowed = static_cast<std::size_t>(std::floor(limits.max_exact_solve_cost / per_frequency));
-  throw std::invalid_argument(field + ": " + std::to_string(exact_frequencies) +
-                              " frequencies meet the ship at |omega_e| below " + text(exact_below) +
-                              " rad/s, where every strip is solved exactly; " + methodName(method) + " on " +
-                              std::to_string(strips) + " strips of " + std::to_string(panels) + " panels allows " +
-                              std::to_string(allowed) + " per request (estimated cost " + text(cost) + ", at most " +
-                              text(limits.max_exact_solve_cost) +
-                              " strip solves); split the request or take fewer frequencies near omega_e = 0");
 }
 
 void checkSeaState(double significant_wave_height, double peak_period, double spreading_exponent,

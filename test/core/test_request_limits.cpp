@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "drift_seakeeping/hydrostatics.hpp"
+#include "drift_seakeeping/method_limits.hpp"
 #include "drift_seakeeping/request_limits.hpp"
 #include "drift_seakeeping/seakeeping_model.hpp"
 #include "drift_seakeeping/wave_spectrum.hpp"
