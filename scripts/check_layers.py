@@ -57,6 +57,7 @@ LAYERS = {
     "section_geometry": "panels",
     "green_function": "solver",
     "section_solver": "solver",
+    "drift_correction_terms": "solver",
     "section_database": "database",
     "section_cache": "database",
     "section_excitation": "synthesis",
