@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "drift_seakeeping/hull_checks.hpp"
 #include "drift_seakeeping/hull_description.hpp"
 #include "drift_seakeeping/model_options.hpp"
 #include "drift_seakeeping/yaml_config.hpp"

@@ -53,6 +53,7 @@ LAYERS = {
     "reference_point": "hull",
     "strip_sections": "hull",
     "hydrostatics": "hull",
+    "hull_checks": "hull",
     "section_panelling": "panels",
     "section_geometry": "panels",
     "green_function": "solver",

@@ -61,13 +61,6 @@ struct HullMesh {
   VolumeMoments volumeMoments() const;
 };
 
-/// The wetted starboard half of one input section: points (half-breadth [m], height above the
-/// base line [m]) from the keel up to the waterline z = draft (a point is interpolated there),
-/// with a centre-plane point prepended when the first point lies off the centre plane and a
-/// centre-plane run at the keel reduced to its top point. Empty when the section lies wholly
-/// above the draft or does not reach it.
-std::vector<Eigen::Vector2d> wettedHalfSection(const HullSection& section, double draft);
-
 /// One row of the hull surface along x (the half-breadth or the height of one girth point at
 /// the input stations): the monotone cubic (PCHIP) through the data, except on intervals whose
 /// data are collinear with a neighbouring interval's (a planar side, a knuckle line in plan

@@ -54,6 +54,13 @@ struct HullGeometry {
   BilgeKeels bilge_keels;
 };
 
+/// The wetted starboard half of one input section: points (half-breadth [m], height above the
+/// base line [m]) from the keel up to the waterline z = draft (a point is interpolated there),
+/// with a centre-plane point prepended when the first point lies off the centre plane and a
+/// centre-plane run at the keel reduced to its top point. Empty when the section lies wholly
+/// above the draft or does not reach it.
+std::vector<Eigen::Vector2d> wettedHalfSection(const HullSection& section, double draft);
+
 /// Mass properties of the ship.
 struct MassProperties {
   double displacement_mass = 0.0;   ///< m [kg]; rho times the displaced volume when not given
@@ -65,22 +72,14 @@ struct MassProperties {
   double radius_yaw = 0.0;          ///< k_zz [m] about G
 };
 
-/// A complete, validated hull description. Its consistency warnings are not part of it: the
-/// model computes them once on its own hull (hullConsistencyWarnings, SeakeepingModel::warnings).
+/// A complete, validated hull description (parseHullDescription, completeHullDescription:
+/// hull_checks.hpp). Its consistency warnings are not part of it: the model computes them once on
+/// its own hull (hullConsistencyWarnings, SeakeepingModel::warnings).
 struct HullDescription {
   HullGeometry hull;
   MassProperties mass;
   Water water;
 };
-
-/// Parses a configuration tree with the keys `hull`, `mass` and (optional) `water`; see
-/// docs/HULL_FORMAT.md for the schema. The keys of the later stages (`points`, `criteria`,
-/// `operability`: operability.hpp; `model`: model_options.hpp) are left to their parsers; other
-/// keys are errors. The deprecated `mass.roll_damping` (the layout before 22 Dec 2026) is still
-/// read: its `bilge_keels` become `hull.bilge_keels` (giving both is an error naming both), and
-/// its model fields are read by modelOptionsOfHullFile; deprecatedHullFileKeys says so. Throws
-/// ConfigError.
-HullDescription parseHullDescription(const ConfigNode& root);
 
 /// One deprecation note per key of a hull-file tree that is still read but has moved (today
 /// `mass.roll_damping`), each naming the old and the new field; empty for a current file. The
@@ -102,42 +101,11 @@ void validateMassProperties(const MassProperties& mass, const HullGeometry& hull
 /// Checks water properties (path "water"). Throws ConfigError.
 void validateWater(const Water& water);
 
-/// Validates the three parts, builds the hull and its hydrostatics once to refuse a hull that
-/// cannot float (validateFloating) and to fill the displacement with rho V when
-/// `mass.displacement_given` is false. The code-side equivalent of parseHullDescription. Throws
-/// ConfigError.
-HullDescription completeHullDescription(HullGeometry hull, MassProperties mass, Water water);
-
-/// The first half of parseHullDescription: parses `hull`, `mass` and `water` and validates them
-/// against each other (validateHullGeometry, validateWater, validateMassProperties) without
-/// building the hull: no floating check, and the displacement is left at 0 when not given. The
+/// The first half of parseHullDescription (hull_checks.hpp): parses `hull`, `mass` and `water`
+/// and validates them against each other (validateHullGeometry, validateWater,
+/// validateMassProperties) without building the hull: no floating check, and the displacement is left at 0 when not given. The
 /// mesh importer (mesh_import.hpp) reads the mass and water of a mesh hull with it, on the mesh's
 /// synthetic sections, before completing the description on the mesh. Throws ConfigError.
 HullDescription parseHullDescriptionParts(const ConfigNode& root);
-
-class Hull;               // hull.hpp
-struct Hydrostatics;      // hydrostatics.hpp
-/// Non-fatal findings of a description against its hull and hydrostatics, one sentence each
-/// naming the field: dry end sections, a given mass more than 1 % from rho V, an LCG more than
-/// 1 % of Lpp from the LCB, a negative GM_T, bilge-keel points away from the hull surface.
-/// SeakeepingModel computes them once on construction (SeakeepingModel::warnings); the CLI
-/// prints them to stderr and the node logs them.
-std::vector<std::string> hullConsistencyWarnings(const HullDescription& description, const Hull& hull,
-                                                 const Hydrostatics& hydrostatics);
-
-/// Findings that make a description grossly implausible, one sentence each starting with the
-/// field: a given mass more than 20 % from rho V (`mass.displacement`); an LCG so far from the
-/// LCB that the static trim (LCG - LCB) / GM_L would lift or sink an end by more than half the
-/// draft (`mass.lcg`); GM_T below 0 (the hull capsizes) or above the waterline breadth
-/// (`mass.kg`). Each is also a consistency warning (beyond 1 %, or a GM_T <= 0) except the last.
-/// The node refuses such a hull at load unless ~accept_implausible_hull is set
-/// (docs/ROS_INTERFACE.md).
-std::vector<std::string> implausibleHullFindings(const HullDescription& description, const Hydrostatics& hydrostatics);
-
-/// Refuses a hull that cannot float upright (path "hull" / "mass.kg"): zero displaced volume
-/// (e.g. every half-breadth 0), zero waterplane area (no roll or heave restoring) or GM_T = 0
-/// (|GM_T| < 1e-3 B: neutral in roll, no natural roll frequency). A negative GM_T is only a
-/// warning (statically unstable, consistency warnings). Throws ConfigError.
-void validateFloating(const Hydrostatics& hydrostatics);
 
 }  // namespace drift_seakeeping::core

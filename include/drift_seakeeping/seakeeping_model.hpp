@@ -32,6 +32,7 @@
 #include "drift_seakeeping/drift_method.hpp"
 #include "drift_seakeeping/energy_relation.hpp"
 #include "drift_seakeeping/hull.hpp"
+#include "drift_seakeeping/hull_checks.hpp"
 #include "drift_seakeeping/hull_description.hpp"
 #include "drift_seakeeping/hydrostatics.hpp"
 #include "drift_seakeeping/motion_solver.hpp"

@@ -23,7 +23,7 @@
 #include <vector>
 
 #include "drift_seakeeping/hull.hpp"
-#include "drift_seakeeping/section_geometry.hpp"
+#include "drift_seakeeping/section_contour.hpp"
 
 namespace drift_seakeeping::core {
 

@@ -14,6 +14,7 @@
 
 #include "cli_args.hpp"
 #include "commands.hpp"
+#include "drift_seakeeping/hull_checks.hpp"
 #include "drift_seakeeping/hydrostatics.hpp"
 #include "drift_seakeeping/mesh_export.hpp"
 #include "drift_seakeeping/seakeeping_model.hpp"

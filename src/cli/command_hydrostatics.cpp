@@ -6,6 +6,7 @@
 
 #include "cli_args.hpp"
 #include "commands.hpp"
+#include "drift_seakeeping/hull_checks.hpp"
 #include "drift_seakeeping/hydrostatics.hpp"
 #include "drift_seakeeping/yaml_config.hpp"
 

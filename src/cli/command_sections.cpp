@@ -10,6 +10,7 @@
 #include "cli_args.hpp"
 #include "commands.hpp"
 #include "contour_csv.hpp"
+#include "drift_seakeeping/hull_checks.hpp"
 #include "drift_seakeeping/hydrostatics.hpp"
 #include "drift_seakeeping/ship_condition.hpp"
 #include "drift_seakeeping/strip_sections.hpp"

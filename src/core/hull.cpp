@@ -6,7 +6,7 @@
 #include <cmath>
 
 #include "drift_seakeeping/conventions.hpp"
-#include "drift_seakeeping/section_geometry.hpp"
+#include "drift_seakeeping/section_contour.hpp"
 
 namespace drift_seakeeping::core {
 namespace {
@@ -406,35 +406,6 @@ void SurfaceRow::hermite(size_t i, double& y0, double& y1, double& d0, double& d
 
 double SurfaceRow::maxAbsSlope(size_t i) const {
   return straight_[i] ? std::abs((y_[i + 1] - y_[i]) / (x_[i + 1] - x_[i])) : cubic_.maxAbsDerivative(i);
-}
-
-std::vector<Vector2d> wettedHalfSection(const HullSection& section, double draft) {
-  std::vector<Vector2d> points;
-  for (size_t k = 0; k < section.y.size(); ++k) {
-    const Vector2d p(section.y[k], section.z[k]);
-    if (p.y() < draft) {
-      points.push_back(p);
-      continue;
-    }
-    if (points.empty()) return {};  // the section lies wholly above the waterline
-    const Vector2d& below = points.back();
-    const double t = (draft - below.y()) / (p.y() - below.y());
-    points.emplace_back(p.y() == draft ? p.x() : below.x() + t * (p.x() - below.x()), draft);
-    break;
-  }
-  if (points.empty() || points.back().y() != draft) return {};  // does not reach the waterline
-  // a centre-plane run at the keel (zero thickness) keeps only its top point
-  const auto first_off_centre =
-      std::find_if(points.begin(), points.end(), [](const Vector2d& p) { return p.x() > 0.0; });
-  if (first_off_centre == points.begin()) {
-    points.insert(points.begin(), Vector2d(0.0, points.front().y()));
-  } else if (first_off_centre != points.end()) {
-    points.erase(points.begin(), first_off_centre - 1);
-  }
-  std::vector<Vector2d> distinct;
-  for (const Vector2d& p : points)
-    if (distinct.empty() || p != distinct.back()) distinct.push_back(p);
-  return distinct;
 }
 
 VolumeMoments HullMesh::volumeMoments() const {

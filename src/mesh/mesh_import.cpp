@@ -12,6 +12,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "drift_seakeeping/hull_checks.hpp"
 #include "drift_seakeeping/yaml_config.hpp"
 
 namespace drift_seakeeping::core {

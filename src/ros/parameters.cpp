@@ -11,6 +11,7 @@
 
 #include "drift_seakeeping/conventions.hpp"
 #include "drift_seakeeping/hull.hpp"
+#include "drift_seakeeping/hull_checks.hpp"
 #include "drift_seakeeping/hydrostatics.hpp"
 #include "drift_seakeeping/mesh_import.hpp"
 #include "drift_seakeeping/model_options.hpp"

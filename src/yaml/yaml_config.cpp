@@ -1,6 +1,7 @@
 // YAML documents -> ConfigNode trees (see yaml_config.hpp).
 #include "drift_seakeeping/yaml_config.hpp"
 
+#include "drift_seakeeping/hull_checks.hpp"
 #include "drift_seakeeping/model_options.hpp"
 
 #include <yaml-cpp/yaml.h>
