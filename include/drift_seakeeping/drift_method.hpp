@@ -64,8 +64,11 @@ class DriftMethod {
   virtual double cutAngle(double drift_angle) const = 0;
   /// The drift angle in the encounter frequency omega_e = omega - k U cos(mu - beta).
   virtual double encounterDriftAngle(double drift_angle) const = 0;
-  /// Section solver: the database the method's strips are solved in.
+  /// Section solver: the database the method's strips are solved in...
   virtual SectionDatabaseKind database() const = 0;
+  /// ... and what the further modes of its cuts add in the strip synthesis (strip_synthesis.hpp;
+  /// the ASM's lever modes). Default: nothing.
+  virtual const CutModeTerms& cutModeTerms() const { return noCutModeTerms(); }
   /// Transformation from the strip axes to ship axes (6x6, applied as T Z T^T and T F).
   virtual Matrix6d toShipAxes(double drift_angle, const SeakeepingOptions& options) const = 0;
   /// Extra terms on the ship-axis added mass and damping at omega_e; `strip_axes` holds the

@@ -41,4 +41,9 @@ Matrix6cd leverRadiation(const SectionDatabase& database, const std::vector<Sect
 /// -tan(b) (yaw); zero for an empty vector.
 Vector6cd leverDiffraction(const Eigen::VectorXcd& per_mode, double along_track_slope);
 
+/// The lever modes in the strip synthesis (CutModeTerms of ASM's cuts): leverRadiation and
+/// leverDiffraction of SectionExcitation::lever_diffraction; zero on cuts without lever potentials
+/// (at beta = 0).
+const CutModeTerms& obliqueCutModeTerms();
+
 }  // namespace drift_seakeeping::core

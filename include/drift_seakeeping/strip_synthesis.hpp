@@ -16,7 +16,8 @@
 // ASM's oblique cuts (docs/DRIFT_METHODS.md, "Oblique cuts"): the along-track normal
 // q = tan(beta) n_s adds the surge lever tan(beta) e2 to L and R (f_xi = tan(beta) f_s), the
 // along-track Froude-Krylov force (Gauss) to F_surge, tan(beta) n_s cos mu to the lateral
-// diffraction slope, and the two lever modes of oblique_cuts.hpp to pitch and yaw.
+// diffraction slope, and, through the method's CutModeTerms (oblique_cuts.hpp), the two lever
+// modes to pitch and yaw.
 // Exciting force per metre of wave amplitude, phase relative to the wave crest at the origin:
 //     F = sum_strips w exp(-i k x cos mu) [L0 f_FK(x) + L f_D(x)],  L0 = L with theta = 0,
 // with the sectional forces f_FK, f_D of section_excitation.hpp.
@@ -56,9 +57,28 @@ Eigen::Matrix<std::complex<double>, 3, 6> motionLevers(double x, std::complex<do
 /// tan(beta) of the database's strip set [-]: q / n_s of its cuts.
 double alongTrackSlope(const SectionDatabase& database);
 
-/// Integrates the strips of `database` with the sectional data `sections` (from database.at()).
+/// What the cuts of a strip set add to the integration beyond the three section modes: the
+/// terms of further modes their section nodes carry (the lever modes of ASM's oblique cuts,
+/// oblique_cuts.hpp). The method of the strip set provides them (DriftMethod::cutModeTerms);
+/// the defaults add nothing.
+class CutModeTerms {
+ public:
+  virtual ~CutModeTerms() = default;
+  /// Added to the complex radiation matrix Z (strip axes) before A and B are taken from it.
+  virtual Matrix6cd radiation(const SectionDatabase& database, const std::vector<SectionFrequencyData>& sections,
+                              double encounter_frequency, double speed, double density) const;
+  /// Added to a strip's exciting force per metre of wave amplitude, without its phase
+  /// exp(-i k x cos mu), from its sectional excitation.
+  virtual Vector6cd diffraction(const SectionExcitation& excitation, double along_track_slope) const;
+};
+/// The CutModeTerms of strips without further modes (ordinary strips): nothing added.
+const CutModeTerms& noCutModeTerms();
+
+/// Integrates the strips of `database` with the sectional data `sections` (from database.at()),
+/// with the terms of the strip set's further modes.
 ShipCoefficients integrateStrips(const SectionDatabase& database, const std::vector<SectionFrequencyData>& sections,
-                                 const StripSynthesisInput& input, const Water& water);
+                                 const StripSynthesisInput& input, const Water& water,
+                                 const CutModeTerms& cut_mode_terms);
 
 /// The radiation part alone for a complex 3x3 sectional matrix per strip, already at the signed
 /// encounter frequency (atSignedFrequency; e.g. first-order drift terms): Z (6x6 complex) =

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "drift_seakeeping/drift_method.hpp"
+#include "drift_seakeeping/oblique_cuts.hpp"
 
 namespace drift_seakeeping::core {
 namespace {
@@ -34,6 +35,7 @@ class AlternativeStrip : public DriftMethod {
   double encounterDriftAngle(double drift_angle) const override { return drift_angle; }
   // one database per drift angle (oblique-cut lever modes, oblique_cuts.hpp)
   SectionDatabaseKind database() const override { return SectionDatabaseKind::kPerDriftAngle; }
+  const CutModeTerms& cutModeTerms() const override { return obliqueCutModeTerms(); }
   // track axes -> ship axes, unless the "no rotation" variant solves in track axes
   Matrix6d toShipAxes(double drift_angle, const SeakeepingOptions& options) const override {
     return options.asm_rotate_to_ship_axes ? trackToShip(drift_angle) : Matrix6d(Matrix6d::Identity());

@@ -71,4 +71,24 @@ Vector6cd leverDiffraction(const Eigen::VectorXcd& per_mode, double along_track_
   return out;
 }
 
+namespace {
+
+class ObliqueCutModeTerms : public CutModeTerms {
+ public:
+  Matrix6cd radiation(const SectionDatabase& database, const std::vector<SectionFrequencyData>& sections,
+                      double encounter_frequency, double speed, double density) const override {
+    return leverRadiation(database, sections, encounter_frequency, speed, density);
+  }
+  Vector6cd diffraction(const SectionExcitation& excitation, double along_track_slope) const override {
+    return leverDiffraction(excitation.lever_diffraction, along_track_slope);
+  }
+};
+
+}  // namespace
+
+const CutModeTerms& obliqueCutModeTerms() {
+  static const ObliqueCutModeTerms terms;
+  return terms;
+}
+
 }  // namespace drift_seakeeping::core

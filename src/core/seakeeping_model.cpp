@@ -317,7 +317,7 @@ struct SeakeepingModel::Impl {
     std::vector<Vector6cd> forces(count);
     for (int n = 0; n < count; ++n) {
       input.wave_heading = 2.0 * kPi * n / count;
-      forces[n] = integrateStrips(*ordinary, sections, input, water).exciting_force;
+      forces[n] = integrateStrips(*ordinary, sections, input, water, noCutModeTerms()).exciting_force;
       forces[n](kSurge) = 0.0;  // strip theory has no surge
     }
     return energyRelationDamping(forces, w, water);
@@ -342,23 +342,26 @@ struct SeakeepingModel::Impl {
   // (theta = 0; same omega, omega_e and heading), less those of the ordinary strips at the same
   // omega, omega_e and ship-axis heading, brought into the strip axes by `rotation`^T.
   ShipCoefficients zeroSpeedResidue(const SectionDatabase& db, const std::vector<SectionFrequencyData>& sections,
-                                    const StripSynthesisInput& input, double ship_heading, const Matrix6d& rotation) const {
+                                    const StripSynthesisInput& input, double ship_heading, const Matrix6d& rotation,
+                                    const CutModeTerms& cut_mode_terms) const {
     StripSynthesisInput still = input;
     still.speed = 0.0;
     StripSynthesisInput reference = still;
     reference.wave_heading = ship_heading;
     const double w = std::abs(input.encounter_frequency);
-    const ShipCoefficients strips = integrateStrips(*ordinary, ordinary->at(w), reference, model.description_.water);
-    return difference(integrateStrips(db, sections, still, model.description_.water),
+    const ShipCoefficients strips =
+        integrateStrips(*ordinary, ordinary->at(w), reference, model.description_.water, noCutModeTerms());
+    return difference(integrateStrips(db, sections, still, model.description_.water, cut_mode_terms),
                       transformed(strips, rotation.transpose()));
   }
 
   // The same for the radiation coefficients alone at a section frequency w.
   ShipCoefficients zeroSpeedRadiationResidue(SectionDatabase& db, const MethodFrame& frame, double w,
-                                             const Matrix6d& rotation) const {
+                                             const Matrix6d& rotation, const CutModeTerms& cut_mode_terms) const {
     MethodFrame still = frame;
     still.speed = 0.0;
-    return difference(stripAxisRadiation(db, still, w), transformed(stripAxisRadiation(*ordinary, MethodFrame{}, w), rotation.transpose()));
+    const ShipCoefficients strips = stripAxisRadiation(*ordinary, MethodFrame{}, w, noCutModeTerms());
+    return difference(stripAxisRadiation(db, still, w, cut_mode_terms), transformed(strips, rotation.transpose()));
   }
 
   // |omega_e| at which the sections are solved: floored so that K stays positive (omega_e -> 0
@@ -398,12 +401,14 @@ struct SeakeepingModel::Impl {
     const double omega_e = encounter_frequency < 0.0 ? -section_frequency : section_frequency;
     const std::vector<SectionFrequencyData> sections = db.at(section_frequency);
     const StripSynthesisInput input = synthesisInput(omega, omega_e, frame);
+    const CutModeTerms& cut_mode_terms = driftMethod(method).cutModeTerms();
     NativeCoefficients out;
     out.encounter_frequency = omega_e;
-    out.zeroth = integrateStrips(db, sections, input, model.description_.water);
+    out.zeroth = integrateStrips(db, sections, input, model.description_.water, cut_mode_terms);
     if (removesResidue(method, condition, options))
       out.zeroth = difference(out.zeroth, zeroSpeedResidue(db, sections, input, condition.wave_heading,
-                                                           driftMethod(method).toShipAxes(condition.drift_angle, options)));
+                                                           driftMethod(method).toShipAxes(condition.drift_angle, options),
+                                                           cut_mode_terms));
     if (driftMethod(method).hasFirstOrderTerms()) {
       out.first_order = firstOrderCoefficients(db, sections, input, model.options_.drift_terms, model.description_.water);
       out.tau = frame.lateral_speed * omega_e / model.description_.water.gravity;
@@ -422,9 +427,11 @@ struct SeakeepingModel::Impl {
       out = latticeRadiation(method, w, options);
       track = transformed(out, rotation.transpose());
     } else {
-      track = stripAxisRadiation(db, driftMethod(method).frame(condition), w);
+      const DriftMethod& drift_method = driftMethod(method);
+      track = stripAxisRadiation(db, drift_method.frame(condition), w, drift_method.cutModeTerms());
       if (removesResidue(method, condition, options))
-        track = difference(track, zeroSpeedRadiationResidue(db, driftMethod(method).frame(condition), w, rotation));
+        track = difference(track, zeroSpeedRadiationResidue(db, drift_method.frame(condition), w, rotation,
+                                                            drift_method.cutModeTerms()));
       out = transformed(track, rotation);
     }
     driftMethod(method).addShipAxisTerms(options, condition, w, track, out.added_mass, out.damping);
@@ -433,13 +440,14 @@ struct SeakeepingModel::Impl {
   }
 
   // Radiation-only coefficients in strip axes at a section frequency w.
-  ShipCoefficients stripAxisRadiation(SectionDatabase& db, const MethodFrame& frame, double w) const {
+  ShipCoefficients stripAxisRadiation(SectionDatabase& db, const MethodFrame& frame, double w,
+                                      const CutModeTerms& cut_mode_terms) const {
     const std::vector<SectionFrequencyData> sections = db.at(w);
     std::vector<Matrix3cd> z;
     for (const auto& s : sections) z.push_back(s.coefficients);
-    return radiationCoefficients(integrateRadiation(db, z, w, frame.speed) +
-                                     leverRadiation(db, sections, w, frame.speed, model.description_.water.density),
-                                 w);
+    const double density = model.description_.water.density;
+    return radiationCoefficients(
+        integrateRadiation(db, z, w, frame.speed) + cut_mode_terms.radiation(db, sections, w, frame.speed, density), w);
   }
 
   // --- the drift lattice (drift_lattice.hpp) -------------------------------------------------
@@ -546,9 +554,11 @@ struct SeakeepingModel::Impl {
     for (const DriftStencilNode& n : stencil) {
       const ShipCondition at_node = atNode(n);
       const Matrix6d rotation = drift_method.toShipAxes(n.drift_angle, options);
-      ShipCoefficients track = stripAxisRadiation(*n.database, drift_method.frame(at_node), w);
+      const MethodFrame frame = drift_method.frame(at_node);
+      const CutModeTerms& cut_mode_terms = drift_method.cutModeTerms();
+      ShipCoefficients track = stripAxisRadiation(*n.database, frame, w, cut_mode_terms);
       if (removesResidue(method, at_node, options))
-        track = difference(track, zeroSpeedRadiationResidue(*n.database, drift_method.frame(at_node), w, rotation));
+        track = difference(track, zeroSpeedRadiationResidue(*n.database, frame, w, rotation, cut_mode_terms));
       addWeighted(out, n.weight, transformed(track, rotation));
     }
     return out;

@@ -3,8 +3,6 @@
 
 #include <cmath>
 
-#include "drift_seakeeping/oblique_cuts.hpp"
-
 namespace drift_seakeeping::core {
 namespace {
 

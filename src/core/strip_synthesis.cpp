@@ -4,14 +4,24 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "drift_seakeeping/oblique_cuts.hpp"
-
 namespace drift_seakeeping::core {
 namespace {
 
 using cd = std::complex<double>;
 
 }  // namespace
+
+Matrix6cd CutModeTerms::radiation(const SectionDatabase&, const std::vector<SectionFrequencyData>&, double, double,
+                                  double) const {
+  return Matrix6cd::Zero();
+}
+
+Vector6cd CutModeTerms::diffraction(const SectionExcitation&, double) const { return Vector6cd::Zero(); }
+
+const CutModeTerms& noCutModeTerms() {
+  static const CutModeTerms none;
+  return none;
+}
 
 double alongTrackSlope(const SectionDatabase& database) { return std::tan(database.strips().drift_angle); }
 
@@ -43,7 +53,8 @@ static void requireEncounterFrequency(double omega_e) {
 }
 
 ShipCoefficients integrateStrips(const SectionDatabase& database, const std::vector<SectionFrequencyData>& sections,
-                                 const StripSynthesisInput& input, const Water& water) {
+                                 const StripSynthesisInput& input, const Water& water,
+                                 const CutModeTerms& cut_mode_terms) {
   const double omega_e = input.encounter_frequency;
   requireEncounterFrequency(omega_e);
   const cd theta = cd(0.0, -input.speed / omega_e);  // U / (i omega_e)
@@ -52,7 +63,7 @@ ShipCoefficients integrateStrips(const SectionDatabase& database, const std::vec
   std::vector<Matrix3cd> sectional;
   for (const auto& s : sections) sectional.push_back(atSignedFrequency(s.coefficients, omega_e));
   const Matrix6cd z = integrateRadiation(database, sectional, omega_e, input.speed) +
-                      leverRadiation(database, sections, omega_e, input.speed, water.density);
+                      cut_mode_terms.radiation(database, sections, omega_e, input.speed, water.density);
   ShipCoefficients out = radiationCoefficients(z, omega_e);
   const auto& strips = database.strips().strips;
   for (size_t i = 0; i < strips.size(); ++i) {
@@ -64,7 +75,7 @@ ShipCoefficients integrateStrips(const SectionDatabase& database, const std::vec
     const cd phase = std::exp(cd(0.0, -k * x * std::cos(input.wave_heading)));
     out.exciting_force += weight * phase * (forceLevers(x, 0.0) * f.froude_krylov + forceLevers(x, theta, slope) * f.diffraction);
     out.exciting_force(kSurge) += weight * phase * f.along_track_force;  // Gauss: exact, ends included
-    out.exciting_force += weight * phase * leverDiffraction(f.lever_diffraction, slope);
+    out.exciting_force += weight * phase * cut_mode_terms.diffraction(f, slope);
     if (input.longitudinal_froude_krylov) {
       out.exciting_force(kPitch) += weight * phase * f.longitudinal_pitch_moment;
       out.exciting_force(kYaw) += weight * phase * f.longitudinal_yaw_moment;
