@@ -128,6 +128,9 @@ if(CATKIN_ENABLE_TESTING)
   target_include_directories(test_cli_args PRIVATE src/cli)
   target_link_libraries(test_cli_args ${PROJECT_NAME}_core ${DS_YAML_LIBRARY} ${PROJECT_NAME}_mesh gtest_main)
   target_compile_definitions(test_cli_args PRIVATE DS_CONFIG_DIR="${DS_CONFIG_DIR}")
+  # the core's include graph has no cycles and keeps the layer order of docs/ARCHITECTURE.md
+  add_test(NAME test_layers COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/check_layers.py)
+  set_tests_properties(test_layers PROPERTIES LABELS unit)
   # the example outputs quoted in README.md and docs/ are the code's (scripts/generate_doc_examples.py)
   add_test(NAME test_doc_examples
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/generate_doc_examples.py --check

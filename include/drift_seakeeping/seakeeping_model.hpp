@@ -164,7 +164,7 @@ class SeakeepingModel {
   const SeakeepingOptions& options() const { return options_; }
   /// modelOptionsHash(options()): recorded in every result (model_options.hpp).
   const std::string& optionsHash() const { return options_hash_; }
-  /// The hull description's consistency warnings (hullConsistencyWarnings, hull_description.hpp),
+  /// The hull description's consistency warnings (hullConsistencyWarnings, hull_checks.hpp),
   /// computed once on construction from the model's hull and hydrostatics. The CLI prints them on
   /// stderr, the node logs them.
   const std::vector<std::string>& warnings() const { return warnings_; }
