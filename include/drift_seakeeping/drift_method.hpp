@@ -8,9 +8,33 @@
 #include <string>
 #include <vector>
 
-#include "drift_seakeeping/seakeeping_model.hpp"
+#include "drift_seakeeping/seakeeping_options.hpp"
+#include "drift_seakeeping/ship_condition.hpp"
+#include "drift_seakeeping/strip_synthesis.hpp"
 
 namespace drift_seakeeping::core {
+
+/// "strip", "asm", "drift_correction".
+std::string methodName(StripMethod method);
+/// Parses a method name; throws std::invalid_argument naming the unknown value.
+StripMethod parseMethod(const std::string& name);
+
+/// Validity limits of the drift methods (docs/theory/DRIFT_METHODS.md, "Which method to use"), and the
+/// reason codes of the per-frequency flag `outside_validity`.
+/// drift_correction: the body-condition and stream-pressure terms are O(v/(omega_e B)); beyond
+/// this ratio the O(tau) correction is no longer small (yaw grows without bound in long waves).
+constexpr double kDriftCorrectionLateralRatioLimit = 0.15;  ///< v / (|omega_e| B) [-]
+constexpr const char* kValidityLowEncounter = "drift_correction_low_encounter";
+/// drift_correction, perturbation solution: xi0 + tau xi1 are the first two terms of the Neumann
+/// series of (K0 + tau Z1)^-1 F, which is not uniform where the next term, tau^2 xi2 with
+/// K0 xi2 = -Z1 xi1, is not small against tau xi1 (near the roll resonance, where K0^-1 is large:
+/// the O(v) couplings detune the resonance instead). Flagged where |tau xi2| > this fraction of
+/// |xi1|, both in units of the wave (translations m/m, rotations over k).
+constexpr double kPerturbationSolutionLimit = 0.3;  ///< |tau xi2| / |xi1| [-]
+constexpr const char* kValidityPerturbation = "drift_correction_perturbation";
+/// asm: the documented range of the drift angle (slenderness along the track degrades).
+constexpr double kAsmDriftAngleLimit = 10.0 * kPi / 180.0;  ///< |beta| [rad]
+constexpr const char* kValidityDriftAngle = "asm_drift_angle";
 
 /// How a method sees the ship: the strip axis and what moves along and across it.
 struct MethodFrame {
@@ -40,8 +64,11 @@ class DriftMethod {
   virtual double cutAngle(double drift_angle) const = 0;
   /// The drift angle in the encounter frequency omega_e = omega - k U cos(mu - beta).
   virtual double encounterDriftAngle(double drift_angle) const = 0;
-  /// Section solver: the database the method's strips are solved in.
+  /// Section solver: the database the method's strips are solved in...
   virtual SectionDatabaseKind database() const = 0;
+  /// ... and what the further modes of its cuts add in the strip synthesis (strip_synthesis.hpp;
+  /// the ASM's lever modes). Default: nothing.
+  virtual const CutModeTerms& cutModeTerms() const { return noCutModeTerms(); }
   /// Transformation from the strip axes to ship axes (6x6, applied as T Z T^T and T F).
   virtual Matrix6d toShipAxes(double drift_angle, const SeakeepingOptions& options) const = 0;
   /// Extra terms on the ship-axis added mass and damping at omega_e; `strip_axes` holds the
@@ -71,8 +98,8 @@ class DriftMethod {
   virtual bool interpolatesOnDriftLattice() const { return false; }
   /// Validity limits: whether RequestLimits::max_drift_angle applies (request_limits.hpp)...
   virtual bool limitsDriftAngle() const = 0;
-  /// ... and the reason code of a result outside the documented validity (kValidity*,
-  /// seakeeping_model.hpp), or "". `max_waterline_breadth` B [m].
+  /// ... and the reason code of a result outside the documented validity (kValidity* above),
+  /// or "". `max_waterline_breadth` B [m].
   virtual std::string validityReason(const ShipCondition& condition, double encounter_frequency,
                                      double max_waterline_breadth) const = 0;
 };

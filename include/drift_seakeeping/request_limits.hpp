@@ -1,7 +1,8 @@
 // The limits of every request the core accepts, in one place (docs/validation/RELIABILITY.md).
 //
 // The CLI, the ROS services, topics and parameters all reach the core through
-// SeakeepingModel::validateRequest / checkRequest and checkModelOptions / checkSeaState below, so
+// SeakeepingModel::validateRequest / checkRequest and checkModelOptions / checkSeaState below (the
+// limits that depend on the method are method_limits.hpp's, the condition's own ship_condition.hpp's), so
 // they refuse the same inputs with the same messages. Each limit is either physical (strip theory
 // is a slender-body theory for displacement ships) or a resolution limit of the discretisation
 // (the sections cannot represent waves shorter than about two panels); inside the limits every
@@ -13,10 +14,9 @@
 #include <vector>
 
 #include "drift_seakeeping/conventions.hpp"
+#include "drift_seakeeping/ship_condition.hpp"  // StripMethod, checkAngle, kMaxAngleMagnitude
 
 namespace drift_seakeeping::core {
-
-enum class StripMethod;  // seakeeping_model.hpp
 
 struct RequestLimits {
   /// Largest Froude number U / sqrt(g L) [-]. Strip theory assumes a displacement ship with a
@@ -72,10 +72,8 @@ constexpr double kMaxPeakPeriod = 40.0;
 /// long-crested to within 0.1 deg and cos^(2s) underflows.
 constexpr double kMaxSpreadingExponent = 1000.0;
 
-/// Largest magnitude of an angle [rad] taken before it is wrapped (headings, wave directions):
-/// 10 000 rad are 1592 turns, more than any unwrapped yaw a navigation stack accumulates, and
-/// wrapping keeps ~1e-12 rad of precision there; 1e17 rad wraps to an arbitrary angle.
-constexpr double kMaxAngleMagnitude = 1e4;
+// The angle magnitude before wrapping (kMaxAngleMagnitude, checkAngle) and the drift-angle rule
+// |beta| < pi/2 of every condition (driftAngleInRange): ship_condition.hpp.
 
 // Limits of the model options (SeakeepingOptions): they bound the memory of the section
 // solvers (dense panels x panels matrices per strip) and of the strip loops.
@@ -86,21 +84,17 @@ constexpr int kMaxPanels = 200;
 constexpr int kMaxThreads = 64;
 constexpr int kMaxCachedDriftAngles = 64;
 
+/// A number as the limits' messages print it (6 significant digits, "0.523599", "1e+06").
+std::string limitText(double value);
+
 /// speed U [m/s]: finite, >= 0 and at most max_froude_number sqrt(g L). Throws
 /// std::invalid_argument naming `field`.
 void checkSpeed(double speed, double length, double gravity, const RequestLimits& limits,
                 const std::string& field = "speed");
-/// drift angle beta [rad] of a method (|beta| < pi/2 always, <= max_drift_angle for asm and
-/// drift_correction).
-void checkDriftAngle(StripMethod method, double drift_angle, const RequestLimits& limits,
-                     const std::string& field = "drift_angle");
 /// Wave frequencies [rad/s]: 1..max_frequencies values, finite, >= min_wave_frequency, each at most once (a
 /// repeated frequency only repeats work). Any order is accepted: results come in request order.
 void checkWaveFrequencies(const std::vector<double>& omegas, const RequestLimits& limits,
                           const std::string& field = "wave_frequencies");
-/// An angle [rad] before wrapping: finite and |angle| <= kMaxAngleMagnitude. Throws
-/// std::invalid_argument naming `field`.
-void checkAngle(double angle, const std::string& field);
 /// Highest |omega_e| [rad/s] the sections of a hull resolve (min_panels_per_wave_length).
 double maxEncounterFrequency(double waterline_breadth, double draft, int panels, double gravity,
                              const RequestLimits& limits);
@@ -113,10 +107,6 @@ double exactSolveWeight(StripMethod method);
 /// exactly on `strips` strips of `panels` panels, in `databases` strip sets (the stencil of the
 /// drift lattice, else 1). The panel factor (panels / 24)^2 is that of the influence matrices.
 double exactSolveCost(StripMethod method, std::size_t exact_frequencies, int strips, int panels, int databases);
-/// Refuses, naming `field`, a request whose exactSolveCost is above limits.max_exact_solve_cost;
-/// `exact_below` [rad/s] is the |omega_e| under which the sections are solved exactly.
-void checkExactSolveCost(StripMethod method, std::size_t exact_frequencies, double exact_below, int strips, int panels,
-                         int databases, const RequestLimits& limits, const std::string& field = "wave_frequencies");
 /// Sea state: Hs [m], Tp [s], spreading exponent s [-], each within the limits above; `path`
 /// prefixes the field names ("sea_state" -> "sea_state.significant_wave_height: ...").
 void checkSeaState(double significant_wave_height, double peak_period, double spreading_exponent,
