@@ -84,9 +84,6 @@ constexpr int kMaxPanels = 200;
 constexpr int kMaxThreads = 64;
 constexpr int kMaxCachedDriftAngles = 64;
 
-/// A number as the limits' messages print it (6 significant digits, "0.523599", "1e+06").
-std::string limitText(double value);
-
 /// speed U [m/s]: finite, >= 0 and at most max_froude_number sqrt(g L). Throws
 /// std::invalid_argument naming `field`.
 void checkSpeed(double speed, double length, double gravity, const RequestLimits& limits,

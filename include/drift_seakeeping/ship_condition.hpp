@@ -10,6 +10,9 @@
 
 namespace drift_seakeeping::core {
 
+/// A number as the limits' messages print it (6 significant digits, "0.523599", "1e+06").
+std::string limitText(double value);
+
 /// The method of a request; names and implementations: drift_method.hpp.
 enum class StripMethod { kStrip, kAlternativeStrip, kDriftCorrection };
 

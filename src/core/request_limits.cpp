@@ -3,25 +3,17 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 #include <stdexcept>
 
 namespace drift_seakeeping::core {
 namespace {
 
-std::string text(double value) {
-  std::ostringstream out;
-  out.precision(6);
-  out << value;
-  return out.str();
-}
-
 std::string indexed(const std::string& field, std::size_t i) { return field + "[" + std::to_string(i) + "]"; }
 
 void requireRange(double value, double low, double high, const std::string& field, const std::string& unit) {
   if (!std::isfinite(value) || !(value >= low) || !(value <= high))
-    throw std::invalid_argument(field + ": must be a finite number in [" + text(low) + ", " + text(high) + "] " + unit +
-                                ", got " + text(value));
+    throw std::invalid_argument(field + ": must be a finite number in [" + limitText(low) + ", " + limitText(high) +
+                                "] " + unit + ", got " + limitText(value));
 }
 
 void requireInteger(int value, int low, int high, const std::string& field) {
@@ -32,16 +24,15 @@ void requireInteger(int value, int low, int high, const std::string& field) {
 
 }  // namespace
 
-std::string limitText(double value) { return text(value); }
 
 void checkSpeed(double speed, double length, double gravity, const RequestLimits& limits, const std::string& field) {
   if (!std::isfinite(speed) || speed < 0.0)
-    throw std::invalid_argument(field + " must be a finite number >= 0 m/s, got " + text(speed));
+    throw std::invalid_argument(field + " must be a finite number >= 0 m/s, got " + limitText(speed));
   const double max_speed = limits.max_froude_number * std::sqrt(gravity * length);
   if (speed > max_speed)
-    throw std::invalid_argument(field + " must be at most " + text(max_speed) + " m/s (Froude number " +
-                                text(limits.max_froude_number) + " for L = " + text(length) + " m), got " + text(speed) +
-                                " m/s");
+    throw std::invalid_argument(field + " must be at most " + limitText(max_speed) + " m/s (Froude number " +
+                                limitText(limits.max_froude_number) + " for L = " + limitText(length) + " m), got " +
+                                limitText(speed) + " m/s");
 }
 
 void checkWaveFrequencies(const std::vector<double>& omegas, const RequestLimits& limits, const std::string& field) {
@@ -52,7 +43,7 @@ void checkWaveFrequencies(const std::vector<double>& omegas, const RequestLimits
   for (std::size_t i = 0; i < omegas.size(); ++i)
     if (!std::isfinite(omegas[i]) || !(omegas[i] >= limits.min_wave_frequency))
       throw std::invalid_argument(indexed(field, i) + " must be a finite number >= " +
-                                  text(limits.min_wave_frequency) + " rad/s, got " + text(omegas[i]));
+                                  limitText(limits.min_wave_frequency) + " rad/s, got " + limitText(omegas[i]));
   std::vector<std::size_t> order(omegas.size());  // duplicates: neighbours in sorted order
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
   std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
@@ -60,7 +51,7 @@ void checkWaveFrequencies(const std::vector<double>& omegas, const RequestLimits
   });
   for (std::size_t k = 1; k < order.size(); ++k)
     if (omegas[order[k]] == omegas[order[k - 1]])
-      throw std::invalid_argument(indexed(field, order[k]) + " = " + text(omegas[order[k]]) + " rad/s repeats " +
+      throw std::invalid_argument(indexed(field, order[k]) + " = " + limitText(omegas[order[k]]) + " rad/s repeats " +
                                   indexed(field, order[k - 1]) + " (each frequency at most once)");
 }
 
@@ -94,7 +85,7 @@ void checkSeaState(double significant_wave_height, double peak_period, double sp
   const std::string prefix = path.empty() ? "" : path + ".";
   if (!(significant_wave_height > 0.0) || !(significant_wave_height <= kMaxSignificantWaveHeight))
     throw std::invalid_argument(prefix + "significant_wave_height: must be a finite number in (0, " +
-                                text(kMaxSignificantWaveHeight) + "] m, got " + text(significant_wave_height));
+                                limitText(kMaxSignificantWaveHeight) + "] m, got " + limitText(significant_wave_height));
   requireRange(peak_period, kMinPeakPeriod, kMaxPeakPeriod, prefix + "peak_period", "s");
   requireRange(spreading_exponent, 0.0, kMaxSpreadingExponent, prefix + "spreading_exponent", "(0 = long-crested)");
 }

@@ -6,16 +6,12 @@
 #include <stdexcept>
 
 namespace drift_seakeeping::core {
-namespace {
-
-std::string text(double value) {
+std::string limitText(double value) {
   std::ostringstream out;
   out.precision(6);
   out << value;
   return out.str();
 }
-
-}  // namespace
 
 void checkSpeedThroughWater(double speed) {
   if (!std::isfinite(speed) || speed < 0.0)
@@ -32,8 +28,8 @@ void checkDriftAngleRange(double drift_angle, const std::string& field) {
 
 void checkAngle(double angle, const std::string& field) {
   if (!std::isfinite(angle) || std::abs(angle) > kMaxAngleMagnitude)
-    throw std::invalid_argument(field + ": must be a finite angle of at most " + text(kMaxAngleMagnitude) +
-                                " rad in magnitude, got " + text(angle));
+    throw std::invalid_argument(field + ": must be a finite angle of at most " + limitText(kMaxAngleMagnitude) +
+                                " rad in magnitude, got " + limitText(angle));
 }
 
 void checkShipCondition(const ShipCondition& condition) {
