@@ -1,6 +1,6 @@
 // Benchmarks of whole decks and of the persistent section cache on the S-175 (config/s175.yaml).
 //
-// `deck`: the 357-case deck of issue 11 in one model, as `drift_seakeeping_cli motions` runs it
+// `deck`: the 357-case deck in one model, as `drift_seakeeping_cli motions` runs it
 // for a list of conditions: speeds 0, 5, 10 m/s x headings 0, 30, ..., 180 deg x 17 wave lengths
 // lambda/Lpp = 0.4, 0.5, ..., 2.0, drift angle 5 deg (ignored by `strip`), cold (new model, no
 // cache file). The same deck from the command line:

@@ -1,7 +1,7 @@
 // Benchmark of mesh hulls (mesh_import.hpp, mesh_hull.hpp): a closed Wigley hull of about 100 000
 // triangles (with freeboard and deck, as a CAD export would be) written as binary STL, then read
 // with assimp, welded, placed, checked, clipped at the waterline, turned into a hull and cut into
-// 30 ASM strips at 5 deg. Target (issue 13): under 200 ms from file to strips.
+// 30 ASM strips at 5 deg. Target: under 200 ms from file to strips.
 #include <Eigen/Geometry>
 #include <cmath>
 #include <ctime>

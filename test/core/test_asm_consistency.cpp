@@ -1,4 +1,4 @@
-// Slicing invariance of the Alternative Strip Method (issue 8, docs/theory/DRIFT_METHODS.md "Oblique
+// Slicing invariance of the Alternative Strip Method (docs/theory/DRIFT_METHODS.md "Oblique
 // cuts: the complete pressure integration"). At zero speed the drift angle has no physical
 // meaning, so every ASM result must be the same for every beta up to the genuine O(beta^2)
 // approximation of 2D flow in oblique planes; in long waves the ship follows the wave at any beta.
@@ -192,7 +192,7 @@ TEST(AsmConsistency, LateralSpeedSquaredSwitchesDoWhatTheySay) {
 }
 
 TEST(AsmConsistency, ValidityFlagsPerMethod) {
-  // drift_correction: flagged where v/(|omega_e| B) > 0.15 (DRIFT_METHODS.md). Issue 8's case:
+  // drift_correction: flagged where v/(|omega_e| B) > 0.15 (DRIFT_METHODS.md). The reference case:
   // 8 m/s, 5 deg, head seas, where yaw/(k zeta) reaches 0.70, 1.65, 3.16 at omega = 0.15, 0.12,
   // 0.10 (about 0 without drift): v/(omega_e B) = 0.163, 0.208, 0.254 there, 0.073 at 0.3.
   ShipCondition c;

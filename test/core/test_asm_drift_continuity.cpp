@@ -1,4 +1,4 @@
-// Continuity of the exact Alternative Strip Method in the drift angle (issue 11 item 3). Every
+// Continuity of the exact Alternative Strip Method in the drift angle. Every
 // step from the drift angle to the motions is a smooth function of beta on each side of zero: the
 // cut planes, the cuts of the smooth hull surface (one point per girth row, moving with the plane;
 // docs/theory/SECTIONS.md section 3), the panels that follow them (PanelOptions::follow_polyline: a C1

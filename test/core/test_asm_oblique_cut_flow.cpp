@@ -1,5 +1,5 @@
-// What the ASM's 2D flow in a plane perpendicular to the track does at zero speed (issue 8 item 1,
-// docs/theory/DRIFT_METHODS.md "What remains, and why"). The ASM solves each cut as a 2D problem in its
+// What the ASM's 2D flow in a plane perpendicular to the track does at zero speed
+// (docs/theory/DRIFT_METHODS.md "What remains, and why"). The ASM solves each cut as a 2D problem in its
 // own oblique plane; a slender hull's near field is 2D in the ship's transverse planes. These
 // tests show, against closed forms, the two ways the two differ, so that the zero-speed drift-angle
 // dependence that test_asm_consistency measures on the S-175 is traced to the method's definition

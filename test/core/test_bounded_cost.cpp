@@ -1,4 +1,4 @@
-// Acceptance test of issue 9, item 1: every request the core accepts for the S-175 at 40
+// Acceptance test: every request the core accepts for the S-175 at 40
 // frequencies finishes within a CPU budget and below 500 MB. Sweeps the speed to the Froude
 // limit and the frequencies to the highest encounter frequency the sections resolve
 // (request_limits.hpp), for all three methods, head and following seas, the drift methods at

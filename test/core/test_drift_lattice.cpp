@@ -1,4 +1,4 @@
-// The ASM drift-angle lattice (drift_lattice.hpp, issue 11 part 3) against exact cuts.
+// The ASM drift-angle lattice (drift_lattice.hpp) against exact cuts.
 //
 // Reference: the exact ASM (a second model without the lattice: new cuts and new section solves
 // at the requested drift angle) at drift angles between the lattice nodes, never on them. The

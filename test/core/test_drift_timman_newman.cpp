@@ -1,5 +1,5 @@
 // The drift correction's O(v) couplings against the forward-speed symmetry relations and against
-// ASM (issue 8 item 3, docs/theory/DRIFT_METHODS.md "The lateral Tuck theorem").
+// ASM (docs/theory/DRIFT_METHODS.md "The lateral Tuck theorem").
 // Timman-Newman: A_jk(U) = A_kj(-U), B_jk(U) = B_kj(-U). The O(v) sway-heave-roll couplings are
 // odd in the speed and carry no lever, so with zero-speed reciprocity the relation reads
 // A_jk(U) + A_kj(U) = A_jk(0) + A_kj(0) (likewise B). Beam seas relative to the track keep
@@ -30,7 +30,7 @@ const HullDescription& s175Description() {
 
 double degrees(double d) { return d * kPi / 180.0; }
 
-// issue 8's case: 8 m/s, beta = 2 deg, mu = 90 deg + beta (omega_e = omega)
+// The reference case: 8 m/s, beta = 2 deg, mu = 90 deg + beta (omega_e = omega)
 ShipCondition drifting() {
   ShipCondition c;
   c.speed = 8.0;
@@ -196,7 +196,7 @@ TEST(DriftTimmanNewman, FreeSurfaceCrossFlowLeavesOnlyItsWaterlineFlux) {
 }
 
 TEST(DriftTimmanNewman, RollExcitationAgreesWithAsm) {
-  // Issue 8's case: 10 deg, 15 kn, mu = 135 deg, omega = 0.4. ASM's F4 contains the rotated Tuck
+  // The reference case: 10 deg, 15 kn, mu = 135 deg, omega = 0.4. ASM's F4 contains the rotated Tuck
   // speed term of the pitch diffraction moment, sin(b) theta f_D3 = (v/(i omega_e)) f_D3; the
   // drift correction's lateral-Tuck stream pressure is the same term, +rho v int n_3 phi_D ds
   // (v/(i omega_e) times the sectional heave diffraction force). Measured |F4|: ASM 1.622e7,

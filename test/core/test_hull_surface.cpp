@@ -1,4 +1,4 @@
-// The hull surface between offsets (issue 8 item 5): a planar side and a hard chine are
+// The hull surface between offsets: a planar side and a hard chine are
 // reproduced exactly between the stations, not bulged by the interpolation along x nor chamfered
 // by the girth parametrisation.
 #include <gtest/gtest.h>

@@ -522,7 +522,7 @@ TEST(RollAmplitudeIteration, ReportsAnExhaustedBudget) {
 }
 
 // solveWithEquivalentRollDamping() takes the equations of one frequency as data and returns the
-// motions, the damping and the convergence of its amplitude iteration in one call (issue 10):
+// motions, the damping and the convergence of its amplitude iteration in one call:
 // the motions are those of the equations at the damping returned, bit for bit, and the damping
 // is self-consistent (Ikeda's at the roll amplitude it gives, checked through a fixed
 // roll_amplitude). The fraction-of-critical model solves once with the linear damping given.

@@ -223,7 +223,7 @@ TEST(SemicircleSection, RejectsBadFrequencies) {
   EXPECT_THROW(defaultSolver().solve(std::nan(""), unitWater()), std::invalid_argument);
 }
 
-// Short waves (issue 8 item 5: panels distributed by wave length). Beyond xi = 3.5 the waterline
+// Short waves (panels distributed by wave length). Beyond xi = 3.5 the waterline
 // region, where the potential varies over 1/K, needs shorter panels than the default 48 give:
 // plain 48 panels leave N33 1.1 % and 1.3 % off at xi = 5 and 10 (N22 1.2 % at 10; N33 is 1e-3 of
 // its peak there, so its relative error is the strictest measure). With the request's shortest

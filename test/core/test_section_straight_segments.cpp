@@ -1,4 +1,4 @@
-// Straight segments stay straight (issue 8 item 5): a heeled rectangle with small bilge radii,
+// Straight segments stay straight: a heeled rectangle with small bilge radii,
 // its sides given by two points or by many, gives the same panels and coefficients; the sparse
 // input converges to the exact-polyline solution; the default discretisation meets 0.5 %.
 #include <gtest/gtest.h>
@@ -171,7 +171,7 @@ TEST(StraightSegments, SparseSidesConvergeToTheExactPolyline) {
   }
 }
 
-// Issue 8 item 5(c): the DEFAULT discretisation (what `section` uses without --panels) meets
+// The DEFAULT discretisation (what `section` uses without --panels) meets
 // 0.5 % on this section, as it does on the semicircle. The old default (48 panels, two of them
 // on each 1 m bilge at 44 deg each) left a44 2.0 % low at omega = 1.72 and b44 1.0 % at 0.5; the
 // adaptive refinement (max_turn_per_panel_deg, straight_density, panel_growth; SECTION_SOLVER.md)

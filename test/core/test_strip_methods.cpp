@@ -239,7 +239,7 @@ TEST(StripMethods, DriftCouplesAllFiveModes) {
       EXPECT_GT(lateral[mode], 1e-2 * lateral[kMotionHeave]) << methodName(method) << " mode " << mode;
     // sway in head seas comes only from the speed couplings: in long waves it tends to sin(mu) = 0
     // at any drift angle. (Before ASM's along-track pressure force was added, its sway followed the
-    // slicing artefact cos(b) sin(mu - b) ~ b, 1.5 % of heave here; now 0.3 %: issue 8.)
+    // slicing artefact cos(b) sin(mu - b) ~ b, 1.5 % of heave here; now 0.3 %.)
     EXPECT_GT(lateral[kMotionSway], 1e-3 * lateral[kMotionHeave]) << methodName(method) << " sway";
     const CoefficientSet k = s175().coefficients(method, c, omegas);
     // heave-sway, heave-roll and pitch-yaw couplings appear

@@ -373,7 +373,7 @@ std::pair<double, double> smoothVolumeAndWaterplane(const ds::Hull& hull) {
 
 }  // namespace
 
-// Flat ends at a drift angle (issue 8 item 4): the strip boundaries are put at the xi' extremes of
+// Flat ends at a drift angle: the strip boundaries are put at the xi' extremes of
 // each end face, where the sectional-area curve has a kink (it ramps up over B_end |sin beta|), so
 // the midpoint rule is second-order on every interval. With 30 strips volume and waterplane area
 // are then within 0.1 % for |beta| <= 10 deg: the box barge against its exact L B T and L B (its

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""A real ROS master restart under a running drift_seakeeping_node (issue 9, item 5).
+"""A real ROS master restart under a running drift_seakeeping_node.
 
 Starts its own roscore on a free port, loads the node's parameters, runs the node binary, then
 stops the master and starts a new one on the same port. The node must notice, restore its private

@@ -1,4 +1,4 @@
-// A node that cannot be knocked over (issue 9): the test starts the node binary itself
+// A node that cannot be knocked over: the test starts the node binary itself
 // (node_robustness.test prepares /robust_node), so that it can signal it.
 //  * a service request above ~max_request_frequencies is refused naming the field;
 //  * ~reload applies a new method, and refuses an invalid hull keeping the old model;
