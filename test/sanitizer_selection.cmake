@@ -10,8 +10,21 @@ set(DS_SANITIZER_SKIP_BINARIES
 
 # Single tests left out of a binary's sanitizer run (gtest names; DS_SANITIZER_SKIP_<binary>).
 set(DS_SANITIZER_SKIP_test_drift_lattice
-  DriftLattice.InterpolatedRaosAgainstExactCutsBetweenTheNodes)   # 63 lattice-vs-exact comparisons; the lattice: the other DriftLattice tests
+  DriftLattice.InterpolatedRaosAgainstExactCutsBetweenTheNodes   # 63 lattice-vs-exact comparisons; the lattice: the other DriftLattice tests
+  DriftLattice.ThePolarLeavesThePredictionsNodeResultsInTheMemo)   # a whole polar beside the lattice; the memo's recall path: RequestsDuringTheBackgroundFill
 set(DS_SANITIZER_SKIP_test_bounded_cost
   BoundedCost.ThousandFrequenciesWithTheMostExactSolvesStayWithinTimeAndMemory)   # 1000-frequency requests at the exact-solve limit; the limit: test_request_limits, worst requests: the other BoundedCost test
 set(DS_SANITIZER_SKIP_test_irregular_sea
   IrregularSea.MatchesDenseIntegrationOfTheRaos)   # a 2001-frequency reference; irregularSeaResponse: the other IrregularSea tests
+set(DS_SANITIZER_SKIP_test_sea_state_estimator
+  SeaStateEstimator.HeadQuarteringSeaAtSpeedWithDrift)   # a 1200 s record at speed and drift; the estimator: the other SeaStateEstimator tests, Doppler roots at speed: test_sea_state_forward_model
+set(DS_SANITIZER_SKIP_test_motion_raos
+  MotionRaos.SeaStateFromAnImuAtTheBridge)   # a whole IMU record estimated; IMU channels: the other MotionRaos tests, the estimator: test_sea_state_estimator
+set(DS_SANITIZER_SKIP_test_drift_effect
+  DriftEffect.PolarMarksTheCellsWhoseVerdictFlipsInsideTheBand)   # a spread polar of 3 methods; the polar: test_operability, the spread: SpreadIsTheEnvelopeOfItsVariants
+set(DS_SANITIZER_SKIP_test_operability
+  Operability.HookBeforeEachModelCallLeavesThePolarUnchanged)   # two whole polars compared; the polar: the other Operability tests (the hook is one call before each model call)
+set(DS_SANITIZER_SKIP_test_strip_convergence
+  StripConvergence.AlternativeStripMethodDrifting)   # exact ASM at 4 strip counts; ASM: test_asm_*, strip counts: the other StripConvergence tests
+set(DS_SANITIZER_SKIP_test_point_motions
+  PointMotions.SeaStatisticsMatchDenseIntegrationOfTheResponseSpectrum)   # a dense-integration reference; point statistics: the other PointMotions tests
