@@ -33,7 +33,7 @@ catkin_package(
 # Files follow the data flow hull -> sections -> section solver -> strip synthesis -> motions.
 # One file per stage; the glob keeps parallel work from colliding on this list (CONFIGURE_DEPENDS
 # re-globs on every build).
-file(GLOB CORE_SOURCES CONFIGURE_DEPENDS src/core/*.cpp)
+file(GLOB CORE_SOURCES CONFIGURE_DEPENDS src/core/*.cpp src/core/methods/*/*.cpp)
 add_library(${PROJECT_NAME}_core ${CORE_SOURCES})
 target_include_directories(${PROJECT_NAME}_core PUBLIC include ${EIGEN3_INCLUDE_DIR})
 target_link_libraries(${PROJECT_NAME}_core PUBLIC Threads::Threads)

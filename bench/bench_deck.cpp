@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "benchmark.hpp"
+#include "drift_seakeeping/drift_method.hpp"
 #include "drift_seakeeping/seakeeping_model.hpp"
 #include "drift_seakeeping/yaml_config.hpp"
 
@@ -34,8 +35,6 @@ const HullDescription& s175() {
 }
 
 SeakeepingOptions s175Options() { return loadModelOptions(std::string(DS_CONFIG_DIR) + "/s175.yaml"); }
-
-constexpr StripMethod kMethods[] = {StripMethod::kStrip, StripMethod::kAlternativeStrip, StripMethod::kDriftCorrection};
 
 // Wall and CPU (all threads of the process) milliseconds of one run of fn.
 struct Timing {
@@ -84,7 +83,8 @@ void benchDeck() {
               "median of 3 cold runs (new model each)\n",
               omegas.size(), conditions.size() * omegas.size(), SeakeepingOptions().threads);
   std::printf("%-18s %12s %12s\n", "method", "wall ms", "cpu ms");
-  for (StripMethod method : kMethods) {
+  for (const DriftMethod* registered : driftMethods()) {  // every registered method
+    const StripMethod method = registered->id();
     std::vector<Timing> runs;
     for (int repeat = 0; repeat < 3; ++repeat)
       runs.push_back(timeOf([&] {
@@ -119,7 +119,8 @@ void benchSectionCache() {
               "median of 3 (each in a new temporary cache directory)\n",
               SeakeepingOptions().threads);
   std::printf("%-18s %22s %22s\n", "method", "no file: wall/cpu ms", "cached: wall/cpu ms");
-  for (StripMethod method : kMethods) {
+  for (const DriftMethod* registered : driftMethods()) {  // every registered method
+    const StripMethod method = registered->id();
     std::vector<Timing> cold, cached;
     for (int repeat = 0; repeat < 3; ++repeat) {
       TemporaryCache dir;

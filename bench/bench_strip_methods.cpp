@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "benchmark.hpp"
+#include "drift_seakeeping/drift_method.hpp"
 #include "drift_seakeeping/seakeeping_model.hpp"
 #include "drift_seakeeping/yaml_config.hpp"
 
@@ -25,7 +26,8 @@ void benchStripMethods() {
   std::printf("S-175, 40 frequencies 0.2-1.45 rad/s, U = 8 m/s, %d threads\n", SeakeepingOptions().threads);
   std::printf("%-18s %11s %13s %10s %14s %12s\n", "method", "model ms", "first use ms", "cold ms", "warm ms (med)",
               "per freq us");
-  for (StripMethod method : {StripMethod::kStrip, StripMethod::kAlternativeStrip, StripMethod::kDriftCorrection}) {
+  for (const DriftMethod* registered : driftMethods()) {  // every registered method
+    const StripMethod method = registered->id();
     std::unique_ptr<SeakeepingModel> model;
     const double startup = millisecondsOf([&] { model = std::make_unique<SeakeepingModel>(hull, options); });
     ShipCondition c;

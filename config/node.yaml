@@ -4,7 +4,7 @@
 # full parameter table.
 
 # Method of the topic predictions and of service requests with an empty method.
-method: asm                      # asm, strip or drift_correction
+method: asm                      # a registered method: drift_seakeeping_cli methods lists them
 
 # Wave frequencies of the published RAOs, omega [rad/s]: a list, or {min, max, step}.
 wave_frequencies: {min: 0.2, max: 1.6, step: 0.035}

@@ -36,7 +36,7 @@ if(DS_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
-file(GLOB CORE_SOURCES ${ROOT}/src/core/*.cpp)
+file(GLOB CORE_SOURCES ${ROOT}/src/core/*.cpp ${ROOT}/src/core/methods/*/*.cpp)
 add_library(ds_core STATIC ${CORE_SOURCES} ${ROOT}/src/yaml/yaml_config.cpp)
 target_include_directories(ds_core PUBLIC ${ROOT}/include ${EIGEN3_INCLUDE_DIR})
 target_link_libraries(ds_core PUBLIC ${YAML_CPP_LIBRARIES} Threads::Threads)

@@ -15,6 +15,7 @@
 
 #include "drift_seakeeping/request_limits.hpp"
 #include "drift_seakeeping/ros/parameters.hpp"
+#include "drift_seakeeping/drift_method.hpp"
 #include "drift_seakeeping/seakeeping_model.hpp"
 #include "drift_seakeeping/yaml_config.hpp"
 
@@ -37,9 +38,8 @@ double numberAt(const uint8_t* data, size_t size, size_t& pos) {
 
 void binaryRequest(const uint8_t* data, size_t size) {
   if (size < 3) return;
-  const ds::StripMethod methods[] = {ds::StripMethod::kStrip, ds::StripMethod::kAlternativeStrip,
-                                     ds::StripMethod::kDriftCorrection};
-  const ds::StripMethod method = methods[data[1] % 3];
+  const std::vector<const ds::DriftMethod*>& methods = ds::driftMethods();  // every registered method
+  const ds::StripMethod method = methods[data[1] % methods.size()]->id();
   const size_t count = data[2] % 64;
   size_t pos = 3;
   ds::ShipCondition condition;

@@ -10,7 +10,7 @@
 <launch>
   <arg name="hull" default="$(find drift_seakeeping)/config/s175.yaml" doc="hull file (keys hull, mass, water; optional points, criteria, operability)"/>
   <arg name="node_config" default="$(find drift_seakeeping)/config/node.yaml" doc="node parameters"/>
-  <arg name="method" default="" doc="asm, strip or drift_correction (node_config, else asm)"/>
+  <arg name="method" default="" doc="a registered method (drift_seakeeping_cli methods; node_config, else asm)"/>
   <arg name="heading_source" default="" doc="topic (std_msgs/Float64 on heading) or tf (node_config, else topic)"/>
   <arg name="world_frame" default="" doc="ENU world frame for heading_source tf (node_config, else map)"/>
   <arg name="base_frame" default="" doc="ship body frame for heading_source tf (node_config, else base_link)"/>

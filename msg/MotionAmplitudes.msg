@@ -13,7 +13,7 @@
 # phase means the motion leads the wave. Heave is positive up, roll positive starboard down,
 # pitch positive bow down, yaw positive bow to port (right-handed about x, y, z).
 std_msgs/Header header
-string method                     # "asm", "strip" or "drift_correction"
+string method                     # the registered method computed with (one of the node's ~methods)
 string model_options              # hash of the model options the numbers were computed with (docs/reference/MODEL_OPTIONS.md)
 
 # Inputs this prediction was computed for

@@ -3,7 +3,7 @@
 # (the polar does not depend on the heading or the speed, which are its axes); a heading or speed
 # change re-publishes it at once with the new present cell. Never contains NaN.
 std_msgs/Header header
-string method                 # "asm", "strip" or "drift_correction"
+string method                 # the registered method computed with (one of the node's ~methods)
 float64 drift_angle           # beta [rad] held over the grid
 SeaState sea_state            # mean_direction ENU (towards); the grid headings are relative to it
 float64[] headings            # mu [rad], relative wave heading of each grid row (pi = head seas)

@@ -7,7 +7,7 @@
 # undisturbed incident wave elevation at the point minus its vertical motion (no diffraction,
 # radiation or bow swell-up).
 std_msgs/Header header
-string method                 # "asm", "strip" or "drift_correction"
+string method                 # the registered method computed with (one of the node's ~methods)
 float64 speed                 # U [m/s] along the track
 float64 drift_angle           # beta [rad], > 0 moving towards port
 float64 heading               # ship ENU yaw [rad]

@@ -1,9 +1,11 @@
 #!/usr/bin/env python3
 """Checks the include graph of the core library (docs/reference/ARCHITECTURE.md, "Layers").
 
-A module is a file stem: include/drift_seakeeping/NAME.hpp and src/core/NAME.cpp are module NAME;
-a .cpp without a header of its stem (method_asm.cpp, ...) is a module of its own. Every
-`#include "drift_seakeeping/X.hpp"` of a module's files is an arrow from it to module X.
+A module is a file stem: include/drift_seakeeping/NAME.hpp and src/core/NAME.cpp are module NAME
+(also inside a method's folder, include/drift_seakeeping/methods/M/ and src/core/methods/M/);
+a .cpp without a header of its stem (asm_method.cpp, ...) is a module of its own. Every
+`#include "drift_seakeeping/X.hpp"` (or "drift_seakeeping/methods/M/X.hpp") of a module's files
+is an arrow from it to module X.
 
 Fails (exit 1) when
   * the arrows form a cycle (each strongly connected set of modules is printed with one cycle
@@ -76,9 +78,9 @@ LAYERS = {
     "request_limits": "options",
     "drift_method": "methods",
     "method_limits": "methods",
-    "method_strip": "methods",
-    "method_asm": "methods",
-    "method_drift_correction": "methods",
+    "strip_method": "methods",
+    "asm_method": "methods",
+    "drift_correction_method": "methods",
     "seakeeping_model": "model",
     "radiation_limits": "post-processing",
     "motion_spread": "post-processing",
@@ -98,12 +100,15 @@ LAYERS = {
     "yaml_config": "post-processing",
 }
 
-INCLUDE = re.compile(r'^\s*#\s*include\s+"drift_seakeeping/([A-Za-z0-9_]+)\.hpp"')
+INCLUDE = re.compile(r'^\s*#\s*include\s+"drift_seakeeping/(?:methods/[A-Za-z0-9_]+/)?([A-Za-z0-9_]+)\.hpp"')
 
 
 def core_files(root):
-    """The core's headers (not those of include/drift_seakeeping/ros/) and sources."""
-    return sorted((root / "include" / "drift_seakeeping").glob("*.hpp")) + sorted((root / "src" / "core").glob("*.cpp"))
+    """The core's headers (not those of include/drift_seakeeping/ros/) and sources, with those of
+    the method folders (include/drift_seakeeping/methods/NAME/, src/core/methods/NAME/)."""
+    include, source = root / "include" / "drift_seakeeping", root / "src" / "core"
+    return (sorted(include.glob("*.hpp")) + sorted(include.glob("methods/*/*.hpp")) +
+            sorted(source.glob("*.cpp")) + sorted(source.glob("methods/*/*.cpp")))
 
 
 def include_graph(root):

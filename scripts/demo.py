@@ -330,7 +330,8 @@ def main():
     parser.add_argument("--out", default=os.path.join("out", "demo"), help="folder for the plots and the CSV")
     parser.add_argument("--wave-heading-deg", type=float, default=150.0,
                         help="relative wave heading mu [deg]: 180 head seas, 90 waves towards port")
-    parser.add_argument("--method", default="asm", choices=("asm", "strip", "drift_correction"))
+    parser.add_argument("--method", default="asm",
+                        help="a registered method (drift_seakeeping_cli methods lists them; the node refuses others)")
     parser.add_argument("--max-drift-deg", type=float, default=10.0)
     parser.add_argument("--polar-drift-deg", type=float, default=10.0, help="drift angle of the second polar")
     args = parser.parse_args()

@@ -103,10 +103,17 @@ def plot_drift_effect(cli, out, method, heading_deg, speed, name):
     return plot_rao_family(cli, out, curves, title, name)
 
 
+def registered_methods(cli):
+    """The method names of `drift_seakeeping_cli methods` (the core's registry), in its order."""
+    rows = subprocess.run([cli, "methods"], check=True, capture_output=True, text=True).stdout.splitlines()
+    return [row.split(",")[0] for row in rows[1:] if row]
+
+
 def plot_methods_side_by_side(cli, out, drift, heading_deg, speed, name):
+    styles = STYLES + ("g:", "m-", "c--")
     curves = [(method, style, dict(speed=speed, heading_deg=heading_deg, drift_deg=drift, method=method))
-              for method, style in zip(("strip", "asm", "drift_correction"), STYLES)]
-    title = "S-175, drift %g deg, U = %.1f m/s, wave heading %g deg: the three methods" % (drift, speed, heading_deg)
+              for method, style in zip(registered_methods(cli), styles)]
+    title = "S-175, drift %g deg, U = %.1f m/s, wave heading %g deg: the methods" % (drift, speed, heading_deg)
     return plot_rao_family(cli, out, curves, title, name)
 
 
@@ -157,7 +164,7 @@ def main():
         plot_veres(args.cli, args.out, 15.0, 30.0, ["sway", "heave", "roll", "pitch", "yaw"], "s175_bow_quartering_15kn.png",
                    "S-175 bow-quartering seas (150 deg), 15 kn (VERES roll includes anti-roll tanks)"),
     ]
-    for method in ("strip", "asm", "drift_correction"):
+    for method in registered_methods(args.cli):
         written.append(plot_drift_effect(args.cli, args.out, method, 150, 15 * KNOT, "drift_effect_%s.png" % method))
     written.append(plot_methods_side_by_side(args.cli, args.out, 5, 150, 15 * KNOT, "methods_drift5.png"))
     written.append(plot_methods_side_by_side(args.cli, args.out, 10, 120, 15 * KNOT, "methods_drift10_beam_bow.png"))

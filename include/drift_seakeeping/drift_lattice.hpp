@@ -3,7 +3,7 @@
 // The section databases of ASM cut sets at drift angles beta_i = i h, |i| <= K (h the step,
 // K h the range), so that a drift change costs an interpolation instead of new cuts and new
 // section solves. The asm method opts in (DriftMethod::interpolatesOnDriftLattice,
-// method_asm.cpp); the model (seakeeping_model.cpp) evaluates each stencil node's strip synthesis
+// methods/asm/asm_method.cpp); the model (seakeeping_model.cpp) evaluates each stencil node's strip synthesis
 // at the requested wave frequency, encounter frequency and ship-axis wave heading mu (relative
 // heading mu - beta_i on node i), rotates it to ship axes and interpolates those coefficients and
 // forces with the weights below, before the viscous roll damping and the equations of motion.

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "drift_seakeeping/section_database.hpp"
 #include "drift_seakeeping/seakeeping_options.hpp"
 #include "drift_seakeeping/ship_condition.hpp"
 #include "drift_seakeeping/strip_synthesis.hpp"
@@ -43,12 +44,12 @@ struct MethodFrame {
   double lateral_speed = 0.0;  ///< v [m/s] of the O(tau) terms (drift correction)
 };
 
-/// The section databases of the model (seakeeping_model.cpp keeps one of each kind).
-enum class SectionDatabaseKind {
-  kOrdinaryStrips,   ///< radiation and diffraction of the strips perpendicular to x
-  kCrossFlowStrips,  ///< the same strips with the drift correction's cross-flow solutions
-  kPerDriftAngle,    ///< strips cut perpendicular to the track, one database per drift angle
-                     ///< (with the oblique-cut lever modes when the drift angle is not 0)
+/// The section solver of a method's cuts: the node solver of its section database and the tag
+/// that names that solver in the database's cache key (section_cache.hpp). Two methods whose
+/// cuts at one cut angle have the same tag share one database in the model.
+struct SectionSolverChoice {
+  SectionNodeSolver solver;
+  std::string tag;
 };
 
 class DriftMethod {
@@ -57,6 +58,8 @@ class DriftMethod {
   virtual StripMethod id() const = 0;
   /// The name in files, parameters and messages ("strip", "asm", "drift_correction").
   virtual const char* name() const = 0;
+  /// One line for help texts and `drift_seakeeping_cli methods`.
+  virtual const char* summary() const = 0;
 
   /// Frame: speed, heading and lateral speed relative to the strip axis.
   virtual MethodFrame frame(const ShipCondition& condition) const = 0;
@@ -64,8 +67,12 @@ class DriftMethod {
   virtual double cutAngle(double drift_angle) const = 0;
   /// The drift angle in the encounter frequency omega_e = omega - k U cos(mu - beta).
   virtual double encounterDriftAngle(double drift_angle) const = 0;
-  /// Section solver: the database the method's strips are solved in...
-  virtual SectionDatabaseKind database() const = 0;
+  /// Section solver of the method's strips cut at `cut_angle` (= cutAngle(beta)) [rad]...
+  virtual SectionSolverChoice sectionSolver(const SeakeepingOptions& options, double cut_angle) const = 0;
+  /// ... and whether the cuts follow the drift angle (cutAngle depends on beta): the model then
+  /// keeps one section database per drift angle (options.cached_drift_angles of them), the node
+  /// publishes the strips again when beta changes. Otherwise one database serves every beta.
+  virtual bool cutsFollowDriftAngle() const = 0;
   /// ... and what the further modes of its cuts add in the strip synthesis (strip_synthesis.hpp;
   /// the ASM's lever modes). Default: nothing.
   virtual const CutModeTerms& cutModeTerms() const { return noCutModeTerms(); }
@@ -96,6 +103,9 @@ class DriftMethod {
   /// each stencil node at its drift angle). Needs kPerDriftAngle databases and no first-order
   /// terms. Default: no.
   virtual bool interpolatesOnDriftLattice() const { return false; }
+  /// Cost of one exact solve relative to that of one ordinary strip section at 24 panels
+  /// (request_limits.hpp, exactSolveCost): a measured ratio of the method's section solver.
+  virtual double exactSolveWeight() const = 0;
   /// Validity limits: whether RequestLimits::max_drift_angle applies (request_limits.hpp)...
   virtual bool limitsDriftAngle() const = 0;
   /// ... and the reason code of a result outside the documented validity (kValidity* above),
@@ -104,18 +114,31 @@ class DriftMethod {
                                      double max_waterline_breadth) const = 0;
 };
 
+/// "strip, asm or drift_correction": the registered names, for help texts and messages.
+std::string methodNamesText();
+
 /// The ship seen from its own x axis: speed u = U cos(beta) along it, lateral speed v = U sin(beta),
 /// heading mu (the drift correction's frame, and that of the consistent ASM's cross flow).
 MethodFrame lateralStreamFrame(const ShipCondition& condition);
 
-/// The methods, one implementation file each (method_strip.cpp, method_asm.cpp,
-/// method_drift_correction.cpp).
+/// The built-in methods, each in its folder (src/core/methods/NAME/, its headers in
+/// include/drift_seakeeping/methods/NAME/): methods/strip/strip_method.cpp,
+/// methods/asm/asm_method.cpp, methods/drift_correction/drift_correction_method.cpp.
 const DriftMethod& stripMethod();
 const DriftMethod& alternativeStripMethod();
 const DriftMethod& driftCorrectionMethod();
 
-/// The registry (drift_method.cpp): every method, in the order of StripMethod.
+/// The registry (drift_method.cpp): the built-in methods, in the order of StripMethod, then those
+/// added with registerDriftMethod.
 const std::vector<const DriftMethod*>& driftMethods();
+/// Adds a method to the registry (a method outside the built-in ones, linked into a program:
+/// its folder holds one static DriftMethodRegistration). Its id() is kFirstAddedMethodId or
+/// above, its name unique; throws std::invalid_argument otherwise. Not thread-safe: for static
+/// initialisation, before any request.
+void registerDriftMethod(const DriftMethod& method);
+struct DriftMethodRegistration {
+  explicit DriftMethodRegistration(const DriftMethod& method) { registerDriftMethod(method); }
+};
 /// The object of a method.
 const DriftMethod& driftMethod(StripMethod method);
 /// The method whose cut sets the drift lattice holds (interpolatesOnDriftLattice()), or nullptr.

@@ -95,15 +95,11 @@ void checkWaveFrequencies(const std::vector<double>& omegas, const RequestLimits
 /// Highest |omega_e| [rad/s] the sections of a hull resolve (min_panels_per_wave_length).
 double maxEncounterFrequency(double waterline_breadth, double draft, int panels, double gravity,
                              const RequestLimits& limits);
-/// Relative CPU cost of one exact section solve of a strip under a method, the ordinary strip's
-/// radiation and diffraction solve being 1 (measured on the S-175, docs/validation/RELIABILITY.md): asm 2.5
-/// (the oblique cut with its two lever modes and the ordinary strip of the zero-speed residue),
-/// drift_correction 10 (the cross-flow quadrature of the free surface).
-double exactSolveWeight(StripMethod method);
 /// Estimated cost [ordinary strip solves at 24 panels] of `exact_frequencies` frequencies solved
 /// exactly on `strips` strips of `panels` panels, in `databases` strip sets (the stencil of the
-/// drift lattice, else 1). The panel factor (panels / 24)^2 is that of the influence matrices.
-double exactSolveCost(StripMethod method, std::size_t exact_frequencies, int strips, int panels, int databases);
+/// drift lattice, else 1), by a method of DriftMethod::exactSolveWeight `method_weight`. The panel
+/// factor (panels / 24)^2 is that of the influence matrices.
+double exactSolveCost(double method_weight, std::size_t exact_frequencies, int strips, int panels, int databases);
 /// Sea state: Hs [m], Tp [s], spreading exponent s [-], each within the limits above; `path`
 /// prefixes the field names ("sea_state" -> "sea_state.significant_wave_height: ...").
 void checkSeaState(double significant_wave_height, double peak_period, double spreading_exponent,

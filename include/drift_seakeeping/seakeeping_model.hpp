@@ -27,7 +27,7 @@
 #include <vector>
 
 #include "drift_seakeeping/cancellation.hpp"
-#include "drift_seakeeping/drift_correction.hpp"
+#include "drift_seakeeping/methods/drift_correction/drift_correction.hpp"
 #include "drift_seakeeping/drift_lattice.hpp"
 #include "drift_seakeeping/drift_method.hpp"
 #include "drift_seakeeping/energy_relation.hpp"

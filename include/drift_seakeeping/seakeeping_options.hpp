@@ -6,7 +6,7 @@
 
 #include <cstddef>
 
-#include "drift_seakeeping/drift_correction.hpp"
+#include "drift_seakeeping/methods/drift_correction/drift_correction.hpp"
 #include "drift_seakeeping/drift_lattice.hpp"
 #include "drift_seakeeping/energy_relation.hpp"
 #include "drift_seakeeping/request_limits.hpp"

@@ -18,7 +18,7 @@
 #include <string>
 #include <vector>
 
-#include "drift_seakeeping/drift_correction_terms.hpp"
+#include "drift_seakeeping/methods/drift_correction/drift_correction_terms.hpp"
 #include "drift_seakeeping/section_database.hpp"
 
 namespace drift_seakeeping::core {

@@ -13,8 +13,11 @@ namespace drift_seakeeping::core {
 /// A number as the limits' messages print it (6 significant digits, "0.523599", "1e+06").
 std::string limitText(double value);
 
-/// The method of a request; names and implementations: drift_method.hpp.
-enum class StripMethod { kStrip, kAlternativeStrip, kDriftCorrection };
+/// The method of a request: the ids of the built-in methods; names and implementations:
+/// drift_method.hpp. A method added to the registry (registerDriftMethod) has an id of its own,
+/// kFirstAddedMethodId or above.
+enum class StripMethod : int { kStrip, kAlternativeStrip, kDriftCorrection };
+constexpr int kFirstAddedMethodId = 100;
 
 /// Operating condition.
 struct ShipCondition {

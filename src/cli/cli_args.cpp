@@ -6,6 +6,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "drift_seakeeping/drift_method.hpp"
 #include "drift_seakeeping/mesh_import.hpp"
 #include "drift_seakeeping/model_options.hpp"
 #include "drift_seakeeping/yaml_config.hpp"
@@ -108,6 +109,10 @@ std::vector<double> parseNumberList(const std::string& text, const std::string& 
   while (std::getline(stream, part, ',')) out.push_back(parseNumber(part, what));
   if (out.empty()) throw UsageError(what + " is empty");
   return out;
+}
+
+std::string methodOptionHelp() {
+  return "  --method M              " + methodNamesText() + " (default asm)\n";
 }
 
 StripMethod methodArgument(const Arguments& args) {

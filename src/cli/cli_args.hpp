@@ -44,6 +44,8 @@ class Arguments {
 inline double toRadians(double degrees) { return degrees * core::kPi / 180.0; }
 inline double toDegrees(double radians) { return radians * 180.0 / core::kPi; }
 
+/// The help line of --method: the registered methods (drift_method.hpp), asm the default.
+std::string methodOptionHelp();
 /// The --method of a command ("asm" when absent); an unknown name is a UsageError naming --method.
 core::StripMethod methodArgument(const Arguments& args);
 

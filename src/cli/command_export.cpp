@@ -27,7 +27,10 @@ namespace cli {
 using namespace drift_seakeeping::core;
 namespace {
 
-const char* kHelp =
+// The options every command of this file shares (a function: the method list is the registry's
+// at run time).
+std::string exportOptionsHelp() {
+  return std::string(
     "usage: drift_seakeeping_cli export --hull FILE.yaml --format wamit|stl|gazebo --out DIR [options]\n"
     "  --format F              wamit: .1 .3 .4 .hst .gdf .pot .info per (speed, drift) condition;\n"
     "                          stl: the closed hull mesh <name>.stl (x from the AP, z up from the waterline, m)\n"
@@ -41,7 +44,7 @@ const char* kHelp =
     "  --speed LIST            speeds U along the track [m/s] (default 0); one file set per speed and drift\n"
     "  --drift-deg LIST        drift angles atan2(v, u), > 0 moving towards port (default 0)\n"
     "  --headings LIST         wave headings [deg] from +x to the wave travel direction, CCW (default 180)\n"
-    "  --method M              asm (default), strip or drift_correction\n"
+    ) + methodOptionHelp() + std::string(
     "  --omega LIST            wave frequencies [rad/s] (default: 59 from 1/30 to all of the highest encounter\n"
     "                          frequency the sections resolve, S-175 0.103-3.085, wide enough for the\n"
     "                          Kramers-Kronig check of the .1 file, docs/reference/INTEROP.md); the .1 file is\n"
@@ -50,7 +53,8 @@ const char* kHelp =
     "  --periods P             wave (default): .3/.4 keyed by the wave period; encounter: by 2 pi/|omega_e|\n"
     "                          (one heading; .1 then uses the same encounter periods)\n"
     "  --ulen L                WAMIT length scale ULEN [m] (default 1)\n"
-    "  --strips N, --panels N, --frequency-step W, --threads N   as for `motions`\n";
+    "  --strips N, --panels N, --frequency-step W, --threads N   as for `motions`\n");
+}
 
 const std::set<std::string> kKnown = {"hull",   "format", "out",   "name",     "binary", "speed",
                                       "drift-deg", "headings", "method", "omega", "periods", "ulen",
@@ -179,7 +183,7 @@ int exportGazebo(const Arguments& args) {
 int runExport(int argc, char** argv) {
   const Arguments args(argc, argv, 2, kKnown, {"binary", "help", kAcceptImplausibleHull});
   if (args.has("help")) {
-    std::cout << kHelp << kAcceptImplausibleHullHelp;
+    std::cout << exportOptionsHelp() << kAcceptImplausibleHullHelp;
     return 0;
   }
   const std::string format = args.text("format");

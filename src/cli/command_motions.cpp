@@ -30,7 +30,7 @@ std::string optionsHelp() {
          "                          LIST is a,b,c or start:stop:step (0:350:10, not MATLAB's 0:10:350,\n"
          "                          which is refused); every speed x heading x drift combination is one\n"
          "                          case of the deck, all in one CSV\n"
-         "  --method M              asm (default), strip or drift_correction\n"
+         "" + methodOptionHelp() +
          "  --omega LIST            wave frequencies [rad/s]: a,b,c or start:stop:step (default 0.2:1.6:0.02)\n"
          "  --wavelength-lpp LIST   wave lengths lambda/Lpp instead of --omega (deep water)\n"
          "  --resolved-only         leave out, per case, the frequencies whose encounter frequency the\n"

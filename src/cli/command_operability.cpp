@@ -24,7 +24,10 @@ namespace cli {
 using namespace drift_seakeeping::core;
 namespace {
 
-const char* kSeaHelp =
+// The options every command of this file shares (a function: the method list is the registry's
+// at run time).
+std::string seaOptionsHelp() {
+  return std::string(
     "  --hull FILE.yaml        hull description with points / criteria / operability (docs/reference/HULL_FORMAT.md)\n"
     "  --hs H                  significant wave height [m] (required)\n"
     "  --tp T                  peak period [s] (required)\n"
@@ -32,11 +35,12 @@ const char* kSeaHelp =
     "  --gamma G               JONSWAP peak enhancement (default 3.3)\n"
     "  --spreading S           cos-2s spreading exponent (default 0: long-crested)\n"
     "  --drift-deg BETA        drift angle, positive when moving towards port [deg] (default 0)\n"
-    "  --method M              asm (default), strip or drift_correction\n"
+    ) + methodOptionHelp() + std::string(
     "  --frequencies N         spectral quadrature frequencies (default 41)\n"
     "  --directions N          quadrature directions when spread (default 9)\n"
     "  --duration S            duration for the most probable maximum [s] (default 10800)\n"
-    "  --threads N             worker threads for the section solves (default 2)\n";
+    "  --threads N             worker threads for the section solves (default 2)\n");
+}
 
 struct SeaArguments {
   StripMethod method;
@@ -133,7 +137,7 @@ int runOperability(int argc, char** argv) {
                        {"help", "spread", kAcceptImplausibleHull});
   if (args.has("help")) {
     std::cout << "usage: drift_seakeeping_cli operability --hull FILE.yaml --hs H --tp T [options]\n"
-              << kSeaHelp << kAcceptImplausibleHullHelp
+              << seaOptionsHelp() << kAcceptImplausibleHullHelp
               << "  --headings LIST         wave headings mu [deg] (180 head seas): a,b,c or start:stop:step\n"
                  "                          (default 0:350:10)\n"
                  "  --speeds LIST           speeds [m/s] (default --speed-count values from 0 to the\n"
@@ -212,7 +216,7 @@ int runPointMotions(int argc, char** argv) {
                         "directions", "duration", "threads", "heading-deg", "speed", "help", kAcceptImplausibleHull},
                        {"help", kAcceptImplausibleHull});
   if (args.has("help")) {
-    std::cout << "usage: drift_seakeeping_cli point-motions --hull FILE.yaml --hs H --tp T [options]\n" << kSeaHelp << kAcceptImplausibleHullHelp
+    std::cout << "usage: drift_seakeeping_cli point-motions --hull FILE.yaml --hs H --tp T [options]\n" << seaOptionsHelp() << kAcceptImplausibleHullHelp
               << "  --heading-deg MU        mean wave heading mu [deg] (default 180, head seas)\n"
                  "  --speed U               speed along the track [m/s] (default 0)\n"
                  "Output CSV: per point and response (body axes REP 103): RMS, significant single amplitude\n"

@@ -24,13 +24,17 @@ namespace cli {
 using namespace drift_seakeeping::core;
 namespace {
 
-const char* kShipHelp =
+// The options every command of this file shares (a function: the method list is the registry's
+// at run time).
+std::string shipOptionsHelp() {
+  return std::string(
     "  --hull FILE.yaml        hull description (docs/reference/HULL_FORMAT.md)\n"
     "  --speed U               speed through the water along the track [m/s] (default 0)\n"
     "  --drift-deg BETA        drift angle atan2(v, u), positive when moving towards port [deg] (default 0)\n"
-    "  --method M              asm (default), strip or drift_correction\n"
+    ) + methodOptionHelp() + std::string(
     "  --threads N             worker threads (default 2)\n"
-    "  --cache-dir DIR         section lattice cache directory; --no-cache: none (docs/reference/CACHE_FORMAT.md)\n";
+    "  --cache-dir DIR         section lattice cache directory; --no-cache: none (docs/reference/CACHE_FORMAT.md)\n");
+}
 
 // One partition of a sea file: hs, tp [, heading_deg, gamma, spreading, spectrum].
 SeaSpectrum partitionFrom(const ConfigNode& node, const std::string& path) {
@@ -113,7 +117,7 @@ int runSimulate(int argc, char** argv) {
   const Arguments args(argc, argv, 2, known, {"no-cache", "help", kAcceptImplausibleHull});
   if (args.has("help")) {
     std::cout << "usage: drift_seakeeping_cli simulate-motions --hull FILE.yaml --sea SEA.yaml [options]\n"
-              << kShipHelp << kAcceptImplausibleHullHelp
+              << shipOptionsHelp() << kAcceptImplausibleHullHelp
               << "  --sea SEA.yaml          the sea: hs, tp, heading_deg (mu, towards), gamma, spreading (cos-2s s,\n"
                  "                          0 long-crested), spectrum; or partitions: a list of such maps\n"
                  "  --duration S            record length [s] (default 1200)\n"
@@ -241,7 +245,7 @@ int runEstimate(int argc, char** argv) {
   const Arguments args(argc, argv, 2, known, {"no-cache", "help", kAcceptImplausibleHull});
   if (args.has("help")) {
     std::cout << "usage: drift_seakeeping_cli estimate-sea --hull FILE.yaml --motions FILE.csv [options]\n"
-              << kShipHelp << kAcceptImplausibleHullHelp
+              << shipOptionsHelp() << kAcceptImplausibleHullHelp
               << "  --motions FILE.csv      time,heave,roll,pitch[,sway][,yaw] [s, m, rad] at G, uniformly sampled\n"
                  "  --imu NAME              the record is an IMU's at the hull file's point NAME:\n"
                  "                          time,ax,ay,az,wx,wy,wz [s, m/s^2, rad/s] (as simulate-motions --imu writes)\n"

@@ -9,13 +9,38 @@ namespace drift_seakeeping::core {
 void DriftMethod::addShipAxisTerms(const SeakeepingOptions&, const ShipCondition&, double, const ShipCoefficients&,
                                    Matrix6d&, Matrix6d&) const {}
 
-const std::vector<const DriftMethod*>& driftMethods() {
-  static const std::vector<const DriftMethod*> methods = {
-      &stripMethod(),            // StripMethod::kStrip
+namespace {
+
+// The registry: the built-in methods, one line each, then the added ones.
+std::vector<const DriftMethod*>& registry() {
+  static std::vector<const DriftMethod*> methods = {
+      &stripMethod(),             // StripMethod::kStrip
       &alternativeStripMethod(),  // StripMethod::kAlternativeStrip
-      &driftCorrectionMethod(),  // StripMethod::kDriftCorrection
+      &driftCorrectionMethod(),   // StripMethod::kDriftCorrection
   };
   return methods;
+}
+
+}  // namespace
+
+const std::vector<const DriftMethod*>& driftMethods() { return registry(); }
+
+void registerDriftMethod(const DriftMethod& method) {
+  if (static_cast<int>(method.id()) < kFirstAddedMethodId)
+    throw std::invalid_argument(std::string("method: an added method's id must be kFirstAddedMethodId or above (") +
+                                method.name() + ")");
+  for (const DriftMethod* m : registry())
+    if (m->id() == method.id() || std::string(m->name()) == method.name())
+      throw std::invalid_argument(std::string("method: '") + method.name() + "' or its id is registered already");
+  registry().push_back(&method);
+}
+
+std::string methodNamesText() {
+  std::string text;
+  const std::vector<const DriftMethod*>& methods = driftMethods();
+  for (size_t i = 0; i < methods.size(); ++i)
+    text += std::string(i == 0 ? "" : i + 1 == methods.size() ? " or " : ", ") + methods[i]->name();
+  return text;
 }
 
 const DriftMethod& driftMethod(StripMethod method) {
@@ -38,13 +63,9 @@ std::string methodName(StripMethod method) {
 }
 
 StripMethod parseMethod(const std::string& name) {
-  std::string known;  // "strip, asm or drift_correction"
-  const std::vector<const DriftMethod*>& methods = driftMethods();
-  for (size_t i = 0; i < methods.size(); ++i) {
-    if (name == methods[i]->name()) return methods[i]->id();
-    known += std::string(i == 0 ? "" : i + 1 == methods.size() ? " or " : ", ") + methods[i]->name();
-  }
-  throw std::invalid_argument("method: unknown method '" + name + "' (use " + known + ")");
+  for (const DriftMethod* m : driftMethods())
+    if (name == m->name()) return m->id();
+  throw std::invalid_argument("method: unknown method '" + name + "' (use " + methodNamesText() + ")");
 }
 
 }  // namespace drift_seakeeping::core

@@ -20,9 +20,10 @@ void checkDriftAngle(StripMethod method, double drift_angle, const RequestLimits
 
 void checkExactSolveCost(StripMethod method, std::size_t exact_frequencies, double exact_below, int strips, int panels,
                          int databases, const RequestLimits& limits, const std::string& field) {
-  const double cost = exactSolveCost(method, exact_frequencies, strips, panels, databases);
+  const double weight = driftMethod(method).exactSolveWeight();
+  const double cost = exactSolveCost(weight, exact_frequencies, strips, panels, databases);
   if (cost <= limits.max_exact_solve_cost) return;
-  const double per_frequency = exactSolveCost(method, 1, strips, panels, databases);
+  const double per_frequency = exactSolveCost(weight, 1, strips, panels, databases);
   const auto allowed = static_cast<std::size_t>(std::floor(limits.max_exact_solve_cost / per_frequency));
   throw std::invalid_argument(field + ": " + std::to_string(exact_frequencies) +
                               " frequencies meet the ship at |omega_e| below " + limitText(exact_below) +

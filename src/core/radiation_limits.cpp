@@ -6,7 +6,7 @@
 #include <stdexcept>
 
 #include "drift_seakeeping/drift_method.hpp"
-#include "drift_seakeeping/oblique_cuts.hpp"
+#include "drift_seakeeping/methods/asm/oblique_cuts.hpp"
 #include "drift_seakeeping/section_database.hpp"
 #include "drift_seakeeping/strip_synthesis.hpp"
 

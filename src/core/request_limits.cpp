@@ -62,22 +62,10 @@ double maxEncounterFrequency(double waterline_breadth, double draft, int panels,
   return std::sqrt(gravity * wavenumber);  // deep water: omega_e^2 = g K
 }
 
-double exactSolveWeight(StripMethod method) {
-  switch (method) {
-    case StripMethod::kStrip:
-      return 1.0;
-    case StripMethod::kAlternativeStrip:
-      return 2.5;
-    case StripMethod::kDriftCorrection:
-      return 10.0;
-  }
-  return 10.0;
-}
-
-double exactSolveCost(StripMethod method, std::size_t exact_frequencies, int strips, int panels, int databases) {
+double exactSolveCost(double method_weight, std::size_t exact_frequencies, int strips, int panels, int databases) {
   const double panel_factor = (panels / 24.0) * (panels / 24.0);
   return static_cast<double>(exact_frequencies) * strips * panel_factor * std::max(1, databases) *
-         exactSolveWeight(method);
+         method_weight;
 }
 
 void checkSeaState(double significant_wave_height, double peak_period, double spreading_exponent,

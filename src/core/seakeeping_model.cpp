@@ -13,13 +13,12 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 
-#include "drift_seakeeping/drift_correction.hpp"
-#include "drift_seakeeping/drift_correction_synthesis.hpp"
+#include "drift_seakeeping/methods/drift_correction/drift_correction.hpp"
+#include "drift_seakeeping/methods/drift_correction/drift_correction_synthesis.hpp"
 #include "drift_seakeeping/drift_method.hpp"
 #include "drift_seakeeping/energy_relation.hpp"
 #include "drift_seakeeping/method_limits.hpp"
 #include "drift_seakeeping/model_options.hpp"
-#include "drift_seakeeping/oblique_cuts.hpp"
 #include "drift_seakeeping/parallel.hpp"
 #include "drift_seakeeping/viscous_roll_damping.hpp"
 
@@ -95,9 +94,18 @@ ShipCoefficients difference(const ShipCoefficients& a, const ShipCoefficients& b
 struct SeakeepingModel::Impl {
   SeakeepingModel& model;
   std::mutex mutex;
-  std::unique_ptr<SectionDatabase> ordinary;          // strip method
-  std::unique_ptr<SectionDatabase> drift_correction;  // ordinary strips with first-order data
-  std::list<std::pair<double, std::unique_ptr<SectionDatabase>>> asm_sets;  // most recent first
+  // the databases of cuts that do not follow the drift angle, by solver tag
+  // (DriftMethod::sectionSolver), and two of them by name:
+  std::map<std::string, std::unique_ptr<SectionDatabase>> fixed_cut_databases;
+  SectionDatabase* ordinary = nullptr;          // the ordinary strips (strip method), once built
+  SectionDatabase* drift_correction = nullptr;  // the ordinary strips with first-order data, once built
+  // the databases of cuts that follow the drift angle (DriftMethod::cutsFollowDriftAngle)
+  struct DriftAngleSet {
+    double drift_angle = 0.0;  // beta [rad]
+    std::string solver_tag;
+    std::unique_ptr<SectionDatabase> database;
+  };
+  std::list<DriftAngleSet> drift_angle_sets;  // most recently used first
   std::unique_ptr<ViscousRollDamping> roll_damping;
   double frequency_step = 0.0;
   std::unique_ptr<DriftLattice> lattice;  // options.drift_lattice (drift_lattice.hpp)
@@ -184,35 +192,53 @@ struct SeakeepingModel::Impl {
     it->second.stored_nodes = nodes.size();  // also after a failed write: warn once, not per call
   }
 
+  // The section database of the method's cuts at a drift angle: one per solver for cuts that do
+  // not follow the drift angle, else one per (solver, drift angle), the most recently used
+  // options.cached_drift_angles of them kept.
   SectionDatabase& database(StripMethod method, double drift_angle) {
-    const SectionDatabaseKind kind = driftMethod(method).database();
-    if (kind == SectionDatabaseKind::kOrdinaryStrips) {
-      if (!ordinary) ordinary = makeDatabase(model.strips(method, 0.0), solveRadiationNode);
-      return *ordinary;
-    }
-    if (kind == SectionDatabaseKind::kCrossFlowStrips) return crossFlowStrips();
-    for (auto it = asm_sets.begin(); it != asm_sets.end(); ++it)
-      if (it->first == drift_angle) {
-        asm_sets.splice(asm_sets.begin(), asm_sets, it);  // most recently used first
-        return *asm_sets.front().second;
+    const DriftMethod& drift_method = driftMethod(method);
+    if (!drift_method.cutsFollowDriftAngle()) return fixedCutDatabase(drift_method);
+    const std::string tag = drift_method.sectionSolver(model.options_, drift_method.cutAngle(drift_angle)).tag;
+    for (auto it = drift_angle_sets.begin(); it != drift_angle_sets.end(); ++it)
+      if (it->drift_angle == drift_angle && it->solver_tag == tag) {
+        drift_angle_sets.splice(drift_angle_sets.begin(), drift_angle_sets, it);  // most recently used first
+        return *drift_angle_sets.front().database;
       }
-    asm_sets.emplace_front(drift_angle, perDriftAngleDatabase(method, drift_angle, model.options_.cache.asm_sets));
-    while (static_cast<int>(asm_sets.size()) > std::max(1, model.options_.cached_drift_angles)) {
-      cache_files.erase(asm_sets.back().second.get());
-      asm_sets.pop_back();
+    drift_angle_sets.push_front(
+        {drift_angle, tag, perDriftAngleDatabase(method, drift_angle, model.options_.cache.asm_sets)});
+    while (static_cast<int>(drift_angle_sets.size()) > std::max(1, model.options_.cached_drift_angles)) {
+      cache_files.erase(drift_angle_sets.back().database.get());
+      drift_angle_sets.pop_back();
     }
-    return *asm_sets.front().second;
+    return *drift_angle_sets.front().database;
   }
 
-  // The kPerDriftAngle database of the method's cuts at a drift angle (also the drift lattice's
-  // nodes): oblique cuts also solve the two lever modes of the along-track normal
-  // (oblique_cuts.hpp). `cache_bytes` 0: options.section_cache_bytes.
+  // The one database of a method whose cuts do not follow the drift angle (shared by the methods
+  // whose section solver has the same tag).
+  SectionDatabase& fixedCutDatabase(const DriftMethod& drift_method) {
+    SectionSolverChoice choice = drift_method.sectionSolver(model.options_, 0.0);
+    std::unique_ptr<SectionDatabase>& slot = fixed_cut_databases[choice.tag];
+    if (!slot) {
+      slot = makeDatabase(model.strips(drift_method.id(), 0.0), std::move(choice.solver), choice.tag);
+      ordinary = fixedCutDatabaseOf(stripMethod());
+      drift_correction = fixedCutDatabaseOf(driftCorrectionMethod());
+    }
+    return *slot;
+  }
+
+  // The fixed-cut database of a method if it is built, else nullptr.
+  SectionDatabase* fixedCutDatabaseOf(const DriftMethod& drift_method) const {
+    const auto it = fixed_cut_databases.find(drift_method.sectionSolver(model.options_, 0.0).tag);
+    return it == fixed_cut_databases.end() ? nullptr : it->second.get();
+  }
+
+  // The database of the method's cuts at a drift angle, with the method's section solver at that
+  // cut angle (also the drift lattice's nodes). `cache_bytes` 0: options.section_cache_bytes.
   std::unique_ptr<SectionDatabase> perDriftAngleDatabase(StripMethod method, double drift_angle, bool cacheable,
                                                          std::size_t cache_bytes = 0) {
-    const StripSet cuts = model.strips(method, drift_angle);
-    return drift_angle == 0.0
-               ? makeDatabase(cuts, solveRadiationNode, radiationNodeSolverTag(), cacheable, cache_bytes)
-               : makeDatabase(cuts, solveObliqueCutNode, obliqueCutNodeSolverTag(), cacheable, cache_bytes);
+    const DriftMethod& drift_method = driftMethod(method);
+    SectionSolverChoice choice = drift_method.sectionSolver(model.options_, drift_method.cutAngle(drift_angle));
+    return makeDatabase(model.strips(method, drift_angle), std::move(choice.solver), choice.tag, cacheable, cache_bytes);
   }
 
   // The method's section database with every lattice node these frequencies need solved (and
@@ -248,16 +274,8 @@ struct SeakeepingModel::Impl {
 
   // The ordinary strips with the drift correction's O(tau) data (its own database, and that of
   // the consistent ASM's cross flow).
-  SectionDatabase& crossFlowStrips() {
-    if (!drift_correction) {
-      const DriftCorrectionTerms terms = model.options_.drift_terms;
-      drift_correction = makeDatabase(
-          model.strips(StripMethod::kDriftCorrection, 0.0),
-          [terms](const SectionSolver& s, double w, const Water& water) { return solveFirstOrderNode(s, w, water, terms); },
-          firstOrderNodeSolverTag(terms));
-    }
-    return *drift_correction;
-  }
+  SectionDatabase& crossFlowStrips() { return fixedCutDatabase(driftCorrectionMethod()); }
+
 
   // tau times the free-surface share of the O(tau) terms of the ordinary strips (cross-flow
   // coefficients and reciprocal first-order diffraction), in ship axes, at wave frequency omega
@@ -334,10 +352,8 @@ struct SeakeepingModel::Impl {
   }
 
   // The ordinary strips' database (the reference of the residue; the strip method's own).
-  SectionDatabase& ordinaryStrips() {
-    if (!ordinary) ordinary = makeDatabase(model.strips(StripMethod::kStrip, 0.0), solveRadiationNode);
-    return *ordinary;
-  }
+  SectionDatabase& ordinaryStrips() { return fixedCutDatabase(stripMethod()); }
+
 
   // The residue in the method's strip axes: its coefficients and forces with the speed set to 0
   // (theta = 0; same omega, omega_e and heading), less those of the ordinary strips at the same

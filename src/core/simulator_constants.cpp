@@ -6,13 +6,15 @@
 #include <ostream>
 #include <stdexcept>
 
+#include "drift_seakeeping/drift_method.hpp"
+
 namespace drift_seakeeping::core {
 namespace {
 
 constexpr const char* kModeNames[6] = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
 
 ShipCondition beamOfTrack(StripMethod method, double speed, double drift_angle) {
-  const double track = method == StripMethod::kStrip ? 0.0 : drift_angle;
+  const double track = driftMethod(method).encounterDriftAngle(drift_angle);  // omega_e = omega across it
   return ShipCondition{speed, drift_angle, track + 0.5 * kPi};
 }
 

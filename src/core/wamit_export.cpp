@@ -15,6 +15,8 @@
 #include <stdexcept>
 #include <utility>
 
+#include "drift_seakeeping/drift_method.hpp"
+
 namespace drift_seakeeping::core {
 namespace {
 
@@ -72,10 +74,11 @@ void validateRequest(const WamitRequest& r) {
 }
 
 // Radiation coefficients at omega_e = each of `encounter`: at the heading perpendicular to the
-// track (strip: to the ship's x axis) omega_e = omega - k U cos(mu - beta) = omega exactly.
+// method's encounter drift angle (DriftMethod::encounterDriftAngle: the track, or the ship's x
+// axis for a method that ignores the drift) omega_e = omega - k U cos(mu - beta) = omega exactly.
 std::vector<HydrodynamicsAtFrequency> radiationAt(SeakeepingModel& model, const WamitRequest& r,
                                                   const std::vector<double>& encounter) {
-  const double track = r.method == StripMethod::kStrip ? 0.0 : r.drift_angle;
+  const double track = driftMethod(r.method).encounterDriftAngle(r.drift_angle);
   const ShipCondition beam{r.speed, r.drift_angle, track + 0.5 * kPi};
   std::vector<HydrodynamicsAtFrequency> rows = model.coefficients(r.method, beam, encounter).frequencies;
   for (HydrodynamicsAtFrequency& f : rows) {

@@ -9,6 +9,7 @@
 #include <visualization_msgs/MarkerArray.h>
 
 #include "drift_seakeeping/conventions.hpp"
+#include "drift_seakeeping/drift_method.hpp"
 #include "drift_seakeeping/irregular_sea.hpp"
 #include "drift_seakeeping/ros/conversions.hpp"
 
@@ -164,7 +165,7 @@ void PredictionPublisher::publishStripsIfChanged(double drift_angle, const ros::
     std::lock_guard<std::mutex> lock(state_.mutex);
     generation = state_.settings_generation;
   }
-  const bool depends_on_drift = s->method == StripMethod::kAlternativeStrip;
+  const bool depends_on_drift = driftMethod(s->method).cutsFollowDriftAngle();
   if (generation != strips_generation_) strips_published_ = false;  // reloaded: method or hull may differ
   if (strips_published_ && (!depends_on_drift || drift_angle == strips_drift_angle_)) return;
   const std::shared_ptr<SeakeepingModel> model = model_.get();

@@ -2,8 +2,11 @@
 #include "drift_seakeeping/ros/seakeeping_node.hpp"
 
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 #include "drift_seakeeping/conventions.hpp"
+#include "drift_seakeeping/drift_method.hpp"
 #include "drift_seakeeping/ros/conversions.hpp"
 
 namespace drift_seakeeping {
@@ -71,6 +74,13 @@ std::string describeChanges(const NodeOptions& next, const NodeOptions& started)
 
 }  // namespace
 
+// The names of the registered methods (drift_method.hpp), for ~methods.
+static std::vector<std::string> registeredMethodNames() {
+  std::vector<std::string> names;
+  for (const DriftMethod* m : driftMethods()) names.emplace_back(m->name());
+  return names;
+}
+
 SeakeepingNode::SeakeepingNode(const ros::NodeHandle& nh, const ros::NodeHandle& pnh, NodeOptions options)
     : options_(std::move(options)),
       model_(options_.hull, options_.model),
@@ -84,6 +94,7 @@ SeakeepingNode::SeakeepingNode(const ros::NodeHandle& nh, const ros::NodeHandle&
   for (const std::string& w : options_.implausible_hull) ROS_WARN("hull: %s", w.c_str());
   const std::shared_ptr<SeakeepingModel> model = model_.get();  // its hull's consistency warnings
   for (const std::string& w : model->warnings()) ROS_WARN("hull: %s", w.c_str());
+  pnh_.setParam("methods", registeredMethodNames());  // the values ~method and the services accept
   // the parts, in the order the node advertises and subscribes
   prediction_ = std::make_unique<PredictionPublisher>(nh_, state_, model_, options_);
   ros::NodeHandle service_node(pnh_);  // services run on their own queue and spinner

@@ -7,7 +7,7 @@
 // entry: 100 times the perturbation, to allow for coefficient sensitivities up to that factor.
 #include <gtest/gtest.h>
 
-#include "drift_seakeeping/drift_correction.hpp"
+#include "drift_seakeeping/methods/drift_correction/drift_correction.hpp"
 #include "test_sections.hpp"
 
 using namespace drift_seakeeping::core;

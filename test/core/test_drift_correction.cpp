@@ -12,7 +12,7 @@
 
 #include <cmath>
 
-#include "drift_seakeeping/drift_correction.hpp"
+#include "drift_seakeeping/methods/drift_correction/drift_correction.hpp"
 #include "test_sections.hpp"
 
 using namespace drift_seakeeping::core;

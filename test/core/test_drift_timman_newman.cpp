@@ -13,7 +13,7 @@
 #include <cstdio>
 #include <memory>
 
-#include "drift_seakeeping/drift_correction.hpp"
+#include "drift_seakeeping/methods/drift_correction/drift_correction.hpp"
 #include "drift_seakeeping/seakeeping_model.hpp"
 #include "drift_seakeeping/yaml_config.hpp"
 #include "test_models.hpp"

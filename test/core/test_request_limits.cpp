@@ -163,10 +163,10 @@ TEST(RequestLimits, ExactSolveCostIsBoundedPerMethod) {
     EXPECT_NE(error.find("at most 4500 strip solves"), std::string::npos) << error;
   }
   // linear in the strips and the drift lattice's strip sets, quadratic in the panels
-  EXPECT_DOUBLE_EQ(exactSolveCost(StripMethod::kStrip, 10, 60, 24, 1), 2.0 * exactSolveCost(StripMethod::kStrip, 10, 30, 24, 1));
-  EXPECT_DOUBLE_EQ(exactSolveCost(StripMethod::kStrip, 10, 30, 48, 1), 4.0 * exactSolveCost(StripMethod::kStrip, 10, 30, 24, 1));
-  EXPECT_DOUBLE_EQ(exactSolveCost(StripMethod::kAlternativeStrip, 10, 30, 24, 4),
-                   4.0 * exactSolveCost(StripMethod::kAlternativeStrip, 10, 30, 24, 1));
+  EXPECT_DOUBLE_EQ(exactSolveCost(stripMethod().exactSolveWeight(), 10, 60, 24, 1), 2.0 * exactSolveCost(stripMethod().exactSolveWeight(), 10, 30, 24, 1));
+  EXPECT_DOUBLE_EQ(exactSolveCost(stripMethod().exactSolveWeight(), 10, 30, 48, 1), 4.0 * exactSolveCost(stripMethod().exactSolveWeight(), 10, 30, 24, 1));
+  EXPECT_DOUBLE_EQ(exactSolveCost(alternativeStripMethod().exactSolveWeight(), 10, 30, 24, 4),
+                   4.0 * exactSolveCost(alternativeStripMethod().exactSolveWeight(), 10, 30, 24, 1));
 }
 
 TEST(RequestLimits, ManyFrequenciesNearZeroEncounterAreRefusedNamingWaveFrequencies) {

@@ -5,7 +5,7 @@
 
 #include <vector>
 
-#include "drift_seakeeping/drift_correction.hpp"
+#include "drift_seakeeping/methods/drift_correction/drift_correction.hpp"
 #include "drift_seakeeping/section_database.hpp"
 #include "drift_seakeeping/strip_synthesis.hpp"
 

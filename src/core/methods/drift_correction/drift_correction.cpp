@@ -1,5 +1,5 @@
 // First-order lateral-drift terms (see drift_correction.hpp for the formulation).
-#include "drift_seakeeping/drift_correction.hpp"
+#include "drift_seakeeping/methods/drift_correction/drift_correction.hpp"
 
 #include <algorithm>
 #include <cmath>

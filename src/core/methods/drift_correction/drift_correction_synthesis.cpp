@@ -1,5 +1,5 @@
 // The drift correction's 3D integration (see drift_correction_synthesis.hpp).
-#include "drift_seakeeping/drift_correction_synthesis.hpp"
+#include "drift_seakeeping/methods/drift_correction/drift_correction_synthesis.hpp"
 
 #include <cmath>
 

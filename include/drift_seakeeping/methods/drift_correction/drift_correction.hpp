@@ -28,7 +28,7 @@
 // strips.
 #pragma once
 
-#include "drift_seakeeping/drift_correction_terms.hpp"
+#include "drift_seakeeping/methods/drift_correction/drift_correction_terms.hpp"
 #include "drift_seakeeping/section_database.hpp"
 #include "drift_seakeeping/strip_synthesis.hpp"
 

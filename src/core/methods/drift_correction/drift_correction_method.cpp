@@ -3,6 +3,8 @@
 #include <cmath>
 
 #include "drift_seakeeping/drift_method.hpp"
+#include "drift_seakeeping/methods/drift_correction/drift_correction.hpp"
+#include "drift_seakeeping/section_cache.hpp"
 
 namespace drift_seakeeping::core {
 namespace {
@@ -11,17 +13,26 @@ class DriftCorrection : public DriftMethod {
  public:
   StripMethod id() const override { return StripMethod::kDriftCorrection; }
   const char* name() const override { return "drift_correction"; }
+  const char* summary() const override { return "first-order lateral-drift correction (Adnan & Yasukawa): ordinary strips plus O(tau) terms"; }
   // frame: the ship's x axis, speed u = U cos(beta) along it, lateral speed v = U sin(beta)
   MethodFrame frame(const ShipCondition& c) const override { return lateralStreamFrame(c); }
   // ordinary strips, at the exact omega_e with drift
   double cutAngle(double) const override { return 0.0; }
   double encounterDriftAngle(double drift_angle) const override { return drift_angle; }
-  // the strips' radiation, diffraction and cross-flow solutions (drift_correction.hpp)
-  SectionDatabaseKind database() const override { return SectionDatabaseKind::kCrossFlowStrips; }
+  // the strips' radiation, diffraction and cross-flow solutions (drift_correction.hpp) with the
+  // model's O(tau) switches (options.drift_terms), one database
+  SectionSolverChoice sectionSolver(const SeakeepingOptions& options, double) const override {
+    const DriftCorrectionTerms terms = options.drift_terms;
+    return {[terms](const SectionSolver& s, double w, const Water& water) { return solveFirstOrderNode(s, w, water, terms); },
+            firstOrderNodeSolverTag(terms)};
+  }
+  bool cutsFollowDriftAngle() const override { return false; }
   Matrix6d toShipAxes(double, const SeakeepingOptions&) const override { return Matrix6d::Identity(); }
   // extra terms: tau = v omega_e / g times the O(tau) coefficients, and the second set of
   // equations (FORMULATION.md §4.3)
   bool hasFirstOrderTerms() const override { return true; }
+  // the cross-flow quadrature of the free surface (measured on the S-175, RELIABILITY.md)
+  double exactSolveWeight() const override { return 10.0; }
   // validity: the body-condition and stream-pressure terms are O(v/(omega_e B)); beyond
   // kDriftCorrectionLateralRatioLimit the O(tau) correction is no longer small
   bool limitsDriftAngle() const override { return true; }

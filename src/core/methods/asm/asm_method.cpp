@@ -3,7 +3,8 @@
 #include <cmath>
 
 #include "drift_seakeeping/drift_method.hpp"
-#include "drift_seakeeping/oblique_cuts.hpp"
+#include "drift_seakeeping/methods/asm/oblique_cuts.hpp"
+#include "drift_seakeeping/section_cache.hpp"
 
 namespace drift_seakeeping::core {
 namespace {
@@ -23,6 +24,7 @@ class AlternativeStrip : public DriftMethod {
  public:
   StripMethod id() const override { return StripMethod::kAlternativeStrip; }
   const char* name() const override { return "asm"; }
+  const char* summary() const override { return "Alternative Strip Method: cuts perpendicular to the track, at the drift angle"; }
   // frame: the track, speed U along it, heading mu* = mu - beta relative to the track
   MethodFrame frame(const ShipCondition& c) const override {
     MethodFrame f;
@@ -33,8 +35,13 @@ class AlternativeStrip : public DriftMethod {
   // cuts perpendicular to the track, at the drift angle; the exact omega_e with drift
   double cutAngle(double drift_angle) const override { return drift_angle; }
   double encounterDriftAngle(double drift_angle) const override { return drift_angle; }
-  // one database per drift angle (oblique-cut lever modes, oblique_cuts.hpp)
-  SectionDatabaseKind database() const override { return SectionDatabaseKind::kPerDriftAngle; }
+  // one database per drift angle: the oblique cuts with their two lever modes (oblique_cuts.hpp),
+  // the ordinary radiation and diffraction solve at beta = 0
+  SectionSolverChoice sectionSolver(const SeakeepingOptions&, double cut_angle) const override {
+    if (cut_angle == 0.0) return {solveRadiationNode, radiationNodeSolverTag()};
+    return {solveObliqueCutNode, obliqueCutNodeSolverTag()};
+  }
+  bool cutsFollowDriftAngle() const override { return true; }
   const CutModeTerms& cutModeTerms() const override { return obliqueCutModeTerms(); }
   // track axes -> ship axes, unless the "no rotation" variant solves in track axes
   Matrix6d toShipAxes(double drift_angle, const SeakeepingOptions& options) const override {
@@ -66,6 +73,9 @@ class AlternativeStrip : public DriftMethod {
   // terms; the model interpolates the exact results of the lattice's cut sets (DRIFT_METHODS.md,
   // "The drift-angle lattice")
   bool interpolatesOnDriftLattice() const override { return true; }
+  // the oblique cut with its lever modes and the ordinary strip of the zero-speed residue
+  // (measured on the S-175, docs/validation/RELIABILITY.md)
+  double exactSolveWeight() const override { return 2.5; }
   // validity: the documented range of the drift angle (slenderness along the track degrades)
   bool limitsDriftAngle() const override { return true; }
   std::string validityReason(const ShipCondition& c, double, double) const override {

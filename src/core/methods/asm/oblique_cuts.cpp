@@ -1,5 +1,5 @@
 // Along-track normal terms of ASM's oblique cuts (see oblique_cuts.hpp).
-#include "drift_seakeeping/oblique_cuts.hpp"
+#include "drift_seakeeping/methods/asm/oblique_cuts.hpp"
 
 #include <cmath>
 
