@@ -57,11 +57,15 @@ add_library(${PROJECT_NAME}_mesh ${MESH_SOURCES})
 target_link_libraries(${PROJECT_NAME}_mesh PUBLIC ${PROJECT_NAME}_core ${DS_YAML_LIBRARY} assimp::assimp)
 
 # Command-line tool (rosrun drift_seakeeping drift_seakeeping_cli ...)
+# Its objects are a library of their own so that the tests link them again with a test-only
+# method (test/methods/) without compiling them twice.
 file(GLOB CLI_SOURCES CONFIGURE_DEPENDS src/cli/*.cpp)
-add_executable(drift_seakeeping_cli ${CLI_SOURCES})
-target_link_libraries(drift_seakeeping_cli ${PROJECT_NAME}_core ${DS_YAML_LIBRARY} ${PROJECT_NAME}_mesh)
+add_library(drift_seakeeping_cli_objects OBJECT ${CLI_SOURCES})
+target_link_libraries(drift_seakeeping_cli_objects PUBLIC ${PROJECT_NAME}_core ${DS_YAML_LIBRARY} ${PROJECT_NAME}_mesh)
 # `operability --png` runs scripts/plot_operability.py from the source tree
-target_compile_definitions(drift_seakeeping_cli PRIVATE DS_SCRIPTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scripts")
+target_compile_definitions(drift_seakeeping_cli_objects PRIVATE DS_SCRIPTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scripts")
+add_executable(drift_seakeeping_cli $<TARGET_OBJECTS:drift_seakeeping_cli_objects>)
+target_link_libraries(drift_seakeeping_cli ${PROJECT_NAME}_core ${DS_YAML_LIBRARY} ${PROJECT_NAME}_mesh)
 
 # Benchmarks: print timings, never asserted in tests.
 file(GLOB BENCH_SOURCES CONFIGURE_DEPENDS bench/*.cpp)
@@ -128,6 +132,21 @@ if(CATKIN_ENABLE_TESTING)
   target_include_directories(test_cli_args PRIVATE src/cli)
   target_link_libraries(test_cli_args ${PROJECT_NAME}_core ${DS_YAML_LIBRARY} ${PROJECT_NAME}_mesh gtest_main)
   target_compile_definitions(test_cli_args PRIVATE DS_CONFIG_DIR="${DS_CONFIG_DIR}")
+  # A method added in one folder (test/methods/oblique_strips/, its registry line included) runs
+  # through the CLI, an export and the node's services: the package's CLI and node linked again
+  # with it (docs/reference/ARCHITECTURE.md, "Adding a method").
+  add_executable(drift_seakeeping_cli_added_method EXCLUDE_FROM_ALL
+    $<TARGET_OBJECTS:drift_seakeeping_cli_objects> test/methods/oblique_strips/oblique_strips_method.cpp)
+  target_link_libraries(drift_seakeeping_cli_added_method ${PROJECT_NAME}_core ${DS_YAML_LIBRARY} ${PROJECT_NAME}_mesh)
+  add_executable(drift_seakeeping_node_added_method EXCLUDE_FROM_ALL
+    src/ros/drift_seakeeping_node.cpp test/methods/oblique_strips/oblique_strips_method.cpp)
+  target_link_libraries(drift_seakeeping_node_added_method ${PROJECT_NAME}_ros)
+  set_target_properties(drift_seakeeping_cli_added_method drift_seakeeping_node_added_method PROPERTIES
+    RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})
+  add_dependencies(tests drift_seakeeping_cli_added_method drift_seakeeping_node_added_method)
+  add_test(NAME test_added_method_cli
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test/methods/test_added_method_cli.py
+            --cli $<TARGET_FILE:drift_seakeeping_cli_added_method> --hull ${DS_CONFIG_DIR}/s175.yaml)
   # the core's include graph has no cycles and keeps the layer order of docs/reference/ARCHITECTURE.md
   add_test(NAME test_layers COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/check_layers.py)
   set_tests_properties(test_layers PROPERTIES LABELS unit)
@@ -192,6 +211,11 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest_gtest(test_node_spread test/ros/node_spread.test test/ros/test_node_spread.cpp)
   target_link_libraries(test_node_spread ${PROJECT_NAME}_ros ${DS_YAML_LIBRARY})
   target_compile_definitions(test_node_spread PRIVATE DS_CONFIG_DIR="${DS_CONFIG_DIR}")
+  # the test-only method through the node's services (drift_seakeeping_node_added_method above)
+  add_rostest_gtest(test_node_added_method test/methods/node_added_method.test test/methods/test_node_added_method.cpp)
+  target_link_libraries(test_node_added_method ${PROJECT_NAME}_ros)
+  target_compile_definitions(test_node_added_method PRIVATE DS_CONFIG_DIR="${DS_CONFIG_DIR}")
+  add_dependencies(test_node_added_method drift_seakeeping_node_added_method)
   # Fuzzing (docs/validation/RELIABILITY.md): scripts/run_fuzz.sh build (run_tests.sh does it) makes
   # build-fuzz/; each fuzz target then runs DS_FUZZ_SECONDS under ASan/UBSan. A crash, leak, hang
   # or UB report fails the test. The same build holds every core gtest under ASan/UBSan: each runs

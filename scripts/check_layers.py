@@ -82,6 +82,7 @@ LAYERS = {
     "asm_method": "methods",
     "drift_correction_method": "methods",
     "seakeeping_model": "model",
+    "seakeeping_results": "model",
     "radiation_limits": "post-processing",
     "motion_spread": "post-processing",
     "wave_spectrum": "post-processing",

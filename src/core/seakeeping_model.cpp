@@ -91,6 +91,16 @@ ShipCoefficients difference(const ShipCoefficients& a, const ShipCoefficients& b
 }  // namespace
 
 // ---------------------------------------------------------------------------------------------
+// One request as prepared for evaluation (Impl::prepared): the method's section database, or the
+// drift lattice's stencil standing in for it, with the request's condition and its use of the
+// lattice memo. A value of the call: the model keeps no per-call state.
+struct SeakeepingModel::PreparedRequest {
+  SectionDatabase* database = nullptr;     // the method's cuts at the request's drift angle (or the first node's)
+  std::vector<DriftStencilNode> stencil;   // the lattice nodes and weights; empty: exact cuts
+  ShipCondition condition;                 // the request's (U, beta, mu)
+  NodeMemo memo = NodeMemo::kRecallAndRemember;  // the call's use of the lattice memo
+};
+
 struct SeakeepingModel::Impl {
   SeakeepingModel& model;
   std::mutex mutex;
@@ -109,11 +119,6 @@ struct SeakeepingModel::Impl {
   std::unique_ptr<ViscousRollDamping> roll_damping;
   double frequency_step = 0.0;
   std::unique_ptr<DriftLattice> lattice;  // options.drift_lattice (drift_lattice.hpp)
-  // The lattice stencil of the current call and its condition (empty: exact cuts): set by
-  // prepared() with the mutex held, read by native() and radiationInShipAxes() during the call.
-  std::vector<DriftStencilNode> stencil;
-  ShipCondition stencil_condition;
-  NodeMemo stencil_memo = NodeMemo::kRecallAndRemember;  // the call's use of the lattice memo
 
   explicit Impl(SeakeepingModel& m) : model(m) {}
 
@@ -243,15 +248,20 @@ struct SeakeepingModel::Impl {
 
   // The method's section database with every lattice node these frequencies need solved (and
   // the ordinary strips' nodes where the method removes its zero-speed residue).
-  SectionDatabase& prepared(StripMethod method, const ShipCondition& condition, const std::vector<double>& omegas,
-                            const SeakeepingOptions& options, const CancellationToken* cancel) {
+  PreparedRequest prepared(StripMethod method, const ShipCondition& condition, const std::vector<double>& omegas,
+                           const SeakeepingOptions& options, NodeMemo memo, const CancellationToken* cancel) {
     std::vector<double> section_frequencies;
     for (double omega : omegas) section_frequencies.push_back(sectionFrequency(model.encounterFrequency(method, condition, omega)));
-    SectionDatabase* db = preparedStencil(method, condition, omegas, section_frequencies, options, cancel);
-    if (!db) {
-      db = &database(method, condition.drift_angle);
-      db->prepare(section_frequencies, cancel);
-      storeNewNodes(*db);
+    PreparedRequest request;
+    request.condition = condition;
+    request.memo = memo;
+    request.stencil = preparedStencil(method, condition, omegas, section_frequencies, options, cancel);
+    if (!request.stencil.empty()) {
+      request.database = request.stencil.front().database;
+    } else {
+      request.database = &database(method, condition.drift_angle);
+      request.database->prepare(section_frequencies, cancel);
+      storeNewNodes(*request.database);
     }
     if (removesResidue(method, condition, options) || usesEnergyRelation(condition, options)) {
       SectionDatabase& reference = ordinaryStrips();
@@ -263,7 +273,7 @@ struct SeakeepingModel::Impl {
       cross_flow.prepare(section_frequencies, cancel);
       storeNewNodes(cross_flow);
     }
-    return *db;
+    return request;
   }
 
   // --- the free-surface cross flow (DriftMethod::addsFreeSurfaceCrossFlow) -------------------
@@ -388,10 +398,11 @@ struct SeakeepingModel::Impl {
     return std::max(std::abs(encounter_frequency), floor);
   }
 
-  NativeCoefficients native(StripMethod method, const ShipCondition& condition, SectionDatabase& db, double omega,
-                            double encounter_frequency, const SeakeepingOptions& options) const {
-    if (!stencil.empty()) return latticeNative(method, omega, encounter_frequency, options);  // with its cross flow
-    NativeCoefficients out = nativeExact(method, condition, db, omega, encounter_frequency, options);
+  NativeCoefficients native(StripMethod method, const PreparedRequest& request, double omega, double encounter_frequency,
+                            const SeakeepingOptions& options) const {
+    if (!request.stencil.empty()) return latticeNative(method, request, omega, encounter_frequency, options);  // with its cross flow
+    const ShipCondition& condition = request.condition;
+    NativeCoefficients out = nativeExact(method, condition, *request.database, omega, encounter_frequency, options);
     if (addsCrossFlow(method, condition, options))
       out.cross_flow = crossFlowInShipAxes(condition, omega, out.encounter_frequency);
     return out;
@@ -435,16 +446,17 @@ struct SeakeepingModel::Impl {
 
   // Radiation-only coefficients in ship axes at an encounter frequency (for the natural roll
   // frequency of the fraction-of-critical damping model).
-  ShipCoefficients radiationInShipAxes(StripMethod method, const ShipCondition& condition, SectionDatabase& db,
-                                       double encounter_frequency, const Matrix6d& rotation,
-                                       const SeakeepingOptions& options) const {
+  ShipCoefficients radiationInShipAxes(StripMethod method, const PreparedRequest& request, double encounter_frequency,
+                                       const Matrix6d& rotation, const SeakeepingOptions& options) const {
+    const ShipCondition& condition = request.condition;
     const double w = sectionFrequency(encounter_frequency);
     ShipCoefficients track, out;  // radiation only: no exciting force
-    if (!stencil.empty()) {  // drift lattice, as latticeNative
-      out = latticeRadiation(method, w, options);
+    if (!request.stencil.empty()) {  // drift lattice, as latticeNative
+      out = latticeRadiation(method, request, w, options);
       track = transformed(out, rotation.transpose());
     } else {
       const DriftMethod& drift_method = driftMethod(method);
+      SectionDatabase& db = *request.database;
       track = stripAxisRadiation(db, drift_method.frame(condition), w, drift_method.cutModeTerms());
       if (removesResidue(method, condition, options))
         track = difference(track, zeroSpeedRadiationResidue(db, drift_method.frame(condition), w, rotation,
@@ -472,31 +484,31 @@ struct SeakeepingModel::Impl {
   // the lattice covers uses the stencil's node databases instead of new cuts. Each node k stands
   // for the condition at its drift angle, (U, beta_k, mu): the method's frame, encounter
   // frequency and rotation of that condition.
-  ShipCondition atNode(const DriftStencilNode& n) const {
-    ShipCondition c = stencil_condition;
+  static ShipCondition atNode(const ShipCondition& request, const DriftStencilNode& n) {
+    ShipCondition c = request;
     c.drift_angle = n.drift_angle;
     return c;
   }
 
-  // Sets `stencil` for this call and prepares every node at the request's and at the node's own
-  // encounter frequencies; nullptr (exact cuts) beyond the lattice's range, for a method that
+  // The stencil of a request, every node prepared at the request's and at the node's own
+  // encounter frequencies; empty (exact cuts) beyond the lattice's range, for a method that
   // does not use it, or while the background fill has not built a node of the stencil.
   // The lattice memoises node results of the model's own formulation: a call with another ASM
   // variant uses exact cuts.
-  SectionDatabase* preparedStencil(StripMethod method, const ShipCondition& condition, const std::vector<double>& omegas,
-                                   const std::vector<double>& section_frequencies, const SeakeepingOptions& options,
-                                   const CancellationToken* cancel) {
-    stencil.clear();
+  std::vector<DriftStencilNode> preparedStencil(StripMethod method, const ShipCondition& condition,
+                                                const std::vector<double>& omegas,
+                                                const std::vector<double>& section_frequencies,
+                                                const SeakeepingOptions& options, const CancellationToken* cancel) {
     if (!lattice || &driftMethod(method) != driftLatticeMethod() || !lattice->covers(condition.drift_angle) ||
         options.asm_variant != model.options_.asm_variant)
-      return nullptr;
+      return {};
     std::vector<DriftStencilNode> nodes = lattice->weights(condition.drift_angle);
-    if (!lattice->attach(nodes, !lattice->filling())) return nullptr;
-    stencil_condition = condition;
+    if (!lattice->attach(nodes, !lattice->filling())) return {};
     std::vector<double> all_frequencies = section_frequencies;
     for (const DriftStencilNode& n : nodes) {
       std::vector<double> node_frequencies = section_frequencies;
-      for (double omega : omegas) node_frequencies.push_back(sectionFrequency(model.encounterFrequency(method, atNode(n), omega)));
+      for (double omega : omegas)
+        node_frequencies.push_back(sectionFrequency(model.encounterFrequency(method, atNode(condition, n), omega)));
       n.database->prepare(node_frequencies, cancel);
       all_frequencies.insert(all_frequencies.end(), node_frequencies.begin(), node_frequencies.end());
     }
@@ -510,8 +522,7 @@ struct SeakeepingModel::Impl {
       cross_flow.prepare(all_frequencies, cancel);
       storeNewNodes(cross_flow);
     }
-    stencil = std::move(nodes);
-    return stencil.front().database;
+    return nodes;
   }
 
   // The drift lattice's coefficients of one frequency: every stencil node's exact coefficients
@@ -523,13 +534,14 @@ struct SeakeepingModel::Impl {
   // other sign of omega_e (following seas, omega_e -> 0), every node is evaluated at the
   // request's omega_e instead. The free-surface cross flow of a method that adds it is each node's
   // too (at its beta_k, u_k, tau_k and omega_e), weighted apart and kept in ship axes.
-  NativeCoefficients latticeNative(StripMethod method, double omega, double encounter_frequency,
-                                   const SeakeepingOptions& options) const {
+  NativeCoefficients latticeNative(StripMethod method, const PreparedRequest& request, double omega,
+                                   double encounter_frequency, const SeakeepingOptions& options) const {
     const DriftMethod& drift_method = driftMethod(method);
-    const ShipCondition& c = stencil_condition;
+    const ShipCondition& c = request.condition;
+    const std::vector<DriftStencilNode>& stencil = request.stencil;
     // a node's result in ship axes at its condition (U, beta_k, mu) and encounter frequency
     auto nodeResult = [&](const DriftStencilNode& n, double node_encounter) {
-      const ShipCondition at = atNode(n);
+      const ShipCondition at = atNode(c, n);
       const NativeCoefficients exact = nativeExact(method, at, *n.database, omega, node_encounter, options);
       DriftLattice::NodeResult result;
       result.coefficients = transformed(exact.zeroth, drift_method.toShipAxes(n.drift_angle, options));
@@ -540,7 +552,7 @@ struct SeakeepingModel::Impl {
     std::vector<double> node_encounter;
     bool same_sign = true;
     for (const DriftStencilNode& n : stencil) {
-      node_encounter.push_back(model.encounterFrequency(method, atNode(n), omega));
+      node_encounter.push_back(model.encounterFrequency(method, atNode(c, n), omega));
       same_sign = same_sign && (node_encounter.back() < 0.0) == (encounter_frequency < 0.0);
     }
     ShipCoefficients ship, added;
@@ -551,7 +563,7 @@ struct SeakeepingModel::Impl {
         node = nodeResult(n, encounter_frequency);
       } else if (!lattice->recall(n.index, c.speed, c.wave_heading, omega, node)) {
         node = nodeResult(n, node_encounter[k]);
-        if (stencil_memo == NodeMemo::kRecallAndRemember) lattice->remember(n.index, c.speed, c.wave_heading, omega, node);
+        if (request.memo == NodeMemo::kRecallAndRemember) lattice->remember(n.index, c.speed, c.wave_heading, omega, node);
       }
       addWeighted(ship, n.weight, node.coefficients);
       addWeighted(added, n.weight, node.added_in_ship_axes);
@@ -565,11 +577,12 @@ struct SeakeepingModel::Impl {
   }
 
   // The stencil's weighted ship-axis radiation coefficients at a section frequency w.
-  ShipCoefficients latticeRadiation(StripMethod method, double w, const SeakeepingOptions& options) const {
+  ShipCoefficients latticeRadiation(StripMethod method, const PreparedRequest& request, double w,
+                                    const SeakeepingOptions& options) const {
     const DriftMethod& drift_method = driftMethod(method);
     ShipCoefficients out;
-    for (const DriftStencilNode& n : stencil) {
-      const ShipCondition at_node = atNode(n);
+    for (const DriftStencilNode& n : request.stencil) {
+      const ShipCondition at_node = atNode(request.condition, n);
       const Matrix6d rotation = drift_method.toShipAxes(n.drift_angle, options);
       const MethodFrame frame = drift_method.frame(at_node);
       const CutModeTerms& cut_mode_terms = drift_method.cutModeTerms();
@@ -737,8 +750,7 @@ CoefficientSet SeakeepingModel::coefficients(StripMethod method, const ShipCondi
   checkRequest(method, condition, omegas);
   throwIfCancelled(cancel);
   std::lock_guard<std::mutex> lock(impl_->mutex);
-  impl_->stencil_memo = NodeMemo::kRecallAndRemember;
-  SectionDatabase& db = impl_->prepared(method, condition, omegas, options_, cancel);
+  const PreparedRequest request = impl_->prepared(method, condition, omegas, options_, NodeMemo::kRecallAndRemember, cancel);
   CoefficientSet out;
   out.method = method;
   out.condition = condition;
@@ -755,7 +767,7 @@ CoefficientSet SeakeepingModel::coefficients(StripMethod method, const ShipCondi
     f.near_zero_encounter = std::abs(f.encounter_frequency) < encounterLimit(condition.speed);
     f.validity_reason = validityReason(method, condition, f.encounter_frequency);
     f.outside_validity = !f.validity_reason.empty();
-    const NativeCoefficients n = impl_->native(method, condition, db, omegas[i], f.encounter_frequency, options_);
+    const NativeCoefficients n = impl_->native(method, request, omegas[i], f.encounter_frequency, options_);
     const ShipCoefficients ship = inShipAxes(driftMethod(method), options_, condition, n, rotation);
     const ShipCoefficients first_order = transformed(n.first_order, rotation);  // zero without O(tau) terms
     f.added_mass = ship.added_mass + n.tau * first_order.added_mass;
@@ -774,8 +786,9 @@ CoefficientSet SeakeepingModel::coefficients(StripMethod method, const ShipCondi
 // The motions at one wave frequency: coefficients of the method in the axes of the results, the
 // equations of motion with the viscous roll damping of the hull description; for the drift
 // correction its O(tau) terms in those equations (coupled) or its second set (perturbation).
-FrequencyMotions SeakeepingModel::motionsAt(StripMethod method, const ShipCondition& condition, double omega,
-                                            SectionDatabase& db, double linear_roll, const SeakeepingOptions& options) const {
+FrequencyMotions SeakeepingModel::motionsAt(StripMethod method, const PreparedRequest& request, double omega,
+                                            double linear_roll, const SeakeepingOptions& options) const {
+  const ShipCondition& condition = request.condition;
   const DriftMethod& drift_method = driftMethod(method);
   const Matrix6d rotation = rotationFor(method, condition.drift_angle);
   FrequencyMotions m;
@@ -784,7 +797,7 @@ FrequencyMotions SeakeepingModel::motionsAt(StripMethod method, const ShipCondit
   m.near_zero_encounter = std::abs(m.encounter_frequency) < encounterLimit(condition.speed);
   m.validity_reason = validityReason(method, condition, m.encounter_frequency);
   m.outside_validity = !m.validity_reason.empty();
-  const NativeCoefficients n = impl_->native(method, condition, db, omega, m.encounter_frequency, options);
+  const NativeCoefficients n = impl_->native(method, request, omega, m.encounter_frequency, options);
   const double omega_e = n.encounter_frequency;
   MotionEquations equations;
   equations.mass = hydrostatics_.mass_matrix;
@@ -846,13 +859,12 @@ MotionSet SeakeepingModel::motions(StripMethod method, const ShipCondition& cond
   throwIfCancelled(cancel);
   const SeakeepingOptions options = formulation ? withFormulation(options_, *formulation) : options_;
   std::lock_guard<std::mutex> lock(impl_->mutex);
-  impl_->stencil_memo = lattice_memo;
-  SectionDatabase& db = impl_->prepared(method, condition, omegas, options, cancel);
+  const PreparedRequest request = impl_->prepared(method, condition, omegas, options, lattice_memo, cancel);
   // the fraction-of-critical model's constant viscous roll damping, from the method's own
   // coefficients at the natural roll frequency
   const Matrix6d rotation = rotationFor(method, condition.drift_angle);
   const RollDampingRequest roll_request{[&](double omega_e) {
-    return impl_->radiationInShipAxes(method, condition, db, omega_e, rotation, options);
+    return impl_->radiationInShipAxes(method, request, omega_e, rotation, options);
   }};
   const double linear_roll = impl_->roll_damping->linearDamping(roll_request);
   MotionSet out;
@@ -863,9 +875,9 @@ MotionSet SeakeepingModel::motions(StripMethod method, const ShipCondition& cond
   parallelFor(static_cast<int>(omegas.size()), options_.threads,
               [&](int i) {
                 throwIfCancelled(cancel);
-                out.frequencies[i] = motionsAt(method, condition, omegas[i], db, linear_roll, options);
+                out.frequencies[i] = motionsAt(method, request, omegas[i], linear_roll, options);
               });
-  impl_->storeNewNodes(db);  // nodes the roll-damping model asked for
+  impl_->storeNewNodes(*request.database);  // nodes the roll-damping model asked for
   if (impl_->ordinary) impl_->storeNewNodes(*impl_->ordinary);
   return out;
 }

@@ -1,0 +1,60 @@
+// A fourth drift method that exists only in the tests: the proof that a method is one folder and
+// one registry line (docs/reference/ARCHITECTURE.md, "Adding a method"). It is linked into the
+// test programs drift_seakeeping_cli_added_method and drift_seakeeping_node_added_method, never
+// into the package's own. "oblique_strips" cuts the hull perpendicular to the track like the ASM
+// but solves each cut as an ordinary section: no lever modes, no zero-speed residue, no cross
+// flow, no speed-squared roll terms. At beta = 0 it is the strip method exactly; at beta != 0 it
+// is mirror-symmetric in (beta, mu) -> (-beta, -mu). Its physics is the plainest ASM, not a
+// method to predict with; the tests only use what those two properties make checkable.
+#include <cmath>
+
+#include "drift_seakeeping/drift_method.hpp"
+#include "drift_seakeeping/section_cache.hpp"
+
+namespace drift_seakeeping::core {
+namespace {
+
+// blockdiag(R, R): track-axis components -> ship-axis components (rotation by beta about z)
+Matrix6d trackToShip(double drift_angle) {
+  const double c = std::cos(drift_angle), s = std::sin(drift_angle);
+  Eigen::Matrix3d r;
+  r << c, -s, 0.0, s, c, 0.0, 0.0, 0.0, 1.0;
+  Matrix6d t = Matrix6d::Zero();
+  t.topLeftCorner<3, 3>() = r;
+  t.bottomRightCorner<3, 3>() = r;
+  return t;
+}
+
+class ObliqueStrips : public DriftMethod {
+ public:
+  StripMethod id() const override { return static_cast<StripMethod>(kFirstAddedMethodId); }
+  const char* name() const override { return "oblique_strips"; }
+  const char* summary() const override { return "test only: cuts perpendicular to the track solved as ordinary sections"; }
+  // frame: the track, speed U along it, heading mu - beta relative to the track
+  MethodFrame frame(const ShipCondition& c) const override {
+    MethodFrame f;
+    f.speed = c.speed;
+    f.heading = c.wave_heading - c.drift_angle;
+    return f;
+  }
+  double cutAngle(double drift_angle) const override { return drift_angle; }
+  double encounterDriftAngle(double drift_angle) const override { return drift_angle; }
+  // the ordinary radiation and diffraction solve at every cut angle
+  SectionSolverChoice sectionSolver(const SeakeepingOptions&, double) const override {
+    return {solveRadiationNode, radiationNodeSolverTag()};
+  }
+  bool cutsFollowDriftAngle() const override { return true; }
+  Matrix6d toShipAxes(double drift_angle, const SeakeepingOptions&) const override { return trackToShip(drift_angle); }
+  double exactSolveWeight() const override { return 1.0; }
+  bool limitsDriftAngle() const override { return true; }
+  std::string validityReason(const ShipCondition&, double, double) const override { return ""; }
+};
+
+const ObliqueStrips kObliqueStrips{};
+
+}  // namespace
+
+// the one registry line
+const DriftMethodRegistration kObliqueStripsRegistration(kObliqueStrips);
+
+}  // namespace drift_seakeeping::core
