@@ -212,8 +212,9 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_node_spread ${PROJECT_NAME}_ros ${DS_YAML_LIBRARY})
   target_compile_definitions(test_node_spread PRIVATE DS_CONFIG_DIR="${DS_CONFIG_DIR}")
   # the test-only method through the node's services (drift_seakeeping_node_added_method above)
-  add_rostest_gtest(test_node_added_method test/methods/node_added_method.test test/methods/test_node_added_method.cpp)
-  target_link_libraries(test_node_added_method ${PROJECT_NAME}_ros)
+  add_rostest_gtest(test_node_added_method test/methods/node_added_method.test test/methods/test_node_added_method.cpp
+    test/methods/oblique_strips/oblique_strips_method.cpp)
+  target_link_libraries(test_node_added_method ${PROJECT_NAME}_ros ${DS_YAML_LIBRARY})
   target_compile_definitions(test_node_added_method PRIVATE DS_CONFIG_DIR="${DS_CONFIG_DIR}")
   add_dependencies(test_node_added_method drift_seakeeping_node_added_method)
   # Fuzzing (docs/validation/RELIABILITY.md): scripts/run_fuzz.sh build (run_tests.sh does it) makes

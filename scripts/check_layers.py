@@ -74,6 +74,7 @@ LAYERS = {
     "drift_correction_synthesis": "method-terms",
     "drift_lattice": "method-terms",
     "seakeeping_options": "options",
+    "method_options": "options",
     "model_options": "options",
     "request_limits": "options",
     "drift_method": "methods",

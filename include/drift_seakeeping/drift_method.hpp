@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "drift_seakeeping/method_options.hpp"
 #include "drift_seakeeping/section_database.hpp"
 #include "drift_seakeeping/seakeeping_options.hpp"
 #include "drift_seakeeping/ship_condition.hpp"
@@ -100,12 +101,15 @@ class DriftMethod {
   /// Drift lattice (drift_lattice.hpp, options.drift_lattice): whether interpolating between the
   /// method's exact results at the lattice's drift angles may stand in for new cuts at the
   /// requested one (the model then evaluates frame(), toShipAxes() and the section database of
-  /// each stencil node at its drift angle). Needs kPerDriftAngle databases and no first-order
+  /// each stencil node at its drift angle). Needs cuts that follow the drift angle and no first-order
   /// terms. Default: no.
   virtual bool interpolatesOnDriftLattice() const { return false; }
   /// Cost of one exact solve relative to that of one ordinary strip section at 24 panels
   /// (request_limits.hpp, exactSolveCost): a measured ratio of the method's section solver.
   virtual double exactSolveWeight() const = 0;
+  /// The method's own model options (formulation.methods.<name>.<key>, method_options.hpp),
+  /// recorded when the method is registered; it reads them with methodOption(). Default: none.
+  virtual std::vector<MethodOptionSpec> modelOptions() const { return {}; }
   /// Validity limits: whether RequestLimits::max_drift_angle applies (request_limits.hpp)...
   virtual bool limitsDriftAngle() const = 0;
   /// ... and the reason code of a result outside the documented validity (kValidity* above),
@@ -132,9 +136,9 @@ const DriftMethod& driftCorrectionMethod();
 /// added with registerDriftMethod.
 const std::vector<const DriftMethod*>& driftMethods();
 /// Adds a method to the registry (a method outside the built-in ones, linked into a program:
-/// its folder holds one static DriftMethodRegistration). Its id() is kFirstAddedMethodId or
-/// above, its name unique; throws std::invalid_argument otherwise. Not thread-safe: for static
-/// initialisation, before any request.
+/// its folder holds one static DriftMethodRegistration), with its model options. Its id() is
+/// kFirstAddedMethodId or above, its name unique; throws std::invalid_argument otherwise. Not
+/// thread-safe: for static initialisation, before any request.
 void registerDriftMethod(const DriftMethod& method);
 struct DriftMethodRegistration {
   explicit DriftMethodRegistration(const DriftMethod& method) { registerDriftMethod(method); }

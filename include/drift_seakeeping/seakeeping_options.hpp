@@ -9,6 +9,7 @@
 #include "drift_seakeeping/methods/drift_correction/drift_correction.hpp"
 #include "drift_seakeeping/drift_lattice.hpp"
 #include "drift_seakeeping/energy_relation.hpp"
+#include "drift_seakeeping/method_options.hpp"
 #include "drift_seakeeping/request_limits.hpp"
 #include "drift_seakeeping/section_cache.hpp"
 #include "drift_seakeeping/section_excitation.hpp"
@@ -105,6 +106,9 @@ struct SeakeepingOptions {
   /// Request limits (Froude number, drift angle, resolved encounter frequency, frequencies per
   /// request): request_limits.hpp, docs/validation/RELIABILITY.md.
   RequestLimits limits;
+  /// The options an added method declares in its folder (formulation.methods.<method>.<key>,
+  /// method_options.hpp): the values given; methodOption() falls back to the defaults.
+  MethodOptionValues method_options;
 
   static SectionSolverOptions defaultStripSectionOptions();
 };

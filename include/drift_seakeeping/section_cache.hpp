@@ -33,9 +33,10 @@ struct SectionCacheOptions {
   /// Directory of the cache files; empty disables the cache (the default of the core library:
   /// the CLI, node and benchmark set it, tests use a temporary directory).
   std::string directory;
-  /// Also cache ASM strip sets (one file per drift angle); the node switches this off because
-  /// a continuously changing drift estimate would add a file per angle.
-  bool asm_sets = true;
+  /// Also cache the strip sets of cuts that follow the drift angle (the ASM's; one file per drift
+  /// angle); the node switches this off because a continuously changing drift estimate would add
+  /// a file per angle.
+  bool drift_angle_sets = true;
   /// Called with a one-line message when a file is rejected or cannot be written; empty: std::cerr.
   std::function<void(const std::string&)> warn;
 };

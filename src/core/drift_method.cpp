@@ -32,6 +32,7 @@ void registerDriftMethod(const DriftMethod& method) {
   for (const DriftMethod* m : registry())
     if (m->id() == method.id() || std::string(m->name()) == method.name())
       throw std::invalid_argument(std::string("method: '") + method.name() + "' or its id is registered already");
+  registerMethodOptions(method.name(), method.modelOptions());
   registry().push_back(&method);
 }
 

@@ -87,8 +87,10 @@ void readRollDamping(const ConfigNode& node, const std::string& path, RollDampin
 void parseFormulation(const ConfigNode& node, const std::string& path, SeakeepingOptions& o) {
   node.requireOnlyKeys({"diffraction", "longitudinal_froude_krylov", "asm_rotate_to_ship_axes",
                         "asm_lateral_speed_squared_added_mass", "asm_lateral_speed_squared_damping", "asm_variant",
-                        "asm_free_surface_cross_flow", "drift_correction_solution", "drift_terms", "roll_damping", "wave_damping"},
+                        "asm_free_surface_cross_flow", "drift_correction_solution", "drift_terms", "roll_damping", "wave_damping",
+                        "methods"},
                        path);
+  if (const ConfigNode* methods = node.find("methods")) parseMethodOptions(*methods, childPath(path, "methods"), o.method_options);
   if (const ConfigNode* damping = group(node, "roll_damping", path)) {
     const std::string at = childPath(path, "roll_damping");
     damping->requireOnlyKeys({"model", "fraction_of_critical", "linearization_wave_amplitude", "roll_amplitude"}, at);
@@ -223,6 +225,8 @@ std::string describeResults(const SeakeepingOptions& o) {
   item("formulation.roll_damping.fraction_of_critical", number(o.roll_damping.fraction_of_critical));
   item("formulation.roll_damping.linearization_wave_amplitude", number(o.roll_damping.linearization_wave_amplitude));
   item("formulation.roll_damping.roll_amplitude", number(o.roll_damping.roll_amplitude));
+  const std::string added_methods = describeMethodOptions(o.method_options);  // empty without added methods' options
+  if (!added_methods.empty()) out += ", " + added_methods;
   item("discretisation.strips", std::to_string(o.strip_count));
   item("discretisation.panels", std::to_string(o.section.panels.panels));
   item("discretisation.frequency_step", o.frequency_step < 0.0 ? "auto" : number(o.frequency_step));

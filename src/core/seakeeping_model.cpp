@@ -210,7 +210,7 @@ struct SeakeepingModel::Impl {
         return *drift_angle_sets.front().database;
       }
     drift_angle_sets.push_front(
-        {drift_angle, tag, perDriftAngleDatabase(method, drift_angle, model.options_.cache.asm_sets)});
+        {drift_angle, tag, perDriftAngleDatabase(method, drift_angle, model.options_.cache.drift_angle_sets)});
     while (static_cast<int>(drift_angle_sets.size()) > std::max(1, model.options_.cached_drift_angles)) {
       cache_files.erase(drift_angle_sets.back().database.get());
       drift_angle_sets.pop_back();

@@ -320,7 +320,7 @@ NodeOptions parseUnprefixed(const ConfigNode& params) {
 
 SeakeepingOptions nodeModelOptions() {
   SeakeepingOptions options;
-  options.cache.asm_sets = false;  // one file per drift angle: not for a continuously changing estimate
+  options.cache.drift_angle_sets = false;  // one file per drift angle: not for a continuously changing estimate
   // the topic model interpolates ASM drift changes on the drift lattice, filled in the background
   // from start-up (shared_model.hpp; within 0.3 % of exact cuts, docs/theory/DRIFT_METHODS.md); the
   // services' model keeps exact cuts (serviceModelOptions)

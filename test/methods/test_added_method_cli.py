@@ -14,7 +14,11 @@ oblique_strips. Checks, each against a reference independent of that method's co
   * `export --format wamit`: at drift 0 the .1 and .3 files equal the strip method's; at drift
     5 deg the .info file names the method and the export succeeds with the .1 file's omega_e equal
     to omega (the beam of the track is the method's encounter drift angle).
-  * an unknown method is refused with the registered list, the added one included.
+  * an unknown method is refused with the registered list, the added one included;
+  * its own model option, formulation.methods.oblique_strips.rotate_to_ship_axes, declared in its
+    folder only: read from a hull file's model block, named in the options line, no effect at
+    drift 0 (T = I: digit for digit), an effect at drift 5 deg (track axes instead of ship axes:
+    the sway RAO changes by more than 1e-3 of its peak), a bad value or key refused naming it.
 Exit 0 when every check holds; prints one line per check.
 """
 import argparse
@@ -25,10 +29,14 @@ import subprocess
 import sys
 import tempfile
 
+import yaml
+
 FAILURES = []
+CHECKS = [0]
 
 
 def check(condition, what):
+    CHECKS[0] += 1
     print(("ok   " if condition else "FAIL ") + what)
     if not condition:
         FAILURES.append(what)
@@ -47,10 +55,24 @@ def rows(text):
     return list(csv.DictReader(io.StringIO(body)))
 
 
+def motions_text(cli, hull, method, drift, heading, expect=0):
+    return run(cli, "motions", "--hull", hull, "--method", method, "--speed", "6", "--drift-deg", str(drift),
+               "--heading-deg", str(heading), "--omega", "0.3:1.2:0.1", "--no-cache", expect=expect)
+
+
 def motions(cli, hull, method, drift, heading):
-    out = run(cli, "motions", "--hull", hull, "--method", method, "--speed", "6", "--drift-deg", str(drift),
-              "--heading-deg", str(heading), "--omega", "0.3:1.2:0.1", "--no-cache").stdout
-    return rows(out)
+    return rows(motions_text(cli, hull, method, drift, heading).stdout)
+
+
+def hull_with_method_options(hull, folder, name, options):
+    """A copy of the hull file whose model block sets formulation.methods.oblique_strips."""
+    with open(hull) as f:
+        document = yaml.safe_load(f)
+    document.setdefault("model", {}).setdefault("formulation", {})["methods"] = {"oblique_strips": options}
+    path = os.path.join(folder, name)
+    with open(path, "w") as f:
+        yaml.safe_dump(document, f)
+    return path
 
 
 AMPLITUDES = ("sway_amp", "heave_amp", "roll_amp", "pitch_amp", "yaw_amp")
@@ -110,7 +132,33 @@ def main():
     check("oblique_strips" in refused.stderr and "--method" in refused.stderr,
           "an unknown method is refused naming --method and the registered list: " + refused.stderr.strip())
 
-    print("%d passed, %d failed" % (9 - len(FAILURES), len(FAILURES)))
+    with tempfile.TemporaryDirectory() as tmp:
+        unrotated = hull_with_method_options(hull, tmp, "unrotated.yaml", {"rotate_to_ship_axes": False})
+        text = motions_text(cli, unrotated, "oblique_strips", 0, 150).stdout
+        check("formulation.methods.oblique_strips.rotate_to_ship_axes=false" in text,
+              "the method's own option is read from the hull file and named in the options line")
+        default_text = motions_text(cli, hull, "oblique_strips", 0, 150).stdout
+        check("formulation.methods.oblique_strips.rotate_to_ship_axes=true" in default_text,
+              "without it the options line names its default")
+        check([[r[k] for k in AMPLITUDES] for r in rows(text)] ==
+              [[r[k] for k in AMPLITUDES] for r in motions(cli, hull, "oblique_strips", 0, 150)],
+              "rotate_to_ship_axes false at drift 0: the same RAOs digit for digit (T = I)")
+        track = motions(cli, unrotated, "oblique_strips", 5, 150)
+        sway_peak = max(float(r["sway_amp"]) for r in oblique5)
+        sway_change = max(abs(float(a["sway_amp"]) - float(b["sway_amp"])) for a, b in zip(track, oblique5))
+        check(sway_change > 1e-3 * sway_peak,
+              "rotate_to_ship_axes false at drift 5 deg: track axes change the sway RAO (%.3g of peak %.3g)"
+              % (sway_change, sway_peak))
+        bad = hull_with_method_options(hull, tmp, "bad.yaml", {"rotate_to_ship_axes": "maybe"})
+        refused = motions_text(cli, bad, "oblique_strips", 0, 150, expect=2)
+        check("model.formulation.methods.oblique_strips.rotate_to_ship_axes" in refused.stderr,
+              "a bad value is refused naming the option: " + refused.stderr.strip())
+        typo = hull_with_method_options(hull, tmp, "typo.yaml", {"rotate_to_ship_axis": False})
+        refused = motions_text(cli, typo, "oblique_strips", 0, 150, expect=2)
+        check("rotate_to_ship_axis" in refused.stderr and "oblique_strips" in refused.stderr,
+              "an unknown key is refused naming it: " + refused.stderr.strip())
+
+    print("%d passed, %d failed" % (CHECKS[0] - len(FAILURES), len(FAILURES)))
     return 1 if FAILURES else 0
 
 

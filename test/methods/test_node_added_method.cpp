@@ -7,7 +7,11 @@
 //    same arithmetic, so equality is the tolerance);
 //  * at drift +-beta with headings +-mu the amplitudes agree (the hull's port/starboard symmetry;
 //    the mirrored cuts are panelled on mirrored contours, so to round-off: 1e-9 of the peak);
-//  * an unknown method is refused naming the field and listing the added one.
+//  * an unknown method is refused naming the field and listing the added one;
+//  * the method's own model option, given in ~model (node_added_method.test: rotate_to_ship_axes
+//    false), reaches the services' model: their model_options hash is that of the hull file's
+//    options with it, and the RAOs at a drift angle equal the core's with it (this binary links
+//    the method too; the same code on the same inputs: 1e-9 of each mode's peak).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -20,6 +24,11 @@
 #include <drift_seakeeping/ComputeCoefficients.h>
 #include <drift_seakeeping/ComputeMotions.h>
 
+#include "drift_seakeeping/drift_method.hpp"
+#include "drift_seakeeping/model_options.hpp"
+#include "drift_seakeeping/seakeeping_model.hpp"
+#include "drift_seakeeping/yaml_config.hpp"
+
 namespace drift_seakeeping_test {
 namespace {
 
@@ -27,6 +36,21 @@ using drift_seakeeping::ComputeCoefficients;
 using drift_seakeeping::ComputeMotions;
 
 const std::string kNode = "/drift_seakeeping_node";
+const std::string kHull = std::string(DS_CONFIG_DIR) + "/s175.yaml";
+namespace core = drift_seakeeping::core;
+
+// The hull file's model options with the node's strips and threads and the added method's option
+// as node_added_method.test gives it.
+core::SeakeepingOptions nodeOptionsWithTheMethodsOption() {
+  core::SeakeepingOptions options = core::loadModelOptions(kHull);
+  int strips = options.strip_count, threads = options.threads;
+  ros::param::get(kNode + "/strip_count", strips);
+  ros::param::get(kNode + "/threads", threads);
+  options.strip_count = strips;
+  options.threads = threads;
+  options.method_options["oblique_strips"]["rotate_to_ship_axes"] = "false";
+  return options;
+}
 
 std::vector<double> frequencies() {
   std::vector<double> omegas;
@@ -102,6 +126,27 @@ TEST(AddedMethod, MirroredDriftAndHeadingGiveTheSameAmplitudes) {
     }
   }
   EXPECT_GT(change, 1e-4 * peak(strip.response.heave_amplitude));
+}
+
+TEST(AddedMethod, ItsOwnModelOptionReachesTheServicesModel) {
+  const double beta = 0.08, mu = 2.6;  // [rad]
+  const ComputeMotions srv = motions("oblique_strips", beta, mu);
+  ASSERT_TRUE(srv.response.success) << srv.response.message;
+  const core::SeakeepingOptions options = nodeOptionsWithTheMethodsOption();
+  EXPECT_EQ(srv.response.model_options, core::modelOptionsHash(options));
+  EXPECT_NE(srv.response.model_options, core::modelOptionsHash(core::loadModelOptions(kHull)));
+  core::SeakeepingModel model(core::loadHullDescription(kHull), options);
+  const core::MotionSet reference =
+      model.motions(core::parseMethod("oblique_strips"), core::ShipCondition{5.0, beta, mu}, frequencies());
+  const std::vector<double>* amplitudes[5] = {&srv.response.sway_amplitude, &srv.response.heave_amplitude,
+                                              &srv.response.roll_amplitude, &srv.response.pitch_amplitude,
+                                              &srv.response.yaw_amplitude};
+  for (int mode = 0; mode < 5; ++mode) {
+    const double scale = peak(*amplitudes[mode]);
+    for (size_t i = 0; i < reference.frequencies.size(); ++i)
+      EXPECT_NEAR((*amplitudes[mode])[i], std::abs(reference.frequencies[i].amplitude(mode)), 1e-9 * scale)
+          << "mode " << mode << " frequency " << i;
+  }
 }
 
 TEST(AddedMethod, AnUnknownMethodIsRefusedWithTheRegisteredList) {

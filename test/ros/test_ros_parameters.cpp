@@ -185,14 +185,14 @@ TEST(NodeOptions, ShippedNodeYamlRepeatsTheCodeDefaults) {
 TEST(NodeOptions, ModelParameterIsTheCoreSchema) {
   ConfigNode params = hullOnly();
   const NodeOptions defaults = parseNodeOptions(params);
-  EXPECT_FALSE(defaults.model.cache.asm_sets);  // nodeModelOptions, as before
+  EXPECT_FALSE(defaults.model.cache.drift_angle_sets);  // nodeModelOptions, as before
   EXPECT_EQ(defaults.model.limits.max_frequencies, 100000u);
   params.set("model", yamlNode("{discretisation: {strips: 20, panels: 32}, formulation: {diffraction: equivalent_depth}}"));
   const NodeOptions o = parseNodeOptions(params);
   EXPECT_EQ(o.model.strip_count, 20);
   EXPECT_EQ(o.model.section.panels.panels, 32);
   EXPECT_EQ(o.model.diffraction, DiffractionModel::kEquivalentDepth);
-  EXPECT_FALSE(o.model.cache.asm_sets);
+  EXPECT_FALSE(o.model.cache.drift_angle_sets);
   // the ASM drift lattice: on for the topic model unless switched off (nodeModelOptions,
   // DRIFT_METHODS.md), 1 deg step; never for the services' model; the core's default is off
   EXPECT_TRUE(defaults.model.drift_lattice.enabled);

@@ -4,8 +4,10 @@
 // into the package's own. "oblique_strips" cuts the hull perpendicular to the track like the ASM
 // but solves each cut as an ordinary section: no lever modes, no zero-speed residue, no cross
 // flow, no speed-squared roll terms. At beta = 0 it is the strip method exactly; at beta != 0 it
-// is mirror-symmetric in (beta, mu) -> (-beta, -mu). Its physics is the plainest ASM, not a
-// method to predict with; the tests only use what those two properties make checkable.
+// is mirror-symmetric in (beta, mu) -> (-beta, -mu). It has one model option of its own,
+// formulation.methods.oblique_strips.rotate_to_ship_axes (default true). Its physics is the
+// plainest ASM, not a method to predict with; the tests only use what those properties make
+// checkable.
 #include <cmath>
 
 #include "drift_seakeeping/drift_method.hpp"
@@ -44,7 +46,16 @@ class ObliqueStrips : public DriftMethod {
     return {solveRadiationNode, radiationNodeSolverTag()};
   }
   bool cutsFollowDriftAngle() const override { return true; }
-  Matrix6d toShipAxes(double drift_angle, const SeakeepingOptions&) const override { return trackToShip(drift_angle); }
+  // track axes -> ship axes, unless its own option formulation.methods.oblique_strips.
+  // rotate_to_ship_axes is false (the equations then solved in track axes)
+  Matrix6d toShipAxes(double drift_angle, const SeakeepingOptions& options) const override {
+    if (methodOption(options.method_options, name(), "rotate_to_ship_axes") == "false") return Matrix6d::Identity();
+    return trackToShip(drift_angle);
+  }
+  // the method's own model option, declared here and nowhere else
+  std::vector<MethodOptionSpec> modelOptions() const override {
+    return {methodFlagOption("rotate_to_ship_axes", true, "rotate the track-axis coefficients to ship axes")};
+  }
   double exactSolveWeight() const override { return 1.0; }
   bool limitsDriftAngle() const override { return true; }
   std::string validityReason(const ShipCondition&, double, double) const override { return ""; }
