@@ -160,6 +160,11 @@ if(CATKIN_ENABLE_TESTING)
   set_tests_properties(test_doc_links PROPERTIES LABELS unit TIMEOUT 60)
   # the cost bound of the doors covers the variants of `motions --spread`: 16 frequencies near
   # omega_e = 0 are within asm's bound but not within the drift correction's (docs/validation/RELIABILITY.md)
+  # simulate-motions --point: the point's heave and sway against the kinematics of the record at G
+  add_test(NAME test_cli_point_record
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test/cli/test_cli_point_record.py
+            --cli $<TARGET_FILE:drift_seakeeping_cli> --hull ${DS_CONFIG_DIR}/s175.yaml
+            --sea ${CMAKE_CURRENT_SOURCE_DIR}/test/cli/bow_quartering_sea.yaml)
   add_test(NAME test_cli_spread_cost_bound
     COMMAND $<TARGET_FILE:drift_seakeeping_cli> motions --hull ${DS_CONFIG_DIR}/s175.yaml --method asm --speed 41.4
             --drift-deg 30 --heading-deg 0 --omega 0.05:0.125:0.005 --no-cache --spread)

@@ -56,15 +56,18 @@ using RaoFunction = std::function<Eigen::MatrixXcd(double heading, const std::ve
 /// The model's RAOs by `method` at speed U [m/s] and drift angle beta [rad]. Frequencies above
 /// shortWaveCutoff(model) (irregular_sea.hpp) or met at an encounter frequency the sections do not
 /// resolve count as producing no motion (RAO 0), as in irregularSeaResponse; the others go to
-/// motions() sorted, without repeats, in batches of at most limits.max_frequencies. IMU channels
-/// are those of a sensor at `sensor` [m] from G in body axes (offsetFromCentreOfGravity).
+/// motions() sorted, without repeats, in batches of at most limits.max_frequencies. IMU channels,
+/// heave and sway are those of a sensor at `sensor` [m] from G in body axes
+/// (offsetFromCentreOfGravity; channelRao).
 RaoFunction modelRaoFunction(SeakeepingModel& model, StripMethod method, double speed, double drift_angle,
                              const std::vector<MotionChannel>& channels,
                              const Eigen::Vector3d& sensor = Eigen::Vector3d::Zero());
 
 /// The RAO of one channel at one frequency from the motions at G there (FrequencyMotions), for a
-/// sensor at `sensor` [m] from G, the wave heading mu [rad] and g [m/s^2]: the motion itself, or
-/// the specific force (pointRao) or the angular rate i |omega_e| eta (time factor exp(+i |omega_e| t)).
+/// sensor at `sensor` [m] from G, the wave heading mu [rad] and g [m/s^2]: the rotations
+/// themselves; heave and sway as the vertical and transverse displacement of the sensor's point
+/// (xi + eta x r, pointRao; the motions at G for a sensor at G); the specific force (pointRao) or
+/// the angular rate i |omega_e| eta (time factor exp(+i |omega_e| t)).
 std::complex<double> channelRao(MotionChannel channel, const FrequencyMotions& motions, const Eigen::Vector3d& sensor,
                                 double wave_heading, double gravity);
 

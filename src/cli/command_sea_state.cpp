@@ -90,8 +90,9 @@ Ship shipFrom(const Arguments& args) {
   return s;
 }
 
-// The record's channels and the sensor's offset from G [m]: the motions at G, or with --imu NAME
-// those of an IMU at the hull file's point NAME (docs/reference/HULL_FORMAT.md, points).
+// The record's channels and the sensor's offset from G [m]: the motions at G, with --point NAME
+// the heave and sway of the hull file's point NAME (rotations unchanged), or with --imu NAME what
+// an IMU there senses (docs/reference/HULL_FORMAT.md, points).
 struct Sensor {
   std::vector<MotionChannel> channels = motionChannelsAtG();
   Eigen::Vector3d offset = Eigen::Vector3d::Zero();
@@ -99,13 +100,15 @@ struct Sensor {
 
 Sensor sensorFrom(const Arguments& args, const SeakeepingModel& model) {
   Sensor s;
-  if (!args.has("imu")) return s;
+  if (args.has("imu") && args.has("point")) throw UsageError("--imu and --point: give one of them");
+  const std::string flag = args.has("imu") ? "imu" : args.has("point") ? "point" : "";
+  if (flag.empty()) return s;
   const ConfigNode root = loadYamlFile(args.text("hull"));
   const ConfigNode* list = root.find("points");
-  if (!list) throw UsageError("--imu " + args.text("imu") + ": the hull file has no points");
+  if (!list) throw UsageError("--" + flag + " " + args.text(flag) + ": the hull file has no points");
   const std::vector<ResponsePoint> points = parseResponsePoints(*list, "points");
-  const ResponsePoint& point = points[findPoint(points, args.text("imu"), "--imu")];
-  s.channels = imuChannels();
+  const ResponsePoint& point = points[findPoint(points, args.text(flag), "--" + flag)];
+  if (flag == "imu") s.channels = imuChannels();
   s.offset = offsetFromCentreOfGravity(point, model.description().mass);
   return s;
 }
@@ -113,7 +116,7 @@ Sensor sensorFrom(const Arguments& args, const SeakeepingModel& model) {
 int runSimulate(int argc, char** argv) {
   const std::set<std::string> known = {"hull", "speed", "drift-deg", "method", "threads", "cache-dir", "no-cache",
                                        "sea", "duration", "rate", "seed", "noise-snr", "frequencies", "directions",
-                                       "output", "imu", "help", kAcceptImplausibleHull};
+                                       "output", "imu", "point", "help", kAcceptImplausibleHull};
   const Arguments args(argc, argv, 2, known, {"no-cache", "help", kAcceptImplausibleHull});
   if (args.has("help")) {
     std::cout << "usage: drift_seakeeping_cli simulate-motions --hull FILE.yaml --sea SEA.yaml [options]\n"
@@ -130,6 +133,8 @@ int runSimulate(int argc, char** argv) {
                  "  --imu NAME              write what an IMU at the hull file's point NAME senses instead:\n"
                  "                          time,ax,ay,az,wx,wy,wz, the dynamic specific force [m/s^2] and the\n"
                  "                          angular rate [rad/s] in body axes\n"
+                 "  --point NAME            heave and sway of the hull file's point NAME instead of G (rotations\n"
+                 "                          unchanged)\n"
                  "Writes time,heave,roll,pitch,sway,yaw [s, m, rad] at G in body axes (docs/reference/CONVENTIONS.md).\n";
     return 0;
   }
@@ -241,7 +246,7 @@ MotionRecord loadMotions(const std::string& file, bool imu) {
 
 int runEstimate(int argc, char** argv) {
   const std::set<std::string> known = {"hull", "speed", "drift-deg", "method", "threads", "cache-dir", "no-cache",
-                                       "motions", "spectrum", "imu", "help", kAcceptImplausibleHull};
+                                       "motions", "spectrum", "imu", "point", "help", kAcceptImplausibleHull};
   const Arguments args(argc, argv, 2, known, {"no-cache", "help", kAcceptImplausibleHull});
   if (args.has("help")) {
     std::cout << "usage: drift_seakeeping_cli estimate-sea --hull FILE.yaml --motions FILE.csv [options]\n"
@@ -249,6 +254,8 @@ int runEstimate(int argc, char** argv) {
               << "  --motions FILE.csv      time,heave,roll,pitch[,sway][,yaw] [s, m, rad] at G, uniformly sampled\n"
                  "  --imu NAME              the record is an IMU's at the hull file's point NAME:\n"
                  "                          time,ax,ay,az,wx,wy,wz [s, m/s^2, rad/s] (as simulate-motions --imu writes)\n"
+                 "  --point NAME            the record's heave and sway are those of the hull file's point NAME\n"
+                 "                          (as simulate-motions --point writes)\n"
                  "  --spectrum OUT.csv      also write the estimated directional spectrum (omega_rad_s,heading_deg,\n"
                  "                          density_m2s_rad2)\n"
                  "Prints hs_m,tp_s,mean_wave_heading_deg,spread_deg,abic,flags: mean_wave_heading_deg is the relative\n"

@@ -48,7 +48,12 @@ double mirrorSign(MotionChannel channel) {
 
 std::complex<double> channelRao(MotionChannel channel, const FrequencyMotions& motions, const Eigen::Vector3d& sensor,
                                 double wave_heading, double gravity) {
-  if (!isImuChannel(channel)) return motions.amplitude(motionModeOf(channel));
+  if (!isImuChannel(channel)) {
+    const bool translation = channel == kChannelHeave || channel == kChannelSway;
+    if (!translation || sensor.isZero()) return motions.amplitude(motionModeOf(channel));
+    const PointRao point = pointRao(motions, sensor, wave_heading, gravity);  // s = xi + eta x r
+    return point.displacement(channel == kChannelHeave ? 2 : 1);
+  }
   if (channel >= kChannelAngularRateX)  // d/dt with exp(+i |omega_e| t)
     return std::complex<double>(0.0, std::abs(motions.encounter_frequency)) * motions.amplitude(motionModeOf(channel));
   const PointRao point = pointRao(motions, sensor, wave_heading, gravity);

@@ -2,7 +2,8 @@
 //  * channelRao against the rigid-body kinematics written out here: the displacement of the
 //    sensor s = xi + eta x r, its acceleration -omega_e^2 s, the specific force with the gravity
 //    of the tilted axes (f_x = a_x - g eta5, f_y = a_y + g eta4, f_z = a_z) and the angular rate
-//    i |omega_e| eta, for both signs of omega_e (to rounding);
+//    i |omega_e| eta, for both signs of omega_e (to rounding); heave and sway of a sensor at a
+//    point are the point's z and y displacement (the motions at G, bit for bit, at G);
 //  * the mirror property of every channel at zero drift (sensor on the centre plane): the RAO at
 //    -mu is mirrorSign times the RAO at mu, through the S-175 model;
 //  * the sea-state estimate from a simulated IMU record at the bridge (S-175, 8 m/s, 5 deg of
@@ -49,10 +50,14 @@ TEST(MotionRaos, ImuChannelsAreTheRigidBodyKinematicsAtTheSensor) {
         {kChannelSpecificForceX, -w2 * sx - g * pitch}, {kChannelSpecificForceY, -w2 * sy + g * roll},
         {kChannelSpecificForceZ, -w2 * sz},             {kChannelAngularRateX, i_w * roll},
         {kChannelAngularRateY, i_w * pitch},           {kChannelAngularRateZ, i_w * yaw},
-        {kChannelHeave, heave},                         {kChannelRoll, roll}};
+        {kChannelHeave, sz},                            {kChannelSway, sy},
+        {kChannelRoll, roll},                           {kChannelYaw, yaw}};
     for (const auto& [channel, value] : expected)
       EXPECT_LT(std::abs(channelRao(channel, m, r, 2.0, g) - value), 1e-12 * (1.0 + std::abs(value)))
           << motionChannelNames()[channel] << " omega_e " << we;
+    // a sensor at G: heave and sway are the motions at G, bit for bit
+    EXPECT_EQ(channelRao(kChannelHeave, m, Eigen::Vector3d::Zero(), 2.0, g), heave);
+    EXPECT_EQ(channelRao(kChannelSway, m, Eigen::Vector3d::Zero(), 2.0, g), sway);
   }
 }
 
