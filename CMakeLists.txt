@@ -9,14 +9,14 @@ endif()
 add_compile_options(-Wall -Wextra)
 
 find_package(catkin REQUIRED COMPONENTS
-  roscpp std_msgs geometry_msgs nav_msgs visualization_msgs diagnostic_updater
+  roscpp std_msgs geometry_msgs nav_msgs sensor_msgs visualization_msgs diagnostic_updater
   tf2 tf2_ros tf2_geometry_msgs message_generation std_srvs dynamic_reconfigure)
 find_package(Eigen3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(Threads REQUIRED)
 
 add_message_files(FILES FrequencyCoefficients.msg SeaState.msg MotionAmplitudes.msg
-  CriterionStatus.msg PointMotions.msg OperabilityMap.msg)
+  CriterionStatus.msg PointMotions.msg OperabilityMap.msg DirectionalSpectrum.msg)
 add_service_files(FILES ComputeCoefficients.srv ComputeMotions.srv ComputeOperability.srv)
 generate_messages(DEPENDENCIES std_msgs)
 generate_dynamic_reconfigure_options(cfg/Seakeeping.cfg)  # runtime changes of the node
@@ -24,7 +24,7 @@ generate_dynamic_reconfigure_options(cfg/Seakeeping.cfg)  # runtime changes of t
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${PROJECT_NAME}_core ${PROJECT_NAME}_mesh ${PROJECT_NAME}_ros
-  CATKIN_DEPENDS roscpp std_msgs geometry_msgs nav_msgs visualization_msgs diagnostic_updater
+  CATKIN_DEPENDS roscpp std_msgs geometry_msgs nav_msgs sensor_msgs visualization_msgs diagnostic_updater
                  tf2 tf2_ros tf2_geometry_msgs message_runtime std_srvs dynamic_reconfigure
   DEPENDS EIGEN3)
 

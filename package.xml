@@ -19,6 +19,8 @@
   <depend>geometry_msgs</depend>
   <!-- the optional nav_msgs/Odometry input (~navigation_input odometry) -->
   <depend>nav_msgs</depend>
+  <!-- the IMU input of the on-line sea-state estimate (sensor_msgs/Imu on imu) -->
+  <depend>sensor_msgs</depend>
   <depend>visualization_msgs</depend>
   <depend>diagnostic_updater</depend>
   <depend>tf2</depend>

@@ -40,7 +40,8 @@ const std::vector<std::string> kParameters = {
     // written by dynamic_reconfigure (cfg/Seakeeping.cfg); the node reads ~sea_state
     "sea_state_significant_wave_height", "sea_state_peak_period", "sea_state_mean_direction", "sea_state_spectrum",
     "sea_state_jonswap_gamma", "sea_state_spreading_exponent",
-    "points", "criteria", "operability", "polar_period", "accept_implausible_hull"};  // hull-file keys of the operability stage (operability.hpp)
+    "points", "criteria", "operability", "polar_period", "accept_implausible_hull",
+    "sea_state_source", "sea_state_estimation"};  // hull-file keys of the operability stage (operability.hpp)
 
 // Path of the private namespace in the tree: messages name the parameter, parseNodeOptions adds "~".
 const std::string kTopLevel = "";
@@ -267,6 +268,13 @@ void judgeHullPlausibility(const ConfigNode& params, NodeOptions& o) {
   }
 }
 
+// ~sea_state_source and ~sea_state_estimation; after the points (~sea_state_estimation/imu_point).
+void parseEstimation(const ConfigNode& params, NodeOptions& o) {
+  o.sea_state_source = parseSeaStateSource(params);
+  const std::vector<ResponsePoint> none;
+  o.sea_state_estimation = parseSeaStateEstimation(params, o.operability ? o.operability->points : none);
+}
+
 NodeOptions parseUnprefixed(const ConfigNode& params) {
   if (!params.isMap()) throw ConfigError("parameters: expected a map of private parameters, got " + params.typeName());
   NodeOptions o;
@@ -312,6 +320,7 @@ NodeOptions parseUnprefixed(const ConfigNode& params) {
     o.operability = std::make_shared<const SeakeepingSetup>(parseSeakeepingSetup(params, o.hull));
   else
     o.warnings.push_back("~points: not set, so no point_motions, operability or compute_operability");
+  parseEstimation(params, o);
   collectUnknown(params, o);
   return o;
 }
@@ -470,7 +479,8 @@ std::string describe(const NodeOptions& o) {
       << (o.use_current ? "true" : "false") << ", publish_spread " << (o.publish_spread ? "true" : "false")
       << ", low_speed_guard " << o.low_speed_guard
       << " m/s, velocity_time_constant " << o.velocity_time_constant << " s, max_input_age " << o.max_input_age
-      << " s, max_current_age " << o.max_current_age << " s";
+      << " s, max_current_age " << o.max_current_age << " s\n"
+      << describe(o.sea_state_source, o.sea_state_estimation);
   return out.str();
 }
 

@@ -19,6 +19,7 @@
 #include "drift_seakeeping/config_node.hpp"
 #include "drift_seakeeping/hull_description.hpp"
 #include "drift_seakeeping/ros/input_tracker.hpp"
+#include "drift_seakeeping/ros/sea_state_estimation_options.hpp"
 #include "drift_seakeeping/seakeeping_model.hpp"
 
 namespace drift_seakeeping {
@@ -104,6 +105,10 @@ struct NodeOptions {
   /// ~accept_implausible_hull: use a grossly implausible hull (core::implausibleHullFindings)
   /// instead of refusing it at load; its findings then make the model diagnostic WARN.
   bool accept_implausible_hull = false;
+  /// ~sea_state_source: where the predictions and the polar take the sea state from (restart only).
+  SeaStateSource sea_state_source = SeaStateSource::kParameter;
+  /// ~sea_state_estimation: the on-line estimate from the imu topic (restart only).
+  SeaStateEstimationOptions sea_state_estimation;
   /// The implausible-hull findings accepted by ~accept_implausible_hull (empty otherwise).
   std::vector<std::string> implausible_hull;
   /// Non-fatal findings (unknown top-level parameters); the hull's consistency warnings are the
