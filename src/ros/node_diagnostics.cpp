@@ -19,7 +19,7 @@ std::string age(const ros::Time& now, const ros::Time& then) {
 
 NodeDiagnostics::NodeDiagnostics(const ros::NodeHandle& nh, const ros::NodeHandle& pnh, NodeState& state,
                                  SharedModel& model, const NodeOptions& options, NodeInputs& inputs,
-                                 OperabilityPublisher* operability)
+                                 OperabilityPublisher* operability, SeaStateEstimationInput* estimation)
     : state_(state), model_(model), updater_(nh, pnh) {
   updater_.setHardwareID("none");
   updater_.add("model", this, &NodeDiagnostics::diagnoseModel);
@@ -28,6 +28,7 @@ NodeDiagnostics::NodeDiagnostics(const ros::NodeHandle& nh, const ros::NodeHandl
   if (options.navigation_input != NavigationInput::kTopics)
     updater_.add("navigation", &inputs, &NodeInputs::diagnoseNavigation);
   if (operability) updater_.add("operability", operability, &OperabilityPublisher::diagnose);
+  if (estimation) updater_.add("sea_state_estimation", estimation, &SeaStateEstimationInput::diagnose);
   // The timer sets the period: update() would skip ticks that come a little early against the
   // updater's own schedule.
   ros::NodeHandle timer_node(nh);

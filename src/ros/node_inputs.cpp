@@ -38,18 +38,24 @@ void NodeInputs::subscribe(ros::NodeHandle& nh) {
   const ros::TransportHints hints = ros::TransportHints().tcpNoDelay();
   if (options_.navigation_input != NavigationInput::kTopics) {  // replaces drift_angle, heading, speed, tf timer
     subscribeNavigation(nh, hints);
-    sea_state_subscriber_ = nh.subscribe("sea_state", 10, &NodeInputs::onSeaState, this, hints);
+    subscribeSeaState(nh, hints);
     return;
   }
   drift_angle_subscriber_ = nh.subscribe("drift_angle", 10, &NodeInputs::onDriftAngle, this, hints);
   speed_subscriber_ = nh.subscribe("speed", 10, &NodeInputs::onSpeed, this, hints);
-  sea_state_subscriber_ = nh.subscribe("sea_state", 10, &NodeInputs::onSeaState, this, hints);
+  subscribeSeaState(nh, hints);
   if (options_.heading_source == HeadingSource::kTopic) {
     heading_subscriber_ = nh.subscribe("heading", 10, &NodeInputs::onHeading, this, hints);
   } else {
     tf_listener_ = std::make_unique<tf2_ros::TransformListener>(tf_buffer_, nh);
     tf_timer_ = nh.createTimer(ros::Duration(1.0 / options_.tf_rate), &NodeInputs::onTfTimer, this);
   }
+}
+
+// The sea_state topic, unless the sea state is the on-line estimate (~sea_state_source estimated).
+void NodeInputs::subscribeSeaState(ros::NodeHandle& nh, const ros::TransportHints& hints) {
+  if (options_.sea_state_source == SeaStateSource::kEstimated) return;
+  sea_state_subscriber_ = nh.subscribe("sea_state", 10, &NodeInputs::onSeaState, this, hints);
 }
 
 void NodeInputs::onDriftAngle(const std_msgs::Float64::ConstPtr& msg) {

@@ -15,7 +15,8 @@ namespace {
 const char* const kRestartOnly[] = {"heading_source", "world_frame", "base_frame", "frame_id",
                                     "tf_rate", "diagnostic_period", "master_check_period",
                                     "navigation_input", "use_current", "low_speed_guard",
-                                    "velocity_time_constant", "max_input_age", "max_current_age"};
+                                    "velocity_time_constant", "max_input_age", "max_current_age",
+                                    "sea_state_source", "sea_state_estimation"};
 
 void keepRestartOnly(const NodeOptions& started, NodeOptions& next) {
   next.heading_source = started.heading_source;
@@ -32,6 +33,9 @@ void keepRestartOnly(const NodeOptions& started, NodeOptions& next) {
   next.velocity_time_constant = started.velocity_time_constant;
   next.max_input_age = started.max_input_age;
   next.max_current_age = started.max_current_age;
+  // the imu subscription, the estimation thread and the sea_state subscription are set up once
+  next.sea_state_source = started.sea_state_source;
+  next.sea_state_estimation = started.sea_state_estimation;
 }
 
 // Restart-only parameters of `next` that differ from the running node's, comma-separated.
@@ -44,7 +48,9 @@ std::string restartOnlyChanges(const NodeOptions& started, const NodeOptions& ne
                           next.low_speed_guard != started.low_speed_guard,
                           next.velocity_time_constant != started.velocity_time_constant,
                           next.max_input_age != started.max_input_age,
-                          next.max_current_age != started.max_current_age};
+                          next.max_current_age != started.max_current_age,
+                          next.sea_state_source != started.sea_state_source,
+                          !sameEstimationSettings(next.sea_state_estimation, started.sea_state_estimation)};
   std::string out;
   for (size_t i = 0; i < sizeof(differs) / sizeof(differs[0]); ++i)
     if (differs[i]) out += std::string(out.empty() ? "" : ", ") + "~" + kRestartOnly[i];
@@ -94,7 +100,10 @@ SeakeepingNode::SeakeepingNode(const ros::NodeHandle& nh, const ros::NodeHandle&
     operability_ = std::make_unique<OperabilityPublisher>(nh_, service_node, model_, service_model_, options_);
   }
   inputs_ = std::make_unique<NodeInputs>(nh_, state_, model_, options_);
-  diagnostics_ = std::make_unique<NodeDiagnostics>(nh_, pnh_, state_, model_, options_, *inputs_, operability_.get());
+  if (estimationRuns(options_.sea_state_source, options_.sea_state_estimation))
+    estimation_ = std::make_unique<SeaStateEstimationInput>(nh_, state_, model_, service_model_, options_);
+  diagnostics_ = std::make_unique<NodeDiagnostics>(nh_, pnh_, state_, model_, options_, *inputs_, operability_.get(),
+                                                   estimation_.get());
   reconfigure_ = std::make_unique<NodeReconfigure>(pnh_, state_,
                                                    [this](const NodeOptions& next) { applySettings(next, "reconfigure"); });
   service_spinner_.start();
@@ -127,6 +136,7 @@ bool SeakeepingNode::onReload(std_srvs::Trigger::Request&, std_srvs::Trigger::Re
 void SeakeepingNode::cancelComputations() {
   state_.cancel.cancel();
   if (operability_) operability_->cancelComputations();
+  if (estimation_) estimation_->cancelComputations();
 }
 
 bool SeakeepingNode::reload(std::string& message) {
@@ -166,7 +176,8 @@ void SeakeepingNode::applySettings(const NodeOptions& next, const char* trigger)
   state_.settings_ptr = applied;
   ++state_.settings_generation;
   state_.tracker.setThresholds(thresholdsOf(*applied));
-  if (!sameSeaState(previous_sea, applied->sea_state)) {
+  // ~sea_state changes replace the sea state only when it is the source (sea_state_estimation_options.hpp)
+  if (options_.sea_state_source == SeaStateSource::kParameter && !sameSeaState(previous_sea, applied->sea_state)) {
     state_.status.sea_state = ros::Time::now();
     state_.tracker.setSeaState(applied->sea_state, state_.status.sea_state);
   }

@@ -1,6 +1,7 @@
 // The /diagnostics of drift_seakeeping_node (seakeeping_node.hpp): the diagnostic_updater and its
 // timer, with the tasks "model", "predictions", "computations", and the parts' own "navigation"
-// (NodeInputs) and "operability" (OperabilityPublisher) when those are on.
+// (NodeInputs), "operability" (OperabilityPublisher) and "sea_state_estimation"
+// (SeaStateEstimationInput) when those are on.
 #pragma once
 
 #include <diagnostic_updater/diagnostic_updater.h>
@@ -10,6 +11,7 @@
 #include "drift_seakeeping/ros/node_state.hpp"
 #include "drift_seakeeping/ros/operability_publisher.hpp"
 #include "drift_seakeeping/ros/parameters.hpp"
+#include "drift_seakeeping/ros/sea_state_estimation_input.hpp"
 #include "drift_seakeeping/ros/shared_model.hpp"
 
 namespace drift_seakeeping {
@@ -17,10 +19,11 @@ namespace ros_interface {
 
 class NodeDiagnostics {
  public:
-  /// Sets up the updater on (nh, pnh) and updates it every ~diagnostic_period. `inputs` and
-  /// `operability` (may be null) and the other references outlive this object.
+  /// Sets up the updater on (nh, pnh) and updates it every ~diagnostic_period. `inputs`,
+  /// `operability` and `estimation` (both may be null) and the other references outlive this object.
   NodeDiagnostics(const ros::NodeHandle& nh, const ros::NodeHandle& pnh, NodeState& state, SharedModel& model,
-                  const NodeOptions& options, NodeInputs& inputs, OperabilityPublisher* operability);
+                  const NodeOptions& options, NodeInputs& inputs, OperabilityPublisher* operability,
+                  SeaStateEstimationInput* estimation = nullptr);
   NodeDiagnostics(const NodeDiagnostics&) = delete;
   NodeDiagnostics& operator=(const NodeDiagnostics&) = delete;
 

@@ -41,6 +41,7 @@ class NodeInputs {
 
  private:
   void subscribe(ros::NodeHandle& nh);
+  void subscribeSeaState(ros::NodeHandle& nh, const ros::TransportHints& hints);
   void onDriftAngle(const std_msgs::Float64::ConstPtr& msg);
   void onHeading(const std_msgs::Float64::ConstPtr& msg);
   void onSpeed(const std_msgs::Float64::ConstPtr& msg);

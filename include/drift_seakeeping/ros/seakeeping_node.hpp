@@ -6,6 +6,7 @@
 //   PredictionPublisher  the worker thread: predict, motion_amplitudes, strip_markers
 //   NodeServices         ~compute_coefficients, ~compute_motions on the service queue and model
 //   OperabilityPublisher point_motions, operability, ~compute_operability (with ~points, ~criteria)
+//   SeaStateEstimationInput  imu, sea_state_estimate: the on-line sea-state estimate (when it runs)
 //   NodeDiagnostics      the diagnostic_updater and its tasks
 //   NodeReconfigure      the dynamic_reconfigure server (cfg/Seakeeping.cfg)
 // Threading: input callbacks only validate, store the value in the InputTracker and notify the
@@ -33,6 +34,7 @@
 #include "drift_seakeeping/ros/operability_publisher.hpp"
 #include "drift_seakeeping/ros/parameters.hpp"
 #include "drift_seakeeping/ros/prediction_publisher.hpp"
+#include "drift_seakeeping/ros/sea_state_estimation_input.hpp"
 #include "drift_seakeeping/ros/shared_model.hpp"
 
 namespace drift_seakeeping {
@@ -82,6 +84,9 @@ class SeakeepingNode {
   std::unique_ptr<PredictionPublisher> prediction_;
   /// Subscriptions, tf timer, navigation inputs: into state_'s tracker.
   std::unique_ptr<NodeInputs> inputs_;
+  /// imu -> sea_state_estimate and, with ~sea_state_source estimated, the sea state (null when the
+  /// estimate does not run); its thread uses both models and state_.
+  std::unique_ptr<SeaStateEstimationInput> estimation_;
   /// ~compute_coefficients, ~compute_motions on the service queue and model.
   std::unique_ptr<NodeServices> services_;
   /// The diagnostic tasks (also of inputs_ and operability_): destroyed first.
