@@ -192,6 +192,10 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest_gtest(test_node_spread test/ros/node_spread.test test/ros/test_node_spread.cpp)
   target_link_libraries(test_node_spread ${PROJECT_NAME}_ros ${DS_YAML_LIBRARY})
   target_compile_definitions(test_node_spread PRIVATE DS_CONFIG_DIR="${DS_CONFIG_DIR}")
+  # the on-line sea-state estimate: a simulated IMU record published faster than real time
+  add_rostest_gtest(test_node_sea_state test/ros/node_sea_state.test test/ros/test_node_sea_state.cpp)
+  target_link_libraries(test_node_sea_state ${PROJECT_NAME}_ros ${DS_YAML_LIBRARY})
+  target_compile_definitions(test_node_sea_state PRIVATE DS_CONFIG_DIR="${DS_CONFIG_DIR}")
   # Fuzzing (docs/validation/RELIABILITY.md): scripts/run_fuzz.sh build (run_tests.sh does it) makes
   # build-fuzz/; each fuzz target then runs DS_FUZZ_SECONDS under ASan/UBSan. A crash, leak, hang
   # or UB report fails the test. The same build holds every core gtest under ASan/UBSan: each runs
