@@ -161,6 +161,8 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_navigation_input ${PROJECT_NAME}_ros gtest_main)
   catkin_add_gtest(test_prediction_priority test/ros/test_prediction_priority.cpp)
   target_link_libraries(test_prediction_priority ${PROJECT_NAME}_ros gtest_main)
+  catkin_add_gtest(test_sea_state_estimation_input test/ros/test_sea_state_estimation_input.cpp)
+  target_link_libraries(test_sea_state_estimation_input ${PROJECT_NAME}_ros ${DS_YAML_LIBRARY} gtest_main)
   find_package(rostest REQUIRED)
   add_rostest_gtest(test_node_interface test/ros/node_interface.test
     test/ros/test_node_interface.cpp)

@@ -1,0 +1,177 @@
+// The pieces of the node's on-line sea-state estimate without a master: the IMU window (time
+// order, gaps, roll-over), the window's mean condition and stationarity measures, the resampling,
+// the message of an estimate (ENU directions, never NaN), the conversion into the node's sea state
+// and the parameters' defaults and errors.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "drift_seakeeping/ros/imu_window.hpp"
+#include "drift_seakeeping/ros/sea_state_estimation_input.hpp"
+#include "drift_seakeeping/ros/sea_state_estimation_options.hpp"
+#include "drift_seakeeping/yaml_config.hpp"
+#include "test_helpers.hpp"
+
+namespace drift_seakeeping {
+namespace ros_interface {
+namespace {
+
+using namespace drift_seakeeping::core;
+using drift_seakeeping_test::errorOf;
+
+ImuSample sampleAt(double time, double value = 0.0, double heading = 0.0, double speed = 5.0) {
+  ImuSample s;
+  s.time = time;
+  s.values.setConstant(value);
+  s.heading = heading;
+  s.speed = speed;
+  return s;
+}
+
+TEST(ImuWindow, RefusesTimeGoingBackwardsAndRollsOver) {
+  ImuWindow window(10.0, 1.0);
+  EXPECT_EQ(window.add(sampleAt(0.0)), "");
+  EXPECT_NE(window.add(sampleAt(0.0)), "");   // the same stamp
+  EXPECT_NE(window.add(sampleAt(-1.0)), "");  // backwards
+  for (int n = 1; n <= 200; ++n) EXPECT_EQ(window.add(sampleAt(0.1 * n)), "");
+  EXPECT_TRUE(window.full());
+  EXPECT_NEAR(window.span(), 10.0, 1e-9);
+  EXPECT_DOUBLE_EQ(window.fill(), 1.0);
+  EXPECT_NEAR(window.samples().front().time, 10.0, 1e-9);
+}
+
+TEST(ImuWindow, AGapRestartsTheWindow) {
+  ImuWindow window(10.0, 1.0);
+  for (int n = 0; n < 50; ++n) window.add(sampleAt(0.1 * n));
+  EXPECT_NEAR(window.fill(), 0.49, 1e-9);
+  EXPECT_FALSE(window.full());
+  window.add(sampleAt(7.0));  // 2.1 s after the last sample
+  EXPECT_EQ(window.gaps(), 1u);
+  EXPECT_EQ(window.samples().size(), 1u);
+}
+
+TEST(WindowCondition, CircularMeanHeadingAndRanges) {
+  std::vector<ImuSample> samples = {sampleAt(0.0, 0.0, kPi - 0.1, 4.0), sampleAt(0.1, 0.0, -kPi + 0.1, 6.0)};
+  const WindowCondition c = windowCondition(samples);
+  EXPECT_NEAR(std::abs(c.heading), kPi, 1e-12);  // across the wrap, not 0
+  EXPECT_NEAR(c.heading_range, 0.2, 1e-12);
+  EXPECT_NEAR(c.speed, 5.0, 1e-12);
+  EXPECT_NEAR(c.speed_range, 2.0, 1e-12);
+}
+
+TEST(ResampleUniform, InterpolatesLinearlyOntoTheRate) {
+  std::vector<ImuSample> samples = {sampleAt(0.0, 0.0), sampleAt(0.3, 3.0), sampleAt(1.0, 10.0)};  // uneven
+  const Eigen::MatrixXd x = resampleUniform(samples, 10.0);
+  ASSERT_EQ(x.rows(), 11);
+  for (int n = 0; n < 11; ++n) EXPECT_NEAR(x(n, 2), 10.0 * 0.1 * n, 1e-9) << n;
+}
+
+TEST(SpreadingExponent, InvertsTheCos2sSpread) {
+  for (double s : {0.5, 2.0, 10.0, 75.0}) EXPECT_NEAR(spreadingExponentOfSpread(std::sqrt(2.0 / (s + 1.0))), s, 1e-9);
+  EXPECT_EQ(spreadingExponentOfSpread(2.0), 0.0);  // wider than cos-2s with s = 0 (spread 81 deg)
+  EXPECT_EQ(spreadingExponentOfSpread(0.0), kMaxSpreadingExponent);
+}
+
+SeaStateEstimate validEstimate() {
+  SeaStateEstimate e;
+  e.valid = true;
+  e.grid = makeDirectionalGrid(0.3, 1.2, 4, 8);
+  e.spectrum = Eigen::VectorXd::Constant(e.grid.size(), 0.1);
+  e.significant_wave_height = 2.0, e.peak_period = 9.0, e.mean_direction = kPi / 2, e.directional_spread = 0.4;
+  e.partitions.resize(1);
+  e.partitions[0].summary = {2.0, 9.0, kPi / 2, 0.4};
+  e.partitions[0].energy_fraction = 1.0;
+  e.flags = {"following_sea_ambiguity"};
+  return e;
+}
+
+TEST(SpectrumMessage, DirectionsAreEnuTowardsAndTheLayoutIsDirectionMajor) {
+  WindowCondition c;
+  c.heading = kPi / 4;  // bow to the north-east
+  const auto m = spectrumMessage(validEstimate(), c);
+  EXPECT_FALSE(m.no_estimate);
+  EXPECT_TRUE(m.following_sea_ambiguity);
+  EXPECT_NEAR(m.mean_direction, 3 * kPi / 4, 1e-12);  // waves towards port: ENU 135 deg
+  ASSERT_EQ(m.directions.size(), 8u);
+  const DirectionalGrid grid = makeDirectionalGrid(0.3, 1.2, 4, 8);
+  for (int d = 0; d < 8; ++d) EXPECT_NEAR(m.directions[d], wrapAngle(kPi / 4 + grid.direction(d)), 1e-12);
+  EXPECT_EQ(m.density.size(), 32u);
+  ASSERT_EQ(m.partition_mean_direction.size(), 1u);
+  EXPECT_NEAR(m.partition_mean_direction[0], 3 * kPi / 4, 1e-12);
+}
+
+TEST(SpectrumMessage, NoEstimateAndNaNGiveZerosAndFlags) {
+  SeaStateEstimate none;
+  none.flags = {"low_response"};
+  const auto a = spectrumMessage(none, WindowCondition());
+  EXPECT_TRUE(a.no_estimate);
+  EXPECT_TRUE(a.low_response);
+  EXPECT_EQ(a.hs, 0.0);
+  EXPECT_TRUE(a.density.empty());
+  SeaStateEstimate nan = validEstimate();
+  nan.spectrum(3) = std::numeric_limits<double>::quiet_NaN();
+  const auto b = spectrumMessage(nan, WindowCondition());
+  EXPECT_TRUE(b.no_estimate);
+  EXPECT_TRUE(b.density.empty());
+  EXPECT_EQ(b.flags.back(), "non_finite_estimate");
+}
+
+TEST(SeaStateOfEstimate, HsTpDirectionSpreadAndTheShapeOfTheParameter) {
+  WindowCondition c;
+  c.heading = 0.5;
+  auto m = spectrumMessage(validEstimate(), c);
+  ::drift_seakeeping::SeaState shape = defaultSeaState();
+  shape.jonswap_gamma = 2.0;
+  const auto sea = seaStateOfEstimate(m, shape);
+  EXPECT_EQ(sea.significant_wave_height, 2.0);
+  EXPECT_EQ(sea.peak_period, 9.0);
+  EXPECT_NEAR(sea.mean_direction, 0.5 + kPi / 2, 1e-12);
+  EXPECT_NEAR(sea.spreading_exponent, 2.0 / 0.16 - 1.0, 1e-9);
+  EXPECT_EQ(sea.jonswap_gamma, 2.0);
+  m.tp = 50.0;  // beyond the core's limit
+  EXPECT_NE(errorOf<ConfigError>([&] { seaStateOfEstimate(m, shape); }).find("sea_state_estimate.peak_period"),
+            std::string::npos);
+}
+
+ConfigNode parameters(const std::string& yaml) { return parseYamlString(yaml); }
+
+TEST(SeaStateEstimationOptions, DefaultsValuesAndErrors) {
+  const std::vector<ResponsePoint> points = {{"bridge", 26.25, 0.0, 27.4, true}};
+  EXPECT_EQ(parseSeaStateSource(ConfigNode::map()), SeaStateSource::kParameter);
+  EXPECT_EQ(parseSeaStateSource(parameters("sea_state_source: estimated")), SeaStateSource::kEstimated);
+  EXPECT_EQ(errorOf<ConfigError>([] { parseSeaStateSource(parameters("sea_state_source: radar")); })
+                .rfind("sea_state_source: must be 'parameter', 'topic' or 'estimated'", 0),
+            0u);
+  const SeaStateEstimationOptions defaults = parseSeaStateEstimation(ConfigNode::map(), points);
+  EXPECT_EQ(defaults.window, 1200.0);
+  EXPECT_EQ(defaults.period, 60.0);
+  EXPECT_FALSE(estimationRuns(SeaStateSource::kParameter, defaults));
+  EXPECT_TRUE(estimationRuns(SeaStateSource::kEstimated, defaults));
+  const SeaStateEstimationOptions o = parseSeaStateEstimation(
+      parameters("sea_state_estimation: {imu_point: bridge, window: 600.0, frequency_count: 14}"), points);
+  EXPECT_EQ(o.imu_point, "bridge");
+  EXPECT_EQ(o.window, 600.0);
+  EXPECT_EQ(o.estimator.frequency_count, 14);
+  EXPECT_FALSE(sameEstimationSettings(o, defaults));
+  const std::pair<const char*, const char*> bad[] = {
+      {"{imu_point: mast}", "sea_state_estimation.imu_point: no point 'mast'"},
+      {"{window: 0}", "sea_state_estimation.window: must be > 0"},
+      {"{window: 300.0}", "sea_state_estimation.window: must hold two Welch segments"},
+      {"{period: .nan}", "sea_state_estimation.period:"},
+      {"{max_heading_change: -1}", "sea_state_estimation.max_heading_change: must be >= 0"},
+      {"{frequency_count: 2}", "sea_state_estimation.frequency_count: must be in [4, 200]"},
+      {"{hyperparameters: []}", "sea_state_estimation.hyperparameters: must not be empty"},
+      {"{windows: 600}", "sea_state_estimation"},
+  };
+  for (const auto& c : bad) {
+    const std::string message = errorOf<ConfigError>(
+        [&] { parseSeaStateEstimation(parameters(std::string("sea_state_estimation: ") + c.first), points); });
+    EXPECT_EQ(message.rfind(c.second, 0), 0u) << c.first << "\n  got: " << message;
+  }
+}
+
+}  // namespace
+}  // namespace ros_interface
+}  // namespace drift_seakeeping
