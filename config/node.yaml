@@ -63,3 +63,16 @@ master_check_period: 1.0
 # Operability (with the hull file's points and criteria): at most one polar starts per
 # polar_period [s]; the sea-state and drift changes in between are coalesced (0: after every change).
 polar_period: 10.0
+
+# Sea state of the predictions and the polar: parameter (sea_state above, replaced by sea_state
+# messages and run-time changes), topic (sea_state messages only) or estimated (the on-line
+# estimate from the imu topic, docs/reference/ROS_INTERFACE.md "Sea state estimated from the
+# ship's motions"). The estimate's settings, with their defaults:
+sea_state_source: parameter
+# sea_state_estimation:
+#   enabled: false               # publish sea_state_estimate without using it
+#   imu_point: ""                # a name of points (body axes); empty: the IMU's pose from tf
+#   window: 1200.0               # [s] sliding window
+#   period: 60.0                 # [s] between estimates
+#   max_heading_change: 0.17453292519943295   # [rad] = 10 deg in a window, else non_stationary
+#   max_speed_change: 1.0        # [m/s] in a window, else non_stationary

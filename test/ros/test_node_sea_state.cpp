@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <memory>
 #include <string>
@@ -40,7 +41,7 @@ namespace core = drift_seakeeping::core;
 const std::string kNode = "/drift_seakeeping_node";
 const std::string kHull = std::string(DS_CONFIG_DIR) + "/s175.yaml";
 constexpr double kRate = 10.0;      // [Hz] of the simulated IMU
-constexpr double kRecord = 600.0;   // [s] one record = the node's window
+double kRecord = 600.0;             // [s] one record = the node's window (its parameter)
 constexpr double kSpeed = 5.0;      // [m/s] the node's ~speed
 const double kDegree = core::kPi / 180.0;
 
@@ -90,6 +91,7 @@ bool finite(const DirectionalSpectrum& m) {
 class NodeSeaState : public ::testing::Test {
  protected:
   static void SetUpTestCase() {
+    ros::param::get(kNode + "/sea_state_estimation/window", kRecord);
     imu_record_ = simulatedImu();
     start_ = ros::Time::now().toSec() - 3.0 * kRecord - 10.0;  // three records, all in the past
   }
@@ -169,6 +171,7 @@ TEST_F(NodeSeaState, EstimatesTheSimulatedSea) {
   ASSERT_EQ(e.density.size(), e.frequencies.size() * e.directions.size());
   ASSERT_FALSE(e.partition_hs.empty());
   EXPECT_GT(e.cpu_time, 0.0);
+  RecordProperty("estimate_cpu_time_s", std::to_string(e.cpu_time));  // in the test's XML result
   // ~sea_state_source estimated: the predictions use the estimate (Hs, Tp, ENU direction, s(spread))
   MotionAmplitudes after;
   ASSERT_TRUE(motions.waitFor(

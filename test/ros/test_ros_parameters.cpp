@@ -179,6 +179,7 @@ TEST(NodeOptions, ShippedNodeYamlRepeatsTheCodeDefaults) {
   EXPECT_EQ(shipped.model.strip_count, code.model.strip_count);
   EXPECT_EQ(shipped.tf_rate, code.tf_rate);
   EXPECT_EQ(shipped.polar_period, code.polar_period);
+  EXPECT_EQ(shipped.sea_state_source, code.sea_state_source);
   EXPECT_TRUE(shipped.warnings.empty());
 }
 
