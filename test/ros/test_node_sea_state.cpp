@@ -8,6 +8,9 @@
 //    (tolerances at EstimatesTheSimulatedSea), and motion_amplitudes switches to that sea state;
 //  * a record of zeros gives "no estimate" (never a NaN) and the node keeps the previous sea state;
 //  * a heading change inside the window gives non_stationary, and /diagnostics reports the state.
+// node_sea_state_tf.test runs the first case again with the IMU's pose from tf2 instead of a named
+// point (test parameter ~imu_yaw: the sensor's axes turned about z from the body's, so the test
+// publishes the body vectors turned back) and checks that a frame without a transform is dropped.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -92,6 +95,7 @@ class NodeSeaState : public ::testing::Test {
  protected:
   static void SetUpTestCase() {
     ros::param::get(kNode + "/sea_state_estimation/window", kRecord);
+    ros::param::get("~imu_yaw", imu_yaw_);
     imu_record_ = simulatedImu();
     start_ = ros::Time::now().toSec() - 3.0 * kRecord - 10.0;  // three records, all in the past
   }
@@ -103,6 +107,15 @@ class NodeSeaState : public ::testing::Test {
     ASSERT_TRUE(waitForSubscriber(heading_, 10.0));
   }
 
+  // A body-axes vector in the IMU's axes (turned by imu_yaw_ about z).
+  static geometry_msgs::Vector3 inImuAxes(double x, double y, double z) {
+    geometry_msgs::Vector3 v;
+    v.x = std::cos(imu_yaw_) * x + std::sin(imu_yaw_) * y;
+    v.y = -std::sin(imu_yaw_) * x + std::cos(imu_yaw_) * y;
+    v.z = z;
+    return v;
+  }
+
   // Publishes record `k` (stamps start_ + k kRecord + n / kRate) of `values` (samples x 6); calls
   // `halfway` at its middle. Returns the stamp of its last sample.
   double publishRecord(int k, const Eigen::MatrixXd& values, const std::function<void()>& halfway = {}) {
@@ -112,14 +125,10 @@ class NodeSeaState : public ::testing::Test {
       sensor_msgs::Imu msg;
       stamp = start_ + k * kRecord + n / kRate;
       msg.header.stamp = ros::Time(stamp);
-      msg.header.frame_id = "imu_link";  // not looked up: ~sea_state_estimation/imu_point
+      msg.header.frame_id = "imu_link";  // looked up only without ~sea_state_estimation/imu_point
       msg.orientation_covariance[0] = -1.0;
-      msg.linear_acceleration.x = values(n, 0);
-      msg.linear_acceleration.y = values(n, 1);
-      msg.linear_acceleration.z = values(n, 2) + gravity;  // REP 145: +g at rest
-      msg.angular_velocity.x = values(n, 3);
-      msg.angular_velocity.y = values(n, 4);
-      msg.angular_velocity.z = values(n, 5);
+      msg.linear_acceleration = inImuAxes(values(n, 0), values(n, 1), values(n, 2) + gravity);  // REP 145: +g at rest
+      msg.angular_velocity = inImuAxes(values(n, 3), values(n, 4), values(n, 5));
       imu_.publish(msg);
       if (n % 200 == 199) ros::WallDuration(0.03).sleep();  // within the node's queue of 1000
       if (halfway && n == values.rows() / 2) {
@@ -139,11 +148,13 @@ class NodeSeaState : public ::testing::Test {
 
   static Eigen::MatrixXd imu_record_;
   static double start_;
+  static double imu_yaw_;  // [rad]
   ros::NodeHandle nh_;
   ros::Publisher imu_, heading_;
 };
 Eigen::MatrixXd NodeSeaState::imu_record_;
 double NodeSeaState::start_ = 0.0;
+double NodeSeaState::imu_yaw_ = 0.0;
 
 // Tolerances. The test checks the node's part (units, axes, frames, window, ENU directions), not the
 // estimator's statistics (the benchmark's, docs/validation/SEA_STATE_BENCHMARK.md), so the record
@@ -237,6 +248,26 @@ TEST_F(NodeSeaState, HeadingChangeIsNonStationary) {
     return false;
   };
   EXPECT_TRUE(diagnostics.waitFor(reports, 10.0));
+}
+
+// node_sea_state_tf.test: the IMU's pose from tf2; a frame without a transform is dropped.
+TEST_F(NodeSeaState, FrameWithoutTransformIsDropped) {
+  std::string point;
+  if (ros::param::get(kNode + "/sea_state_estimation/imu_point", point) && !point.empty())
+    GTEST_SKIP() << "the IMU is at a named point: the frame is not looked up";
+  Inbox<diagnostic_msgs::DiagnosticArray> diagnostics(nh_, "/diagnostics");
+  sensor_msgs::Imu msg;
+  msg.header.stamp = ros::Time::now();
+  msg.header.frame_id = "nowhere";
+  msg.linear_acceleration.z = 9.81;
+  imu_.publish(msg);
+  auto dropped = [](const diagnostic_msgs::DiagnosticArray& a) {
+    for (const diagnostic_msgs::DiagnosticStatus& s : a.status)
+      for (const diagnostic_msgs::KeyValue& kv : s.values)
+        if (kv.key == "last dropped sample" && kv.value.find("'nowhere'") != std::string::npos) return true;
+    return false;
+  };
+  EXPECT_TRUE(diagnostics.waitFor(dropped, 10.0));
 }
 
 }  // namespace
