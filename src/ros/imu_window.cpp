@@ -53,15 +53,49 @@ WindowCondition windowCondition(const std::vector<ImuSample>& samples) {
   return c;
 }
 
+namespace {
+
+// The interval a sample stands for: from the midpoint with its predecessor to the one with its
+// successor (half a spacing beyond the ends).
+double intervalStart(const std::vector<ImuSample>& s, std::size_t j) {
+  return j == 0 ? s[0].time - 0.5 * (s[1].time - s[0].time) : 0.5 * (s[j - 1].time + s[j].time);
+}
+double intervalEnd(const std::vector<ImuSample>& s, std::size_t j) {
+  const std::size_t last = s.size() - 1;
+  return j == last ? s[last].time + 0.5 * (s[last].time - s[last - 1].time) : 0.5 * (s[j].time + s[j + 1].time);
+}
+
+// The mean over [low, high) of the samples held over their intervals, from sample `first` on.
+Eigen::Matrix<double, 6, 1> boxMean(const std::vector<ImuSample>& s, std::size_t first, double low, double high) {
+  Eigen::Matrix<double, 6, 1> sum = Eigen::Matrix<double, 6, 1>::Zero();
+  double weight = 0.0;
+  for (std::size_t j = first; j < s.size() && intervalStart(s, j) < high; ++j) {
+    const double w = std::min(high, intervalEnd(s, j)) - std::max(low, intervalStart(s, j));
+    if (w > 0.0) sum += w * s[j].values, weight += w;
+  }
+  return sum / weight;
+}
+
+}  // namespace
+
 Eigen::MatrixXd resampleUniform(const std::vector<ImuSample>& samples, double rate) {
   if (samples.size() < 2 || !(rate > 0.0)) throw std::invalid_argument("resampleUniform: two samples and a rate");
-  const double t0 = samples.front().time;
+  const double t0 = samples.front().time, half = 0.5 / rate;
   const int count = static_cast<int>(std::floor((samples.back().time - t0) * rate + 1e-9)) + 1;
   Eigen::MatrixXd out(count, 6);
-  std::size_t k = 0;  // samples[k].time <= t < samples[k + 1].time
+  std::size_t k = 0;      // samples[k].time <= t < samples[k + 1].time
+  std::size_t first = 0;  // first sample whose interval reaches into the bin [t - half, t + half)
   for (int n = 0; n < count; ++n) {
     const double t = t0 + n / rate;
     while (k + 2 < samples.size() && samples[k + 1].time <= t) ++k;
+    while (first + 1 < samples.size() && intervalEnd(samples, first) <= t - half) ++first;
+    int in_bin = 0;
+    for (std::size_t j = first; j < samples.size() && samples[j].time < t + half; ++j)
+      in_bin += samples[j].time >= t - half;
+    if (in_bin >= 2) {  // a faster sensor: the bin's mean (multiples of the rate do not alias)
+      out.row(n) = boxMean(samples, first, t - half, t + half).transpose();
+      continue;
+    }
     const ImuSample &a = samples[k], &b = samples[k + 1];
     const double w = std::clamp((t - a.time) / (b.time - a.time), 0.0, 1.0);
     out.row(n) = ((1.0 - w) * a.values + w * b.values).transpose();

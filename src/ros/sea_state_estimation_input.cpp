@@ -9,8 +9,8 @@
 
 #include "drift_seakeeping/motion_raos.hpp"
 #include "drift_seakeeping/operability.hpp"
-#include "drift_seakeeping/request_limits.hpp"
 #include "drift_seakeeping/ros/navigation_messages.hpp"
+#include "drift_seakeeping/ros/sea_state_estimate_message.hpp"
 
 namespace drift_seakeeping {
 namespace ros_interface {
@@ -25,82 +25,10 @@ double threadCpuTime() {
   return t.tv_sec + 1e-9 * t.tv_nsec;
 }
 
-bool hasFlag(const std::vector<std::string>& flags, const std::string& flag) {
-  return std::find(flags.begin(), flags.end(), flag) != flags.end();
-}
-
-bool allFinite(const Msg& m) {
-  const double scalars[] = {m.window_duration, m.heading, m.speed, m.drift_angle, m.hs, m.tp, m.mean_direction,
-                            m.spread, m.abic, m.cpu_time};
-  auto finite = [](double v) { return std::isfinite(v); };
-  const std::vector<double>* arrays[] = {&m.frequencies, &m.directions, &m.density, &m.partition_hs,
-                                         &m.partition_tp, &m.partition_mean_direction, &m.partition_spread,
-                                         &m.partition_energy_fraction};
-  for (const std::vector<double>* a : arrays)
-    if (!std::all_of(a->begin(), a->end(), finite)) return false;
-  return std::all_of(std::begin(scalars), std::end(scalars), finite);
-}
-
-// A message without an estimate, `flag` added to the flags.
-Msg withoutEstimate(Msg m, const std::string& flag) {
-  Msg out;
-  out.header = m.header;
-  out.window_duration = m.window_duration;
-  out.heading = m.heading, out.speed = m.speed, out.drift_angle = m.drift_angle;
-  out.flags = m.flags;
-  if (!hasFlag(out.flags, flag)) out.flags.push_back(flag);
-  out.no_estimate = true;
-  out.non_stationary = hasFlag(out.flags, "non_stationary");
-  out.low_response = hasFlag(out.flags, "low_response");
-  out.cpu_time = m.cpu_time;
-  return out;
-}
+// [s] without an imu sample before the diagnostics WARN (at least two periods).
+constexpr double kMaxImuSilence = 5.0;
 
 }  // namespace
-
-double spreadingExponentOfSpread(double spread) {
-  if (!(spread > 0.0)) return kMaxSpreadingExponent;
-  return std::clamp(2.0 / (spread * spread) - 1.0, 0.0, kMaxSpreadingExponent);
-}
-
-::drift_seakeeping::SeaState seaStateOfEstimate(const Msg& estimate, const ::drift_seakeeping::SeaState& shape) {
-  ::drift_seakeeping::SeaState sea = shape;
-  sea.header = estimate.header;
-  sea.significant_wave_height = estimate.hs;
-  sea.peak_period = estimate.tp;
-  sea.mean_direction = wrapAngle(estimate.mean_direction);
-  sea.spreading_exponent = spreadingExponentOfSpread(estimate.spread);
-  validateSeaState(sea, "sea_state_estimate");
-  return sea;
-}
-
-Msg spectrumMessage(const SeaStateEstimate& e, const WindowCondition& condition) {
-  Msg m;
-  m.heading = condition.heading, m.speed = condition.speed, m.drift_angle = condition.drift_angle;
-  m.flags = e.flags;
-  m.no_estimate = !e.valid;
-  m.non_stationary = hasFlag(e.flags, "non_stationary");
-  m.low_response = hasFlag(e.flags, "low_response");
-  m.following_sea_ambiguity = hasFlag(e.flags, "following_sea_ambiguity");
-  m.used_bins = e.used_bins;
-  m.excluded_bins = e.excluded_bins;
-  if (!e.valid) return m;
-  const auto towards = [&condition](double mu) { return wrapAngle(condition.heading + mu); };
-  m.frequencies = e.grid.frequencies;
-  for (int d = 0; d < e.grid.direction_count; ++d) m.directions.push_back(towards(e.grid.direction(d)));
-  m.density.assign(e.spectrum.data(), e.spectrum.data() + e.spectrum.size());  // DirectionalGrid::index order
-  m.hs = e.significant_wave_height, m.tp = e.peak_period, m.abic = e.abic;
-  m.mean_direction = towards(e.mean_direction);
-  m.spread = e.directional_spread;
-  for (const SpectrumPartition& p : e.partitions) {
-    m.partition_hs.push_back(p.summary.significant_wave_height);
-    m.partition_tp.push_back(p.summary.peak_period);
-    m.partition_mean_direction.push_back(towards(p.summary.mean_direction));
-    m.partition_spread.push_back(p.summary.directional_spread);
-    m.partition_energy_fraction.push_back(p.energy_fraction);
-  }
-  return allFinite(m) ? m : withoutEstimate(m, "non_finite_estimate");
-}
 
 SeaStateEstimationInput::SeaStateEstimationInput(ros::NodeHandle& nh, NodeState& state, SharedModel& topic_model,
                                                  SharedModel& estimate_model, const NodeOptions& options)
@@ -184,6 +112,7 @@ void SeaStateEstimationInput::onImu(const sensor_msgs::Imu::ConstPtr& msg) {
     return;
   }
   ++received_;
+  last_receipt_ = ros::WallTime::now();
 }
 
 void SeaStateEstimationInput::reject(const std::string& reason) {
@@ -227,7 +156,7 @@ void SeaStateEstimationInput::update(const std::vector<ImuSample>& samples) {
     throw;
   } catch (const std::exception& e) {
     ROS_WARN_THROTTLE(10.0, "sea-state estimate failed: %s", e.what());
-    msg = withoutEstimate(spectrumMessage(SeaStateEstimate(), condition), "estimation_failed");
+    msg = noEstimateMessage(spectrumMessage(SeaStateEstimate(), condition), "estimation_failed");
   }
   msg.header.stamp = ros::Time(samples.back().time);
   msg.header.frame_id = options_.world_frame;
@@ -287,7 +216,13 @@ void SeaStateEstimationInput::diagnose(diagnostic_updater::DiagnosticStatusWrapp
   std::lock_guard<std::mutex> lock(mutex_);
   const ros::WallTime now = ros::WallTime::now();
   const std::string flags = joinFlags(last_.flags);
-  if (!have_message_)
+  const double silence = received_ ? (now - last_receipt_).toSec() : 0.0;  // [s]
+  if (received_ == 0)
+    status.summary(Level::WARN, "no imu sample received yet");
+  else if (silence > std::max(2.0 * settings_.period, kMaxImuSilence))
+    status.summaryf(Level::WARN, "no imu sample for %.1f s%s", silence,
+                    estimates_ ? ": the last estimate is kept" : "");
+  else if (!have_message_)
     status.summaryf(Level::OK, "window filling (%.0f %%)", 100.0 * window_.fill());
   else if (last_.no_estimate)
     status.summary(Level::WARN, "no estimate from the last window: " + flags);
@@ -298,6 +233,7 @@ void SeaStateEstimationInput::diagnose(diagnostic_updater::DiagnosticStatusWrapp
   status.add("samples received", received_);
   status.add("samples dropped", rejected_);
   status.add("last dropped sample", last_rejection_);
+  status.add("last sample age [s]", received_ ? secondsText(silence) : "never");
   status.add("window restarts after gaps", window_.gaps());
   status.add("updates", updates_);
   status.add("valid estimates", estimates_);

@@ -9,7 +9,8 @@
 #include <string>
 
 #include "drift_seakeeping/ros/imu_window.hpp"
-#include "drift_seakeeping/ros/sea_state_estimation_input.hpp"
+#include "drift_seakeeping/ros/input_tracker.hpp"
+#include "drift_seakeeping/ros/sea_state_estimate_message.hpp"
 #include "drift_seakeeping/ros/sea_state_estimation_options.hpp"
 #include "drift_seakeeping/yaml_config.hpp"
 #include "test_helpers.hpp"
@@ -66,6 +67,19 @@ TEST(ResampleUniform, InterpolatesLinearlyOntoTheRate) {
   const Eigen::MatrixXd x = resampleUniform(samples, 10.0);
   ASSERT_EQ(x.rows(), 11);
   for (int n = 0; n < 11; ++n) EXPECT_NEAR(x(n, 2), 10.0 * 0.1 * n, 1e-9) << n;
+}
+
+// A 100-Hz sensor resampled to 10 Hz: a 10-Hz vibration does not alias onto the mean (point
+// sampling at 10 Hz would see its crests only), a slow wave passes.
+TEST(ResampleUniform, AveragesAFasterSensorOverEachBin) {
+  std::vector<ImuSample> samples;
+  for (int n = 0; n <= 1000; ++n) {
+    const double t = 0.01 * n;
+    samples.push_back(sampleAt(t, std::cos(2.0 * kPi * 10.0 * t) + std::sin(0.5 * t)));
+  }
+  const Eigen::MatrixXd x = resampleUniform(samples, 10.0);
+  ASSERT_EQ(x.rows(), 101);
+  for (int n = 1; n < 100; ++n) EXPECT_NEAR(x(n, 0), std::sin(0.5 * 0.1 * n), 1e-3) << n;
 }
 
 TEST(SpreadingExponent, InvertsTheCos2sSpread) {

@@ -62,8 +62,12 @@ class ImuWindow {
 /// Mean heading, speed and drift angle of `samples` (non-empty) and their ranges.
 WindowCondition windowCondition(const std::vector<ImuSample>& samples);
 
-/// The samples' values linearly interpolated at t_n = t_0 + n / rate, n = 0 .. while t_n <= the
-/// last time (samples x 6). `samples` must hold two samples at least, times increasing.
+/// The samples' values at t_n = t_0 + n / rate, n = 0 .. while t_n <= the last time (samples x 6):
+/// when [t_n - 1/(2 rate), t_n + 1/(2 rate)) holds two samples or more (a sensor faster than
+/// `rate`), the mean over it of the samples held over their intervals (a box filter, whose nulls at
+/// the multiples of `rate` keep those frequencies from aliasing onto the low ones), else linear
+/// interpolation. `samples` must hold two samples
+/// at least, times increasing.
 Eigen::MatrixXd resampleUniform(const std::vector<ImuSample>& samples, double rate);
 
 }  // namespace ros_interface

@@ -13,7 +13,8 @@
 // calls the estimate waits while a prediction or a service call holds a claim
 // (prediction_priority.hpp), so it never delays the prediction path. Every window gives one latched
 // DirectionalSpectrum on sea_state_estimate; with ~sea_state_source estimated a valid estimate
-// becomes the node's sea state (seaStateOfEstimate), a window without one keeps the previous.
+// becomes the node's sea state (seaStateOfEstimate, sea_state_estimate_message.hpp), a window
+// without one keeps the previous.
 #pragma once
 
 #include <chrono>
@@ -31,32 +32,16 @@
 #include <tf2_ros/transform_listener.h>
 
 #include <drift_seakeeping/DirectionalSpectrum.h>
-#include <drift_seakeeping/SeaState.h>
 
 #include "drift_seakeeping/cancellation.hpp"
 #include "drift_seakeeping/ros/imu_window.hpp"
 #include "drift_seakeeping/ros/node_state.hpp"
 #include "drift_seakeeping/ros/parameters.hpp"
+#include "drift_seakeeping/ros/sea_state_estimate_message.hpp"
 #include "drift_seakeeping/ros/shared_model.hpp"
-#include "drift_seakeeping/sea_state_estimator.hpp"
 
 namespace drift_seakeeping {
 namespace ros_interface {
-
-/// The cos-2s spreading exponent of a circular standard deviation sigma [rad]:
-/// sigma^2 = 2 / (s + 1) (docs/theory/SEA_STATE_ESTIMATION.md), s = 2 / sigma^2 - 1, within [0, 1000].
-double spreadingExponentOfSpread(double spread);
-
-/// The node's sea state of a valid estimate: Hs, Tp, the ENU mean direction, the spreading exponent
-/// of the spread; spectrum and gamma from `shape` (the estimate has no spectral shape parameter).
-/// Throws ConfigError when it breaks the core's sea-state limits.
-::drift_seakeeping::SeaState seaStateOfEstimate(const ::drift_seakeeping::DirectionalSpectrum& estimate,
-                                                 const ::drift_seakeeping::SeaState& shape);
-
-/// The message of one window (no_estimate when `estimate` is not valid); `condition` gives the ENU
-/// directions (direction = wrap(heading + mu)). Never NaN.
-::drift_seakeeping::DirectionalSpectrum spectrumMessage(const core::SeaStateEstimate& estimate,
-                                                        const WindowCondition& condition);
 
 class SeaStateEstimationInput {
  public:
@@ -71,7 +56,8 @@ class SeaStateEstimationInput {
 
   /// Cancels a running estimate (lock-free, safe in a signal handler).
   void cancelComputations() { cancel_.cancel(); }
-  /// /diagnostics task "sea_state_estimation": window fill, last estimate's age, flags, CPU time.
+  /// /diagnostics task "sea_state_estimation": window fill, last estimate's age, flags, CPU time;
+  /// WARN without imu samples (none yet, or none for two periods and at least 5 s) or estimate.
   void diagnose(diagnostic_updater::DiagnosticStatusWrapper& status);
 
  private:
@@ -107,6 +93,7 @@ class SeaStateEstimationInput {
   std::string last_rejection_;
   bool have_message_ = false;
   ::drift_seakeeping::DirectionalSpectrum last_;  // the last published message
+  ros::WallTime last_receipt_;                   // of the last accepted sample
   ros::WallTime last_update_;                    // when it was published
   ros::WallTime last_valid_;                     // when the last valid estimate was published
 
