@@ -199,6 +199,7 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_node_sea_state ${PROJECT_NAME}_ros ${DS_YAML_LIBRARY})
   target_compile_definitions(test_node_sea_state PRIVATE DS_CONFIG_DIR="${DS_CONFIG_DIR}")
   add_rostest(test/ros/node_sea_state_tf.test DEPENDENCIES test_node_sea_state)  # same binary, pose from tf2
+  add_rostest(test/ros/node_sea_state_topic.test DEPENDENCIES test_node_sea_state)  # ~sea_state_source topic
   # Fuzzing (docs/validation/RELIABILITY.md): scripts/run_fuzz.sh build (run_tests.sh does it) makes
   # build-fuzz/; each fuzz target then runs DS_FUZZ_SECONDS under ASan/UBSan. A crash, leak, hang
   # or UB report fails the test. The same build holds every core gtest under ASan/UBSan: each runs

@@ -10,7 +10,8 @@
 //  * a heading change inside the window gives non_stationary, and /diagnostics reports the state.
 // node_sea_state_tf.test runs the first case again with the IMU's pose from tf2 instead of a named
 // point (test parameter ~imu_yaw: the sensor's axes turned about z from the body's, so the test
-// publishes the body vectors turned back) and checks that a frame without a transform is dropped.
+// publishes the body vectors turned back) and checks that a frame without a transform is dropped;
+// node_sea_state_topic.test checks ~sea_state_source topic (no estimate running).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -24,9 +25,11 @@
 #include <ros/ros.h>
 #include <sensor_msgs/Imu.h>
 #include <std_msgs/Float64.h>
+#include <std_srvs/Trigger.h>
 
 #include <drift_seakeeping/DirectionalSpectrum.h>
 #include <drift_seakeeping/MotionAmplitudes.h>
+#include <drift_seakeeping/SeaState.h>
 
 #include "drift_seakeeping/motion_raos.hpp"
 #include "drift_seakeeping/point_motions.hpp"
@@ -94,6 +97,12 @@ bool finite(const DirectionalSpectrum& m) {
 class NodeSeaState : public ::testing::Test {
  protected:
   static void SetUpTestCase() {
+    std::string source;
+    bool enabled = false;
+    ros::param::get(kNode + "/sea_state_source", source);
+    ros::param::get(kNode + "/sea_state_estimation/enabled", enabled);
+    estimating_ = source == "estimated" || enabled;
+    if (!estimating_) return;  // no imu subscription
     ros::param::get(kNode + "/sea_state_estimation/window", kRecord);
     ros::param::get("~imu_yaw", imu_yaw_);
     imu_record_ = simulatedImu();
@@ -103,7 +112,9 @@ class NodeSeaState : public ::testing::Test {
   void SetUp() override {
     imu_ = nh_.advertise<sensor_msgs::Imu>("imu", 10000);
     heading_ = nh_.advertise<std_msgs::Float64>("heading", 10);
-    ASSERT_TRUE(waitForSubscriber(imu_, 10.0));
+    if (estimating_) {
+      ASSERT_TRUE(waitForSubscriber(imu_, 10.0));
+    }
     ASSERT_TRUE(waitForSubscriber(heading_, 10.0));
   }
 
@@ -149,12 +160,14 @@ class NodeSeaState : public ::testing::Test {
   static Eigen::MatrixXd imu_record_;
   static double start_;
   static double imu_yaw_;  // [rad]
+  static bool estimating_;  // the node runs the on-line estimate
   ros::NodeHandle nh_;
   ros::Publisher imu_, heading_;
 };
 Eigen::MatrixXd NodeSeaState::imu_record_;
 double NodeSeaState::start_ = 0.0;
 double NodeSeaState::imu_yaw_ = 0.0;
+bool NodeSeaState::estimating_ = false;
 
 // Tolerances. The test checks the node's part (units, axes, frames, window, ENU directions), not the
 // estimator's statistics (the benchmark's, docs/validation/SEA_STATE_BENCHMARK.md), so the record
@@ -248,6 +261,38 @@ TEST_F(NodeSeaState, HeadingChangeIsNonStationary) {
     return false;
   };
   EXPECT_TRUE(diagnostics.waitFor(reports, 10.0));
+}
+
+// ~sea_state_source estimated: the node does not take sea states from the sea_state topic.
+TEST_F(NodeSeaState, EstimatedSourceDoesNotSubscribeToSeaState) {
+  ros::Publisher sea_state = nh_.advertise<drift_seakeeping::SeaState>("sea_state", 1);
+  EXPECT_FALSE(waitForSubscriber(sea_state, 2.0));
+}
+
+// node_sea_state_topic.test, ~sea_state_source topic: a ~reload with another ~sea_state keeps the
+// sea state, a sea_state message replaces it.
+TEST_F(NodeSeaState, TopicSourceTakesTheMessagesOnly) {
+  std::string source;
+  if (!ros::param::get(kNode + "/sea_state_source", source) || source != "topic")
+    GTEST_SKIP() << "~sea_state_source is not topic";
+  Inbox<MotionAmplitudes> motions(nh_, "motion_amplitudes");
+  ros::param::set(kNode + "/sea_state/significant_wave_height", 5.0);
+  std_srvs::Trigger reload;
+  ASSERT_TRUE(ros::service::call(kNode + "/reload", reload));
+  ASSERT_TRUE(reload.response.success) << reload.response.message;
+  ros::WallDuration(2.0).sleep();  // the reload's prediction (a new model: cold, well below 2 s)
+  ASSERT_FALSE(motions.all().empty());
+  for (const MotionAmplitudes& m : motions.all())
+    EXPECT_EQ(m.sea_state.significant_wave_height, 3.0);  // ~sea_state of node.yaml, not the reloaded 5 m
+  ros::Publisher sea_state = nh_.advertise<drift_seakeeping::SeaState>("sea_state", 1);
+  ASSERT_TRUE(waitForSubscriber(sea_state, 10.0));
+  drift_seakeeping::SeaState msg;
+  msg.significant_wave_height = 2.0;
+  msg.peak_period = 8.0;
+  msg.mean_direction = core::kPi;
+  sea_state.publish(msg);
+  EXPECT_TRUE(motions.waitFor(
+      [](const MotionAmplitudes& m) { return m.has_significant && m.sea_state.significant_wave_height == 2.0; }, 30.0));
 }
 
 // node_sea_state_tf.test: the IMU's pose from tf2; a frame without a transform is dropped.
