@@ -129,6 +129,7 @@ void SeaStateEstimationInput::loop() {
   auto next = std::chrono::steady_clock::now() + period;
   while (true) {
     std::vector<ImuSample> samples;
+    Eigen::Vector3d offset;
     {
       std::unique_lock<std::mutex> lock(mutex_);
       wake_.wait_until(lock, next, [this] { return stopping_; });
@@ -136,22 +137,23 @@ void SeaStateEstimationInput::loop() {
       next = std::chrono::steady_clock::now() + period;
       if (!window_.full() || !(window_.lastTime() > last_estimated_time_)) continue;
       samples = window_.samples();
+      offset = offset_;  // of the window's sensor
       last_estimated_time_ = window_.lastTime();
     }
     try {
-      update(samples);
+      update(samples, offset);
     } catch (const ComputationCancelled&) {
       return;  // the node is stopping
     }
   }
 }
 
-void SeaStateEstimationInput::update(const std::vector<ImuSample>& samples) {
+void SeaStateEstimationInput::update(const std::vector<ImuSample>& samples, const Eigen::Vector3d& offset) {
   const double cpu_start = threadCpuTime();
   const WindowCondition condition = windowCondition(samples);
   Msg msg;
   try {
-    msg = estimateWindow(samples, condition);
+    msg = estimateWindow(samples, condition, offset);
   } catch (const ComputationCancelled&) {
     throw;
   } catch (const std::exception& e) {
@@ -172,16 +174,12 @@ void SeaStateEstimationInput::update(const std::vector<ImuSample>& samples) {
   if (!msg.no_estimate) ++estimates_, last_valid_ = last_update_;
 }
 
-Msg SeaStateEstimationInput::estimateWindow(const std::vector<ImuSample>& samples, const WindowCondition& condition) {
+Msg SeaStateEstimationInput::estimateWindow(const std::vector<ImuSample>& samples, const WindowCondition& condition,
+                                            const Eigen::Vector3d& offset) {
   if (condition.heading_range > settings_.max_heading_change || condition.speed_range > settings_.max_speed_change) {
     SeaStateEstimate none;
     none.flags.push_back("non_stationary");  // heading or speed changed in the window
     return spectrumMessage(none, condition);
-  }
-  Eigen::Vector3d offset;
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    offset = offset_;
   }
   const std::shared_ptr<const NodeOptions> settings = state_.settings();
   const std::shared_ptr<SeakeepingModel> model = estimate_model_.get();  // alive for this update

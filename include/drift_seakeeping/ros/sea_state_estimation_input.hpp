@@ -66,10 +66,12 @@ class SeaStateEstimationInput {
   ImuSample sampleOf(const sensor_msgs::Imu& msg);
   void reject(const std::string& reason);
   void loop();
-  /// One window: the message (and, with ~sea_state_source estimated, the node's sea state).
-  void update(const std::vector<ImuSample>& samples);
+  /// One window of the sensor at `offset` [m] from G: the message (and, with ~sea_state_source
+  /// estimated, the node's sea state).
+  void update(const std::vector<ImuSample>& samples, const Eigen::Vector3d& offset);
   ::drift_seakeeping::DirectionalSpectrum estimateWindow(const std::vector<ImuSample>& samples,
-                                                         const WindowCondition& condition);
+                                                         const WindowCondition& condition,
+                                                         const Eigen::Vector3d& offset);
   void useEstimate(const ::drift_seakeeping::DirectionalSpectrum& msg);
 
   NodeState& state_;
