@@ -40,8 +40,8 @@ const std::vector<std::string> kParameters = {
     // written by dynamic_reconfigure (cfg/Seakeeping.cfg); the node reads ~sea_state
     "sea_state_significant_wave_height", "sea_state_peak_period", "sea_state_mean_direction", "sea_state_spectrum",
     "sea_state_jonswap_gamma", "sea_state_spreading_exponent",
-    "points", "criteria", "operability", "polar_period", "accept_implausible_hull",
-    "sea_state_source", "sea_state_estimation"};  // hull-file keys of the operability stage (operability.hpp)
+    "points", "criteria", "operability", "polar_period", "accept_implausible_hull",  // hull-file keys of the operability stage (operability.hpp)
+    "sea_state_source", "sea_state_estimation"};  // the on-line sea-state estimate (sea_state_estimation_options.hpp)
 
 // Path of the private namespace in the tree: messages name the parameter, parseNodeOptions adds "~".
 const std::string kTopLevel = "";
