@@ -28,6 +28,14 @@ double threadCpuTime() {
 // [s] without an imu sample before the diagnostics WARN (at least two periods).
 constexpr double kMaxImuSilence = 5.0;
 
+// The named point's offset from G [m] with the present hull (~reload may change it).
+Eigen::Vector3d pointOffset(const NodeOptions& settings, const std::string& name) {
+  if (settings.operability)
+    for (const ResponsePoint& p : settings.operability->points)
+      if (p.name == name) return offsetFromCentreOfGravity(p, settings.hull.mass);
+  throw std::invalid_argument("~sea_state_estimation/imu_point '" + name + "': no such point in ~points");
+}
+
 }  // namespace
 
 SeaStateEstimationInput::SeaStateEstimationInput(ros::NodeHandle& nh, NodeState& state, SharedModel& topic_model,
@@ -38,12 +46,7 @@ SeaStateEstimationInput::SeaStateEstimationInput(ros::NodeHandle& nh, NodeState&
       options_(options),
       settings_(options.sea_state_estimation),
       window_(settings_.window, settings_.max_gap) {
-  if (!settings_.imu_point.empty()) {
-    for (const ResponsePoint& p : options_.operability->points)
-      if (p.name == settings_.imu_point) point_offset_ = offsetFromCentreOfGravity(p, options_.hull.mass);
-  } else {
-    tf_listener_ = std::make_unique<tf2_ros::TransformListener>(tf_buffer_, nh);
-  }
+  if (settings_.imu_point.empty()) tf_listener_ = std::make_unique<tf2_ros::TransformListener>(tf_buffer_, nh);
   publisher_ = nh.advertise<Msg>("sea_state_estimate", 1, true);
   thread_ = std::thread(&SeaStateEstimationInput::loop, this);
   // a 100 Hz IMU fills 1000 messages in 10 s: enough for a busy callback queue
@@ -61,14 +64,15 @@ SeaStateEstimationInput::~SeaStateEstimationInput() {
   thread_.join();
 }
 
-ImuSample SeaStateEstimationInput::sampleOf(const sensor_msgs::Imu& msg) {
+ImuSample SeaStateEstimationInput::sampleOf(const sensor_msgs::Imu& msg, const NodeOptions& settings) {
   ImuSample s;
   s.time = notInTheFuture(stampOrReceipt(msg.header.stamp), ros::Time::now(), "imu header.stamp").toSec();
   const Eigen::Vector3d force = vectorOf(msg.linear_acceleration, "imu linear_acceleration");
   const Eigen::Vector3d rate = vectorOf(msg.angular_velocity, "imu angular_velocity");
   RigidTransform pose;  // body (~frame_id, origin G) <- IMU frame
-  pose.translation = point_offset_;
-  if (settings_.imu_point.empty()) {
+  if (!settings_.imu_point.empty()) {
+    pose.translation = pointOffset(settings, settings_.imu_point);
+  } else {
     requireFrameId(msg.header.frame_id, "imu header.frame_id");
     try {
       pose = rigidTransformOf(
@@ -80,7 +84,7 @@ ImuSample SeaStateEstimationInput::sampleOf(const sensor_msgs::Imu& msg) {
     }
   }
   // REP 145: the accelerometer senses +g upwards at rest; the estimator's channel is the dynamic part
-  const Eigen::Vector3d gravity(0.0, 0.0, options_.hull.water.gravity);
+  const Eigen::Vector3d gravity(0.0, 0.0, settings.hull.water.gravity);
   s.values << pose.rotation * force - gravity, pose.rotation * rate;
   std::lock_guard<std::mutex> lock(mutex_);
   if (msg.header.frame_id != frame_ || !offset_.isApprox(pose.translation, 1e-9)) {
@@ -92,17 +96,20 @@ ImuSample SeaStateEstimationInput::sampleOf(const sensor_msgs::Imu& msg) {
 }
 
 void SeaStateEstimationInput::onImu(const sensor_msgs::Imu::ConstPtr& msg) {
+  InputState now;
+  std::shared_ptr<const NodeOptions> settings;
+  {
+    std::lock_guard<std::mutex> lock(state_.mutex);
+    now = state_.tracker.latest();
+    settings = state_.settings_ptr;
+  }
   ImuSample sample;
   try {
-    sample = sampleOf(*msg);
+    sample = sampleOf(*msg, *settings);
   } catch (const std::invalid_argument& e) {
     return reject(e.what());
   }
-  {
-    std::lock_guard<std::mutex> lock(state_.mutex);
-    const InputState& now = state_.tracker.latest();
-    sample.heading = now.heading, sample.speed = now.speed, sample.drift_angle = now.drift_angle;
-  }
+  sample.heading = now.heading, sample.speed = now.speed, sample.drift_angle = now.drift_angle;
   std::lock_guard<std::mutex> lock(mutex_);
   const std::string refused = window_.add(sample);
   if (!refused.empty()) {

@@ -62,8 +62,9 @@ class SeaStateEstimationInput {
 
  private:
   void onImu(const sensor_msgs::Imu::ConstPtr& msg);
-  /// The message in the estimator's channels (throws std::invalid_argument naming the field).
-  ImuSample sampleOf(const sensor_msgs::Imu& msg);
+  /// The message in the estimator's channels with the present `settings` (hull, points); throws
+  /// std::invalid_argument naming the field.
+  ImuSample sampleOf(const sensor_msgs::Imu& msg, const NodeOptions& settings);
   void reject(const std::string& reason);
   void loop();
   /// One window of the sensor at `offset` [m] from G: the message (and, with ~sea_state_source
@@ -79,7 +80,6 @@ class SeaStateEstimationInput {
   SharedModel& estimate_model_;
   const NodeOptions& options_;  // as started
   const SeaStateEstimationOptions& settings_;
-  Eigen::Vector3d point_offset_ = Eigen::Vector3d::Zero();  // [m] from G, with imu_point
   tf2_ros::Buffer tf_buffer_;
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;  // without imu_point
   ros::Publisher publisher_;
