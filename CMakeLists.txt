@@ -9,14 +9,14 @@ endif()
 add_compile_options(-Wall -Wextra)
 
 find_package(catkin REQUIRED COMPONENTS
-  roscpp std_msgs geometry_msgs nav_msgs visualization_msgs diagnostic_updater
+  roscpp std_msgs geometry_msgs nav_msgs sensor_msgs visualization_msgs diagnostic_updater
   tf2 tf2_ros tf2_geometry_msgs message_generation std_srvs dynamic_reconfigure)
 find_package(Eigen3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(Threads REQUIRED)
 
 add_message_files(FILES FrequencyCoefficients.msg SeaState.msg MotionAmplitudes.msg
-  CriterionStatus.msg PointMotions.msg OperabilityMap.msg)
+  CriterionStatus.msg PointMotions.msg OperabilityMap.msg DirectionalSpectrum.msg)
 add_service_files(FILES ComputeCoefficients.srv ComputeMotions.srv ComputeOperability.srv)
 generate_messages(DEPENDENCIES std_msgs)
 generate_dynamic_reconfigure_options(cfg/Seakeeping.cfg)  # runtime changes of the node
@@ -24,7 +24,7 @@ generate_dynamic_reconfigure_options(cfg/Seakeeping.cfg)  # runtime changes of t
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${PROJECT_NAME}_core ${PROJECT_NAME}_mesh ${PROJECT_NAME}_ros
-  CATKIN_DEPENDS roscpp std_msgs geometry_msgs nav_msgs visualization_msgs diagnostic_updater
+  CATKIN_DEPENDS roscpp std_msgs geometry_msgs nav_msgs sensor_msgs visualization_msgs diagnostic_updater
                  tf2 tf2_ros tf2_geometry_msgs message_runtime std_srvs dynamic_reconfigure
   DEPENDS EIGEN3)
 
@@ -185,6 +185,8 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_navigation_input ${PROJECT_NAME}_ros gtest_main)
   catkin_add_gtest(test_prediction_priority test/ros/test_prediction_priority.cpp)
   target_link_libraries(test_prediction_priority ${PROJECT_NAME}_ros gtest_main)
+  catkin_add_gtest(test_sea_state_estimation_input test/ros/test_sea_state_estimation_input.cpp)
+  target_link_libraries(test_sea_state_estimation_input ${PROJECT_NAME}_ros ${DS_YAML_LIBRARY} gtest_main)
   find_package(rostest REQUIRED)
   add_rostest_gtest(test_node_interface test/ros/node_interface.test
     test/ros/test_node_interface.cpp)
@@ -222,6 +224,12 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_node_added_method ${PROJECT_NAME}_ros ${DS_YAML_LIBRARY})
   target_compile_definitions(test_node_added_method PRIVATE DS_CONFIG_DIR="${DS_CONFIG_DIR}")
   add_dependencies(test_node_added_method drift_seakeeping_node_added_method)
+  # the on-line sea-state estimate: a simulated IMU record published faster than real time
+  add_rostest_gtest(test_node_sea_state test/ros/node_sea_state.test test/ros/test_node_sea_state.cpp)
+  target_link_libraries(test_node_sea_state ${PROJECT_NAME}_ros ${DS_YAML_LIBRARY})
+  target_compile_definitions(test_node_sea_state PRIVATE DS_CONFIG_DIR="${DS_CONFIG_DIR}")
+  add_rostest(test/ros/node_sea_state_tf.test DEPENDENCIES test_node_sea_state)  # same binary, pose from tf2
+  add_rostest(test/ros/node_sea_state_topic.test DEPENDENCIES test_node_sea_state)  # ~sea_state_source topic
   # Fuzzing (docs/validation/RELIABILITY.md): scripts/run_fuzz.sh build (run_tests.sh does it) makes
   # build-fuzz/; each fuzz target then runs DS_FUZZ_SECONDS under ASan/UBSan. A crash, leak, hang
   # or UB report fails the test. The same build holds every core gtest under ASan/UBSan: each runs
