@@ -11,6 +11,7 @@ PACKAGES=(
   rosbash                            # rosrun (the documented `rosrun drift_seakeeping ...` commands)
   libtf2-ros-dev libtf2-geometry-msgs-dev
   libnav-msgs-dev python3-nav-msgs  # nav_msgs/Odometry input (node, scripts/demo.py)
+  libsensor-msgs-dev                 # sensor_msgs/Imu input of the on-line sea-state estimate
   tf2-tools                          # static_transform_publisher (navigation rostest, example launch)
   libdiagnostic-updater-dev libvisualization-msgs-dev
   python3-rostest librostest-dev python3-rosservice python3-rostopic python3-roslaunch
