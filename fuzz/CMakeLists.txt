@@ -58,7 +58,7 @@ if(DS_FUZZ)
       -o ${DS_MSG_INCLUDE}/drift_seakeeping -e /usr/share/gencpp
     DEPENDS ${ROOT}/msg/SeaState.msg)
   add_custom_target(ds_messages DEPENDS ${DS_MSG_INCLUDE}/drift_seakeeping/SeaState.h)
-  add_library(ds_ros_parameters STATIC ${ROOT}/src/ros/parameters.cpp)
+  add_library(ds_ros_parameters STATIC ${ROOT}/src/ros/parameters.cpp ${ROOT}/src/ros/sea_state_estimation_options.cpp)
   add_dependencies(ds_ros_parameters ds_messages)
   target_include_directories(ds_ros_parameters PUBLIC /usr/include/xmlrpcpp ${DS_MSG_INCLUDE})
   target_link_libraries(ds_ros_parameters PUBLIC ds_core ds_mesh roscpp xmlrpcpp rosconsole cpp_common rostime)
