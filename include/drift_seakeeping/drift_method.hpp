@@ -121,6 +121,11 @@ class DriftMethod {
 /// "strip, asm or drift_correction": the registered names, for help texts and messages.
 std::string methodNamesText();
 
+/// The rotation from track axes (x along the track, at the drift angle beta [rad] from the ship's
+/// x axis) to ship axes of 6-vectors and, as T A T^T, 6x6 matrices: blockdiag(R, R), R the
+/// rotation by beta about z (FORMULATION.md §3.5).
+Matrix6d trackToShipAxes(double drift_angle);
+
 /// The ship seen from its own x axis: speed u = U cos(beta) along it, lateral speed v = U sin(beta),
 /// heading mu (the drift correction's frame, and that of the consistent ASM's cross flow).
 MethodFrame lateralStreamFrame(const ShipCondition& condition);

@@ -1,6 +1,7 @@
 // The registry of the drift methods (see drift_method.hpp): one line per method.
 #include "drift_seakeeping/drift_method.hpp"
 
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -34,6 +35,16 @@ void registerDriftMethod(const DriftMethod& method) {
       throw std::invalid_argument(std::string("method: '") + method.name() + "' or its id is registered already");
   registerMethodOptions(method.name(), method.modelOptions());
   registry().push_back(&method);
+}
+
+Matrix6d trackToShipAxes(double drift_angle) {
+  const double c = std::cos(drift_angle), s = std::sin(drift_angle);
+  Eigen::Matrix3d r;
+  r << c, -s, 0.0, s, c, 0.0, 0.0, 0.0, 1.0;
+  Matrix6d t = Matrix6d::Zero();
+  t.topLeftCorner<3, 3>() = r;
+  t.bottomRightCorner<3, 3>() = r;
+  return t;
 }
 
 std::string methodNamesText() {

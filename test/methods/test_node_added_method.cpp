@@ -28,6 +28,8 @@
 #include "drift_seakeeping/model_options.hpp"
 #include "drift_seakeeping/seakeeping_model.hpp"
 #include "drift_seakeeping/yaml_config.hpp"
+#include "ros/inbox.hpp"
+#include "ros/node_reference.hpp"
 
 namespace drift_seakeeping_test {
 namespace {
@@ -42,12 +44,7 @@ namespace core = drift_seakeeping::core;
 // The hull file's model options with the node's strips and threads and the added method's option
 // as node_added_method.test gives it.
 core::SeakeepingOptions nodeOptionsWithTheMethodsOption() {
-  core::SeakeepingOptions options = core::loadModelOptions(kHull);
-  int strips = options.strip_count, threads = options.threads;
-  ros::param::get(kNode + "/strip_count", strips);
-  ros::param::get(kNode + "/threads", threads);
-  options.strip_count = strips;
-  options.threads = threads;
+  core::SeakeepingOptions options = nodeModelOptions(kNode, kHull);
   options.method_options["oblique_strips"]["rotate_to_ship_axes"] = "false";
   return options;
 }
@@ -159,9 +156,4 @@ TEST(AddedMethod, AnUnknownMethodIsRefusedWithTheRegisteredList) {
 }  // namespace
 }  // namespace drift_seakeeping_test
 
-int main(int argc, char** argv) {
-  testing::InitGoogleTest(&argc, argv);
-  ros::init(argc, argv, "test_node_added_method");
-  ros::NodeHandle nh;
-  return RUN_ALL_TESTS();
-}
+int main(int argc, char** argv) { return drift_seakeeping_test::runNodeTests(argc, argv, "test_node_added_method"); }

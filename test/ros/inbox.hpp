@@ -1,6 +1,7 @@
 // Test helpers of the node rostests: Inbox collects the messages of one topic and waits
 // (condition variable, no polling) for one that satisfies a predicate (needs a spinner serving the
-// global callback queue); waits for a subscriber and for the node's services.
+// global callback queue); waits for a subscriber and for the node's services; the main() of a
+// node rostest (runNodeTests).
 #pragma once
 
 #include <chrono>
@@ -10,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include <gtest/gtest.h>
 #include <ros/ros.h>
 
 namespace drift_seakeeping_test {
@@ -76,6 +78,21 @@ inline bool waitForSubscriber(const ros::Publisher& publisher, double timeout) {
 /// timeout [s].
 inline bool waitForNodeServices(double timeout = 60.0) {
   return ros::service::waitForService("/drift_seakeeping_node/compute_motions", ros::Duration(timeout));
+}
+
+/// The main() of a node rostest: gtest and ROS initialised as node `name`, a spinner of two
+/// threads serving the inboxes, the node's services and those of `more_nodes` (their
+/// compute_motions) awaited, then every test; 1 when a node does not come up.
+inline int runNodeTests(int argc, char** argv, const std::string& name, const std::vector<std::string>& more_nodes = {}) {
+  testing::InitGoogleTest(&argc, argv);
+  ros::init(argc, argv, name);
+  ros::NodeHandle nh;
+  ros::AsyncSpinner spinner(2);
+  spinner.start();
+  if (!waitForNodeServices()) return 1;
+  for (const std::string& node : more_nodes)
+    if (!ros::service::waitForService(node + "/compute_motions", ros::Duration(60.0))) return 1;
+  return RUN_ALL_TESTS();
 }
 
 }  // namespace drift_seakeeping_test

@@ -517,12 +517,4 @@ TEST_F(NodeInterface, DiagnosticsReportModelAndPredictions) {
 }  // namespace
 }  // namespace drift_seakeeping_test
 
-int main(int argc, char** argv) {
-  testing::InitGoogleTest(&argc, argv);
-  ros::init(argc, argv, "test_node_interface");
-  ros::NodeHandle nh;
-  ros::AsyncSpinner spinner(2);
-  spinner.start();
-  if (!drift_seakeeping_test::waitForNodeServices()) return 1;
-  return RUN_ALL_TESTS();
-}
+int main(int argc, char** argv) { return drift_seakeeping_test::runNodeTests(argc, argv, "test_node_interface"); }

@@ -389,13 +389,5 @@ TEST_F(TwistInput, Float64TopicsAreNotSubscribed) {
 }  // namespace drift_seakeeping_test
 
 int main(int argc, char** argv) {
-  testing::InitGoogleTest(&argc, argv);
-  ros::init(argc, argv, "test_node_navigation");
-  ros::NodeHandle nh;
-  ros::AsyncSpinner spinner(2);
-  spinner.start();
-  if (!drift_seakeeping_test::waitForNodeServices()) return 1;
-  if (!ros::service::waitForService("/twist_ship/drift_seakeeping_node/compute_motions", ros::Duration(60.0)))
-    return 1;
-  return RUN_ALL_TESTS();
+  return drift_seakeeping_test::runNodeTests(argc, argv, "test_node_navigation", {"/twist_ship/drift_seakeeping_node"});
 }

@@ -240,12 +240,4 @@ TEST_F(NodeOperability, PolarKeepsComingUnderSustainedDriftChanges) {
 }  // namespace
 }  // namespace drift_seakeeping_test
 
-int main(int argc, char** argv) {
-  testing::InitGoogleTest(&argc, argv);
-  ros::init(argc, argv, "test_node_operability");
-  ros::NodeHandle nh;
-  ros::AsyncSpinner spinner(2);
-  spinner.start();
-  if (!drift_seakeeping_test::waitForNodeServices()) return 1;
-  return RUN_ALL_TESTS();
-}
+int main(int argc, char** argv) { return drift_seakeeping_test::runNodeTests(argc, argv, "test_node_operability"); }

@@ -36,6 +36,7 @@
 #include "drift_seakeeping/sea_state_simulation.hpp"
 #include "drift_seakeeping/yaml_config.hpp"
 #include "inbox.hpp"
+#include "node_reference.hpp"
 
 namespace drift_seakeeping_test {
 namespace {
@@ -57,12 +58,7 @@ const core::SeaSpectrum kSea{2.0, 11.0, 150.0 * core::kPi / 180.0};
 // The S-175 of the node (strip_count, threads of its parameters) with exact cuts, as its services
 // model computes the estimator's RAOs.
 std::unique_ptr<core::SeakeepingModel> referenceModel() {
-  core::SeakeepingOptions options = core::loadModelOptions(kHull);
-  int strips = options.strip_count, threads = options.threads;
-  ros::param::get(kNode + "/strip_count", strips);
-  ros::param::get(kNode + "/threads", threads);
-  options.strip_count = strips;
-  options.threads = threads;
+  core::SeakeepingOptions options = nodeModelOptions(kNode, kHull);
   options.drift_lattice.enabled = false;
   return std::make_unique<core::SeakeepingModel>(core::loadHullDescription(kHull), options);
 }
@@ -318,11 +314,4 @@ TEST_F(NodeSeaState, FrameWithoutTransformIsDropped) {
 }  // namespace
 }  // namespace drift_seakeeping_test
 
-int main(int argc, char** argv) {
-  testing::InitGoogleTest(&argc, argv);
-  ros::init(argc, argv, "test_node_sea_state");
-  ros::AsyncSpinner spinner(2);
-  spinner.start();
-  if (!drift_seakeeping_test::waitForNodeServices()) return 1;
-  return RUN_ALL_TESTS();
-}
+int main(int argc, char** argv) { return drift_seakeeping_test::runNodeTests(argc, argv, "test_node_sea_state"); }

@@ -20,6 +20,7 @@
 #include "drift_seakeeping/seakeeping_model.hpp"
 #include "drift_seakeeping/yaml_config.hpp"
 #include "inbox.hpp"
+#include "node_reference.hpp"
 
 namespace drift_seakeeping_test {
 namespace {
@@ -33,12 +34,7 @@ const std::string kHull = std::string(DS_CONFIG_DIR) + "/s175.yaml";
 // The core model of the node's hull with the hull file's options; `lattice`: the drift lattice
 // enabled and filled, as the node's topic model has it.
 std::unique_ptr<core::SeakeepingModel> referenceModel(bool lattice) {
-  core::SeakeepingOptions options = core::loadModelOptions(kHull);
-  int strips = options.strip_count, threads = options.threads;
-  ros::param::get(kNode + "/strip_count", strips);
-  ros::param::get(kNode + "/threads", threads);
-  options.strip_count = strips;
-  options.threads = threads;
+  core::SeakeepingOptions options = nodeModelOptions(kNode, kHull);
   options.drift_lattice.enabled = lattice;
   auto model = std::make_unique<core::SeakeepingModel>(core::loadHullDescription(kHull), options);
   if (lattice) model->fillDriftLattice();
@@ -122,11 +118,4 @@ TEST(NodeSpread, BandClosesWithoutDriftAndMatchesTheCoreWithIt) {
 }  // namespace
 }  // namespace drift_seakeeping_test
 
-int main(int argc, char** argv) {
-  testing::InitGoogleTest(&argc, argv);
-  ros::init(argc, argv, "test_node_spread");
-  ros::AsyncSpinner spinner(2);
-  spinner.start();
-  if (!drift_seakeeping_test::waitForNodeServices()) return 1;
-  return RUN_ALL_TESTS();
-}
+int main(int argc, char** argv) { return drift_seakeeping_test::runNodeTests(argc, argv, "test_node_spread"); }

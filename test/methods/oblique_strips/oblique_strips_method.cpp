@@ -16,17 +16,6 @@
 namespace drift_seakeeping::core {
 namespace {
 
-// blockdiag(R, R): track-axis components -> ship-axis components (rotation by beta about z)
-Matrix6d trackToShip(double drift_angle) {
-  const double c = std::cos(drift_angle), s = std::sin(drift_angle);
-  Eigen::Matrix3d r;
-  r << c, -s, 0.0, s, c, 0.0, 0.0, 0.0, 1.0;
-  Matrix6d t = Matrix6d::Zero();
-  t.topLeftCorner<3, 3>() = r;
-  t.bottomRightCorner<3, 3>() = r;
-  return t;
-}
-
 class ObliqueStrips : public DriftMethod {
  public:
   StripMethod id() const override { return static_cast<StripMethod>(kFirstAddedMethodId); }
@@ -50,7 +39,7 @@ class ObliqueStrips : public DriftMethod {
   // rotate_to_ship_axes is false (the equations then solved in track axes)
   Matrix6d toShipAxes(double drift_angle, const SeakeepingOptions& options) const override {
     if (methodOption(options.method_options, name(), "rotate_to_ship_axes") == "false") return Matrix6d::Identity();
-    return trackToShip(drift_angle);
+    return trackToShipAxes(drift_angle);
   }
   // the method's own model option, declared here and nowhere else
   std::vector<MethodOptionSpec> modelOptions() const override {

@@ -9,17 +9,6 @@
 namespace drift_seakeeping::core {
 namespace {
 
-// blockdiag(R, R): track-axis components -> ship-axis components (FORMULATION.md §3.5)
-Matrix6d trackToShip(double drift_angle) {
-  const double c = std::cos(drift_angle), s = std::sin(drift_angle);
-  Eigen::Matrix3d r;
-  r << c, -s, 0.0, s, c, 0.0, 0.0, 0.0, 1.0;
-  Matrix6d t = Matrix6d::Zero();
-  t.topLeftCorner<3, 3>() = r;
-  t.bottomRightCorner<3, 3>() = r;
-  return t;
-}
-
 class AlternativeStrip : public DriftMethod {
  public:
   StripMethod id() const override { return StripMethod::kAlternativeStrip; }
@@ -45,7 +34,7 @@ class AlternativeStrip : public DriftMethod {
   const CutModeTerms& cutModeTerms() const override { return obliqueCutModeTerms(); }
   // track axes -> ship axes, unless the "no rotation" variant solves in track axes
   Matrix6d toShipAxes(double drift_angle, const SeakeepingOptions& options) const override {
-    return options.asm_rotate_to_ship_axes ? trackToShip(drift_angle) : Matrix6d(Matrix6d::Identity());
+    return options.asm_rotate_to_ship_axes ? trackToShipAxes(drift_angle) : Matrix6d(Matrix6d::Identity());
   }
   // The lateral-speed parts of the rotated pitch speed term, sin^2(b) (U/omega_e)^2 {A33', B33'}
   // = (v/omega_e)^2 {A33', B33'} in the ship's roll (T E55 T^T has sin^2(b) at (roll, roll)),
