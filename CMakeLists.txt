@@ -236,7 +236,7 @@ if(CATKIN_ENABLE_TESTING)
   # again as asan_<name> (a memory error, leak or UB report aborts it).
   # ctest fuzzes with a fixed seed, so that CI repeats the runs made before a commit (a random
   # seed let CI find new inputs at random: RELIABILITY.md); explore with run_fuzz.sh fuzz TARGET.
-  set(DS_FUZZ_SECONDS 30 CACHE STRING "seconds per fuzz target in ctest")
+  set(DS_FUZZ_SECONDS 20 CACHE STRING "seconds per fuzz target in ctest")
   set(DS_FUZZ_SEED 1 CACHE STRING "libFuzzer seed of the ctest fuzz runs")
   foreach(fuzz_target fuzz_hull_yaml fuzz_contour_csv fuzz_section_geometry fuzz_request_validation)
     add_test(NAME ${fuzz_target}

@@ -32,8 +32,9 @@ def main():
         hull = yaml.safe_load(f)
     bow = next(p for p in hull["points"] if p["name"] == "bow")
     x, y, z = bow["x"] - hull["mass"]["lcg"], bow["y"], bow["z"] - hull["mass"]["kg"]
-    common = ["--hull", args.hull, "--speed", "8", "--drift-deg", "4", "--sea", args.sea, "--seed", "7",
-              "--duration", "300", "--rate", "2"]
+    # the strip method and coarse bins: the identity is kinematics, the same for any RAOs
+    common = ["--hull", args.hull, "--method", "strip", "--speed", "8", "--sea", args.sea, "--seed", "7",
+              "--duration", "300", "--rate", "2", "--frequencies", "100", "--directions", "12"]
     at_g, at_bow = record(args.cli, *common), record(args.cli, *common, "--point", "bow")
     failures = 0
     worst_heave = max(abs(b["heave"] - (g["heave"] + y * g["roll"] - x * g["pitch"])) for g, b in zip(at_g, at_bow))

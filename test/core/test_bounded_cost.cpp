@@ -151,12 +151,14 @@ Measured runInChild(const Case& k, bool thousand = false) {
   return m;
 }
 
-TEST(BoundedCost, EveryAcceptedS175RequestStaysWithinTimeAndMemory) {
+// Every method's most frequencies the doors accept at the Froude numbers `froudes` in head seas
+// (and, with `following`, at Fn 1 in following seas), each request in a fresh child process.
+void expectAcceptedRequestsWithinTimeAndMemory(const std::vector<double>& froudes, bool following) {
   std::vector<Case> cases;
   for (StripMethod method : {StripMethod::kStrip, StripMethod::kAlternativeStrip, StripMethod::kDriftCorrection}) {
     const double drift = method == StripMethod::kStrip ? 0.0 : 30.0;  // the drift methods' limit
-    for (double froude : {0.0, 0.3, 1.0}) cases.push_back({method, froude, 180.0, drift});
-    cases.push_back({method, 1.0, 0.0, drift});  // following seas at the Froude limit
+    for (double froude : froudes) cases.push_back({method, froude, 180.0, drift});
+    if (following) cases.push_back({method, 1.0, 0.0, drift});  // following seas at the Froude limit
   }
   for (const Case& k : cases) {
     const Measured m = runInChild(k);
@@ -168,6 +170,17 @@ TEST(BoundedCost, EveryAcceptedS175RequestStaysWithinTimeAndMemory) {
     EXPECT_LT(m.cpu, kCpuBudget) << methodName(k.method) << " Fn " << k.froude << " mu " << k.heading_deg;
     EXPECT_LT(m.megabytes, kMemoryBudget) << methodName(k.method) << " Fn " << k.froude;
   }
+}
+
+// The extremes: U = 0 (the highest wave frequencies) and the Froude limit in head and following
+// seas (the highest encounter frequencies, the most exact solves near omega_e = 0).
+TEST(BoundedCost, EveryAcceptedS175RequestAtTheSpeedLimitsStaysWithinTimeAndMemory) {
+  expectAcceptedRequestsWithinTimeAndMemory({0.0, 1.0}, true);
+}
+
+// A service speed between them.
+TEST(BoundedCost, EveryAcceptedS175RequestAtAServiceSpeedStaysWithinTimeAndMemory) {
+  expectAcceptedRequestsWithinTimeAndMemory({0.3}, false);
 }
 
 // The worst requests the doors accept (CLI motions, the node's ~compute_motions): 1000
