@@ -62,8 +62,10 @@ target_link_libraries(${PROJECT_NAME}_mesh PUBLIC ${PROJECT_NAME}_core ${DS_YAML
 file(GLOB CLI_SOURCES CONFIGURE_DEPENDS src/cli/*.cpp)
 add_library(drift_seakeeping_cli_objects OBJECT ${CLI_SOURCES})
 target_link_libraries(drift_seakeeping_cli_objects PUBLIC ${PROJECT_NAME}_core ${DS_YAML_LIBRARY} ${PROJECT_NAME}_mesh)
-# `operability --png` runs scripts/plot_operability.py from the source tree
-target_compile_definitions(drift_seakeeping_cli_objects PRIVATE DS_SCRIPTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scripts")
+# `operability --png` runs scripts/plot_operability.py from the source tree (the checkout's path
+# on that one file only, so that the others' objects do not depend on it)
+set_source_files_properties(src/cli/command_operability.cpp PROPERTIES
+  COMPILE_DEFINITIONS DS_SCRIPTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scripts")
 add_executable(drift_seakeeping_cli $<TARGET_OBJECTS:drift_seakeeping_cli_objects>)
 target_link_libraries(drift_seakeeping_cli ${PROJECT_NAME}_core ${DS_YAML_LIBRARY} ${PROJECT_NAME}_mesh)
 
@@ -71,7 +73,12 @@ target_link_libraries(drift_seakeeping_cli ${PROJECT_NAME}_core ${DS_YAML_LIBRAR
 file(GLOB BENCH_SOURCES CONFIGURE_DEPENDS bench/*.cpp)
 add_executable(drift_seakeeping_bench ${BENCH_SOURCES})
 target_link_libraries(drift_seakeeping_bench ${PROJECT_NAME}_core ${DS_YAML_LIBRARY} ${PROJECT_NAME}_mesh)
-target_compile_definitions(drift_seakeeping_bench PRIVATE DS_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/config")
+# the checkout's config/ (test/checkout_paths.hpp): one small library holds its absolute path
+add_library(ds_checkout_paths STATIC test/checkout_paths.cpp)
+target_compile_definitions(ds_checkout_paths PRIVATE DS_CHECKOUT_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+target_include_directories(drift_seakeeping_bench PRIVATE test)
+target_compile_options(drift_seakeeping_bench PRIVATE -include checkout_paths.hpp)
+target_link_libraries(drift_seakeeping_bench ds_checkout_paths)
 
 install(TARGETS ${PROJECT_NAME}_core ${DS_YAML_LIBRARY} ${PROJECT_NAME}_mesh drift_seakeeping_cli drift_seakeeping_bench
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
@@ -115,23 +122,23 @@ if(CATKIN_ENABLE_TESTING)
   set(DS_TEST_DATA_DIR ${CMAKE_CURRENT_SOURCE_DIR}/test/data)
   set(DS_CONFIG_DIR ${CMAKE_CURRENT_SOURCE_DIR}/config)
   include_directories(test)  # test_helpers.hpp, shared by the core and ROS tests
+  # every test source sees DS_CONFIG_DIR and DS_TEST_DATA_DIR from test/checkout_paths.hpp, whose
+  # library alone is compiled with the checkout's path (ccache then shares the tests' objects)
+  add_compile_options(-include checkout_paths.hpp)
+  link_libraries(ds_checkout_paths)
   file(GLOB CORE_TESTS CONFIGURE_DEPENDS test/core/test_*.cpp)
   foreach(core_test_file ${CORE_TESTS})
     get_filename_component(core_test ${core_test_file} NAME_WE)
     catkin_add_gtest(${core_test} ${core_test_file})
     target_link_libraries(${core_test} ${PROJECT_NAME}_core ${DS_YAML_LIBRARY} gtest_main)
-    target_compile_definitions(${core_test} PRIVATE
-      DS_TEST_DATA_DIR="${DS_TEST_DATA_DIR}" DS_CONFIG_DIR="${DS_CONFIG_DIR}")
   endforeach()
   # mesh hulls through assimp (STL round trip of the S-175, mesh hull files)
   catkin_add_gtest(test_mesh_import test/mesh/test_mesh_import.cpp)
   target_link_libraries(test_mesh_import ${PROJECT_NAME}_mesh gtest_main)
-  target_compile_definitions(test_mesh_import PRIVATE DS_CONFIG_DIR="${DS_CONFIG_DIR}")
   # the CLI's argument parsing (src/cli/cli_args.cpp) against the core's messages
   catkin_add_gtest(test_cli_args test/cli/test_cli_args.cpp src/cli/cli_args.cpp)
   target_include_directories(test_cli_args PRIVATE src/cli)
   target_link_libraries(test_cli_args ${PROJECT_NAME}_core ${DS_YAML_LIBRARY} ${PROJECT_NAME}_mesh gtest_main)
-  target_compile_definitions(test_cli_args PRIVATE DS_CONFIG_DIR="${DS_CONFIG_DIR}")
   # A method added in one folder (test/methods/oblique_strips/, its registry line included) runs
   # through the CLI, an export and the node's services: the package's CLI and node linked again
   # with it (docs/reference/ARCHITECTURE.md, "Adding a method").
@@ -174,7 +181,6 @@ if(CATKIN_ENABLE_TESTING)
   # of the running node (each .test starts its own master).
   catkin_add_gtest(test_ros_parameters test/ros/test_ros_parameters.cpp)
   target_link_libraries(test_ros_parameters ${PROJECT_NAME}_ros ${DS_YAML_LIBRARY} gtest_main)
-  target_compile_definitions(test_ros_parameters PRIVATE DS_CONFIG_DIR="${DS_CONFIG_DIR}")
   catkin_add_gtest(test_input_tracker test/ros/test_input_tracker.cpp)
   target_link_libraries(test_input_tracker ${PROJECT_NAME}_ros gtest_main)
   catkin_add_gtest(test_ros_conversions test/ros/test_ros_conversions.cpp)
@@ -191,10 +197,8 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest_gtest(test_node_interface test/ros/node_interface.test
     test/ros/test_node_interface.cpp)
   target_link_libraries(test_node_interface ${PROJECT_NAME}_ros ${DS_YAML_LIBRARY})
-  target_compile_definitions(test_node_interface PRIVATE DS_CONFIG_DIR="${DS_CONFIG_DIR}")
   add_rostest_gtest(test_node_operability test/ros/node_operability.test test/ros/test_node_operability.cpp)
   target_link_libraries(test_node_operability ${PROJECT_NAME}_ros ${DS_YAML_LIBRARY})
-  target_compile_definitions(test_node_operability PRIVATE DS_CONFIG_DIR="${DS_CONFIG_DIR}")
   add_rostest_gtest(test_node_tf test/ros/node_tf.test test/ros/test_node_tf.cpp)
   target_link_libraries(test_node_tf ${PROJECT_NAME}_ros)
   # Odometry / TwistStamped / current inputs; frames from tf2_ros static_transform_publisher
@@ -217,17 +221,14 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_node_launch_config ${PROJECT_NAME}_ros)
   add_rostest_gtest(test_node_spread test/ros/node_spread.test test/ros/test_node_spread.cpp)
   target_link_libraries(test_node_spread ${PROJECT_NAME}_ros ${DS_YAML_LIBRARY})
-  target_compile_definitions(test_node_spread PRIVATE DS_CONFIG_DIR="${DS_CONFIG_DIR}")
   # the test-only method through the node's services (drift_seakeeping_node_added_method above)
   add_rostest_gtest(test_node_added_method test/methods/node_added_method.test test/methods/test_node_added_method.cpp
     test/methods/oblique_strips/oblique_strips_method.cpp)
   target_link_libraries(test_node_added_method ${PROJECT_NAME}_ros ${DS_YAML_LIBRARY})
-  target_compile_definitions(test_node_added_method PRIVATE DS_CONFIG_DIR="${DS_CONFIG_DIR}")
   add_dependencies(test_node_added_method drift_seakeeping_node_added_method)
   # the on-line sea-state estimate: a simulated IMU record published faster than real time
   add_rostest_gtest(test_node_sea_state test/ros/node_sea_state.test test/ros/test_node_sea_state.cpp)
   target_link_libraries(test_node_sea_state ${PROJECT_NAME}_ros ${DS_YAML_LIBRARY})
-  target_compile_definitions(test_node_sea_state PRIVATE DS_CONFIG_DIR="${DS_CONFIG_DIR}")
   add_rostest(test/ros/node_sea_state_tf.test DEPENDENCIES test_node_sea_state)  # same binary, pose from tf2
   add_rostest(test/ros/node_sea_state_topic.test DEPENDENCIES test_node_sea_state)  # ~sea_state_source topic
   # Fuzzing (docs/validation/RELIABILITY.md): scripts/run_fuzz.sh build (run_tests.sh does it) makes
