@@ -17,5 +17,5 @@ float64[36] damping             # B_jk [kg/s | kg m/s | kg m^2/s], wave radiatio
 float64[6] exciting_force_real  # Re F_j per metre of wave amplitude [N/m | N m/m]
 float64[6] exciting_force_imag  # Im F_j per metre of wave amplitude [N/m | N m/m]
 bool outside_validity           # the method is outside its documented validity at this frequency
-                                # (drift_correction: v/(|omega_e| B) > 0.15; asm: |drift_angle| > 10 deg)
-string validity_reason          # its reason code (drift_correction_low_encounter, asm_drift_angle) or empty
+                                # (each method's limits: docs/theory/DRIFT_METHODS.md, "Which method to use")
+string validity_reason          # its reason code (the method's, named in the same table) or empty

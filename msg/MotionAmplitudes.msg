@@ -83,6 +83,4 @@ float64 speed_over_ground         # [m/s] sqrt(u^2 + v^2) of the navigation velo
 bool low_speed                    # speed below ~low_speed_guard: drift_angle is undefined and held at
                                   # the last valid value (0 before any)
 bool[] outside_validity           # per frequency: the method is outside its documented validity
-                                  # (drift_correction: v/(|omega_e| B) > 0.15, B the largest waterline
-                                  # breadth, and with the perturbation solution where its series is
-                                  # not uniform; asm: |drift_angle| > 10 deg; docs/theory/DRIFT_METHODS.md)
+                                  # (each method's limits: docs/theory/DRIFT_METHODS.md, "Which method to use")

@@ -269,8 +269,8 @@ TEST_F(NodeSeaState, EstimatedSourceDoesNotSubscribeToSeaState) {
 // sea state, a sea_state message replaces it.
 TEST_F(NodeSeaState, TopicSourceTakesTheMessagesOnly) {
   std::string source;
-  if (!ros::param::get(kNode + "/sea_state_source", source) || source != "topic")
-    GTEST_SKIP() << "~sea_state_source is not topic";
+  ASSERT_TRUE(ros::param::get(kNode + "/sea_state_source", source));
+  ASSERT_EQ(source, "topic") << "run by node_sea_state_topic.test only";
   Inbox<MotionAmplitudes> motions(nh_, "motion_amplitudes");
   ros::param::set(kNode + "/sea_state/significant_wave_height", 5.0);
   std_srvs::Trigger reload;
@@ -294,8 +294,8 @@ TEST_F(NodeSeaState, TopicSourceTakesTheMessagesOnly) {
 // node_sea_state_tf.test: the IMU's pose from tf2; a frame without a transform is dropped.
 TEST_F(NodeSeaState, FrameWithoutTransformIsDropped) {
   std::string point;
-  if (ros::param::get(kNode + "/sea_state_estimation/imu_point", point) && !point.empty())
-    GTEST_SKIP() << "the IMU is at a named point: the frame is not looked up";
+  ros::param::get(kNode + "/sea_state_estimation/imu_point", point);
+  ASSERT_TRUE(point.empty()) << "run by node_sea_state_tf.test only (the IMU's pose from tf2)";
   Inbox<diagnostic_msgs::DiagnosticArray> diagnostics(nh_, "/diagnostics");
   sensor_msgs::Imu msg;
   msg.header.stamp = ros::Time::now();

@@ -12,6 +12,7 @@
 #include "drift_seakeeping/ros/input_tracker.hpp"
 #include "drift_seakeeping/ros/sea_state_estimate_message.hpp"
 #include "drift_seakeeping/ros/sea_state_estimation_options.hpp"
+#include "drift_seakeeping/wave_spectrum.hpp"
 #include "drift_seakeeping/yaml_config.hpp"
 #include "test_helpers.hpp"
 
@@ -86,6 +87,22 @@ TEST(SpreadingExponent, InvertsTheCos2sSpread) {
   for (double s : {0.5, 2.0, 10.0, 75.0}) EXPECT_NEAR(spreadingExponentOfSpread(std::sqrt(2.0 / (s + 1.0))), s, 1e-9);
   EXPECT_EQ(spreadingExponentOfSpread(2.0), 0.0);  // wider than cos-2s with s = 0 (spread 81 deg)
   EXPECT_EQ(spreadingExponentOfSpread(0.0), kMaxSpreadingExponent);
+}
+
+// Independently of the closed form: the circular spread sqrt(2 (1 - R)) of the package's own
+// spreading function (wave_spectrum.hpp), R = |integral D(theta) exp(i theta)| by the midpoint rule
+// over one turn (4000 points: exact to ~1e-9 for these smooth periodic integrands), gives back s
+// to 1e-6.
+TEST(SpreadingExponent, InvertsTheSpreadOfTheSpreadingFunction) {
+  for (double s : {0.5, 2.0, 10.0, 75.0}) {
+    const int n = 4000;
+    double resultant = 0.0;
+    for (int k = 0; k < n; ++k) {
+      const double theta = -kPi + 2.0 * kPi * (k + 0.5) / n;
+      resultant += spreadingFunction(s, theta) * std::cos(theta) * 2.0 * kPi / n;
+    }
+    EXPECT_NEAR(spreadingExponentOfSpread(std::sqrt(2.0 * (1.0 - resultant))), s, 1e-6 * (1.0 + s)) << s;
+  }
 }
 
 SeaStateEstimate validEstimate() {
