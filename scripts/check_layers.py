@@ -97,6 +97,7 @@ LAYERS = {
     "sea_state_forward_model": "post-processing",
     "sea_state_estimator": "post-processing",
     "sea_state_partitions": "post-processing",
+    "sea_state_parametric_fit": "post-processing",
     "simulator_constants": "post-processing",
     "wamit_export": "post-processing",
     "yaml_config": "post-processing",

@@ -16,6 +16,16 @@ seconds for its background fill it measures drift changes within |beta| <= 10 de
 cold case: a first pass over the range (the lattice nodes meet this speed and heading for the
 first time) and the warm changes after it.
 
+With --sea-state-estimation (needs python3-sensor-msgs) it measures the warm and new-heading cases twice in one node: first
+before any IMU sample (the estimate configured but idle), then while the node estimates the sea state on line from an IMU stream with
+back-to-back updates (~sea_state_estimation with period 0.5 s, so an update is nearly always
+running on the estimation thread, and heading and speed limits wide enough that the heading
+changes do not stop it), the heading changes --spacing s apart (default 0.25 s here: back to back
+they would leave the estimate, which yields to predictions, no time to run). The IMU record at the point "bridge" comes from `drift_seakeeping_cli
+simulate-motions --imu` (S-175 at the node's 5 m/s, Hs 3 m, Tp 10 s, mu 150 deg, s = 4); its first
+20 minutes are published with past stamps, then it streams at 10 Hz in real time. The report gives
+the estimates published during the measurement and their CPU time.
+
 For each it reports the median and the 99th percentile of the first publication (the RAOs; after
 a slow solve the node publishes them before the sea-state integration) and of the complete one
 (with the significant amplitudes), plus the ComputeMotions / ComputeCoefficients service time for
@@ -23,6 +33,7 @@ a slow solve the node publishes them before the sea-state integration) and of th
 
 Run after `source <build>/devel/setup.bash` with `export PATH=/usr/bin:/bin:$PATH`:
   scripts/latency_benchmark.py [--changes 200] [--drift-lattice [--fill-wait 30] [--spacing 1]] [--json out/latency.json]
+  scripts/latency_benchmark.py --sea-state-estimation [--changes 200] [--spacing 0.25]
 """
 import argparse
 import json
@@ -40,7 +51,7 @@ import rosgraph
 import rospy
 from std_msgs.msg import Float64
 
-from drift_seakeeping.msg import MotionAmplitudes
+from drift_seakeeping.msg import DirectionalSpectrum, MotionAmplitudes
 from drift_seakeeping.srv import ComputeCoefficients, ComputeCoefficientsRequest, ComputeMotions, ComputeMotionsRequest
 
 NODE = "/drift_seakeeping_node"
@@ -257,6 +268,166 @@ def drift_changes(drift, inbox, angles, spacing=0.0):
     return firsts, completes
 
 
+def node_config_with_estimation(log_dir):
+    """A copy of config/node.yaml with the on-line sea-state estimate running back to back from an
+    IMU at the point "bridge" (exact cuts, as the cold case)."""
+    source = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "config", "node.yaml")
+    path = os.path.join(log_dir, "node_estimation.yaml")
+    with open(source) as f, open(path, "w") as out:
+        out.write(f.read() + "\nmodel: {discretisation: {asm_drift_lattice: {enabled: false}}}\n"
+                  "sea_state_estimation: {enabled: true, imu_point: bridge, period: 0.5,"
+                  " max_heading_change: 6.3, max_speed_change: 100.0}\n")
+    return path
+
+
+def find_cli():
+    """drift_seakeeping_cli of the sourced workspace (lib/drift_seakeeping under CMAKE_PREFIX_PATH)."""
+    for prefix in os.environ.get("CMAKE_PREFIX_PATH", "").split(os.pathsep):
+        path = os.path.join(prefix, "lib", "drift_seakeeping", "drift_seakeeping_cli")
+        if prefix and os.access(path, os.X_OK):
+            return path
+    raise RuntimeError("drift_seakeeping_cli not found under CMAKE_PREFIX_PATH (source the workspace's setup.bash)")
+
+
+def simulated_imu(log_dir, rate=10.0, duration=1800.0):
+    """Rows (ax, ay, az, wx, wy, wz) of the IMU at "bridge" from drift_seakeeping_cli simulate-motions."""
+    here = os.path.dirname(os.path.abspath(__file__))
+    sea = os.path.join(log_dir, "sea.yaml")
+    with open(sea, "w") as f:
+        f.write("hs: 3.0\ntp: 10.0\nheading_deg: 150.0\nspreading: 4.0\n")
+    out = os.path.join(log_dir, "imu.csv")
+    subprocess.run([find_cli(), "simulate-motions", "--hull",
+                    os.path.join(here, "..", "config", "s175.yaml"), "--speed", "5", "--sea", sea, "--duration",
+                    str(duration), "--rate", str(rate), "--imu", "bridge", "--noise-snr", "20", "--output", out],
+                   check=True, stdout=subprocess.DEVNULL)
+    with open(out) as f:
+        next(f)
+        return [[float(v) for v in line.split(",")[1:]] for line in f if line.strip()]
+
+
+class ImuStreamer(threading.Thread):
+    """Publishes the record on imu: `history` seconds of it at once with past stamps (in bursts
+    within the node's queue), then the rest in real time at `rate`, looping."""
+
+    def __init__(self, rows, rate=10.0, history=1200.0):
+        super().__init__(daemon=True)
+        from sensor_msgs.msg import Imu  # python3-sensor-msgs: needed by --sea-state-estimation only
+        self.message_type = Imu
+        self.rows, self.rate, self.history = rows, rate, history
+        self.publisher = rospy.Publisher("imu", Imu, queue_size=10000, tcp_nodelay=True)
+        self.stop = threading.Event()
+
+    def _message(self, row, stamp):
+        msg = self.message_type()
+        msg.header.stamp = rospy.Time.from_sec(stamp)
+        msg.header.frame_id = "imu_link"
+        msg.orientation_covariance[0] = -1.0
+        msg.linear_acceleration.x, msg.linear_acceleration.y = row[0], row[1]
+        msg.linear_acceleration.z = row[2] + 9.81  # REP 145: +g at rest
+        msg.angular_velocity.x, msg.angular_velocity.y, msg.angular_velocity.z = row[3], row[4], row[5]
+        return msg
+
+    def run(self):
+        wait_for_subscriber(self.publisher)
+        start = rospy.Time.now().to_sec() - self.history
+        past = int(self.history * self.rate)
+        for n in range(past):
+            self.publisher.publish(self._message(self.rows[n], start + n / self.rate))
+            if n % 200 == 199:
+                time.sleep(0.03)
+        n = past
+        while not self.stop.is_set():
+            stamp = start + n / self.rate
+            delay = stamp - rospy.Time.now().to_sec()
+            if delay > 0:
+                time.sleep(delay)
+            self.publisher.publish(self._message(self.rows[n % len(self.rows)], stamp))
+            n += 1
+
+
+class EstimateInbox:
+    """Estimates published on sea_state_estimate (receipt time, message)."""
+
+    def __init__(self):
+        self.entries = []
+        self.subscriber = rospy.Subscriber("sea_state_estimate", DirectionalSpectrum,
+                                           lambda m: self.entries.append((time.monotonic(), m)), queue_size=100)
+
+
+def heading_changes(changes, inbox, drift, heading, first_pass, spacing):
+    """The warm and new-heading latencies [s] (first publication and complete) at drift 3.3 deg
+    (set in the first pass; the second pass starts from it)."""
+    drift_angle = math.radians(3.3)
+    if first_pass:
+        measure_change(drift, inbox, drift_angle, lambda m: m.drift_angle == drift_angle)
+    for psi in warm_headings(10):
+        measure_change(heading, inbox, psi, lambda m, h=psi: m.heading == h)
+    out = {}
+    for name, headings in (("warm", warm_headings(changes)), ("new_heading", new_headings(changes))):
+        firsts, completes = [], []
+        for psi in headings:
+            sent = time.monotonic()
+            first, complete = measure_change(heading, inbox, psi, lambda m, h=psi: m.heading == h)
+            firsts.append(first)
+            completes.append(complete)
+            time.sleep(max(0.0, sent + spacing - time.monotonic()))
+        out[name + "_first_publication"] = summary(firsts)
+        out[name + "_complete"] = summary(completes)
+    return out
+
+
+def run_with_estimation(changes, log_dir, spacing):
+    """heading_changes in one node, first before any IMU sample (the estimate is configured but
+    idle), then while the IMU streams and the estimate runs back to back."""
+    results = {}
+    rows = simulated_imu(log_dir)
+    with RosSession(["output:=log", "node_config:=" + node_config_with_estimation(log_dir)], log_dir):
+        inbox = PredictionInbox()
+        if inbox.wait_for(lambda m: m.has_significant, 0, 30.0) is None:
+            raise RuntimeError("no start-up prediction")
+        drift = rospy.Publisher("drift_angle", Float64, queue_size=10, tcp_nodelay=True)
+        heading = rospy.Publisher("heading", Float64, queue_size=10, tcp_nodelay=True)
+        wait_for_subscriber(drift)
+        wait_for_subscriber(heading)
+        results["without_estimation"] = heading_changes(changes, inbox, drift, heading, True, spacing)
+        streamer = ImuStreamer(rows)
+        estimates = EstimateInbox()
+        streamer.start()
+        deadline = time.monotonic() + 180.0
+        while not any(not m.no_estimate for _, m in estimates.entries):  # the estimate runs
+            if time.monotonic() > deadline:
+                raise RuntimeError("no sea-state estimate within 180 s")
+            time.sleep(0.2)
+        begin = time.monotonic()
+        results["with_estimation"] = heading_changes(changes, inbox, drift, heading, False, spacing)
+        end = time.monotonic()
+        streamer.stop.set()
+        during = [m for t, m in estimates.entries if begin <= t <= end]
+        cpu = sorted(m.cpu_time for m in during)
+        results["estimates_during"] = {"count": len(during), "seconds": end - begin,
+                                       "valid": sum(1 for m in during if not m.no_estimate),
+                                       "median_cpu_s": cpu[len(cpu) // 2] if cpu else float("nan"),
+                                       "cpu_s_total": sum(cpu)}
+    return results
+
+
+def print_estimation_report(results):
+    print("drift_seakeeping_node latency with and without the on-line sea-state estimate (S-175, asm, exact cuts)")
+    print(f"{'input change':44s} {'estimate':>9s} {'n':>4s} {'median ms':>10s} {'p99 ms':>9s} {'max ms':>9s}")
+    for key, label in (("warm_first_publication", "warm: heading change, first publication"),
+                       ("warm_complete", "warm: heading change, with significant"),
+                       ("new_heading_first_publication", "new heading each time, first publication"),
+                       ("new_heading_complete", "new heading each time, with significant")):
+        for case in ("without_estimation", "with_estimation"):
+            s = results[case][key]
+            print(f"{label:44s} {case.split('_')[0]:>9s} {s['count']:4d} {s['median_ms']:10.1f} "
+                  f"{s['p99_ms']:9.1f} {s['max_ms']:9.1f}")
+    e = results["estimates_during"]
+    print(f"estimates published during the measurement: {e['count']} in {e['seconds']:.0f} s ({e['valid']} valid), "
+          f"median CPU {e['median_cpu_s']:.2f} s, total {e['cpu_s_total']:.0f} s "
+          f"({100.0 * e['cpu_s_total'] / max(e['seconds'], 1e-9):.0f} % of one core)")
+
+
 def run(changes, service_repeats, lattice=False, fill_wait=30.0, spacing=0.0):
     inbox = PredictionInbox()
     if inbox.wait_for(lambda m: m.has_significant, 0, 30.0) is None:
@@ -339,9 +510,25 @@ def main():
     parser.add_argument("--fill-wait", type=float, default=30.0, help="seconds for the lattice's background fill")
     parser.add_argument("--spacing", type=float, default=0.0,
                         help="with --drift-lattice: also publish the warm drift changes this many seconds apart "
-                             "(1 = a realistic 1 Hz input; 0: back to back only)")
+                             "(1 = a realistic 1 Hz input; 0: back to back only); with --sea-state-estimation: "
+                             "the heading changes' spacing (default 0.25)")
+    parser.add_argument("--sea-state-estimation", action="store_true",
+                        help="heading changes without and with the on-line sea-state estimate running back to back")
     args = parser.parse_args()
     log_dir = tempfile.mkdtemp(prefix="drift_seakeeping_")
+    if args.sea_state_estimation:
+        try:
+            results = run_with_estimation(args.changes, log_dir, args.spacing if args.spacing > 0.0 else 0.25)
+        except (RuntimeError, rospy.ROSException, subprocess.CalledProcessError) as e:
+            print(f"latency_benchmark: {e}", file=sys.stderr)
+            return 1
+        print(f"(ROS logs in {log_dir})")
+        print_estimation_report(results)
+        if args.json:
+            os.makedirs(os.path.dirname(os.path.abspath(args.json)), exist_ok=True)
+            with open(args.json, "w") as f:
+                json.dump(results, f, indent=2)
+        return 0
     launch_args = ["output:=log"]
     launch_args.append("node_config:=" + node_config_with_lattice(log_dir, args.drift_lattice))
     try:

@@ -19,6 +19,7 @@
 
 #include "drift_seakeeping/motion_raos.hpp"
 #include "drift_seakeeping/sea_state_forward_model.hpp"
+#include "drift_seakeeping/sea_state_parametric_fit.hpp"
 #include "drift_seakeeping/sea_state_partitions.hpp"
 #include "drift_seakeeping/welch_spectra.hpp"
 
@@ -67,6 +68,10 @@ struct SeaStateEstimatorOptions {
   double max_folded_energy = 0.25;
   /// The wave systems of the estimate (partitionSpectrum, sea_state_partitions.hpp).
   PartitionOptions partitions;
+  /// Also fit one or two JONSWAP cos-2s partitions to the same equations, started from the
+  /// partitions (fitParametricSea, sea_state_parametric_fit.hpp); SeaStateEstimate::parametric.
+  bool parametric_fit = false;
+  ParametricFitOptions parametric;
 };
 
 struct SeaStateEstimate {
@@ -87,6 +92,9 @@ struct SeaStateEstimate {
   /// The estimate's wave systems, largest Hs first (one for a single-peaked sea; empty without
   /// an estimate).
   std::vector<SpectrumPartition> partitions;
+  /// With SeaStateEstimatorOptions::parametric_fit and an estimate: the parametric fit (not valid
+  /// otherwise).
+  ParametricSeaFit parametric;
 };
 
 /// Hs, Tp, mean direction and spread of a grid spectrum (fills those fields of `out`).

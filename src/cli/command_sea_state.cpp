@@ -246,8 +246,8 @@ MotionRecord loadMotions(const std::string& file, bool imu) {
 
 int runEstimate(int argc, char** argv) {
   const std::set<std::string> known = {"hull", "speed", "drift-deg", "method", "threads", "cache-dir", "no-cache",
-                                       "motions", "spectrum", "imu", "point", "help", kAcceptImplausibleHull};
-  const Arguments args(argc, argv, 2, known, {"no-cache", "help", kAcceptImplausibleHull});
+                                       "motions", "spectrum", "imu", "point", "parametric", "help", kAcceptImplausibleHull};
+  const Arguments args(argc, argv, 2, known, {"no-cache", "help", "parametric", kAcceptImplausibleHull});
   if (args.has("help")) {
     std::cout << "usage: drift_seakeeping_cli estimate-sea --hull FILE.yaml --motions FILE.csv [options]\n"
               << shipOptionsHelp() << kAcceptImplausibleHullHelp
@@ -258,6 +258,8 @@ int runEstimate(int argc, char** argv) {
                  "                          (as simulate-motions --point writes)\n"
                  "  --spectrum OUT.csv      also write the estimated directional spectrum (omega_rad_s,heading_deg,\n"
                  "                          density_m2s_rad2)\n"
+                 "  --parametric            also fit one or two JONSWAP (gamma 3.3) cos-2s partitions to the same\n"
+                 "                          cross-spectra: one row per fitted partition, flags parametric_1, ...\n"
                  "Prints hs_m,tp_s,mean_wave_heading_deg,spread_deg,abic,flags: mean_wave_heading_deg is the relative\n"
                  "heading mu the waves travel towards (docs/reference/CONVENTIONS.md); without an estimate the numbers are\n"
                  "empty and flags say why (docs/theory/SEA_STATE_ESTIMATION.md). When the estimate holds more than one\n"
@@ -268,9 +270,11 @@ int runEstimate(int argc, char** argv) {
   const MotionRecord record = loadMotions(args.text("motions"), args.has("imu"));
   Ship ship = shipFrom(args);
   const Sensor sensor = sensorFrom(args, *ship.model);
+  SeaStateEstimatorOptions estimator_options;
+  estimator_options.parametric_fit = args.has("parametric");
   SeaStateEstimator estimator(
       modelRaoFunction(*ship.model, ship.method, ship.speed, ship.drift, record.channels, sensor.offset),
-      record.channels, ship.speed, ship.drift, ship.model->description().water.gravity);
+      record.channels, ship.speed, ship.drift, ship.model->description().water.gravity, estimator_options);
   const SeaStateEstimate e = estimator.estimate(record.values, record.rate);
   std::printf("hs_m,tp_s,mean_wave_heading_deg,spread_deg,abic,flags\n");
   if (e.valid)
@@ -283,6 +287,15 @@ int runEstimate(int argc, char** argv) {
       const GridSpectrumSummary& p = e.partitions[k].summary;
       std::printf("%.4g,%.4g,%.4g,%.4g,,partition_%zu\n", p.significant_wave_height, p.peak_period,
                   toDegrees(p.mean_direction), toDegrees(p.directional_spread), k + 1);
+    }
+  if (e.parametric.valid)  // one row per fitted partition; spread sqrt(2 / (s + 1)) of cos-2s
+    for (size_t k = 0; k < e.parametric.partitions.size(); ++k) {
+      const SeaSpectrum& p = e.parametric.partitions[k];
+      std::string flags = "parametric_" + std::to_string(k + 1);
+      for (const std::string& f : e.parametric.flags) flags += ";" + f;
+      std::printf("%.4g,%.4g,%.4g,%.4g,,%s\n", p.significant_wave_height, p.peak_period,
+                  toDegrees(wrapAngle(p.mean_direction)), toDegrees(std::sqrt(2.0 / (p.spreading_exponent + 1.0))),
+                  flags.c_str());
     }
   if (args.has("spectrum")) {
     std::ofstream out(args.text("spectrum"));

@@ -190,38 +190,17 @@ SeaStateEstimate SeaStateEstimator::estimate(const CrossSpectra& spectra) {
   out.excluded_bins = static_cast<int>(model_bins_.size() - used.size());
   if (out.used_bins < options_.min_bins) return no_estimate("few_bins");
 
-  // the weighted real equations
-  const int per_bin = nc * nc;  // nc diagonal + nc (nc - 1) / 2 real and as many imaginary parts
-  const int rows = per_bin * static_cast<int>(used.size());
+  // the weighted real equations (crossSpectrumFit; an inactive channel has scale 0)
+  std::vector<double> equation_scale(nc);
+  for (int j = 0; j < nc; ++j) equation_scale[j] = active[j] ? scale[j] : 0.0;
+  std::vector<Eigen::MatrixXcd> measured(model_bins_.size());
+  for (std::size_t m : used) measured[m] = spectra.density[model_bins_[m]];
+  const CrossSpectrumFit fit = crossSpectrumFit(*model_, measured, used, equation_scale);
+  const int rows = fit.rows;
   const int n = grid_.size();
-  Eigen::MatrixXd g(rows, n);
-  Eigen::VectorXd y(rows);
-  int row = 0;
-  for (std::size_t m : used) {
-    const Eigen::MatrixXcd& kernel = model_->kernels[m];
-    const Eigen::MatrixXcd& measured = spectra.density[model_bins_[m]];
-    for (int j = 0; j < nc; ++j)
-      for (int k = j; k < nc; ++k) {
-        if (!active[j] || !active[k]) {
-          g.row(row).setZero();  // a zero equation: no effect on Q, G^T y, the misfit
-          y(row++) = 0.0;
-          if (k != j) {
-            g.row(row).setZero();
-            y(row++) = 0.0;
-          }
-          continue;
-        }
-        const double w = 1.0 / std::sqrt(scale[j] * scale[k]);
-        g.row(row) = w * kernel.row(j * nc + k).real();
-        y(row++) = w * measured(j, k).real();
-        if (k == j) continue;
-        g.row(row) = w * kernel.row(j * nc + k).imag();
-        y(row++) = w * measured(j, k).imag();
-      }
-  }
-  const Eigen::MatrixXd q = g.transpose() * g;
-  const Eigen::VectorXd gy = g.transpose() * y;
-  const double yy = y.squaredNorm();
+  const Eigen::MatrixXd& q = fit.q;
+  const Eigen::VectorXd& gy = fit.gy;
+  const double yy = fit.yy;
   // flat start: the level that fits the data best
   const Eigen::VectorXd ones = Eigen::VectorXd::Ones(n);
   const double level = gy.sum() / ones.dot(q * ones);
@@ -343,6 +322,16 @@ SeaStateEstimate SeaStateEstimator::estimate(const CrossSpectra& spectra) {
     out.significant_wave_height = out.peak_period = out.mean_direction = out.directional_spread = nan;
   }
   if (out.valid) out.partitions = partitionSpectrum(grid_, out.spectrum, options_.partitions);
+  if (out.valid && options_.parametric_fit) {  // started from the watershed's partitions
+    std::vector<SeaSpectrum> start;
+    for (const SpectrumPartition& p : out.partitions) {
+      SeaSpectrum s{p.summary.significant_wave_height, p.summary.peak_period, p.summary.mean_direction};
+      const double spread = p.summary.directional_spread;  // cos-2s: sigma^2 = 2 / (s + 1)
+      s.spreading_exponent = spread > 0.0 ? std::max(0.0, 2.0 / (spread * spread) - 1.0) : 0.0;
+      start.push_back(s);
+    }
+    out.parametric = fitParametricSea(fit, start, options_.parametric);
+  }
   return out;
 }
 
