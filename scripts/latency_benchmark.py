@@ -255,17 +255,36 @@ def service_times(repeats):
     return out
 
 
-def drift_changes(drift, inbox, angles, spacing=0.0):
-    """Latencies of drift changes, each published `spacing` [s] after the previous one (0: straight
-    after the previous result, which hides background work such as the operability polar)."""
+def prediction_inputs():
+    """The prediction inbox (after the start-up prediction) and the drift_angle and heading
+    publishers (once the node subscribes)."""
+    inbox = PredictionInbox()
+    if inbox.wait_for(lambda m: m.has_significant, 0, 30.0) is None:
+        raise RuntimeError("no start-up prediction")
+    drift = rospy.Publisher("drift_angle", Float64, queue_size=10, tcp_nodelay=True)
+    heading = rospy.Publisher("heading", Float64, queue_size=10, tcp_nodelay=True)
+    wait_for_subscriber(drift)
+    wait_for_subscriber(heading)
+    return inbox, drift, heading
+
+
+def input_changes(publisher, inbox, values, field, spacing=0.0):
+    """(first, complete) latencies of publishing each of `values`, matched on the prediction's
+    `field`, each published `spacing` [s] after the previous one (0: straight after the previous
+    result, which hides background work such as the operability polar)."""
     firsts, completes = [], []
-    for beta in angles:
+    for value in values:
         sent = time.monotonic()
-        first, complete = measure_change(drift, inbox, beta, lambda m, b=beta: m.drift_angle == b)
+        first, complete = measure_change(publisher, inbox, value, lambda m, v=value: getattr(m, field) == v)
         firsts.append(first)
         completes.append(complete)
         time.sleep(max(0.0, sent + spacing - time.monotonic()))
     return firsts, completes
+
+
+def drift_changes(drift, inbox, angles, spacing=0.0):
+    """Latencies of drift changes (input_changes)."""
+    return input_changes(drift, inbox, angles, "drift_angle", spacing)
 
 
 def node_config_with_estimation(log_dir):
@@ -354,6 +373,12 @@ class EstimateInbox:
                                            lambda m: self.entries.append((time.monotonic(), m)), queue_size=100)
 
 
+HEADING_CASES = (("warm_first_publication", "warm: heading change, first publication"),
+                 ("warm_complete", "warm: heading change, with significant"),
+                 ("new_heading_first_publication", "new heading each time, first publication"),
+                 ("new_heading_complete", "new heading each time, with significant"))
+
+
 def heading_changes(changes, inbox, drift, heading, first_pass, spacing):
     """The warm and new-heading latencies [s] (first publication and complete) at drift 3.3 deg
     (set in the first pass; the second pass starts from it)."""
@@ -364,13 +389,7 @@ def heading_changes(changes, inbox, drift, heading, first_pass, spacing):
         measure_change(heading, inbox, psi, lambda m, h=psi: m.heading == h)
     out = {}
     for name, headings in (("warm", warm_headings(changes)), ("new_heading", new_headings(changes))):
-        firsts, completes = [], []
-        for psi in headings:
-            sent = time.monotonic()
-            first, complete = measure_change(heading, inbox, psi, lambda m, h=psi: m.heading == h)
-            firsts.append(first)
-            completes.append(complete)
-            time.sleep(max(0.0, sent + spacing - time.monotonic()))
+        firsts, completes = input_changes(heading, inbox, headings, "heading", spacing)
         out[name + "_first_publication"] = summary(firsts)
         out[name + "_complete"] = summary(completes)
     return out
@@ -382,13 +401,7 @@ def run_with_estimation(changes, log_dir, spacing):
     results = {}
     rows = simulated_imu(log_dir)
     with RosSession(["output:=log", "node_config:=" + node_config_with_estimation(log_dir)], log_dir):
-        inbox = PredictionInbox()
-        if inbox.wait_for(lambda m: m.has_significant, 0, 30.0) is None:
-            raise RuntimeError("no start-up prediction")
-        drift = rospy.Publisher("drift_angle", Float64, queue_size=10, tcp_nodelay=True)
-        heading = rospy.Publisher("heading", Float64, queue_size=10, tcp_nodelay=True)
-        wait_for_subscriber(drift)
-        wait_for_subscriber(heading)
+        inbox, drift, heading = prediction_inputs()
         results["without_estimation"] = heading_changes(changes, inbox, drift, heading, True, spacing)
         streamer = ImuStreamer(rows)
         estimates = EstimateInbox()
@@ -414,10 +427,7 @@ def run_with_estimation(changes, log_dir, spacing):
 def print_estimation_report(results):
     print("drift_seakeeping_node latency with and without the on-line sea-state estimate (S-175, asm, exact cuts)")
     print(f"{'input change':44s} {'estimate':>9s} {'n':>4s} {'median ms':>10s} {'p99 ms':>9s} {'max ms':>9s}")
-    for key, label in (("warm_first_publication", "warm: heading change, first publication"),
-                       ("warm_complete", "warm: heading change, with significant"),
-                       ("new_heading_first_publication", "new heading each time, first publication"),
-                       ("new_heading_complete", "new heading each time, with significant")):
+    for key, label in HEADING_CASES:
         for case in ("without_estimation", "with_estimation"):
             s = results[case][key]
             print(f"{label:44s} {case.split('_')[0]:>9s} {s['count']:4d} {s['median_ms']:10.1f} "
@@ -429,13 +439,7 @@ def print_estimation_report(results):
 
 
 def run(changes, service_repeats, lattice=False, fill_wait=30.0, spacing=0.0):
-    inbox = PredictionInbox()
-    if inbox.wait_for(lambda m: m.has_significant, 0, 30.0) is None:
-        raise RuntimeError("no start-up prediction")
-    drift = rospy.Publisher("drift_angle", Float64, queue_size=10, tcp_nodelay=True)
-    heading = rospy.Publisher("heading", Float64, queue_size=10, tcp_nodelay=True)
-    wait_for_subscriber(drift)
-    wait_for_subscriber(heading)
+    inbox, drift, heading = prediction_inputs()
     results = {}
     if lattice:
         time.sleep(fill_wait)  # the background fill of the lattice's cut sets
@@ -452,25 +456,8 @@ def run(changes, service_repeats, lattice=False, fill_wait=30.0, spacing=0.0):
     else:
         cold_first, cold_complete = drift_changes(drift, inbox, cold_drift_angles(changes))
         results.update({"cold_first_publication": summary(cold_first), "cold_complete": summary(cold_complete)})
-    drift_angle = math.radians(3.3)  # heading changes at a drift angle inside the lattice's range
-    measure_change(drift, inbox, drift_angle, lambda m: m.drift_angle == drift_angle)
-    for psi in warm_headings(10):  # warm-up: solve the sections these headings need once
-        measure_change(heading, inbox, psi, lambda m, h=psi: m.heading == h)
-    warm_first, warm_complete = [], []
-    for psi in warm_headings(changes):
-        first, complete = measure_change(heading, inbox, psi, lambda m, h=psi: m.heading == h)
-        warm_first.append(first)
-        warm_complete.append(complete)
-    new_first, new_complete = [], []
-    for psi in new_headings(changes):
-        first, complete = measure_change(heading, inbox, psi, lambda m, h=psi: m.heading == h)
-        new_first.append(first)
-        new_complete.append(complete)
+    results.update(heading_changes(changes, inbox, drift, heading, True, 0.0))  # inside the lattice's range
     results.update({
-        "warm_first_publication": summary(warm_first),
-        "warm_complete": summary(warm_complete),
-        "new_heading_first_publication": summary(new_first),
-        "new_heading_complete": summary(new_complete),
         "services": service_times(service_repeats),
     })
     return results
@@ -487,10 +474,7 @@ def print_report(results):
                        ("lattice_warm_complete", "lattice: drift change, warm, complete"),
                        ("lattice_spaced_first_publication", "lattice: drift change every --spacing s, first"),
                        ("lattice_spaced_complete", "lattice: drift change every --spacing s, complete"),
-                       ("warm_first_publication", "warm: heading change, first publication"),
-                       ("warm_complete", "warm: heading change, with significant"),
-                       ("new_heading_first_publication", "new heading each time, first publication"),
-                       ("new_heading_complete", "new heading each time, with significant")):
+                       *HEADING_CASES):
         if key not in results:
             continue
         s = results[key]
@@ -516,29 +500,18 @@ def main():
                         help="heading changes without and with the on-line sea-state estimate running back to back")
     args = parser.parse_args()
     log_dir = tempfile.mkdtemp(prefix="drift_seakeeping_")
-    if args.sea_state_estimation:
-        try:
-            results = run_with_estimation(args.changes, log_dir, args.spacing if args.spacing > 0.0 else 0.25)
-        except (RuntimeError, rospy.ROSException, subprocess.CalledProcessError) as e:
-            print(f"latency_benchmark: {e}", file=sys.stderr)
-            return 1
-        print(f"(ROS logs in {log_dir})")
-        print_estimation_report(results)
-        if args.json:
-            os.makedirs(os.path.dirname(os.path.abspath(args.json)), exist_ok=True)
-            with open(args.json, "w") as f:
-                json.dump(results, f, indent=2)
-        return 0
-    launch_args = ["output:=log"]
-    launch_args.append("node_config:=" + node_config_with_lattice(log_dir, args.drift_lattice))
     try:
-        with RosSession(launch_args, log_dir) as session:
-            results = run(args.changes, args.service_repeats, args.drift_lattice, args.fill_wait, args.spacing)
-            print(f"(ROS logs in {session.log_dir})")
-    except (RuntimeError, rospy.ROSException) as e:
+        if args.sea_state_estimation:
+            results = run_with_estimation(args.changes, log_dir, args.spacing if args.spacing > 0.0 else 0.25)
+        else:
+            launch_args = ["output:=log", "node_config:=" + node_config_with_lattice(log_dir, args.drift_lattice)]
+            with RosSession(launch_args, log_dir):
+                results = run(args.changes, args.service_repeats, args.drift_lattice, args.fill_wait, args.spacing)
+    except (RuntimeError, rospy.ROSException, subprocess.CalledProcessError) as e:
         print(f"latency_benchmark: {e}", file=sys.stderr)
         return 1
-    print_report(results)
+    print(f"(ROS logs in {log_dir})")
+    (print_estimation_report if args.sea_state_estimation else print_report)(results)
     if args.json:
         os.makedirs(os.path.dirname(os.path.abspath(args.json)), exist_ok=True)
         with open(args.json, "w") as f:
