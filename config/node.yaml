@@ -76,3 +76,4 @@ sea_state_source: parameter
 #   period: 60.0                 # [s] between estimates
 #   max_heading_change: 0.17453292519943295   # [rad] = 10 deg in a window, else non_stationary
 #   max_speed_change: 1.0        # [m/s] in a window, else non_stationary
+#   parametric_fit: false        # also publish the JONSWAP cos-2s fit (parametric_* fields)

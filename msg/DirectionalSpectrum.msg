@@ -33,6 +33,14 @@ float64[] partition_mean_direction  # [rad] ENU towards
 float64[] partition_spread        # [rad]
 float64[] partition_energy_fraction # the partition's m0 over the spectrum's [-]
 
+# The parametric fit (~sea_state_estimation/parametric_fit; empty without it or without an
+# estimate): one or two JONSWAP (gamma 3.3) cos-2s partitions fitted to the same cross-spectra,
+# largest Hs first
+float64[] parametric_hs           # [m]
+float64[] parametric_tp           # [s]
+float64[] parametric_mean_direction  # [rad] ENU towards
+float64[] parametric_spreading_exponent  # cos-2s s [-]
+
 # Flags
 bool no_estimate                  # no usable estimate from this window (see the flags below)
 bool non_stationary               # heading or speed varied more than allowed, or the response's

@@ -85,7 +85,8 @@ struct SeaStateEstimate {
   int used_bins = 0, excluded_bins = 0;
   int iterations = 0;                     ///< Gauss-Newton iterations, all hyperparameters
   /// Flags: low_response, non_stationary, few_bins, not_converged (no estimate);
-  /// following_sea_ambiguity, spectrum_at_grid_edge (an estimate to be used with care).
+  /// following_sea_ambiguity, spectrum_at_grid_edge (an estimate to be used with care);
+  /// parametric_fit_failed (the parametric option threw; the estimate stands without it).
   std::vector<std::string> flags;
   DirectionalGrid grid;
   Eigen::VectorXd spectrum;  ///< E [m^2 s/rad^2] at the grid nodes (DirectionalGrid::index)

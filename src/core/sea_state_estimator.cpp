@@ -330,7 +330,12 @@ SeaStateEstimate SeaStateEstimator::estimate(const CrossSpectra& spectra) {
       s.spreading_exponent = spread > 0.0 ? std::max(0.0, 2.0 / (spread * spread) - 1.0) : 0.0;
       start.push_back(s);
     }
-    out.parametric = fitParametricSea(fit, start, options_.parametric);
+    try {  // the option's failure leaves the non-parametric estimate standing
+      out.parametric = fitParametricSea(fit, start, options_.parametric);
+    } catch (const std::exception& error) {
+      out.parametric = ParametricSeaFit();
+      out.flags.push_back("parametric_fit_failed");
+    }
   }
   return out;
 }

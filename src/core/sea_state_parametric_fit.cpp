@@ -33,7 +33,7 @@ std::vector<SeaSpectrum> partitionsOf(const Eigen::VectorXd& p, double gamma) {
 
 void clampToBounds(Eigen::VectorXd& p, const Bounds& b) {
   for (Eigen::Index k = 0; k < p.size(); k += kParametersPerPartition) {
-    p(k) = std::clamp(p(k), std::log(1e-3), std::log(kMaxSignificantWaveHeight));
+    p(k) = std::clamp(p(k), std::log(1e-3), std::log(kMaxSignificantWaveHeight) - 1e-9);  // exp stays <= 30 m
     p(k + 1) = std::clamp(p(k + 1), b.ln_tp_low, b.ln_tp_high);
     p(k + 3) = std::clamp(p(k + 3), b.ln_s_low, b.ln_s_high);
   }
@@ -48,8 +48,12 @@ struct FitResult {
 /// Levenberg-Marquardt on misfit(E(p)) with the Gauss-Newton Hessian 2 J'QJ.
 FitResult levenbergMarquardt(const CrossSpectrumFit& problem, Eigen::VectorXd p, const Bounds& bounds,
                              const ParametricFitOptions& options) {
-  auto spectrum = [&](const Eigen::VectorXd& x) {
-    return sampleDirectionalSpectrum(partitionsOf(x, options.gamma), problem.grid);
+  auto spectrum = [&](const Eigen::VectorXd& x) -> Eigen::VectorXd {
+    try {
+      return sampleDirectionalSpectrum(partitionsOf(x, options.gamma), problem.grid);
+    } catch (const std::invalid_argument&) {  // a parameter set the spectrum refuses: no step there
+      return Eigen::VectorXd::Constant(problem.grid.size(), std::numeric_limits<double>::quiet_NaN());
+    }
   };
   clampToBounds(p, bounds);
   FitResult r;

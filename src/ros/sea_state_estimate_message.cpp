@@ -24,7 +24,8 @@ bool allFinite(const Msg& m) {
   auto finite = [](double v) { return std::isfinite(v); };
   const std::vector<double>* arrays[] = {&m.frequencies, &m.directions, &m.density, &m.partition_hs,
                                          &m.partition_tp, &m.partition_mean_direction, &m.partition_spread,
-                                         &m.partition_energy_fraction};
+                                         &m.partition_energy_fraction, &m.parametric_hs, &m.parametric_tp,
+                                         &m.parametric_mean_direction, &m.parametric_spreading_exponent};
   for (const std::vector<double>* a : arrays)
     if (!std::all_of(a->begin(), a->end(), finite)) return false;
   return std::all_of(std::begin(scalars), std::end(scalars), finite);
@@ -87,6 +88,13 @@ Msg spectrumMessage(const SeaStateEstimate& e, const WindowCondition& condition)
     m.partition_spread.push_back(p.summary.directional_spread);
     m.partition_energy_fraction.push_back(p.energy_fraction);
   }
+  if (e.parametric.valid)
+    for (const SeaSpectrum& p : e.parametric.partitions) {
+      m.parametric_hs.push_back(p.significant_wave_height);
+      m.parametric_tp.push_back(p.peak_period);
+      m.parametric_mean_direction.push_back(towards(p.mean_direction));
+      m.parametric_spreading_exponent.push_back(p.spreading_exponent);
+    }
   return allFinite(m) ? m : noEstimateMessage(m, "non_finite_estimate");
 }
 

@@ -133,6 +133,29 @@ TEST(SpectrumMessage, DirectionsAreEnuTowardsAndTheLayoutIsDirectionMajor) {
   EXPECT_NEAR(m.partition_mean_direction[0], 3 * kPi / 4, 1e-12);
 }
 
+TEST(SpectrumMessage, ParametricPartitionsAreEnuTowardsAndChecked) {
+  WindowCondition c;
+  c.heading = kPi / 4;
+  SeaStateEstimate e = validEstimate();
+  const auto without = spectrumMessage(e, c);
+  EXPECT_TRUE(without.parametric_hs.empty());  // no fit: empty arrays
+  e.parametric.valid = true;
+  SeaSpectrum swell{2.5, 14.0, kPi};  // from ahead: towards the stern
+  swell.spreading_exponent = 10.0;
+  e.parametric.partitions = {swell};
+  const auto m = spectrumMessage(e, c);
+  ASSERT_EQ(m.parametric_hs.size(), 1u);
+  EXPECT_EQ(m.parametric_hs[0], 2.5);
+  EXPECT_EQ(m.parametric_tp[0], 14.0);
+  EXPECT_NEAR(m.parametric_mean_direction[0], wrapAngle(kPi / 4 + kPi), 1e-12);  // ENU -135 deg
+  EXPECT_EQ(m.parametric_spreading_exponent[0], 10.0);
+  e.parametric.partitions[0].peak_period = std::numeric_limits<double>::quiet_NaN();
+  const auto bad = spectrumMessage(e, c);
+  EXPECT_TRUE(bad.no_estimate);
+  EXPECT_TRUE(bad.parametric_hs.empty());
+  EXPECT_EQ(bad.flags.back(), "non_finite_estimate");
+}
+
 TEST(SpectrumMessage, NoEstimateAndNaNGiveZerosAndFlags) {
   SeaStateEstimate none;
   none.flags = {"low_response"};
@@ -186,6 +209,11 @@ TEST(SeaStateEstimationOptions, DefaultsValuesAndErrors) {
   EXPECT_EQ(o.window, 600.0);
   EXPECT_EQ(o.estimator.frequency_count, 14);
   EXPECT_FALSE(sameEstimationSettings(o, defaults));
+  EXPECT_FALSE(defaults.estimator.parametric_fit);
+  const SeaStateEstimationOptions fit =
+      parseSeaStateEstimation(parameters("sea_state_estimation: {parametric_fit: true}"), points);
+  EXPECT_TRUE(fit.estimator.parametric_fit);
+  EXPECT_FALSE(sameEstimationSettings(fit, defaults));
   const std::pair<const char*, const char*> bad[] = {
       {"{imu_point: mast}", "sea_state_estimation.imu_point: no point 'mast'"},
       {"{window: 0}", "sea_state_estimation.window: must be > 0"},
@@ -194,6 +222,7 @@ TEST(SeaStateEstimationOptions, DefaultsValuesAndErrors) {
       {"{max_heading_change: -1}", "sea_state_estimation.max_heading_change: must be >= 0"},
       {"{frequency_count: 2}", "sea_state_estimation.frequency_count: must be in [4, 200]"},
       {"{hyperparameters: []}", "sea_state_estimation.hyperparameters: must not be empty"},
+      {"{parametric_fit: 3}", "sea_state_estimation.parametric_fit:"},
       {"{windows: 600}", "sea_state_estimation"},
   };
   for (const auto& c : bad) {
