@@ -581,7 +581,7 @@ SeaStateEstimate parametricAsEstimate(const SeaStateEstimate& e) {
     part.summary.significant_wave_height = p.significant_wave_height;
     part.summary.peak_period = p.peak_period;
     part.summary.mean_direction = wrapAngle(p.mean_direction);
-    part.summary.directional_spread = std::sqrt(2.0 / (p.spreading_exponent + 1.0));
+    part.summary.directional_spread = spreadOfSpreadingExponent(p.spreading_exponent);
     out.partitions.push_back(part);
   }
   out.significant_wave_height = 4.0 * std::sqrt(m0);

@@ -42,6 +42,13 @@ double spectralDensity(const SeaSpectrum& sea, double omega);
 /// turn = 1. Requires s > 0 (s = 0 means long-crested in SeaSpectrum, a delta function).
 double spreadingFunction(double spreading_exponent, double relative_angle);
 
+/// The cos-2s spreading exponent of a circular standard deviation sigma [rad]:
+/// sigma^2 = 2 / (s + 1) (sigma = sqrt(2 (1 - R)), R = s / (s + 1); docs/theory/SEA_STATE_ESTIMATION.md),
+/// s = 2 / sigma^2 - 1 within [0, kMaxSpreadingExponent]; sigma <= 0 gives kMaxSpreadingExponent.
+double spreadingExponentOfSpread(double spread);
+/// Its inverse: sigma = sqrt(2 / (s + 1)) [rad] for s > 0; 0 for a long-crested sea (s = 0).
+double spreadOfSpreadingExponent(double spreading_exponent);
+
 /// Nodes where the caller evaluates RAOs, and their weights S(omega) D(theta) d omega d theta.
 struct SpectralQuadrature {
   std::vector<double> frequencies;           ///< omega [rad/s], uniform midpoint grid on [omega_low, omega_high]

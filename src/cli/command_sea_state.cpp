@@ -288,13 +288,13 @@ int runEstimate(int argc, char** argv) {
       std::printf("%.4g,%.4g,%.4g,%.4g,,partition_%zu\n", p.significant_wave_height, p.peak_period,
                   toDegrees(p.mean_direction), toDegrees(p.directional_spread), k + 1);
     }
-  if (e.parametric.valid)  // one row per fitted partition; spread sqrt(2 / (s + 1)) of cos-2s
+  if (e.parametric.valid)  // one row per fitted partition
     for (size_t k = 0; k < e.parametric.partitions.size(); ++k) {
       const SeaSpectrum& p = e.parametric.partitions[k];
       std::string flags = "parametric_" + std::to_string(k + 1);
       for (const std::string& f : e.parametric.flags) flags += ";" + f;
       std::printf("%.4g,%.4g,%.4g,%.4g,,%s\n", p.significant_wave_height, p.peak_period,
-                  toDegrees(wrapAngle(p.mean_direction)), toDegrees(std::sqrt(2.0 / (p.spreading_exponent + 1.0))),
+                  toDegrees(wrapAngle(p.mean_direction)), toDegrees(spreadOfSpreadingExponent(p.spreading_exponent)),
                   flags.c_str());
     }
   if (args.has("spectrum")) {

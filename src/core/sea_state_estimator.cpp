@@ -326,13 +326,12 @@ SeaStateEstimate SeaStateEstimator::estimate(const CrossSpectra& spectra) {
     std::vector<SeaSpectrum> start;
     for (const SpectrumPartition& p : out.partitions) {
       SeaSpectrum s{p.summary.significant_wave_height, p.summary.peak_period, p.summary.mean_direction};
-      const double spread = p.summary.directional_spread;  // cos-2s: sigma^2 = 2 / (s + 1)
-      s.spreading_exponent = spread > 0.0 ? std::max(0.0, 2.0 / (spread * spread) - 1.0) : 0.0;
+      s.spreading_exponent = spreadingExponentOfSpread(p.summary.directional_spread);  // clipped by the fit
       start.push_back(s);
     }
     try {  // the option's failure leaves the non-parametric estimate standing
       out.parametric = fitParametricSea(fit, start, options_.parametric);
-    } catch (const std::exception& error) {
+    } catch (const std::exception&) {
       out.parametric = ParametricSeaFit();
       out.flags.push_back("parametric_fit_failed");
     }

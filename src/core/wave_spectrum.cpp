@@ -173,6 +173,15 @@ double spreadingFunction(double spreading_exponent, double relative_angle) {
   return norm * std::pow(c, 2.0 * s);
 }
 
+double spreadingExponentOfSpread(double spread) {
+  if (!(spread > 0.0)) return kMaxSpreadingExponent;
+  return std::clamp(2.0 / (spread * spread) - 1.0, 0.0, kMaxSpreadingExponent);
+}
+
+double spreadOfSpreadingExponent(double spreading_exponent) {
+  return spreading_exponent > 0.0 ? std::sqrt(2.0 / (spreading_exponent + 1.0)) : 0.0;
+}
+
 SpectralQuadrature spectralQuadrature(const SeaSpectrum& sea, int frequency_count, int direction_count,
                                       double energy_coverage) {
   validate(sea);

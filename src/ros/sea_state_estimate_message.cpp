@@ -47,11 +47,6 @@ Msg noEstimateMessage(const Msg& m, const std::string& flag) {
   return out;
 }
 
-double spreadingExponentOfSpread(double spread) {
-  if (!(spread > 0.0)) return kMaxSpreadingExponent;
-  return std::clamp(2.0 / (spread * spread) - 1.0, 0.0, kMaxSpreadingExponent);
-}
-
 ::drift_seakeeping::SeaState seaStateOfEstimate(const Msg& estimate, const ::drift_seakeeping::SeaState& shape) {
   ::drift_seakeeping::SeaState sea = shape;
   sea.header = estimate.header;

@@ -2,7 +2,8 @@
 // and independent integrations (docs/theory/SPECTRA.md):
 //  * 4 sqrt(m0) = Hs by Simpson integration in log(omega) (not the u = 1.25 x^-4 rule of the code);
 //  * the Bretschneider cumulative energy exp(-1.25 (wp/w)^4) and m2 = m0 wp^2 sqrt(1.25 pi) [erf];
-//  * cos-2s spreading: unit integral, circular mean, the s = 1 closed form;
+//  * cos-2s spreading: unit integral, circular mean, the s = 1 closed form; the circular spread
+//    sqrt(2 (1 - R)) of the integrated D against spreadOfSpreadingExponent and back;
 //  * the encounter spectrum: one root in head seas, three in overtaking following seas, both
 //    integrating over omega_e to m0 (the following-sea caustic removed by a substitution).
 #include <gtest/gtest.h>
@@ -151,6 +152,26 @@ TEST(WaveSpectrum, SpreadingFunctionIsNormalisedAndCentred) {
     EXPECT_NEAR(total, 1.0, tolerance) << "s " << s;
     EXPECT_NEAR(std::atan2(sn, c), mean, tolerance) << "s " << s;
   }
+}
+
+// The circular standard deviation sqrt(2 (1 - R)) of D, R its mean resultant length integrated
+// numerically (4000 midpoints), against spreadOfSpreadingExponent, and spreadingExponentOfSpread
+// back to s. The midpoint rule on this periodic integrand is exact to rounding for integer s; for
+// non-integer s, |cos(theta/2)|^(2s) has a kink at theta = +-pi, which leaves 2e-8 at s = 0.5:
+// tolerance 1e-7.
+TEST(WaveSpectrum, SpreadOfTheSpreadingFunctionAndItsInverse) {
+  for (double s : {0.5, 2.0, 10.0, 75.0}) {
+    const int n = 4000;
+    double resultant = 0.0;
+    for (int i = 0; i < n; ++i) {
+      const double th = -kPi + 2 * kPi * (i + 0.5) / n;
+      resultant += spreadingFunction(s, th) * std::cos(th) * 2 * kPi / n;
+    }
+    const double spread = std::sqrt(2.0 * (1.0 - resultant));
+    EXPECT_NEAR(spreadOfSpreadingExponent(s), spread, 1e-7) << "s " << s;
+    EXPECT_NEAR(spreadingExponentOfSpread(spreadOfSpreadingExponent(s)), s, 1e-9 * (1.0 + s)) << "s " << s;
+  }
+  EXPECT_EQ(spreadOfSpreadingExponent(0.0), 0.0);  // long-crested
 }
 
 // The quadrature's directional weights: one direction for a long-crested sea; otherwise 15 bins

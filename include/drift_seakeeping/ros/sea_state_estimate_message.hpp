@@ -14,10 +14,6 @@
 namespace drift_seakeeping {
 namespace ros_interface {
 
-/// The cos-2s spreading exponent of a circular standard deviation sigma [rad]:
-/// sigma^2 = 2 / (s + 1) (docs/theory/SEA_STATE_ESTIMATION.md), s = 2 / sigma^2 - 1, within [0, 1000].
-double spreadingExponentOfSpread(double spread);
-
 /// The node's sea state of a valid estimate: Hs, Tp, the ENU mean direction, the spreading exponent
 /// of the spread; spectrum and gamma from `shape` (the estimate has no spectral shape parameter).
 /// Throws ConfigError ("sea_state_estimate.<field>: ...") when it breaks the core's sea-state limits.
