@@ -19,37 +19,46 @@ namespace {
 
 double millisecondsOf(const std::function<void()>& fn) { return 1e3 * secondsOf(fn); }
 
+// One row: model construction, first use, cold (new drift angle) and warm (heading changed).
+void benchMethod(const HullDescription& hull, const SeakeepingOptions& options, StripMethod method,
+                 const std::string& label, const std::vector<double>& omegas) {
+  std::unique_ptr<SeakeepingModel> model;
+  const double startup = millisecondsOf([&] { model = std::make_unique<SeakeepingModel>(hull, options); });
+  ShipCondition c;
+  c.speed = 8.0;
+  c.wave_heading = 150.0 * kPi / 180.0;
+  c.drift_angle = 2.0 * kPi / 180.0;
+  const double first_use = millisecondsOf([&] { model->motions(method, c, omegas); });  // fills the lattice
+  // cold: a new drift angle (ASM: new cuts and sections; others: new encounter range only)
+  std::vector<double> cold;
+  for (int i = 0; i < 5; ++i) {
+    c.drift_angle = (3.0 + i) * kPi / 180.0;
+    cold.push_back(millisecondsOf([&] { model->motions(method, c, omegas); }));
+  }
+  // warm: only the heading changes, by a small amount as an autopilot's would
+  std::vector<double> warm;
+  for (int i = 0; i < 21; ++i) {
+    c.wave_heading = (150.0 + 0.5 * (i % 3)) * kPi / 180.0;
+    warm.push_back(millisecondsOf([&] { model->motions(method, c, omegas); }));
+  }
+  std::printf("%-26s %11.1f %13.1f %10.1f %14.2f %12.1f\n", label.c_str(), startup, first_use, median(cold),
+              median(warm), 1e3 * median(warm) / omegas.size());
+}
+
 void benchStripMethods() {
   const HullDescription hull = loadHullDescription(std::string(DS_CONFIG_DIR) + "/s175.yaml");
   const SeakeepingOptions options = loadModelOptions(std::string(DS_CONFIG_DIR) + "/s175.yaml");
   const std::vector<double> omegas = fortyFrequencies();
   std::printf("S-175, 40 frequencies 0.2-1.45 rad/s, U = 8 m/s, %d threads\n", SeakeepingOptions().threads);
-  std::printf("%-18s %11s %13s %10s %14s %12s\n", "method", "model ms", "first use ms", "cold ms", "warm ms (med)",
+  std::printf("%-26s %11s %13s %10s %14s %12s\n", "method", "model ms", "first use ms", "cold ms", "warm ms (med)",
               "per freq us");
-  for (const DriftMethod* registered : driftMethods()) {  // every registered method
-    const StripMethod method = registered->id();
-    std::unique_ptr<SeakeepingModel> model;
-    const double startup = millisecondsOf([&] { model = std::make_unique<SeakeepingModel>(hull, options); });
-    ShipCondition c;
-    c.speed = 8.0;
-    c.wave_heading = 150.0 * kPi / 180.0;
-    c.drift_angle = 2.0 * kPi / 180.0;
-    const double first_use = millisecondsOf([&] { model->motions(method, c, omegas); });  // fills the lattice
-    // cold: a new drift angle (ASM: new cuts and sections; others: new encounter range only)
-    std::vector<double> cold;
-    for (int i = 0; i < 5; ++i) {
-      c.drift_angle = (3.0 + i) * kPi / 180.0;
-      cold.push_back(millisecondsOf([&] { model->motions(method, c, omegas); }));
-    }
-    // warm: only the heading changes, by a small amount as an autopilot's would
-    std::vector<double> warm;
-    for (int i = 0; i < 21; ++i) {
-      c.wave_heading = (150.0 + 0.5 * (i % 3)) * kPi / 180.0;
-      warm.push_back(millisecondsOf([&] { model->motions(method, c, omegas); }));
-    }
-    std::printf("%-18s %11.1f %13.1f %10.1f %14.2f %12.1f\n", methodName(method).c_str(), startup, first_use,
-                median(cold), median(warm), 1e3 * median(warm) / omegas.size());
-  }
+  for (const DriftMethod* registered : driftMethods())  // every registered method
+    benchMethod(hull, options, registered->id(), methodName(registered->id()), omegas);
+  // the 3D-corrected section flow (formulation.section_flow: unified) on the same strips
+  SeakeepingOptions unified = options;
+  unified.section_flow = SectionFlow::kUnified;
+  for (StripMethod method : {StripMethod::kStrip, StripMethod::kAlternativeStrip})
+    benchMethod(hull, unified, method, methodName(method) + " section_flow=unified", omegas);
 }
 
 const BenchmarkRegistration kRegistration("strip_methods", benchStripMethods);

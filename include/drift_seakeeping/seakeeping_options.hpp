@@ -9,6 +9,7 @@
 #include "drift_seakeeping/methods/drift_correction/drift_correction.hpp"
 #include "drift_seakeeping/drift_lattice.hpp"
 #include "drift_seakeeping/energy_relation.hpp"
+#include "drift_seakeeping/unified_section_flow.hpp"
 #include "drift_seakeeping/method_options.hpp"
 #include "drift_seakeeping/request_limits.hpp"
 #include "drift_seakeeping/section_cache.hpp"
@@ -80,6 +81,10 @@ struct SeakeepingOptions {
   /// 2D damping (default) or, at U = 0, Newman's energy relation on the ordinary strips' exciting
   /// forces over 0-360 deg (B44, B55, B66 and their couplings); at U > 0 both are the strips'.
   WaveDamping wave_damping = WaveDamping::kStrip;
+  /// The sections' flow (unified_section_flow.hpp, docs/theory/UNIFIED_THEORY.md): the 2D strip
+  /// potentials (default) or the unified theory's 3D-corrected heave flow, in the radiation
+  /// coefficients and the Haskind diffraction forces of every method.
+  SectionFlow section_flow = SectionFlow::kStrip2d;
   DriftCorrectionTerms drift_terms;
   /// Viscous roll damping: the model and its parameters (viscous_roll_damping.hpp,
   /// docs/theory/ROLL_DAMPING.md); the bilge keels are part of the hull (HullGeometry::bilge_keels).

@@ -88,6 +88,9 @@ class SectionDatabase {
   const StripSet& strips() const { return strips_; }
   /// The solver of strip i, or nullptr for a strip without wetted area.
   const SectionSolver* solver(size_t i) const { return solvers_[i].get(); }
+  /// The hull's longitudinal normal n_x on the panels of strip i (longitudinal_slope.hpp; empty
+  /// for a strip without wetted area), computed for all strips on the first call. Thread-safe.
+  const Eigen::VectorXd& longitudinalNormals(size_t i) const;
   /// Solved lattice nodes kept, and their size [bytes] (estimate of the heap data).
   std::size_t cachedNodes() const;
   std::size_t cachedBytes() const;
@@ -121,6 +124,8 @@ class SectionDatabase {
   int threads_;
   SectionNodeSolver node_solver_;
   std::vector<std::unique_ptr<const SectionSolver>> solvers_;
+  mutable std::once_flag longitudinal_normals_once_;
+  mutable std::vector<Eigen::VectorXd> longitudinal_normals_;
   std::size_t cache_bytes_;
   std::map<int, CachedNode> nodes_;
   std::size_t stored_bytes_ = 0;

@@ -47,6 +47,11 @@ struct SectionExcitation {
   ///   f_xi = i k cos(mu) rho g int_A e^{kz - i k s sin mu} dA.
   /// Strip theory drops it on ordinary strips (surge); an ASM cut needs it for the rotation.
   std::complex<double> along_track_force = 0.0;
+  /// The heave diffraction integral with the conjugate of the heave potential,
+  /// rho omega omega_e int conj(phi_3) (n_z - i n_s (sin mu + tan(b) cos mu)) e^{kz - iks sin mu} ds
+  /// (exact sectional model only): with `diffraction` it gives the unified theory's homogeneous
+  /// solution (unified_section_flow.hpp).
+  std::complex<double> conjugate_heave_diffraction = 0.0;
   /// ASM cuts with lever potentials (oblique_cuts.hpp), exact sectional model only: per lever mode
   /// c, rho omega omega_e int phi_c (n_z - i n_s (sin mu + tan(b) cos mu)) e^{kz - iks sin mu} ds
   /// [N/m per m]; leverDiffraction() turns them into pitch and yaw moments. Empty otherwise.
@@ -65,9 +70,12 @@ IncidentWaveAtVertices incidentWaveAtVertices(const SectionPanels& panels, doubl
 Eigen::VectorXcd incidentWavePanelIntegrals(const SectionPanels& panels, const IncidentWaveAtVertices& wave);
 
 /// The sectional exciting force of one strip: `potentials` at |omega_e| (conjugated inside for
-/// omega_e < 0), wave number k = omega^2/g, heading mu relative to the strip axis.
+/// omega_e < 0), wave number k = omega^2/g, heading mu relative to the strip axis. The diffraction
+/// integrand's along-axis normal q is tan(beta) n_s (`along_track_slope` = tan(beta)), or, when
+/// `longitudinal_normals` is given, the hull's own n_x per panel (longitudinal_slope.hpp).
 SectionExcitation sectionExcitation(const SectionSolver& solver, const SectionFrequencyData& data, double wavenumber,
                                     double wave_heading, double omega, double encounter_frequency,
-                                    DiffractionModel model, const Water& water, double along_track_slope = 0.0);
+                                    DiffractionModel model, const Water& water, double along_track_slope = 0.0,
+                                    const Eigen::VectorXd* longitudinal_normals = nullptr);
 
 }  // namespace drift_seakeeping::core

@@ -28,6 +28,8 @@
 namespace drift_seakeeping::core {
 
 constexpr int kDefaultStripCount = 30;
+/// The step of a strip's neighbour cuts in strip widths (StripSection::slope_step).
+constexpr double kSlopeStepFraction = 0.1;
 
 /// One strip: the hull's cut by one plane xi' = position.
 struct StripSection {
@@ -44,6 +46,11 @@ struct StripSection {
   /// body to the larger-s end, closed (fully submerged) pieces counter-clockwise. No pieces: the
   /// plane cuts nothing, or only pieces of negligible area (< 1e-4 Hull::maxSectionArea()).
   SectionContour contour;
+  /// The cuts at position + slope_step and position - slope_step (empty beyond the hull, and for
+  /// cutHull's single cuts): the hull's slope along the strip axis at this strip
+  /// (longitudinal_slope.hpp). slope_step = kSlopeStepFraction * spacing [m].
+  SectionContour contour_ahead, contour_behind;
+  double slope_step = 0.0;
   double area = 0.0;               ///< submerged area [m^2]
   double waterline_breadth = 0.0;  ///< sum of the open pieces' waterline breadths [m]
 

@@ -21,6 +21,9 @@
 // Exciting force per metre of wave amplitude, phase relative to the wave crest at the origin:
 //     F = sum_strips w exp(-i k x cos mu) [L0 f_FK(x) + L f_D(x)],  L0 = L with theta = 0,
 // with the sectional forces f_FK, f_D of section_excitation.hpp.
+// formulation.section_flow: unified adds the unified theory's 3D interaction of the heave flow to
+// Z and to the heave and pitch Haskind forces (unified_section_flow.hpp), and its Haskind
+// integrals take the hull's longitudinal normal n_x (SectionDatabase::longitudinalNormals).
 #pragma once
 
 #include <Eigen/Core>
@@ -28,6 +31,7 @@
 #include "drift_seakeeping/section_database.hpp"
 #include "drift_seakeeping/section_excitation.hpp"
 #include "drift_seakeeping/types.hpp"  // Matrix6d, Vector6cd, Matrix6cd
+#include "drift_seakeeping/unified_section_flow.hpp"
 
 namespace drift_seakeeping::core {
 
@@ -40,6 +44,9 @@ struct StripSynthesisInput {
   DiffractionModel diffraction = DiffractionModel::kExactSectional;
   /// Include the longitudinal Froude-Krylov moments (SectionExcitation); false gives classical STF.
   bool longitudinal_froude_krylov = true;
+  /// The sections' flow: the 2D strip potentials or the unified theory's 3D-corrected flow of the
+  /// heave potential (unified_section_flow.hpp), in the radiation matrix and the Haskind forces.
+  SectionFlow section_flow = SectionFlow::kStrip2d;
 };
 
 /// 3D coefficients about the strip origin, in the axes of the strip set (DOF order surge..yaw).
@@ -85,6 +92,11 @@ ShipCoefficients integrateStrips(const SectionDatabase& database, const std::vec
 /// sum spacing * forceLevers * z * motionLevers.
 Matrix6cd integrateRadiation(const SectionDatabase& database, const std::vector<Matrix3cd>& sectional,
                              double encounter_frequency, double speed);
+
+/// What `flow` adds to the radiation matrix Z of integrateRadiation (zero for strip_2d; the
+/// unified correction's radiation otherwise), sections from database.at(|omega_e|).
+Matrix6cd sectionFlowRadiation(const SectionDatabase& database, const std::vector<SectionFrequencyData>& sections,
+                               double encounter_frequency, double speed, const Water& water, SectionFlow flow);
 
 /// A = Re Z and B = -omega_e Im Z of a complex coefficient matrix Z = A - i B / omega_e.
 ShipCoefficients radiationCoefficients(const Matrix6cd& z, double encounter_frequency);

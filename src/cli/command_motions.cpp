@@ -54,6 +54,8 @@ std::string optionsHelp() {
          "  --diffraction D         exact (default) or equivalent_depth (Yasukawa's NSM shortcut)\n"
          "  --wave-damping D        strip (default) or energy_relation: at U = 0, B44, B55, B66 and their\n"
          "                          couplings from Newman's energy relation (docs/theory/STRIP_THEORY.md)\n"
+         "  --section-flow F        strip_2d (default) or unified: the heave flow with the 3D interaction of\n"
+         "                          the unified slender-body theory (docs/theory/UNIFIED_THEORY.md)\n"
          "  --roll-damping M        viscous roll damping: ikeda, fraction_of_critical or none (default: the\n"
          "                          hull file's model.formulation.roll_damping, else fraction_of_critical)\n"
          "  --threads N             worker threads (default " + std::to_string(defaults.threads) + ")\n"
@@ -64,7 +66,7 @@ std::string optionsHelp() {
 }
 
 const std::set<std::string> kKnown = {"hull", "speed", "heading-deg", "drift-deg", "method", "omega", "strips",
-                                      "panels", "frequency-step", "no-rotation", "lateral-speed-squared", "diffraction", "wave-damping",
+                                      "panels", "frequency-step", "no-rotation", "lateral-speed-squared", "diffraction", "wave-damping", "section-flow",
                                       "roll-damping", "asm-variant", "drift-correction-solution", "threads", "help", "wavelength-lpp", "cache-dir", "no-cache", "resolved-only", "spread", kAcceptImplausibleHull};
 
 // One call: a deck of conditions (every speed x heading x drift angle) at the same frequencies.

@@ -343,6 +343,7 @@ struct SeakeepingModel::Impl {
     input.speed = 0.0;
     input.diffraction = model.options_.diffraction;
     input.longitudinal_froude_krylov = model.options_.longitudinal_froude_krylov;
+    input.section_flow = model.options_.section_flow;
     std::vector<Vector6cd> forces(count);
     for (int n = 0; n < count; ++n) {
       input.wave_heading = 2.0 * kPi * n / count;
@@ -418,6 +419,7 @@ struct SeakeepingModel::Impl {
     input.wave_heading = frame.heading;
     input.diffraction = model.options_.diffraction;
     input.longitudinal_froude_krylov = model.options_.longitudinal_froude_krylov;
+    input.section_flow = model.options_.section_flow;
     return input;
   }
 
@@ -475,8 +477,11 @@ struct SeakeepingModel::Impl {
     std::vector<Matrix3cd> z;
     for (const auto& s : sections) z.push_back(s.coefficients);
     const double density = model.description_.water.density;
-    return radiationCoefficients(
-        integrateRadiation(db, z, w, frame.speed) + cut_mode_terms.radiation(db, sections, w, frame.speed, density), w);
+    return radiationCoefficients(integrateRadiation(db, z, w, frame.speed) +
+                                     cut_mode_terms.radiation(db, sections, w, frame.speed, density) +
+                                     sectionFlowRadiation(db, sections, w, frame.speed, model.description_.water,
+                                                          model.options_.section_flow),
+                                 w);
   }
 
   // --- the drift lattice (drift_lattice.hpp) -------------------------------------------------

@@ -7,6 +7,7 @@
 #include <type_traits>
 #include <stdexcept>
 
+#include "drift_seakeeping/longitudinal_slope.hpp"
 #include "drift_seakeeping/parallel.hpp"
 
 namespace drift_seakeeping::core {
@@ -61,6 +62,15 @@ SectionDatabase::SectionDatabase(const StripSet& strips, const SectionSolverOpti
     const StripSection& strip = strips_.strips[i];
     if (!strip.contour.pieces.empty()) solvers_[i] = std::make_unique<const SectionSolver>(strip.contour, options);
   });
+}
+
+const Eigen::VectorXd& SectionDatabase::longitudinalNormals(size_t i) const {
+  std::call_once(longitudinal_normals_once_, [this] {  // geometry only, on first use
+    longitudinal_normals_.resize(solvers_.size());
+    for (size_t k = 0; k < solvers_.size(); ++k)
+      if (solvers_[k]) longitudinal_normals_[k] = core::longitudinalNormals(solvers_[k]->panels(), strips_.strips[k]);
+  });
+  return longitudinal_normals_[i];
 }
 
 int SectionDatabase::stencilStart(double omega) const {

@@ -88,7 +88,8 @@ Eigen::VectorXcd incidentWavePanelIntegrals(const SectionPanels& panels, const I
 
 SectionExcitation sectionExcitation(const SectionSolver& solver, const SectionFrequencyData& data, double k,
                                     double wave_heading, double omega, double encounter_frequency,
-                                    DiffractionModel model, const Water& water, double along_track_slope) {
+                                    DiffractionModel model, const Water& water, double along_track_slope,
+                                    const Eigen::VectorXd* longitudinal_normals) {
   const SectionPanels& panels = solver.panels();
   const auto& normals = solver.generalisedNormals();
   SectionExcitation out;
@@ -104,11 +105,16 @@ SectionExcitation sectionExcitation(const SectionSolver& solver, const SectionFr
     for (int l = 0; l < 3; ++l) out.froude_krylov(l) -= water.density * water.gravity * normals(j, l) * e;
     if (model == DiffractionModel::kExactSectional) {
       const Eigen::Vector2d& n = panels.normals[j];
-      const cd slope(n.y(), -n.x() * lateral_slope);  // (n_z - i n_s sin mu - i q cos mu)
+      // (n_z - i n_s sin mu - i q cos mu), q the along-axis normal: tan(beta) n_s of a prismatic
+      // hull's cut, or the hull's own n_x when given (longitudinal_slope.hpp)
+      const cd slope = longitudinal_normals
+                           ? cd(n.y(), -(n.x() * std::sin(wave_heading) + (*longitudinal_normals)(j) * std::cos(wave_heading)))
+                           : cd(n.y(), -n.x() * lateral_slope);
       const cd weight = water.density * omega * encounter_frequency * slope * e;
       for (int l = 0; l < 3; ++l) {
         const cd phi = conjugate ? std::conj(data.potentials(j, l)) : data.potentials(j, l);
         out.diffraction(l) += phi * weight;
+        if (l == kSectionHeave) out.conjugate_heave_diffraction += std::conj(phi) * weight;
       }
       for (int c = 0; levers && c < out.lever_diffraction.size(); ++c)
         out.lever_diffraction(c) += (conjugate ? std::conj(data.lever_potentials(j, c)) : data.lever_potentials(j, c)) * weight;

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <numeric>
 #include <stdexcept>
 #include <string>
 
@@ -566,6 +567,10 @@ StripSet buildStrips(const Hull& hull, double drift_angle, int strip_count, doub
   set.drift_angle = drift_angle;
   set.reference_x = reference_x;
   set.strips.reserve(strip_count);
+  // each strip's plane, then its two neighbour cuts (the hull's slope along the axis)
+  const size_t strips = positions.size();
+  for (size_t k = 0; k < strips; ++k) positions.push_back(positions[k] + kSlopeStepFraction * spacings[k]);
+  for (size_t k = 0; k < strips; ++k) positions.push_back(positions[k] - kSlopeStepFraction * spacings[k]);
   std::vector<SectionContour> contours(positions.size());
   std::vector<size_t> mesh_planes;  // planes the smooth cutter leaves to the mesh
   if (cutsSmoothSurface(hull, drift_angle)) {
@@ -576,13 +581,25 @@ StripSet buildStrips(const Hull& hull, double drift_angle, int strip_count, doub
     for (size_t k = 0; k < positions.size(); ++k) mesh_planes.push_back(k);
   }
   if (!mesh_planes.empty()) {
-    const double slack = 1e-6 * *std::min_element(spacings.begin(), spacings.end());
-    const std::vector<std::vector<int>> buckets = trianglesPerPlane(hull.mesh(), coordinates.along, positions, slack);
+    const double slack = 1e-6 * kSlopeStepFraction * *std::min_element(spacings.begin(), spacings.end());
+    std::vector<size_t> order(positions.size());  // trianglesPerPlane wants ascending planes
+    std::iota(order.begin(), order.end(), size_t{0});
+    std::sort(order.begin(), order.end(), [&](size_t a, size_t b) { return positions[a] < positions[b]; });
+    std::vector<double> ascending(positions.size());
+    for (size_t r = 0; r < order.size(); ++r) ascending[r] = positions[order[r]];
+    const std::vector<std::vector<int>> sorted_buckets = trianglesPerPlane(hull.mesh(), coordinates.along, ascending, slack);
+    std::vector<const std::vector<int>*> buckets(positions.size());
+    for (size_t r = 0; r < order.size(); ++r) buckets[order[r]] = &sorted_buckets[r];
     MeshCutter cutter(hull, coordinates);
-    for (size_t k : mesh_planes) contours[k] = cutter.cut(positions[k], buckets[k]);
+    for (size_t k : mesh_planes) contours[k] = cutter.cut(positions[k], *buckets[k]);
   }
-  for (size_t k = 0; k < positions.size(); ++k)
+  for (size_t k = 0; k < strips; ++k) {
     set.strips.push_back(makeStrip(positions[k], spacings[k], drift_angle, std::move(contours[k])));
+    StripSection& strip = set.strips.back();
+    strip.slope_step = kSlopeStepFraction * spacings[k];
+    strip.contour_ahead = std::move(contours[strips + k]);
+    strip.contour_behind = std::move(contours[2 * strips + k]);
+  }
   return set;
 }
 

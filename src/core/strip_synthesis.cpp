@@ -2,12 +2,53 @@
 #include "drift_seakeeping/strip_synthesis.hpp"
 
 #include <cmath>
+#include <memory>
 #include <stdexcept>
 
 namespace drift_seakeeping::core {
 namespace {
 
 using cd = std::complex<double>;
+
+// The sectional heave velocity of ship mode `mode` on each strip: row kSectionHeave of the motion
+// levers (radiation, x - theta) or column kSectionHeave of the force levers (the Haskind
+// potential of the mode, x + theta).
+Eigen::VectorXcd heaveVelocities(const SectionDatabase& database, int mode, cd theta, bool haskind) {
+  const auto& strips = database.strips().strips;
+  const double slope = alongTrackSlope(database);
+  Eigen::VectorXcd v(strips.size());
+  for (size_t i = 0; i < strips.size(); ++i)
+    v(i) = haskind ? forceLevers(strips[i].position, theta, slope)(mode, kSectionHeave)
+                   : motionLevers(strips[i].position, theta, slope)(kSectionHeave, mode);
+  return v;
+}
+
+cd speedLever(double speed, double omega_e) { return cd(0.0, -speed / omega_e); }  // theta = U / (i omega_e)
+
+// The unified theory's addition to Z (unified_section_flow.hpp): columns heave and pitch,
+//   Z_jk += sum_i w_i L_j(x_i) z_psi(x_i) C_k(x_i).
+Matrix6cd unifiedRadiation(const SectionDatabase& database, const UnifiedSectionFlow& flow, double speed) {
+  const cd theta = speedLever(speed, flow.encounterFrequency());
+  const double slope = alongTrackSlope(database);
+  const auto& strips = database.strips().strips;
+  Matrix6cd z = Matrix6cd::Zero();
+  for (int mode : {kHeave, kPitch}) {
+    const Eigen::VectorXcd c = flow.homogeneousAmplitude(heaveVelocities(database, mode, theta, false));
+    for (size_t i = 0; i < strips.size(); ++i)
+      z.col(mode) += strips[i].spacing * forceLevers(strips[i].position, theta, slope) * flow.homogeneousForce().col(i) * c(i);
+  }
+  return z;
+}
+
+// C^H_j per strip: the amplitude of psi in the Haskind potential of ship modes heave and pitch.
+Eigen::Matrix<cd, 6, Eigen::Dynamic> unifiedHaskindAmplitudes(const SectionDatabase& database,
+                                                             const UnifiedSectionFlow& flow, double speed) {
+  const cd theta = speedLever(speed, flow.encounterFrequency());
+  Eigen::Matrix<cd, 6, Eigen::Dynamic> c = Eigen::Matrix<cd, 6, Eigen::Dynamic>::Zero(6, database.strips().strips.size());
+  for (int mode : {kHeave, kPitch})
+    c.row(mode) = flow.homogeneousAmplitude(heaveVelocities(database, mode, theta, true)).transpose();
+  return c;
+}
 
 }  // namespace
 
@@ -62,20 +103,34 @@ ShipCoefficients integrateStrips(const SectionDatabase& database, const std::vec
   const double slope = alongTrackSlope(database);
   std::vector<Matrix3cd> sectional;
   for (const auto& s : sections) sectional.push_back(atSignedFrequency(s.coefficients, omega_e));
-  const Matrix6cd z = integrateRadiation(database, sectional, omega_e, input.speed) +
-                      cut_mode_terms.radiation(database, sections, omega_e, input.speed, water.density);
+  Matrix6cd z = integrateRadiation(database, sectional, omega_e, input.speed) +
+                cut_mode_terms.radiation(database, sections, omega_e, input.speed, water.density);
+  const bool unified = input.section_flow == SectionFlow::kUnified;
+  std::shared_ptr<const UnifiedSectionFlow> flow;
+  Eigen::Matrix<cd, 6, Eigen::Dynamic> haskind_amplitude;
+  if (unified) {
+    flow = unifiedSectionFlow(database, sections, omega_e, water);
+    z += unifiedRadiation(database, *flow, input.speed);
+    haskind_amplitude = unifiedHaskindAmplitudes(database, *flow, input.speed);
+  }
   ShipCoefficients out = radiationCoefficients(z, omega_e);
   const auto& strips = database.strips().strips;
   for (size_t i = 0; i < strips.size(); ++i) {
     const SectionSolver* solver = database.solver(i);
     if (!solver) continue;
     const double x = strips[i].position, weight = strips[i].spacing;
+    // the unified flow's Haskind forces use the hull's complete longitudinal normal
     const SectionExcitation f =
-        sectionExcitation(*solver, sections[i], k, input.wave_heading, input.omega, omega_e, input.diffraction, water, slope);
+        sectionExcitation(*solver, sections[i], k, input.wave_heading, input.omega, omega_e, input.diffraction, water, slope,
+                          unified ? &database.longitudinalNormals(i) : nullptr);
     const cd phase = std::exp(cd(0.0, -k * x * std::cos(input.wave_heading)));
     out.exciting_force += weight * phase * (forceLevers(x, 0.0) * f.froude_krylov + forceLevers(x, theta, slope) * f.diffraction);
     out.exciting_force(kSurge) += weight * phase * f.along_track_force;  // Gauss: exact, ends included
     out.exciting_force += weight * phase * cut_mode_terms.diffraction(f, slope);
+    if (unified && input.diffraction == DiffractionModel::kExactSectional)  // Haskind with the corrected potentials
+      out.exciting_force += weight * phase * haskind_amplitude.col(i) *
+                            homogeneousIntegral(f.diffraction(kSectionHeave), f.conjugate_heave_diffraction,
+                                                flow->sourceStrength()(i), omega_e);
     if (input.longitudinal_froude_krylov) {
       out.exciting_force(kPitch) += weight * phase * f.longitudinal_pitch_moment;
       out.exciting_force(kYaw) += weight * phase * f.longitudinal_yaw_moment;
@@ -97,6 +152,12 @@ Matrix6cd integrateRadiation(const SectionDatabase& database, const std::vector<
     z_ship += strips[i].spacing * forceLevers(x, theta, slope) * sectional[i] * motionLevers(x, theta, slope);
   }
   return z_ship;
+}
+
+Matrix6cd sectionFlowRadiation(const SectionDatabase& database, const std::vector<SectionFrequencyData>& sections,
+                               double encounter_frequency, double speed, const Water& water, SectionFlow flow) {
+  if (flow != SectionFlow::kUnified) return Matrix6cd::Zero();
+  return unifiedRadiation(database, *unifiedSectionFlow(database, sections, encounter_frequency, water), speed);
 }
 
 ShipCoefficients radiationCoefficients(const Matrix6cd& z, double encounter_frequency) {

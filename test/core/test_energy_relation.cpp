@@ -24,6 +24,7 @@
 #include "drift_seakeeping/model_options.hpp"
 #include "drift_seakeeping/seakeeping_model.hpp"
 #include "drift_seakeeping/yaml_config.hpp"
+#include "panel_reference.hpp"
 #include "test_data.hpp"
 #include "test_models.hpp"
 
@@ -129,26 +130,8 @@ TEST(EnergyRelation, ReplacesTheRotationsRowsAndColumnsOnly) {
 
 // --- the S-175 against the 3D reference -----------------------------------------------------
 
-// The reference's rows by heading, in its order of omega.
-struct Reference {
-  CsvTable table = readCsv(dataPath("s175_3d_panel_reference.csv"));
-  std::vector<size_t> rows(double heading_deg, double omega_min) const {
-    std::vector<size_t> out;
-    for (size_t r = 0; r < table.rows.size(); ++r)
-      if (table.number(r, "heading_deg") == heading_deg && table.number(r, "omega") >= omega_min - 1e-9) out.push_back(r);
-    return out;
-  }
-  std::vector<double> omegas(const std::vector<size_t>& rows) const {
-    std::vector<double> out;
-    for (size_t r : rows) out.push_back(table.number(r, "omega"));
-    return out;
-  }
-};
-
-const Reference& reference() {
-  static const Reference r;
-  return r;
-}
+using Reference = drift_seakeeping_test::PanelReference;
+const Reference& reference() { return drift_seakeeping_test::s175PanelReference(); }
 
 // The S-175 with the reference's roll damping rule (5 % of critical) and the given wave damping.
 SeakeepingModel& s175With(WaveDamping damping) {
@@ -275,17 +258,8 @@ TEST(EnergyRelation, ChangesOnlyTheRotationsDampingAtZeroSpeed) {
 
 // --- 3. regression: strip theory against the 3D reference -----------------------------------
 
-// Largest |strip| - |3D| of a motion RAO over omega 0.2-1.4 rad/s in % of the 3D peak of that
-// mode and heading (3D with surge, 6 DOF, as docs/validation/VALIDATION.md), signed.
 double raoGap(const MotionSet& motions, const std::vector<size_t>& rows, int mode, const char* column) {
-  const Reference& ref = reference();
-  double peak = 0.0, gap = 0.0;
-  for (size_t r : rows) peak = std::max(peak, ref.table.number(r, column));
-  for (size_t i = 0; i < rows.size(); ++i) {
-    const double d = std::abs(motions.frequencies[i].amplitude(mode)) - ref.table.number(rows[i], column);
-    if (std::abs(d) > std::abs(gap)) gap = d;
-  }
-  return 100.0 * gap / peak;
+  return drift_seakeeping_test::raoGap(reference(), motions, rows, mode, column);
 }
 
 // Strip theory as it is today (default options, 5 % critical roll damping like the reference)
@@ -313,18 +287,11 @@ TEST(StripTheoryAgainstThreeDimensionalReference, S175Regression) {
                             {"B33", kHeave, kHeave, true, 76.0, 40.0},
                             {"B55", kPitch, kPitch, true, 1394.0, 83.0}};
     for (const Bound& b : bounds) {
-      double peak = 0.0, pointwise = 0.0, absolute = 0.0;
-      for (size_t r : rows) peak = std::max(peak, std::abs(ref.table.number(r, b.name)));
-      for (size_t i = 0; i < rows.size(); ++i) {
-        const Matrix6d& m = b.damping ? c.frequencies[i].damping : c.frequencies[i].added_mass;
-        const double hams = ref.table.number(rows[i], b.name), d = m(b.i, b.j) - hams;
-        pointwise = std::max(pointwise, std::abs(d / hams));
-        absolute = std::max(absolute, std::abs(d));
-      }
-      std::printf("%s: largest gap %.1f %% pointwise, %.1f %% of the 3D peak\n", b.name, 100.0 * pointwise,
-                  100.0 * absolute / peak);
-      EXPECT_LE(100.0 * pointwise, b.pointwise) << b.name;
-      EXPECT_LE(100.0 * absolute / peak, b.of_peak) << b.name;
+      const drift_seakeeping_test::CoefficientGap gap =
+          drift_seakeeping_test::coefficientGap(ref, c, rows, b.name, b.i, b.j, b.damping);
+      std::printf("%s: largest gap %.1f %% pointwise, %.1f %% of the 3D peak\n", b.name, gap.pointwise, gap.of_peak);
+      EXPECT_LE(gap.pointwise, b.pointwise) << b.name;
+      EXPECT_LE(gap.of_peak, b.of_peak) << b.name;
     }
   }
   // RAOs: bounds on |gap| in % of the 3D peak per heading and mode (0: vanishes by symmetry)

@@ -111,6 +111,16 @@ TEST(ModelOptions, HullFileModelBlock) {
   drift_seakeeping_test::expectSameHull(parseHullDescription(with_model), parseHullDescription(root));
 }
 
+TEST(ModelOptions, SectionFlow) {
+  EXPECT_EQ(SeakeepingOptions().section_flow, SectionFlow::kStrip2d);
+  EXPECT_EQ(parse("formulation: {section_flow: unified}").section_flow, SectionFlow::kUnified);
+  EXPECT_EQ(parse("formulation: {section_flow: strip_2d}").section_flow, SectionFlow::kStrip2d);
+  expectErrorAt("formulation: {section_flow: 3d}", "model.formulation.section_flow");
+  const std::string described = describeModelOptions(parse("formulation: {section_flow: unified}"));
+  EXPECT_NE(described.find("formulation.section_flow=unified"), std::string::npos) << described;
+  EXPECT_NE(modelOptionsHash(parse("formulation: {section_flow: unified}")), modelOptionsHash(SeakeepingOptions()));
+}
+
 TEST(ModelOptions, WaveDamping) {
   EXPECT_EQ(SeakeepingOptions().wave_damping, WaveDamping::kStrip);
   EXPECT_EQ(parse("formulation: {wave_damping: energy_relation}").wave_damping, WaveDamping::kEnergyRelation);

@@ -1,0 +1,86 @@
+// The 3D-corrected section flow of the unified slender-body theory (Newman 1978; Newman and
+// Sclavounos 1980; docs/theory/UNIFIED_THEORY.md), formulation.section_flow: unified.
+//
+// A strip's 2D heave potential phi (per unit normal velocity) radiates 2D waves as a source of
+// strength Q = (H^+ + H^-)/2 (its symmetric Kochin function, section_solver.hpp). Along the
+// ship these sources form a line whose 3D outer flow differs near the hull from the sum of 2D
+// sources by D(x) exp(Kz) cos(Ky) (line_source_interaction.hpp). The inner solution of a ship
+// mode k whose sections heave with normal velocity v_k(x) (1 for heave, -(x - theta) for pitch)
+// is therefore
+//     phi_k = v_k phi + C_k(x) psi,   psi = (phi - conj(phi)) / (2 i conj(Q)),
+// psi being the section's response to the standing wave exp(Kz) cos(Ky) (no normal velocity on
+// the hull; it radiates as a source of strength Q_psi = (Q - conj(Q)) / (2 i conj(Q))). Matching
+// the incident part of psi with the outer flow gives C_k = D[v_k Q + C_k Q_psi], a linear system
+// on the strips: (I - M diag(Q_psi)) C_k = M (v_k Q), M = lineSourceInteractionMatrix. Then
+//     Z_jk += sum_strips w L_j(x) z_psi(x) C_k(x),  z_psi,l = -rho int psi n_l ds = 2 i Im(z_l3) / (2 i conj(Q)),
+// and the Haskind diffraction force of ship mode j, which uses the radiation potential of that
+// mode (force lever L_j3 = 1 or -(x + theta)), gains sum w e^{-ikx cos mu} C^H_j(x) int psi (...) ds.
+// Only the symmetric (source) part of the flow is corrected: sway, roll and yaw, whose outer flow
+// is a line of horizontal dipoles, keep the 2D strip flow; for the unsymmetrical cuts of ASM at a
+// drift angle the symmetric part of each cut's far field is used. At forward speed the same
+// zero-speed interaction at the encounter frequency is used with the STF speed levers
+// (UNIFIED_THEORY.md, "Assumptions and limits"). For omega_e < 0 every sectional quantity is the
+// conjugate of that at |omega_e| (PDStrip 11), and so is the interaction.
+#pragma once
+
+#include <complex>
+#include <memory>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/LU>
+
+#include "drift_seakeeping/conventions.hpp"
+#include "drift_seakeeping/section_database.hpp"
+#include "drift_seakeeping/types.hpp"
+
+namespace drift_seakeeping::core {
+
+/// The sections' flow in the strip synthesis (formulation.section_flow): `strip_2d` the 2D strip
+/// potentials, `unified` with the 3D interaction of the unified theory.
+enum class SectionFlow { kStrip2d, kUnified };
+
+/// "strip_2d", "unified".
+const char* sectionFlowName(SectionFlow flow);
+
+/// The unified flow of one strip set at one signed encounter frequency: the strips' source
+/// strengths, the forces of their homogeneous solutions and the factorised matching system.
+/// strip_synthesis.hpp applies it with the speed levers (radiation and Haskind forces).
+class UnifiedSectionFlow {
+ public:
+  /// Sections at |omega_e| (from database.at()); omega_e signed, finite and non-zero.
+  UnifiedSectionFlow(const SectionDatabase& database, const std::vector<SectionFrequencyData>& sections,
+                     double encounter_frequency, const Water& water);
+  /// C(x_i), the amplitude of psi on each strip [m per unit velocity; pitch m^2], for a ship mode
+  /// whose strips heave with normal velocities v(x_i) (per unit velocity of the mode): the
+  /// solution of (I - M diag(Q_psi)) C = M (v Q).
+  Eigen::VectorXcd homogeneousAmplitude(const Eigen::VectorXcd& heave_velocity) const;
+  /// Q per strip at the signed omega_e [m] (0 where a strip has no section).
+  const Eigen::VectorXcd& sourceStrength() const { return source_strength_; }
+  /// z_psi,l = -rho int psi n_l ds per strip (rows sway, heave, roll) [kg/m per m; roll kg per m].
+  const Eigen::Matrix<std::complex<double>, 3, Eigen::Dynamic>& homogeneousForce() const { return homogeneous_force_; }
+  double encounterFrequency() const { return encounter_frequency_; }
+
+ private:
+  double encounter_frequency_;
+  Eigen::VectorXcd source_strength_;
+  Eigen::Matrix<std::complex<double>, 3, Eigen::Dynamic> homogeneous_force_;
+  Eigen::MatrixXcd interaction_;
+  Eigen::PartialPivLU<Eigen::MatrixXcd> matching_;
+};
+
+/// The UnifiedSectionFlow of these arguments, memoised: the flow does not depend on the heading
+/// or the speed, so the requests of one frequency share it. The memo is keyed on the data it is
+/// built from (omega_e, water, strip positions and widths, the strips' heave coefficients and
+/// potentials), compared exactly, and keeps at most 16 MiB (oldest entries dropped first).
+/// Thread-safe.
+std::shared_ptr<const UnifiedSectionFlow> unifiedSectionFlow(const SectionDatabase& database,
+                                                             const std::vector<SectionFrequencyData>& sections,
+                                                             double encounter_frequency, const Water& water);
+
+/// int psi w ds of a strip from the same integral of its (signed) heave potential, int phi w ds,
+/// and of its conjugate, int conj(phi) w ds, with the strip's signed Q.
+std::complex<double> homogeneousIntegral(std::complex<double> heave_integral, std::complex<double> conjugate_integral,
+                                         std::complex<double> source_strength, double encounter_frequency);
+
+}  // namespace drift_seakeeping::core

@@ -1,0 +1,323 @@
+// The unified theory's 3D-corrected section flow (unified_section_flow.hpp,
+// line_source_interaction.hpp, formulation.section_flow: unified, docs/theory/UNIFIED_THEORY.md).
+//
+// 1. The outer-flow kernel against independent values: Struve's H0 and the antiderivative of the
+//    kernel's smooth part against SciPy 1.10 (scipy.special.struve, y0, j0 and scipy.integrate.quad
+//    at 1e-12 relative tolerance, run once; the values are written below), and the x-space
+//    interaction operator against its Fourier definition c(kappa) - c(0), integrated here
+//    numerically for a Gaussian source distribution.
+// 2. The hull's longitudinal normal (longitudinal_slope.hpp) against a closed form and the
+//    sectional-area slope.
+// 3. The S-175 at U = 0: the long-wave heave damping of a slender ship (a line of pulsating
+//    surface sources, B33 -> rho omega^3 Awp^2 / (2 g)), reciprocity A35 = A53 and B35 = B53, the
+//    conjugation rule at omega_e < 0, and the heave and pitch coefficients and RAOs against the 3D
+//    panel reference (bounds: the measured gaps rounded up, so that a change for the worse fails).
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <memory>
+#include <vector>
+
+#include "drift_seakeeping/line_source_interaction.hpp"
+#include "drift_seakeeping/longitudinal_slope.hpp"
+#include "drift_seakeeping/quadrature.hpp"
+#include "drift_seakeeping/seakeeping_model.hpp"
+#include "drift_seakeeping/section_database.hpp"
+#include "drift_seakeeping/strip_synthesis.hpp"
+#include "drift_seakeeping/unified_section_flow.hpp"
+#include "panel_reference.hpp"
+#include "test_models.hpp"
+
+namespace {
+
+using namespace drift_seakeeping::core;
+using cd = std::complex<double>;
+
+// --- 1. the kernel ----------------------------------------------------------------------------
+
+TEST(LineSourceInteraction, StruveH0AgainstSciPy) {
+  const std::vector<std::pair<double, double>> values = {
+      {0.1, 0.06359126999493359},   {1.0, 0.5686566270482881},    {5.0, -0.1852168157766849},
+      {11.9, -0.17669278088827697}, {12.1, -0.16616535943084332}, {30.0, -0.09609842155416409},
+      {100.0, -0.07087875168964733}};
+  for (const auto& [u, h0] : values) EXPECT_NEAR(struveH0(u), h0, 1e-10) << u;  // series / asymptotic both sides of 12
+  EXPECT_EQ(struveH0(0.0), 0.0);
+}
+
+// int_0^u [(H0 + Y0)/4 + i J0/2] dt: the series (u <= 8), the table (8-200) and Gauss beyond;
+// the table's cubic Hermite interpolation is accurate to about 1e-8, so 1e-7.
+TEST(LineSourceInteraction, SmoothAntiderivativeAgainstSciPy) {
+  const std::vector<std::array<double, 3>> values = {{0.3, -0.1026945455573046, 0.14887879010227636},
+                                                     {4.0, 0.6188037742055043, 0.5123670797303032},
+                                                     {8.0, 0.4429606873512316, 0.6053734174152251},
+                                                     {8.5, 0.5155772983768362, 0.6324740119919553},
+                                                     {60.0, 0.8993695258101594, 0.5240543683851409},
+                                                     {199.0, 1.0717318936886868, 0.4918829003528181},
+                                                     {250.0, 1.0940233156196075, 0.4784179311436422}};
+  for (const auto& v : values) {
+    const cd phi = lineSourceSmoothAntiderivative(v[0]);
+    EXPECT_NEAR(phi.real(), v[1], 1e-7) << v[0];
+    EXPECT_NEAR(phi.imag(), v[2], 1e-7) << v[0];
+  }
+}
+
+// The transform vanishes at kappa = 0 (the 3D line source and the 2D source have the same
+// inner expansion for a uniform line), and its imaginary part is the 3D radiation K/sqrt(K^2 -
+// kappa^2) for |kappa| < K, none beyond, less the 2D strips' own (1).
+TEST(LineSourceInteraction, TransformLimits) {
+  const double k = 0.05;
+  EXPECT_LT(std::abs(lineSourceInteractionTransform(1e-9 * k, k)), 1e-6);
+  EXPECT_NEAR(lineSourceInteractionTransform(0.6 * k, k).imag(), 1.0 / 0.8 - 1.0, 1e-14);
+  EXPECT_EQ(lineSourceInteractionTransform(2.0 * k, k).imag(), -1.0);
+  // far beyond K the real part grows like (1/pi) ln(|kappa| / 2K) - K / (2 |kappa|)
+  const double kappa = 1e4 * k;
+  EXPECT_NEAR(lineSourceInteractionTransform(kappa, k).real(), std::log(kappa / (2.0 * k)) / kPi - k / (2.0 * kappa), 1e-8);
+}
+
+// D(x) = (1/pi) int_0^inf [c(kappa) - c(0)] q~(kappa) cos(kappa x) dkappa for the Gaussian
+// q = exp(-(x/s)^2), q~ = s sqrt(pi) exp(-(kappa s)^2/4), integrated with kappa = K sin(t) below K
+// and K cosh(t) above (both remove the square-root singularities at kappa = K; the logarithms
+// at kappa -> 0 cancel), against the x-space operator on 801 strips of 0.1 m (the midpoint
+// rule's piecewise-constant q is O(w^2 q'') = 1e-4 off). Tolerance 1e-3 of the largest |D|.
+cd fourierInteraction(double x, double sigma, double k) {
+  const GaussLegendreRule rule = gaussLegendreRule(16);
+  auto transform = [&](double kappa) {
+    return lineSourceInteractionTransform(kappa, k) * sigma * std::sqrt(kPi) *
+           std::exp(-0.25 * kappa * kappa * sigma * sigma) * std::cos(kappa * x) / kPi;
+  };
+  auto below = [&](double t, bool imag) {
+    const cd f = transform(k * std::sin(t)) * k * std::cos(t);
+    return imag ? f.imag() : f.real();
+  };
+  auto above = [&](double t, bool imag) {
+    const cd f = transform(k * std::cosh(t)) * k * std::sinh(t);
+    return imag ? f.imag() : f.real();
+  };
+  const double t_max = std::acosh(14.0 / (sigma * k));  // q~ < 1e-21 beyond
+  cd sum = 0.0;
+  for (bool imag : {false, true}) {
+    const double part = integrateComposite([&](double t) { return below(t, imag); }, 0.0, 0.5 * kPi, 400, rule) +
+                        integrateComposite([&](double t) { return above(t, imag); }, 0.0, t_max, 4000, rule);
+    sum += imag ? cd(0.0, part) : cd(part, 0.0);
+  }
+  return sum;
+}
+
+TEST(LineSourceInteraction, OperatorIsTheFourierDefinition) {
+  const double sigma = 10.0, width = 0.1;
+  std::vector<double> centres, widths;
+  for (int i = -400; i <= 400; ++i) {
+    centres.push_back(i * width);
+    widths.push_back(width);
+  }
+  Eigen::VectorXcd q(centres.size());
+  for (size_t i = 0; i < centres.size(); ++i) q(i) = std::exp(-std::pow(centres[i] / sigma, 2));
+  for (double k : {0.02, 0.1, 0.5}) {  // K sigma 0.2, 1, 5
+    const Eigen::VectorXcd d = lineSourceInteractionMatrix(centres, widths, k) * q;
+    const double scale = d.cwiseAbs().maxCoeff();
+    for (int i : {400, 450, 550, 700, 800}) {  // x = 0, 5, 15, 30, 40 m
+      const cd expected = fourierInteraction(centres[i], sigma, k);
+      EXPECT_LT(std::abs(d(i) - expected), 1e-3 * scale) << "K " << k << " x " << centres[i] << ": " << d(i) << " vs " << expected;
+    }
+  }
+}
+
+TEST(LineSourceInteraction, RefusesBadInput) {
+  EXPECT_THROW(lineSourceInteractionMatrix({0.0}, {1.0}, 0.0), std::invalid_argument);
+  EXPECT_THROW(lineSourceInteractionMatrix({0.0}, {0.0}, 1.0), std::invalid_argument);
+  EXPECT_THROW(lineSourceInteractionMatrix({0.0, 1.0}, {1.0}, 1.0), std::invalid_argument);
+  EXPECT_THROW(lineSourceSmoothAntiderivative(-1.0), std::invalid_argument);
+}
+
+// --- the S-175 models ------------------------------------------------------------------------
+
+const Water kWater;
+
+// The S-175 with the reference's roll damping rule (5 % of critical) and the given section flow.
+SeakeepingModel& s175With(SectionFlow flow) {
+  static std::map<SectionFlow, std::unique_ptr<SeakeepingModel>> models;
+  auto& model = models[flow];
+  if (!model) {
+    SeakeepingOptions options = drift_seakeeping_test::s175Options();
+    options.roll_damping.model = RollDampingModel::kFractionOfCritical;
+    options.roll_damping.fraction_of_critical = 0.05;
+    options.section_flow = flow;
+    model = std::make_unique<SeakeepingModel>(drift_seakeeping_test::s175Description(), options);
+  }
+  return *model;
+}
+
+ShipCondition atRest(double heading_deg) {
+  ShipCondition c;
+  c.wave_heading = heading_deg * kPi / 180.0;
+  return c;
+}
+
+// --- the hull's longitudinal normal ----------------------------------------------------------
+
+// A box section of half-breadth b and draft T whose breadth grows by c per metre and whose draft
+// does not: n_x = -c on the sides (r_x . n = c there) and 0 on the bottom, to round-off; with the
+// cut ahead missing (the hull's end) the one-sided difference gives the same.
+TEST(LongitudinalNormals, FlaredBoxClosedForm) {
+  auto box = [](double b, double t) {
+    return SectionContour::singlePiece({{-b, 0.0}, {-b, -t}, {b, -t}, {b, 0.0}});
+  };
+  const double b = 5.0, t = 3.0, c = 0.2, h = 0.5;
+  StripSection strip;
+  strip.contour = box(b, t);
+  strip.contour_ahead = box(b + c * h, t);
+  strip.contour_behind = box(b - c * h, t);
+  strip.slope_step = h;
+  PanelOptions options;
+  options.panels = 24;
+  const SectionPanels panels = makePanels(validatedContour(strip.contour), options);
+  for (bool one_sided : {false, true}) {
+    if (one_sided) strip.contour_ahead = SectionContour();
+    const Eigen::VectorXd nx = longitudinalNormals(panels, strip);
+    for (int j = 0; j < panels.panelCount(); ++j) {
+      const bool side = std::abs(panels.normals[j].x()) > 0.5;
+      EXPECT_NEAR(nx(j), side ? -c : 0.0, 1e-12) << j;
+    }
+  }
+}
+
+// On the S-175's strips: int_C n_x ds = -dA/dx (the contour's normal speed integrated over the
+// girth is the rate of change of the sectional area; the waterline points move horizontally),
+// against the areas of the neighbour cuts. Tolerance 2 % of the largest |dA/dx| (the panels'
+// chords against the cuts' polylines), except where the keel drops faster than it runs
+// (|dT/dx| > 1: the stern skeg's strip, where the draft changes by 2.9 m over the 1.2 m between
+// the neighbour cuts): there the V below the keel grows along its own axis, which the normal
+// distances of the panels see only in part (17 % short); bounded at 20 %.
+TEST(LongitudinalNormals, GirthIntegralIsTheAreaSlope) {
+  const StripSet strips = s175With(SectionFlow::kStrip2d).strips(StripMethod::kStrip, 0.0);
+  SectionDatabase db(strips, SectionSolverOptions(), kWater, 0.0, 1);
+  struct Strip {
+    double girth, expected;
+    bool steep_keel;
+  };
+  std::vector<Strip> checked;
+  double largest = 0.0;
+  for (size_t i = 0; i < strips.strips.size(); ++i) {
+    const StripSection& strip = strips.strips[i];
+    if (!db.solver(i) || strip.contour_ahead.pieces.empty() || strip.contour_behind.pieces.empty()) continue;
+    const SectionPanels& panels = db.solver(i)->panels();
+    double girth = 0.0;
+    for (int j = 0; j < panels.panelCount(); ++j) girth += db.longitudinalNormals(i)(j) * panels.lengths[j];
+    const double h2 = 2.0 * strip.slope_step;
+    const double slope = (strip.contour_ahead.area() - strip.contour_behind.area()) / h2;
+    const double keel = std::abs(strip.contour_ahead.draft() - strip.contour_behind.draft()) / h2;
+    checked.push_back({girth, -slope, keel > 1.0});
+    largest = std::max(largest, std::abs(slope));
+  }
+  ASSERT_GT(checked.size(), 20u);
+  int steep = 0;
+  for (const Strip& s : checked) {
+    EXPECT_NEAR(s.girth, s.expected, (s.steep_keel ? 0.2 * std::abs(s.expected) : 0.02 * largest));
+    steep += s.steep_keel;
+  }
+  EXPECT_LE(steep, 1);
+}
+
+// --- the S-175 at U = 0 ------------------------------------------------------------------
+
+// Long waves (kL 0.045): the slender ship radiates like a line of pulsating surface sources of
+// total flux Awp per unit velocity, B33 = rho omega^3 Awp^2 / (2 g) (the damping of the J0
+// kernel at kL -> 0; test_energy_relation derives the same constant from the point source).
+// Tolerance 1.5 %: the sections' source strengths differ from their breadths by O(K B) and the
+// strips' midpoint waterplane from the hull's by 0.3 %. The strips' 2D damping is 52 times it.
+TEST(UnifiedSectionFlow, LongWaveHeaveDampingIsTheLineSourceDamping) {
+  const double omega = 0.05, awp = 3156.9;
+  const double line_source = kWater.density * std::pow(omega, 3) * awp * awp / (2.0 * kWater.gravity);
+  const CoefficientSet unified = s175With(SectionFlow::kUnified).coefficients(StripMethod::kStrip, atRest(180.0), {omega});
+  const CoefficientSet strip = s175With(SectionFlow::kStrip2d).coefficients(StripMethod::kStrip, atRest(180.0), {omega});
+  const double b33 = unified.frequencies[0].damping(kHeave, kHeave);
+  std::printf("B33 / line source: unified %.4f, strip_2d %.1f\n", b33 / line_source,
+              strip.frequencies[0].damping(kHeave, kHeave) / line_source);
+  EXPECT_NEAR(b33 / line_source, 1.0, 0.015);
+  EXPECT_GT(strip.frequencies[0].damping(kHeave, kHeave) / line_source, 10.0);
+}
+
+// Reciprocity at U = 0: the interaction operator of equal strips is symmetric, so the unified
+// correction keeps A35 = A53 and B35 = B53; what remains is the sections' pressure damping
+// against their Kochin damping (z_psi uses the former, Q the latter), 1e-3 of the corrections.
+TEST(UnifiedSectionFlow, ReciprocityAtZeroSpeed) {
+  const CoefficientSet c =
+      s175With(SectionFlow::kUnified).coefficients(StripMethod::kStrip, atRest(150.0), {0.3, 0.5, 0.8, 1.2});
+  for (const auto& f : c.frequencies) {
+    EXPECT_NEAR(f.added_mass(kHeave, kPitch), f.added_mass(kPitch, kHeave), 2e-3 * std::abs(f.added_mass(kHeave, kPitch)))
+        << f.omega;
+    EXPECT_NEAR(f.damping(kHeave, kPitch), f.damping(kPitch, kHeave), 2e-3 * std::abs(f.damping(kHeave, kPitch)) + 1e-6)
+        << f.omega;
+  }
+}
+
+// The correction is the conjugate at omega_e < 0 (PDStrip 11): A and B do not depend on the sign
+// of omega_e at U = 0, where the speed levers vanish.
+TEST(UnifiedSectionFlow, ConjugationRuleForNegativeEncounterFrequency) {
+  const StripSet strips = s175With(SectionFlow::kUnified).strips(StripMethod::kStrip, 0.0);
+  SectionDatabase db(strips, SectionSolverOptions(), kWater, 0.0, 1);
+  const double w = 0.6;
+  const std::vector<SectionFrequencyData> sections = db.at(w);
+  const Matrix6cd plus = sectionFlowRadiation(db, sections, w, 0.0, kWater, SectionFlow::kUnified);
+  const Matrix6cd minus = sectionFlowRadiation(db, sections, -w, 0.0, kWater, SectionFlow::kUnified);
+  EXPECT_GT(plus.norm(), 0.0);
+  EXPECT_LT((minus - plus.conjugate()).norm(), 1e-12 * plus.norm());
+  EXPECT_EQ(sectionFlowRadiation(db, sections, w, 0.0, kWater, SectionFlow::kStrip2d), Matrix6cd::Zero());
+}
+
+// Heave and pitch against the 3D reference over omega 0.3-1.4 rad/s, head seas: largest gap in
+// % pointwise and of the 3D peak (strip_2d in brackets, test_energy_relation):
+//   A33 8.5 / 3.3 (29 / 27), A55 15.6 / 5.1 (40 / 37), B33 8.4 / 3.6 (76 / 40), B55 3.5 / 2.6 (1394 / 83).
+// The acceptance target is 10 %; A55 misses it above 1.2 rad/s, where strip_2d misses it too.
+TEST(UnifiedSectionFlow, S175CoefficientsAgainstThreeDimensionalReference) {
+  const auto& ref = drift_seakeeping_test::s175PanelReference();
+  const std::vector<size_t> rows = ref.rows(180.0, 0.3);
+  const CoefficientSet c = s175With(SectionFlow::kUnified).coefficients(StripMethod::kStrip, atRest(180.0), ref.omegas(rows));
+  struct Bound {
+    const char* name;
+    int i, j;
+    bool damping;
+    double pointwise, of_peak;  // [%]
+  };
+  const Bound bounds[] = {{"A33", kHeave, kHeave, false, 9.0, 4.0},
+                          {"A55", kPitch, kPitch, false, 16.0, 6.0},
+                          {"B33", kHeave, kHeave, true, 9.0, 4.0},
+                          {"B55", kPitch, kPitch, true, 4.0, 3.0}};
+  for (const Bound& b : bounds) {
+    const drift_seakeeping_test::CoefficientGap gap =
+        drift_seakeeping_test::coefficientGap(ref, c, rows, b.name, b.i, b.j, b.damping);
+    std::printf("%s: largest gap %.1f %% pointwise, %.1f %% of the 3D peak\n", b.name, gap.pointwise, gap.of_peak);
+    EXPECT_LE(gap.pointwise, b.pointwise) << b.name;
+    EXPECT_LE(gap.of_peak, b.of_peak) << b.name;
+  }
+}
+
+// The RAOs against the 3D reference (largest |package| - |3D| in % of the 3D peak, 3D with surge):
+// heave within 4.4 % at every heading (strip_2d 9.2); pitch within 6 %, within 4.1 % of the 3D
+// solution without surge (the rest is surge, which the package leaves out); sway and yaw move
+// by about a point with the hull's longitudinal normal in the Haskind forces, roll not at all.
+TEST(UnifiedSectionFlow, S175MotionsAgainstThreeDimensionalReference) {
+  const auto& ref = drift_seakeeping_test::s175PanelReference();
+  const char* columns[] = {"sway_amp", "heave_amp", "roll_amp", "pitch_amp", "yaw_amp"};
+  const std::map<double, std::vector<double>> bounds = {{180.0, {0.0, 4.5, 0.0, 6.5, 0.0}},
+                                                        {150.0, {5.5, 4.5, 10.5, 6.0, 8.5}},
+                                                        {120.0, {3.5, 2.5, 8.5, 5.0, 6.5}},
+                                                        {90.0, {1.0, 2.5, 8.0, 4.0, 16.0}}};
+  for (const auto& [heading, bound] : bounds) {
+    const std::vector<size_t> rows = ref.rows(heading, 0.2);
+    const MotionSet m = s175With(SectionFlow::kUnified).motions(StripMethod::kStrip, atRest(heading), ref.omegas(rows));
+    std::printf("mu %3.0f:", heading);
+    for (int mode = 0; mode < 5; ++mode) {
+      if (bound[mode] == 0.0) continue;
+      const double gap = drift_seakeeping_test::raoGap(ref, m, rows, mode, columns[mode]);
+      std::printf("  %s %+.1f", columns[mode], gap);
+      EXPECT_LE(std::abs(gap), bound[mode]) << columns[mode] << " at mu " << heading;
+    }
+    std::printf("\n");
+  }
+}
+
+}  // namespace
