@@ -2,13 +2,21 @@
 // test/data/README.md) and the gap measures the tests compare the package's results with.
 #pragma once
 
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <string>
 #include <vector>
 
+#include <map>
+#include <memory>
+
+#include "drift_seakeeping/seakeeping_model.hpp"
 #include "drift_seakeeping/seakeeping_results.hpp"
 #include "test_data.hpp"
+#include "test_models.hpp"
 
 namespace drift_seakeeping_test {
 
@@ -31,6 +39,31 @@ struct PanelReference {
 inline const PanelReference& s175PanelReference() {
   static const PanelReference r;
   return r;
+}
+
+/// The S-175 with the reference's roll damping rule (5 % of critical) and one option set by
+/// `choice` (e.g. the wave damping or the section flow), one model per value, built on first use.
+template <typename Choice>
+drift_seakeeping::core::SeakeepingModel& s175ReferenceModel(Choice choice,
+                                                           Choice drift_seakeeping::core::SeakeepingOptions::*option) {
+  using drift_seakeeping::core::SeakeepingModel;
+  static std::map<Choice, std::unique_ptr<SeakeepingModel>> models;
+  auto& model = models[choice];
+  if (!model) {
+    drift_seakeeping::core::SeakeepingOptions options = s175Options();
+    options.roll_damping.model = drift_seakeeping::core::RollDampingModel::kFractionOfCritical;
+    options.roll_damping.fraction_of_critical = 0.05;
+    options.*option = choice;
+    model = std::make_unique<SeakeepingModel>(s175Description(), options);
+  }
+  return *model;
+}
+
+/// The ship at rest (U = 0, no drift) in waves of heading mu [deg].
+inline drift_seakeeping::core::ShipCondition atRest(double heading_deg) {
+  drift_seakeeping::core::ShipCondition c;
+  c.wave_heading = heading_deg * drift_seakeeping::core::kPi / 180.0;
+  return c;
 }
 
 /// Largest |package| - |3D| of a motion RAO over the rows in % of the 3D peak of that mode and
@@ -64,6 +97,52 @@ inline CoefficientGap coefficientGap(const PanelReference& ref, const drift_seak
     absolute = std::max(absolute, std::abs(d));
   }
   return {100.0 * pointwise, 100.0 * absolute / peak};
+}
+
+/// A bound on the gaps of one coefficient [%].
+struct CoefficientBound {
+  const char* name;  ///< the reference's column, e.g. "A33"
+  int i, j;          ///< its indices (DOF order of conventions.hpp)
+  bool damping;
+  double pointwise, of_peak;
+};
+
+/// The head-sea coefficients of `model` (strip method, U = 0) against the S-175 reference over
+/// omega 0.3-1.4 rad/s, each gap printed and expected within its bound.
+inline void expectHeadSeaCoefficientGaps(drift_seakeeping::core::SeakeepingModel& model,
+                                         const std::vector<CoefficientBound>& bounds) {
+  const PanelReference& ref = s175PanelReference();
+  const std::vector<size_t> rows = ref.rows(180.0, 0.3);
+  const drift_seakeeping::core::CoefficientSet c =
+      model.coefficients(drift_seakeeping::core::StripMethod::kStrip, atRest(180.0), ref.omegas(rows));
+  for (const CoefficientBound& b : bounds) {
+    const CoefficientGap gap = coefficientGap(ref, c, rows, b.name, b.i, b.j, b.damping);
+    std::printf("%s: largest gap %.1f %% pointwise, %.1f %% of the 3D peak\n", b.name, gap.pointwise, gap.of_peak);
+    EXPECT_LE(gap.pointwise, b.pointwise) << b.name;
+    EXPECT_LE(gap.of_peak, b.of_peak) << b.name;
+  }
+}
+
+/// The RAO gaps of `model` (strip method, U = 0, omega 0.2-1.4 rad/s) against the S-175 reference,
+/// bounds [%] per heading [deg] and mode sway..yaw (0: the mode vanishes by symmetry), printed and
+/// expected within their bounds.
+inline void expectRaoGaps(drift_seakeeping::core::SeakeepingModel& model,
+                          const std::map<double, std::vector<double>>& bounds) {
+  const PanelReference& ref = s175PanelReference();
+  const char* columns[] = {"sway_amp", "heave_amp", "roll_amp", "pitch_amp", "yaw_amp"};
+  for (const auto& [heading, bound] : bounds) {
+    const std::vector<size_t> rows = ref.rows(heading, 0.2);
+    const drift_seakeeping::core::MotionSet m =
+        model.motions(drift_seakeeping::core::StripMethod::kStrip, atRest(heading), ref.omegas(rows));
+    std::printf("mu %3.0f:", heading);
+    for (int mode = 0; mode < 5; ++mode) {
+      if (bound[mode] == 0.0) continue;
+      const double gap = raoGap(ref, m, rows, mode, columns[mode]);
+      std::printf("  %s %+.1f", columns[mode], gap);
+      EXPECT_LE(std::abs(gap), bound[mode]) << columns[mode] << " at mu " << heading;
+    }
+    std::printf("\n");
+  }
 }
 
 }  // namespace drift_seakeeping_test

@@ -135,23 +135,9 @@ const Reference& reference() { return drift_seakeeping_test::s175PanelReference(
 
 // The S-175 with the reference's roll damping rule (5 % of critical) and the given wave damping.
 SeakeepingModel& s175With(WaveDamping damping) {
-  static std::map<WaveDamping, std::unique_ptr<SeakeepingModel>> models;
-  auto& model = models[damping];
-  if (!model) {
-    SeakeepingOptions options = drift_seakeeping_test::s175Options();
-    options.roll_damping.model = RollDampingModel::kFractionOfCritical;
-    options.roll_damping.fraction_of_critical = 0.05;
-    options.wave_damping = damping;
-    model = std::make_unique<SeakeepingModel>(drift_seakeeping_test::s175Description(), options);
-  }
-  return *model;
+  return drift_seakeeping_test::s175ReferenceModel(damping, &SeakeepingOptions::wave_damping);
 }
-
-ShipCondition atRest(double heading_deg) {
-  ShipCondition c;
-  c.wave_heading = heading_deg * kPi / 180.0;
-  return c;
-}
+using drift_seakeeping_test::atRest;
 
 const char* kCoefficient[] = {"B44", "B55", "B66"};
 const int kCoefficientDof[] = {kRoll, kPitch, kYaw};
@@ -258,10 +244,6 @@ TEST(EnergyRelation, ChangesOnlyTheRotationsDampingAtZeroSpeed) {
 
 // --- 3. regression: strip theory against the 3D reference -----------------------------------
 
-double raoGap(const MotionSet& motions, const std::vector<size_t>& rows, int mode, const char* column) {
-  return drift_seakeeping_test::raoGap(reference(), motions, rows, mode, column);
-}
-
 // Strip theory as it is today (default options, 5 % critical roll damping like the reference)
 // against the 3D reference. The bounds are the measured gaps rounded up to the next 0.5 point
 // (RAOs) or percent (coefficients): a change that makes strip theory worse fails here, one that
@@ -269,49 +251,18 @@ double raoGap(const MotionSet& motions, const std::vector<size_t>& rows, int mod
 // A33, A55, B33, B55 within 10 % over 0.3-1.4 rad/s) is NOT met yet: heave and pitch are 9-14 %
 // of the peak off in head and bow-quartering seas, and the low-frequency B55 is many times 3D.
 TEST(StripTheoryAgainstThreeDimensionalReference, S175Regression) {
-  const Reference& ref = reference();
   SeakeepingModel& model = s175With(WaveDamping::kStrip);
   // coefficients over omega 0.3-1.4: largest |strip - 3D| pointwise in % of 3D, and in % of
   // the 3D peak of that coefficient
-  {
-    const std::vector<size_t> rows = ref.rows(180.0, 0.3);
-    const CoefficientSet c = model.coefficients(StripMethod::kStrip, atRest(180.0), ref.omegas(rows));
-    struct Bound {
-      const char* name;
-      int i, j;
-      bool damping;
-      double pointwise, of_peak;  // bounds [%]
-    };
-    const Bound bounds[] = {{"A33", kHeave, kHeave, false, 29.0, 27.0},
-                            {"A55", kPitch, kPitch, false, 40.0, 37.0},
-                            {"B33", kHeave, kHeave, true, 76.0, 40.0},
-                            {"B55", kPitch, kPitch, true, 1394.0, 83.0}};
-    for (const Bound& b : bounds) {
-      const drift_seakeeping_test::CoefficientGap gap =
-          drift_seakeeping_test::coefficientGap(ref, c, rows, b.name, b.i, b.j, b.damping);
-      std::printf("%s: largest gap %.1f %% pointwise, %.1f %% of the 3D peak\n", b.name, gap.pointwise, gap.of_peak);
-      EXPECT_LE(gap.pointwise, b.pointwise) << b.name;
-      EXPECT_LE(gap.of_peak, b.of_peak) << b.name;
-    }
-  }
+  drift_seakeeping_test::expectHeadSeaCoefficientGaps(model, {{"A33", kHeave, kHeave, false, 29.0, 27.0},
+                                                              {"A55", kPitch, kPitch, false, 40.0, 37.0},
+                                                              {"B33", kHeave, kHeave, true, 76.0, 40.0},
+                                                              {"B55", kPitch, kPitch, true, 1394.0, 83.0}});
   // RAOs: bounds on |gap| in % of the 3D peak per heading and mode (0: vanishes by symmetry)
-  const char* columns[] = {"sway_amp", "heave_amp", "roll_amp", "pitch_amp", "yaw_amp"};
-  const std::map<double, std::vector<double>> bounds = {{180.0, {0.0, 9.5, 0.0, 13.0, 0.0}},
-                                                        {150.0, {4.0, 9.0, 10.5, 13.5, 7.0}},
-                                                        {120.0, {2.5, 6.0, 8.5, 3.0, 6.0}},
-                                                        {90.0, {1.0, 2.5, 8.0, 6.0, 16.0}}};
-  for (const auto& [heading, bound] : bounds) {
-    const std::vector<size_t> rows = ref.rows(heading, 0.2);
-    const MotionSet m = model.motions(StripMethod::kStrip, atRest(heading), ref.omegas(rows));
-    std::printf("mu %3.0f:", heading);
-    for (int mode = 0; mode < 5; ++mode) {
-      if (bound[mode] == 0.0) continue;
-      const double gap = raoGap(m, rows, mode, columns[mode]);
-      std::printf("  %s %+.1f", columns[mode], gap);
-      EXPECT_LE(std::abs(gap), bound[mode]) << columns[mode] << " at mu " << heading;
-    }
-    std::printf("\n");
-  }
+  drift_seakeeping_test::expectRaoGaps(model, {{180.0, {0.0, 9.5, 0.0, 13.0, 0.0}},
+                                               {150.0, {4.0, 9.0, 10.5, 13.5, 7.0}},
+                                               {120.0, {2.5, 6.0, 8.5, 3.0, 6.0}},
+                                               {90.0, {1.0, 2.5, 8.0, 6.0, 16.0}}});
 }
 
 }  // namespace

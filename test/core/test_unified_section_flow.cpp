@@ -138,23 +138,9 @@ const Water kWater;
 
 // The S-175 with the reference's roll damping rule (5 % of critical) and the given section flow.
 SeakeepingModel& s175With(SectionFlow flow) {
-  static std::map<SectionFlow, std::unique_ptr<SeakeepingModel>> models;
-  auto& model = models[flow];
-  if (!model) {
-    SeakeepingOptions options = drift_seakeeping_test::s175Options();
-    options.roll_damping.model = RollDampingModel::kFractionOfCritical;
-    options.roll_damping.fraction_of_critical = 0.05;
-    options.section_flow = flow;
-    model = std::make_unique<SeakeepingModel>(drift_seakeeping_test::s175Description(), options);
-  }
-  return *model;
+  return drift_seakeeping_test::s175ReferenceModel(flow, &SeakeepingOptions::section_flow);
 }
-
-ShipCondition atRest(double heading_deg) {
-  ShipCondition c;
-  c.wave_heading = heading_deg * kPi / 180.0;
-  return c;
-}
+using drift_seakeeping_test::atRest;
 
 // --- the hull's longitudinal normal ----------------------------------------------------------
 
@@ -273,26 +259,11 @@ TEST(UnifiedSectionFlow, ConjugationRuleForNegativeEncounterFrequency) {
 //   A33 8.5 / 3.3 (29 / 27), A55 15.6 / 5.1 (40 / 37), B33 8.4 / 3.6 (76 / 40), B55 3.5 / 2.6 (1394 / 83).
 // The acceptance target is 10 %; A55 misses it above 1.2 rad/s, where strip_2d misses it too.
 TEST(UnifiedSectionFlow, S175CoefficientsAgainstThreeDimensionalReference) {
-  const auto& ref = drift_seakeeping_test::s175PanelReference();
-  const std::vector<size_t> rows = ref.rows(180.0, 0.3);
-  const CoefficientSet c = s175With(SectionFlow::kUnified).coefficients(StripMethod::kStrip, atRest(180.0), ref.omegas(rows));
-  struct Bound {
-    const char* name;
-    int i, j;
-    bool damping;
-    double pointwise, of_peak;  // [%]
-  };
-  const Bound bounds[] = {{"A33", kHeave, kHeave, false, 9.0, 4.0},
-                          {"A55", kPitch, kPitch, false, 16.0, 6.0},
-                          {"B33", kHeave, kHeave, true, 9.0, 4.0},
-                          {"B55", kPitch, kPitch, true, 4.0, 3.0}};
-  for (const Bound& b : bounds) {
-    const drift_seakeeping_test::CoefficientGap gap =
-        drift_seakeeping_test::coefficientGap(ref, c, rows, b.name, b.i, b.j, b.damping);
-    std::printf("%s: largest gap %.1f %% pointwise, %.1f %% of the 3D peak\n", b.name, gap.pointwise, gap.of_peak);
-    EXPECT_LE(gap.pointwise, b.pointwise) << b.name;
-    EXPECT_LE(gap.of_peak, b.of_peak) << b.name;
-  }
+  drift_seakeeping_test::expectHeadSeaCoefficientGaps(s175With(SectionFlow::kUnified),
+                                                      {{"A33", kHeave, kHeave, false, 9.0, 4.0},
+                                                       {"A55", kPitch, kPitch, false, 16.0, 6.0},
+                                                       {"B33", kHeave, kHeave, true, 9.0, 4.0},
+                                                       {"B55", kPitch, kPitch, true, 4.0, 3.0}});
 }
 
 // The RAOs against the 3D reference (largest |package| - |3D| in % of the 3D peak, 3D with surge):
@@ -300,24 +271,10 @@ TEST(UnifiedSectionFlow, S175CoefficientsAgainstThreeDimensionalReference) {
 // solution without surge (the rest is surge, which the package leaves out); sway and yaw move
 // by about a point with the hull's longitudinal normal in the Haskind forces, roll not at all.
 TEST(UnifiedSectionFlow, S175MotionsAgainstThreeDimensionalReference) {
-  const auto& ref = drift_seakeeping_test::s175PanelReference();
-  const char* columns[] = {"sway_amp", "heave_amp", "roll_amp", "pitch_amp", "yaw_amp"};
-  const std::map<double, std::vector<double>> bounds = {{180.0, {0.0, 4.5, 0.0, 6.5, 0.0}},
-                                                        {150.0, {5.5, 4.5, 10.5, 6.0, 8.5}},
-                                                        {120.0, {3.5, 2.5, 8.5, 5.0, 6.5}},
-                                                        {90.0, {1.0, 2.5, 8.0, 4.0, 16.0}}};
-  for (const auto& [heading, bound] : bounds) {
-    const std::vector<size_t> rows = ref.rows(heading, 0.2);
-    const MotionSet m = s175With(SectionFlow::kUnified).motions(StripMethod::kStrip, atRest(heading), ref.omegas(rows));
-    std::printf("mu %3.0f:", heading);
-    for (int mode = 0; mode < 5; ++mode) {
-      if (bound[mode] == 0.0) continue;
-      const double gap = drift_seakeeping_test::raoGap(ref, m, rows, mode, columns[mode]);
-      std::printf("  %s %+.1f", columns[mode], gap);
-      EXPECT_LE(std::abs(gap), bound[mode]) << columns[mode] << " at mu " << heading;
-    }
-    std::printf("\n");
-  }
+  drift_seakeeping_test::expectRaoGaps(s175With(SectionFlow::kUnified), {{180.0, {0.0, 4.5, 0.0, 6.5, 0.0}},
+                                                                         {150.0, {5.5, 4.5, 10.5, 6.0, 8.5}},
+                                                                         {120.0, {3.5, 2.5, 8.5, 5.0, 6.5}},
+                                                                         {90.0, {1.0, 2.5, 8.0, 4.0, 16.0}}});
 }
 
 }  // namespace
