@@ -15,8 +15,21 @@ using cd = std::complex<double>;
 
 // H0(u) - Y0(u) = (2/pi) int_0^inf exp(-u t) / sqrt(1 + t^2) dt (Abramowitz and Stegun 12.1.8
 // with 9.1.23), = (2/(pi u)) int_0^inf exp(-s) / sqrt(1 + (s/u)^2) ds, by 10-point Gauss-Legendre on
-// s in [0, 1], [1, 2], [2, 4], ..., [16, 32], [32, 48] (exp(-48) = 1e-21): better than 1e-13 for u >= 12.
+// s in [0, 1], [1, 2], [2, 4], ..., [16, 32], [32, 48] (exp(-48) = 1e-21): better than 1e-13 for
+// 12 <= u < 30; the asymptotic series from 30 on.
 double struveMinusNeumann(double u) {
+  if (u >= 30.0) {
+    // the asymptotic series (2/pi) sum_k (-1)^k ((2k)!)^2 / (4^k (k!)^2 u^(2k+1)) (Abramowitz and
+    // Stegun 12.1.31), summed while its terms fall: its smallest term is below 1e-20 for u >= 30
+    double term = 1.0 / u, sum = 0.0;
+    for (int k = 0; k < 60 && std::abs(term) > 1e-22 * std::abs(sum); ++k) {
+      sum += term;
+      const double ratio = (2.0 * k + 1.0) * (2.0 * k + 1.0) / (u * u);
+      if (ratio >= 1.0) break;
+      term *= -ratio;
+    }
+    return 2.0 / kPi * sum;
+  }
   static const GaussLegendreRule rule = gaussLegendreRule(10);
   static const double edges[] = {0.0, 1.0, 2.0, 4.0, 8.0, 16.0, 32.0, 48.0};
   double sum = 0.0;
@@ -30,9 +43,12 @@ double struveMinusNeumann(double u) {
   return 2.0 / (kPi * u) * sum;
 }
 
-// The smooth part of the kernel per unit K: f(u) = (1/4) [H0(u) + Y0(u)] + (i/2) J0(u).
+// The smooth part of the kernel per unit K: f(u) = (1/4) [H0(u) + Y0(u)] + (i/2) J0(u), with
+// H0 + Y0 = 2 Y0 + (H0 - Y0) above 12 (one Neumann function).
 cd smoothKernel(double u) {
-  return cd(0.25 * (struveH0(u) + std::cyl_neumann(0.0, u)), 0.5 * std::cyl_bessel_j(0.0, u));
+  const double neumann = std::cyl_neumann(0.0, u);
+  const double sum = u >= 12.0 ? 2.0 * neumann + struveMinusNeumann(u) : struveH0(u) + neumann;
+  return cd(0.25 * sum, 0.5 * std::cyl_bessel_j(0.0, u));
 }
 
 // int_0^u f(t) dt by the termwise-integrated power series of J0, Y0 and H0 (Abramowitz and Stegun
@@ -82,7 +98,7 @@ cd smoothIntegralGauss(double a, double b, int points = 8) {
 }
 
 // Phi(u) = int_0^u f(t) dt: the series up to 8, a cubic Hermite table (values and the exact
-// derivative f, step 1/16, error < 1e-7) from 8 to 200, Gauss integration beyond.
+// derivative f, step 1/16, error < 1e-7) from 8 to 400, Gauss integration beyond.
 class SmoothAntiderivative {
  public:
   static const SmoothAntiderivative& instance() {
@@ -101,7 +117,7 @@ class SmoothAntiderivative {
   }
 
  private:
-  static constexpr double kSeriesEnd = 8.0, kTableEnd = 200.0, kStep = 1.0 / 16.0;
+  static constexpr double kSeriesEnd = 8.0, kTableEnd = 400.0, kStep = 1.0 / 16.0;
   SmoothAntiderivative() {
     const int nodes = static_cast<int>(std::lround((kTableEnd - kSeriesEnd) / kStep)) + 1;
     value_.resize(nodes);

@@ -19,6 +19,7 @@
 #include <cstdio>
 #include <map>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "drift_seakeeping/line_source_interaction.hpp"
@@ -28,6 +29,7 @@
 #include "drift_seakeeping/section_database.hpp"
 #include "drift_seakeeping/strip_synthesis.hpp"
 #include "drift_seakeeping/unified_section_flow.hpp"
+#include "drift_seakeeping/yaml_config.hpp"
 #include "panel_reference.hpp"
 #include "test_models.hpp"
 
@@ -47,7 +49,7 @@ TEST(LineSourceInteraction, StruveH0AgainstSciPy) {
   EXPECT_EQ(struveH0(0.0), 0.0);
 }
 
-// int_0^u [(H0 + Y0)/4 + i J0/2] dt: the series (u <= 8), the table (8-200) and Gauss beyond;
+// int_0^u [(H0 + Y0)/4 + i J0/2] dt: the series (u <= 8), the table (8-400) and Gauss beyond;
 // the table's cubic Hermite interpolation is accurate to about 1e-8, so 1e-7.
 TEST(LineSourceInteraction, SmoothAntiderivativeAgainstSciPy) {
   const std::vector<std::array<double, 3>> values = {{0.3, -0.1026945455573046, 0.14887879010227636},
@@ -56,7 +58,8 @@ TEST(LineSourceInteraction, SmoothAntiderivativeAgainstSciPy) {
                                                      {8.5, 0.5155772983768362, 0.6324740119919553},
                                                      {60.0, 0.8993695258101594, 0.5240543683851409},
                                                      {199.0, 1.0717318936886868, 0.4918829003528181},
-                                                     {250.0, 1.0940233156196075, 0.4784179311436422}};
+                                                     {250.0, 1.0940233156196075, 0.4784179311436422},
+                                                     {450.0, 1.1932969000676847, 0.5006493726079239}};
   for (const auto& v : values) {
     const cd phi = lineSourceSmoothAntiderivative(v[0]);
     EXPECT_NEAR(phi.real(), v[1], 1e-7) << v[0];
@@ -205,6 +208,56 @@ TEST(LongitudinalNormals, GirthIntegralIsTheAreaSlope) {
     steep += s.steep_keel;
   }
   EXPECT_LE(steep, 1);
+}
+
+// The ASM's oblique cuts: the box barge (config/box_barge.yaml, 100 x 20 m, 5 m draft) is a prism
+// over its middle, whose cut at drift angle beta moves sideways by tan(beta) per metre along the
+// track, so n_x = tan(beta) n_s there (the along-track normal q of a prism's oblique cut).
+// Tolerance 1e-6: the cuts are exact there.
+TEST(LongitudinalNormals, ObliqueCutsOfAPrismAreTanBetaTimesTheLateralNormal) {
+  const double beta = 5.0 * kPi / 180.0;
+  const std::string file = std::string(DS_CONFIG_DIR) + "/box_barge.yaml";
+  SeakeepingModel barge(loadHullDescription(file), loadModelOptions(file));
+  const StripSet strips = barge.strips(StripMethod::kAlternativeStrip, beta);
+  SectionDatabase db(strips, SectionSolverOptions(), kWater, 0.0, 1);
+  int checked = 0;
+  for (size_t i = 0; i < strips.strips.size(); ++i) {
+    if (!db.solver(i) || std::abs(strips.strips[i].position) > 25.0) continue;
+    const SectionPanels& panels = db.solver(i)->panels();
+    for (int j = 0; j < panels.panelCount(); ++j)
+      EXPECT_NEAR(db.longitudinalNormals(i)(j), std::tan(beta) * panels.normals[j].x(), 1e-6) << i << " " << j;
+    ++checked;
+  }
+  EXPECT_GE(checked, 10);
+}
+
+// Every method takes the unified flow: at U = 0 and beta = 0 the three methods' cuts are the
+// ordinary strips and their coefficients and motions are the same; at 8 m/s and 5 deg of drift
+// each method's heave and pitch coefficients change with the flow, and the motions stay finite.
+TEST(UnifiedSectionFlow, EveryMethodUsesIt) {
+  SeakeepingModel& unified = s175With(SectionFlow::kUnified);
+  SeakeepingModel& strip_2d = s175With(SectionFlow::kStrip2d);
+  const std::vector<double> omegas = {0.4, 0.6, 0.8};
+  const CoefficientSet reference = unified.coefficients(StripMethod::kStrip, atRest(150.0), omegas);
+  ShipCondition drifting;
+  drifting.speed = 8.0;
+  drifting.drift_angle = 5.0 * kPi / 180.0;
+  drifting.wave_heading = 150.0 * kPi / 180.0;
+  for (StripMethod method : {StripMethod::kAlternativeStrip, StripMethod::kDriftCorrection}) {
+    const CoefficientSet still = unified.coefficients(method, atRest(150.0), omegas);
+    for (size_t f = 0; f < omegas.size(); ++f)
+      EXPECT_LT((still.frequencies[f].added_mass - reference.frequencies[f].added_mass).norm(),
+                1e-6 * reference.frequencies[f].added_mass.norm())
+          << methodName(method) << " " << omegas[f];
+    const CoefficientSet with = unified.coefficients(method, drifting, omegas);
+    const CoefficientSet without = strip_2d.coefficients(method, drifting, omegas);
+    const MotionSet motions = unified.motions(method, drifting, omegas);
+    for (size_t f = 0; f < omegas.size(); ++f) {
+      const double a33 = with.frequencies[f].added_mass(kHeave, kHeave), a33_2d = without.frequencies[f].added_mass(kHeave, kHeave);
+      EXPECT_GT(std::abs(a33 - a33_2d), 1e-3 * std::abs(a33_2d)) << methodName(method) << " " << omegas[f];
+      EXPECT_TRUE(motions.frequencies[f].amplitude.allFinite()) << methodName(method);
+    }
+  }
 }
 
 // --- the S-175 at U = 0 ------------------------------------------------------------------
