@@ -14,7 +14,8 @@
 //    no estimate.
 // DS_BENCH_SEEDS windows per case (default 20), DS_BENCH_THREADS worker threads (default 2),
 // DS_BENCH_GROUPS a text the groups run must contain (default: all), DS_BENCH_PARAMETRIC=0 without the
-// parametric fit (default: with it, scored in tables of its own).
+// parametric fit (default: with it, scored in tables of its own), DS_BENCH_WINDOWS=1 one line per
+// single-sea window (nominal sea, estimate, direction error, flags) before the tables.
 // Hs errors are given against the nominal sea and against the realised one: the elevation at G
 // over the same window (4 standard deviations of the record a wave probe carried by the ship would
 // give), which takes out the sampling variability of a 20-minute sea. Each group's acceptance
@@ -698,6 +699,23 @@ void report(const std::vector<WindowResult>& results, const std::vector<double>&
   std::printf("%zu windows, %.0f s wall\n", results.size(), wall);
 }
 
+// DS_BENCH_WINDOWS=1: one line per window and single sea (the true RAOs' estimate): the group,
+// the nominal sea, the estimate and its flags, to see where a group's errors come from.
+void printWindows(const std::vector<WindowResult>& results) {
+  std::printf("group | seed | mu Hs Tp (nominal) | Hs Tp mu (estimate) | direction error [deg] | flags\n");
+  for (const WindowResult& r : results) {
+    if (r.c.sea.size() != 1 || r.estimates.empty()) continue;
+    const SeaSpectrum& truth = r.c.sea[0];
+    const SeaStateEstimate& e = r.estimates[0];
+    std::string flags;
+    for (const std::string& f : e.flags) flags += (flags.empty() ? "" : ",") + f;
+    std::printf("%s | %llu | %6.1f %5.2f %5.2f | %5.2f %5.2f %6.1f | %+6.1f | %s\n", r.c.group.c_str(),
+                static_cast<unsigned long long>(r.c.seed), degrees(truth.mean_direction), truth.significant_wave_height,
+                truth.peak_period, e.significant_wave_height, e.peak_period, degrees(e.mean_direction),
+                degrees(wrapAngle(e.mean_direction - truth.mean_direction)), flags.c_str());
+  }
+}
+
 void benchSeaState() {
   const std::string path = std::string(DS_CONFIG_DIR) + "/s175.yaml";
   const SeakeepingOptions options = loadModelOptions(path);
@@ -731,6 +749,7 @@ void benchSeaState() {
       });
     for (std::thread& t : pool) t.join();
   });
+  if (std::getenv("DS_BENCH_WINDOWS")) printWindows(results);
   report(results, build_cpu, seeds, wall, parametric);
 }
 
