@@ -312,13 +312,33 @@ TEST_F(NodeInterface, DriftMessageGivesPredictionWithinOneSecond) {
   core::SeaSpectrum sea{msg.sea_state.significant_wave_height, msg.sea_state.peak_period, msg.wave_heading};
   sea.gamma = msg.sea_state.jonswap_gamma;
   sea.spreading_exponent = msg.sea_state.spreading_exponent;
-  const Eigen::VectorXd significant =
-      core::irregularSeaResponse(model, core::StripMethod::kAlternativeStrip, conditionOf(c), sea,
-                                 nodeParam("spectral_frequencies", 60), nodeParam("spectral_directions", 9))
-          .statistics.significant_amplitude;
+  auto significantOf = [&](core::SeakeepingModel& m) {
+    return core::irregularSeaResponse(m, core::StripMethod::kAlternativeStrip, conditionOf(c), sea,
+                                      nodeParam("spectral_frequencies", 60), nodeParam("spectral_directions", 9))
+        .statistics.significant_amplitude;
+  };
+  const Eigen::VectorXd significant = significantOf(model);
   const double got[5] = {msg.significant_sway, msg.significant_heave, msg.significant_roll, msg.significant_pitch,
                          msg.significant_yaw};
-  for (int mode = 0; mode < 5; ++mode) expectClose(got[mode], significant(mode), significant(1), "significant");
+  // The RAOs and the sea-state integration are two calls of the model: the background fill may
+  // reach this drift angle between them (or during the integration's directions), so the
+  // significant amplitudes may come from the other source, or from both. They then match the
+  // other reference to 1e-9, or both to 1e-6 (the lattice's interpolation error this close to its
+  // 4-degree node, 0.01 of a step away).
+  bool same_source = true;
+  for (int mode = 0; mode < 5; ++mode)
+    same_source = same_source && std::abs(got[mode] - significant(mode)) <= 1e-9 * (std::abs(significant(mode)) + 1e-6 * significant(1));
+  if (same_source) return;
+  const Eigen::VectorXd other = significantOf(exact ? latticeReference() : reference());
+  bool other_source = true;
+  for (int mode = 0; mode < 5; ++mode)
+    other_source = other_source && std::abs(got[mode] - other(mode)) <= 1e-9 * (std::abs(other(mode)) + 1e-6 * other(1));
+  std::printf("the significant amplitudes come from %s\n", other_source ? "the other source" : "both sources");
+  if (other_source) return;
+  for (int mode = 0; mode < 5; ++mode) {
+    EXPECT_NEAR(got[mode], significant(mode), 1e-6 * significant(1)) << "significant, mode " << mode;
+    EXPECT_NEAR(got[mode], other(mode), 1e-6 * other(1)) << "significant, mode " << mode;
+  }
 }
 
 TEST_F(NodeInterface, HeadingTopicSetsRelativeWaveHeadingWithThreshold) {
