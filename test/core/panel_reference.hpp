@@ -1,5 +1,6 @@
-// The zero-speed 3D panel reference of the S-175 (test/data/s175_3d_panel_reference.csv, HAMS;
-// test/data/README.md) and the gap measures the tests compare the package's results with.
+// The zero-speed 3D panel references of the S-175 and the Wigley I (test/data/
+// s175_3d_panel_reference.csv, wigley_i_3d_panel_reference.csv, HAMS; test/data/README.md) and the
+// gap measures the tests compare the package's results with.
 #pragma once
 
 #include <gtest/gtest.h>
@@ -22,7 +23,8 @@ namespace drift_seakeeping_test {
 
 /// The reference's rows by heading, in its order of omega.
 struct PanelReference {
-  CsvTable table = readCsv(dataPath("s175_3d_panel_reference.csv"));
+  explicit PanelReference(const std::string& file = "s175_3d_panel_reference.csv") : table(readCsv(dataPath(file))) {}
+  CsvTable table;
   std::vector<size_t> rows(double heading_deg, double omega_min) const {
     std::vector<size_t> out;
     for (size_t r = 0; r < table.rows.size(); ++r)
@@ -38,6 +40,10 @@ struct PanelReference {
 
 inline const PanelReference& s175PanelReference() {
   static const PanelReference r;
+  return r;
+}
+inline const PanelReference& wigleyOnePanelReference() {
+  static const PanelReference r("wigley_i_3d_panel_reference.csv");
   return r;
 }
 
@@ -123,12 +129,12 @@ inline void expectHeadSeaCoefficientGaps(drift_seakeeping::core::SeakeepingModel
   }
 }
 
-/// The RAO gaps of `model` (strip method, U = 0, omega 0.2-1.4 rad/s) against the S-175 reference,
-/// bounds [%] per heading [deg] and mode sway..yaw (0: the mode vanishes by symmetry), printed and
-/// expected within their bounds.
+/// The RAO gaps of `model` (strip method, U = 0, the reference's frequencies from 0.2 rad/s)
+/// against `ref` (default the S-175's), bounds [%] per heading [deg] and mode sway..yaw (0: not
+/// checked, e.g. a mode that vanishes by symmetry), printed and expected within their bounds.
 inline void expectRaoGaps(drift_seakeeping::core::SeakeepingModel& model,
-                          const std::map<double, std::vector<double>>& bounds) {
-  const PanelReference& ref = s175PanelReference();
+                          const std::map<double, std::vector<double>>& bounds,
+                          const PanelReference& ref = s175PanelReference()) {
   const char* columns[] = {"sway_amp", "heave_amp", "roll_amp", "pitch_amp", "yaw_amp"};
   for (const auto& [heading, bound] : bounds) {
     const std::vector<size_t> rows = ref.rows(heading, 0.2);

@@ -330,4 +330,22 @@ TEST(UnifiedSectionFlow, S175MotionsAgainstThreeDimensionalReference) {
                                                                          {90.0, {1.0, 2.5, 8.0, 4.0, 16.0}}});
 }
 
+// The Wigley I (config/wigley_i.yaml, 5 % of critical roll damping like its 3D reference, omega
+// 0.53 and 1.53-10.69 rad/s, the S-175's range at equal omega sqrt(L/g)): heave within 3.0 % of
+// its 3D peak at every heading (strip_2d 6.3), pitch within 5.9 % (strip_2d 13.1); the bounds are
+// these rounded up. Sway and roll are 20-29 % low in both flows (their flow is not corrected).
+TEST(UnifiedSectionFlow, WigleyOneMotionsAgainstThreeDimensionalReference) {
+  const std::string file = std::string(DS_CONFIG_DIR) + "/wigley_i.yaml";
+  SeakeepingOptions options = loadModelOptions(file);
+  options.roll_damping.model = RollDampingModel::kFractionOfCritical;
+  options.roll_damping.fraction_of_critical = 0.05;
+  options.section_flow = SectionFlow::kUnified;
+  SeakeepingModel wigley(loadHullDescription(file), options);
+  drift_seakeeping_test::expectRaoGaps(wigley, {{180.0, {0.0, 2.5, 0.0, 6.5, 0.0}},
+                                                {150.0, {0.0, 3.0, 0.0, 6.5, 0.0}},
+                                                {120.0, {0.0, 3.5, 0.0, 2.0, 0.0}},
+                                                {90.0, {0.0, 2.5, 0.0, 0.0, 0.0}}},
+                                       drift_seakeeping_test::wigleyOnePanelReference());
+}
+
 }  // namespace
