@@ -36,6 +36,12 @@
 
 namespace drift_seakeeping::core {
 
+/// The zero-speed interaction is used at the encounter frequency; beyond tau = U omega_e / g = 1/4
+/// the forward-speed outer flow changes its character (UNIFIED_THEORY.md, "Assumptions and
+/// limits"), and results are flagged outside_validity with this reason (SeakeepingModel).
+constexpr double kUnifiedFlowSpeedLimit = 0.25;  ///< tau [-]
+constexpr const char* kValidityUnifiedFlowSpeed = "unified_flow_speed";
+
 /// The sections' flow in the strip synthesis (formulation.section_flow): `strip_2d` the 2D strip
 /// potentials, `unified` with the 3D interaction of the unified theory.
 enum class SectionFlow { kStrip2d, kUnified };

@@ -670,7 +670,12 @@ double SeakeepingModel::encounterLimit(double speed) const {
 }
 
 std::string SeakeepingModel::validityReason(StripMethod method, const ShipCondition& c, double omega_e) const {
-  return driftMethod(method).validityReason(c, omega_e, hydrostatics_.max_waterline_breadth);
+  std::string reason = driftMethod(method).validityReason(c, omega_e, hydrostatics_.max_waterline_breadth);
+  // the unified flow's zero-speed interaction at speed (unified_section_flow.hpp)
+  if (reason.empty() && options_.section_flow == SectionFlow::kUnified &&
+      c.speed * std::abs(omega_e) / description_.water.gravity > kUnifiedFlowSpeedLimit)
+    reason = kValidityUnifiedFlowSpeed;
+  return reason;
 }
 
 double SeakeepingModel::encounterFrequency(StripMethod method, const ShipCondition& c, double omega) const {

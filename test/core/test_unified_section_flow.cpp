@@ -330,6 +330,24 @@ TEST(UnifiedSectionFlow, S175MotionsAgainstThreeDimensionalReference) {
                                                                          {90.0, {1.0, 2.5, 8.0, 4.0, 16.0}}});
 }
 
+// At speed the unified flow uses the zero-speed interaction at omega_e: beyond tau = U omega_e / g
+// = 1/4 its results are flagged outside_validity (unified_flow_speed); the 2D strips are not.
+TEST(UnifiedSectionFlow, FlaggedBeyondAQuarterOfTau) {
+  ShipCondition c = atRest(180.0);
+  for (double speed : {2.0, 8.0}) {
+    c.speed = speed;
+    const MotionSet unified = s175With(SectionFlow::kUnified).motions(StripMethod::kStrip, c, {0.3, 0.4, 0.6});
+    const MotionSet strip = s175With(SectionFlow::kStrip2d).motions(StripMethod::kStrip, c, {0.3, 0.4, 0.6});
+    for (size_t f = 0; f < unified.frequencies.size(); ++f) {
+      const FrequencyMotions& m = unified.frequencies[f];
+      const double tau = speed * std::abs(m.encounter_frequency) / kWater.gravity;
+      EXPECT_EQ(m.outside_validity, tau > kUnifiedFlowSpeedLimit) << speed << " " << m.omega << " tau " << tau;
+      EXPECT_EQ(m.validity_reason, tau > kUnifiedFlowSpeedLimit ? kValidityUnifiedFlowSpeed : "");
+      EXPECT_FALSE(strip.frequencies[f].outside_validity);
+    }
+  }
+}
+
 // The Wigley I (config/wigley_i.yaml, 5 % of critical roll damping like its 3D reference, omega
 // 0.53 and 1.53-10.69 rad/s, the S-175's range at equal omega sqrt(L/g)): heave within 3.0 % of
 // its 3D peak at every heading (strip_2d 6.3), pitch within 5.9 % (strip_2d 13.1); the bounds are
