@@ -98,7 +98,7 @@ ShipCoefficients integrateStrips(const SectionDatabase& database, const std::vec
                                  const CutModeTerms& cut_mode_terms) {
   const double omega_e = input.encounter_frequency;
   requireEncounterFrequency(omega_e);
-  const cd theta = cd(0.0, -input.speed / omega_e);  // U / (i omega_e)
+  const cd theta = speedLever(input.speed, omega_e);
   const double k = deepWaterWavenumber(input.omega, water.gravity);
   const double slope = alongTrackSlope(database);
   std::vector<Matrix3cd> sectional;
@@ -142,7 +142,7 @@ ShipCoefficients integrateStrips(const SectionDatabase& database, const std::vec
 Matrix6cd integrateRadiation(const SectionDatabase& database, const std::vector<Matrix3cd>& sectional,
                              double encounter_frequency, double speed) {
   requireEncounterFrequency(encounter_frequency);
-  const cd theta = cd(0.0, -speed / encounter_frequency);
+  const cd theta = speedLever(speed, encounter_frequency);
   const double slope = alongTrackSlope(database);
   Matrix6cd z_ship = Matrix6cd::Zero();
   const auto& strips = database.strips().strips;
