@@ -1,7 +1,7 @@
 // Benchmarks of the 3D methods on the S-175 (config/s175.yaml): 40 wave frequencies, one heading,
 // each method, cold (new drift angle: new strips for ASM, new lattice nodes) and warm (only the
 // heading changed: the section lattice is reused, only interpolation, strip integration and the
-// 5x5 solves remain).
+// 5x5 (6x6 with surge) solves remain).
 #include <cstdio>
 #include <memory>
 #include <string>
@@ -59,6 +59,13 @@ void benchStripMethods() {
   unified.section_flow = SectionFlow::kUnified;
   for (StripMethod method : {StripMethod::kStrip, StripMethod::kAlternativeStrip})
     benchMethod(hull, unified, method, methodName(method) + " section_flow=unified", omegas);
+  // the surge mode (formulation.surge: slender_body), alone and with the unified flow
+  SeakeepingOptions surge = options, unified_surge = unified;
+  surge.surge = unified_surge.surge = SurgeMode::kSlenderBody;
+  for (StripMethod method : {StripMethod::kStrip, StripMethod::kAlternativeStrip}) {
+    benchMethod(hull, surge, method, methodName(method) + " surge", omegas);
+    benchMethod(hull, unified_surge, method, methodName(method) + " unified+surge", omegas);
+  }
 }
 
 const BenchmarkRegistration kRegistration("strip_methods", benchStripMethods);

@@ -4,7 +4,8 @@
 # DOF order of every 6x6 array (row-major, index 6*j + k) and 6-vector:
 #   0 surge [m], 1 sway [m], 2 heave [m], 3 roll [rad] (about +x, starboard down),
 #   4 pitch [rad] (about +y, bow down), 5 yaw [rad] (about +z, bow to port).
-# Strip theory does not model surge: row 0 and column 0 are always zero.
+# Row 0 and column 0 (surge) are zero unless the model has the surge mode (~model formulation.surge:
+# slender_body, docs/theory/SURGE.md); 5-DOF strip theory does not model surge.
 # Complex amplitudes follow x(t) = Re{x_hat exp(+i |omega_e| t)} (for omega_e < 0 the force is the
 # conjugate of the signed-frequency one, so a positive phase always leads); the hydrodynamic force on
 # the ship is -(A x'' + B x'); exciting-force phases are relative to the incident wave crest above G.

@@ -39,6 +39,9 @@ float64[] pitch_amplitude         # |xi5| [rad/m]
 float64[] pitch_phase             # [rad]
 float64[] yaw_amplitude           # |xi6| [rad/m]
 float64[] yaw_phase               # [rad]
+float64[] surge_amplitude         # |xi1| [m/m], surge positive forward; empty unless the model has the surge mode
+                                  # (~model formulation.surge: slender_body, docs/theory/SURGE.md)
+float64[] surge_phase             # [rad]; empty likewise
 
 # The model's uncertainty band of the drift effect (docs/theory/DRIFT_METHODS.md, "The uncertainty
 # band"): per frequency the smallest and the largest amplitude [m/m, rad/m] over this prediction

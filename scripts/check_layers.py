@@ -62,6 +62,7 @@ LAYERS = {
     "green_function": "solver",
     "line_source_interaction": "solver",
     "section_solver": "solver",
+    "section_surge": "solver",
     "drift_correction_terms": "solver",
     "section_database": "database",
     "section_cache": "database",

@@ -612,7 +612,16 @@ CRITERIA_ERRORS = [
 ]
 
 
+def surge_motions(cli, work):
+    """The S-175's bow-quartering motions with the surge mode and the unified flow (SURGE.md): the
+    surge columns after the 5-DOF ones, three frequencies, without the options header lines."""
+    out = run(cli, ["motions", "--hull", S175, "--method", "strip", "--heading-deg", "150", "--omega", "0.07,0.5,0.8",
+                    "--section-flow", "unified", "--surge", "slender_body", "--no-cache"])
+    return "".join(line + "\n" for line in out.splitlines() if not line.startswith("#"))
+
+
 EXAMPLES = {
+    "surge-motions": surge_motions,
     "ros-compute-motions": service_request_through_cli,
     "gazebo-vrx-classic": gazebo_file("_usv_gazebo_plugin.sdf"),
     "gazebo-vrx-gz": gazebo_file("_vrx_gz_simple_hydrodynamics.sdf"),

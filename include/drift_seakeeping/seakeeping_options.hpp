@@ -9,6 +9,7 @@
 #include "drift_seakeeping/methods/drift_correction/drift_correction.hpp"
 #include "drift_seakeeping/drift_lattice.hpp"
 #include "drift_seakeeping/energy_relation.hpp"
+#include "drift_seakeeping/section_surge.hpp"
 #include "drift_seakeeping/unified_section_flow.hpp"
 #include "drift_seakeeping/method_options.hpp"
 #include "drift_seakeeping/request_limits.hpp"
@@ -85,6 +86,9 @@ struct SeakeepingOptions {
   /// potentials (default) or the unified theory's 3D-corrected heave flow, in the radiation
   /// coefficients and the Haskind diffraction forces of every method.
   SectionFlow section_flow = SectionFlow::kStrip2d;
+  /// Surge (section_surge.hpp, docs/theory/SURGE.md): 5-DOF strip theory (default) or the
+  /// slender-body surge mode, 6 DOF, for every method (the model sets section.surge from it).
+  SurgeMode surge = SurgeMode::kNone;
   DriftCorrectionTerms drift_terms;
   /// Viscous roll damping: the model and its parameters (viscous_roll_damping.hpp,
   /// docs/theory/ROLL_DAMPING.md); the bilge keels are part of the hull (HullGeometry::bilge_keels).

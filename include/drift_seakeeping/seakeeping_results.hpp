@@ -1,6 +1,7 @@
 // The results of a seakeeping model's requests (seakeeping_model.hpp): coefficients and motions
 // per wave frequency, and the sets of one request. Axes, signs and units: conventions.hpp; every
-// 6x6 matrix and 6-vector is about G in ship body axes, surge rows and columns zero.
+// 6x6 matrix and 6-vector is about G in ship body axes, surge rows and columns zero unless the
+// model has the surge mode (formulation.surge: slender_body).
 #pragma once
 
 #include <string>
@@ -52,6 +53,9 @@ struct FrequencyMotions {
   /// phase relative to the incident wave elevation above G. For omega_e < 0 they are expressed
   /// with the time factor exp(+i |omega_e| t), so a positive phase always means the motion leads.
   Vector5cd amplitude = Vector5cd::Zero();
+  /// Surge [m/m], same phase convention, with formulation.surge: slender_body (6 DOF; with the
+  /// perturbation solution the total zeroth + tau first); 0 for the 5-DOF strip theory.
+  std::complex<double> surge = 0.0;
   double roll_viscous_damping = 0.0;  ///< B44 viscous part used [N m s/rad]
   /// drift_correction with the perturbation solution only: zeroth-order motion and first-order
   /// part (total = zeroth + tau first); zero for the coupled solution
@@ -64,6 +68,7 @@ struct MotionSet {
   StripMethod method = StripMethod::kAlternativeStrip;
   ShipCondition condition;
   std::string model_options;  ///< as CoefficientSet::model_options
+  bool surge_mode = false;    ///< the model has the surge mode: FrequencyMotions::surge is computed
   std::vector<FrequencyMotions> frequencies;
 };
 

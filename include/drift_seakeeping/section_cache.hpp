@@ -27,7 +27,7 @@ namespace drift_seakeeping::core {
 /// (part of every key; the spot check on loading is the safety net if it is forgotten).
 constexpr std::uint32_t kSectionSolverCodeVersion = 4;  // 4: hull-cut panels on a C1 cubic (follow_polyline); 3: cross-flow quadrature with 12-point segments
 /// Version of the file layout of docs/reference/CACHE_FORMAT.md.
-constexpr std::uint32_t kSectionCacheFormatVersion = 3;  // 3: cross-flow coefficients; 2: lever potentials of oblique cuts
+constexpr std::uint32_t kSectionCacheFormatVersion = 4;  // 4: surge potentials; 3: cross-flow coefficients; 2: lever potentials of oblique cuts
 
 struct SectionCacheOptions {
   /// Directory of the cache files; empty disables the cache (the default of the core library:

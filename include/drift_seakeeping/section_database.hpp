@@ -46,7 +46,14 @@ struct SectionFrequencyData {
   /// ASM oblique cuts only (oblique_cuts.hpp): the potentials per unit normal velocity of the
   /// lever modes (z - z_G) n_s and s n_s on the panels (two columns); empty otherwise.
   Eigen::MatrixXcd lever_potentials;
+  /// With SectionSolverOptions::surge: the 2D surge potential per unit surge velocity on the
+  /// panels (section_surge.hpp); empty otherwise.
+  Eigen::VectorXcd surge_potential;
 };
+
+/// The radiation part of a node's data from a solution: coefficients, potentials and, when
+/// solved, the surge potential (what every node solver starts from).
+SectionFrequencyData radiationNodeData(const SectionHydrodynamics& solution);
 
 /// Section data at a signed encounter frequency from those at |omega_e| (PDStrip 11): the
 /// zeroth-order problem at -|omega_e| is the complex conjugate; the first-order drift data, per
@@ -123,7 +130,7 @@ class SectionDatabase {
   double step_;
   int threads_;
   SectionNodeSolver node_solver_;
-  std::vector<std::unique_ptr<const SectionSolver>> solvers_;
+  std::vector<std::unique_ptr<SectionSolver>> solvers_;  // set up in the constructor, then only read
   mutable std::once_flag longitudinal_normals_once_;
   mutable std::vector<Eigen::VectorXd> longitudinal_normals_;
   std::size_t cache_bytes_;

@@ -56,6 +56,10 @@ struct SectionExcitation {
   /// c, rho omega omega_e int phi_c (n_z - i n_s (sin mu + tan(b) cos mu)) e^{kz - iks sin mu} ds
   /// [N/m per m]; leverDiffraction() turns them into pitch and yaw moments. Empty otherwise.
   Eigen::VectorXcd lever_diffraction;
+  /// With the surge potential phi_1 (section_surge.hpp) and the hull's n_x given: the surge
+  /// diffraction force per metre [N/m per m], the same integral as f_D_l with phi_1 (either
+  /// diffraction model: it has no shortcut). Zero otherwise.
+  std::complex<double> surge_diffraction = 0.0;
 };
 
 /// The incident wave's depth decay and lateral phase at a section's panel vertices,

@@ -38,6 +38,9 @@ struct SectionSolverOptions {
   PanelOptions panels;
   /// Roll axis point (y, z) [m] in section axes; moments and the roll mode refer to it.
   Eigen::Vector2d roll_axis = Eigen::Vector2d::Zero();
+  /// Also solve the 2D surge problem (section_surge.hpp): a SectionDatabase then gives each
+  /// strip's solver the hull's longitudinal normal n_x from its neighbour cuts.
+  bool surge = false;
 };
 
 /// Radiation solution of one section at one frequency (per unit length).
@@ -57,6 +60,9 @@ struct SectionHydrodynamics {
   /// Beam-sea exciting force per metre of wave amplitude [N/m per m; roll N m/m per m], Haskind.
   Vector3cd exciting_force_towards_plus_y = Vector3cd::Zero();
   Vector3cd exciting_force_towards_minus_y = Vector3cd::Zero();
+  /// The 2D surge potential per unit surge velocity on the panels [m], d phi_1/dn = n_x (the
+  /// hull's longitudinal normal, section_surge.hpp), when the solver was given n_x; else empty.
+  Eigen::VectorXcd surge_potential;
   /// Complex coefficient matrix z = a - i b / omega.
   Matrix3cd complexCoefficients() const;
 };
@@ -100,6 +106,13 @@ class SectionSolver {
   /// Radiation solution from an existing factorisation (same K).
   SectionHydrodynamics solve(const Factorisation& factorisation, double omega, const Water& water) const;
 
+  /// Gives the solver the hull's longitudinal normal n_x on its panels (longitudinal_slope.hpp):
+  /// solve() then also solves the 2D surge problem d phi_1/dn = n_x (section_surge.hpp) with the
+  /// same factorisation. std::invalid_argument unless there is one finite value per panel.
+  void setLongitudinalNormals(const Eigen::VectorXd& longitudinal_normals);
+  /// n_x on the panels, empty unless setLongitudinalNormals() was called.
+  const Eigen::VectorXd& longitudinalNormals() const { return longitudinal_normals_; }
+
   const SectionPanels& panels() const { return *panels_; }
   const Eigen::Vector2d& rollAxis() const { return roll_axis_; }
   /// Generalised normals n_j (sway, heave, roll) at the panel mid-points.
@@ -116,6 +129,7 @@ class SectionSolver {
   std::shared_ptr<const SectionPanels> panels_;
   Eigen::Vector2d roll_axis_;
   Eigen::Matrix<double, Eigen::Dynamic, 3> normals_;
+  Eigen::VectorXd longitudinal_normals_;  // n_x per panel, or empty (no surge problem)
   Eigen::MatrixXd rankine_value_;       // int (ln r - ln r1) ds, rows: collocation then lid points
   Eigen::MatrixXd rankine_derivative_;  // int d/dn (ln r - ln r1) ds
   Eigen::MatrixXcd pair_scaled_z_;      // W = Z/K = -(z_P + z_V) + i|y_P - y_V|, field points x vertices

@@ -24,12 +24,20 @@
 // formulation.section_flow: unified adds the unified theory's 3D interaction of the heave flow to
 // Z and to the heave and pitch Haskind forces (unified_section_flow.hpp), and its Haskind
 // integrals take the hull's longitudinal normal n_x (SectionDatabase::longitudinalNormals).
+// With the surge flow (section_surge.hpp; sections solved with SectionSolverOptions::surge) the
+// surge row and column come from the strips' surge coefficients, like heave's with the same speed
+// levers (surge force lever 1, surge body condition without a U term):
+//     Z_1k += sum w z_1l R_lk,   Z_j1 += sum w L_jl z_l1,   Z_11 += sum w z_11,
+// the surge exciting force gains the surge diffraction f_D_1, and an ASM cut's n_x replaces the
+// tan(beta) n_s levers of its surge row and column; with the unified flow the surge potential
+// gets its 3D interaction too (UnifiedSectionFlow::surgeAmplitude).
 #pragma once
 
 #include <Eigen/Core>
 
 #include "drift_seakeeping/section_database.hpp"
 #include "drift_seakeeping/section_excitation.hpp"
+#include "drift_seakeeping/section_surge.hpp"
 #include "drift_seakeeping/types.hpp"  // Matrix6d, Vector6cd, Matrix6cd
 #include "drift_seakeeping/unified_section_flow.hpp"
 
@@ -47,6 +55,8 @@ struct StripSynthesisInput {
   /// The sections' flow: the 2D strip potentials or the unified theory's 3D-corrected flow of the
   /// heave potential (unified_section_flow.hpp), in the radiation matrix and the Haskind forces.
   SectionFlow section_flow = SectionFlow::kStrip2d;
+  /// Surge as a mode (section_surge.hpp): needs sections with the surge potential.
+  bool surge = false;
 };
 
 /// 3D coefficients about the strip origin, in the axes of the strip set (DOF order surge..yaw).
@@ -90,13 +100,25 @@ ShipCoefficients integrateStrips(const SectionDatabase& database, const std::vec
 /// The radiation part alone for a complex 3x3 sectional matrix per strip, already at the signed
 /// encounter frequency (atSignedFrequency; e.g. first-order drift terms): Z (6x6 complex) =
 /// sum spacing * forceLevers * z * motionLevers.
+/// `surge_flow`: the surge row and column are the surge flow's (surgeRadiation), so an ASM cut's
+/// tan(beta) n_s surge levers are left out.
 Matrix6cd integrateRadiation(const SectionDatabase& database, const std::vector<Matrix3cd>& sectional,
-                             double encounter_frequency, double speed);
+                             double encounter_frequency, double speed, bool surge_flow = false);
+
+/// The surge coefficients of every strip (section_surge.hpp) at the signed encounter frequency
+/// (conjugated for omega_e < 0), from sections with the surge potential; zero for empty strips.
+std::vector<SectionSurgeCoefficients> stripSurgeCoefficients(const SectionDatabase& database,
+                                                             const std::vector<SectionFrequencyData>& sections,
+                                                             double encounter_frequency, double density);
+/// The surge row and column of Z from the strips' surge coefficients (formula above).
+Matrix6cd surgeRadiation(const SectionDatabase& database, const std::vector<SectionSurgeCoefficients>& surge,
+                         double encounter_frequency, double speed);
 
 /// What `flow` adds to the radiation matrix Z of integrateRadiation (zero for strip_2d; the
 /// unified correction's radiation otherwise), sections from database.at(|omega_e|).
 Matrix6cd sectionFlowRadiation(const SectionDatabase& database, const std::vector<SectionFrequencyData>& sections,
-                               double encounter_frequency, double speed, const Water& water, SectionFlow flow);
+                               double encounter_frequency, double speed, const Water& water, SectionFlow flow,
+                               bool surge = false);
 
 /// A = Re Z and B = -omega_e Im Z of a complex coefficient matrix Z = A - i B / omega_e.
 ShipCoefficients radiationCoefficients(const Matrix6cd& z, double encounter_frequency);

@@ -61,6 +61,13 @@ class UnifiedSectionFlow {
   /// whose strips heave with normal velocities v(x_i) (per unit velocity of the mode): the
   /// solution of (I - M diag(Q_psi)) C = M (v Q).
   Eigen::VectorXcd homogeneousAmplitude(const Eigen::VectorXcd& heave_velocity) const;
+  /// With the surge flow (sections carrying the surge potential, section_surge.hpp): C_1(x_i) of
+  /// the surge potential, which radiates as a source of strength Q_1 = (H_1^+ + H_1^-)/2 per unit
+  /// surge velocity: (I - M diag(Q_psi)) C_1 = M Q_1. Zero without the surge flow.
+  Eigen::VectorXcd surgeAmplitude() const;
+  /// z_psi,1 = -rho int psi n_x ds per strip: the surge force of psi [kg/m per m] (zero without
+  /// the surge flow).
+  const Eigen::VectorXcd& homogeneousSurgeForce() const { return homogeneous_surge_force_; }
   /// Q per strip at the signed omega_e [m] (0 where a strip has no section).
   const Eigen::VectorXcd& sourceStrength() const { return source_strength_; }
   /// z_psi,l = -rho int psi n_l ds per strip (rows sway, heave, roll) [kg/m per m; roll kg per m].
@@ -71,6 +78,7 @@ class UnifiedSectionFlow {
   double encounter_frequency_;
   Eigen::VectorXcd source_strength_;
   Eigen::Matrix<std::complex<double>, 3, Eigen::Dynamic> homogeneous_force_;
+  Eigen::VectorXcd surge_source_strength_, homogeneous_surge_force_;
   Eigen::MatrixXcd interaction_;
   Eigen::PartialPivLU<Eigen::MatrixXcd> matching_;
 };

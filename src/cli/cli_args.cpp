@@ -163,6 +163,7 @@ const std::pair<const char*, const char*> kOptionFlags[] = {
     {"model.formulation.diffraction", "--diffraction"}, {"model.formulation.roll_damping.model", "--roll-damping"},
     {"model.formulation.wave_damping", "--wave-damping"},
     {"model.formulation.section_flow", "--section-flow"},
+    {"model.formulation.surge", "--surge"},
     {"model.formulation.asm_variant", "--asm-variant"},
     {"model.formulation.drift_correction_solution", "--drift-correction-solution"}};
 
@@ -200,6 +201,7 @@ SeakeepingOptions modelOptionsArgument(const Arguments& args) {
   if (args.has("diffraction")) formulation.set("diffraction", ConfigNode::string(args.text("diffraction")));
   if (args.has("wave-damping")) formulation.set("wave_damping", ConfigNode::string(args.text("wave-damping")));
   if (args.has("section-flow")) formulation.set("section_flow", ConfigNode::string(args.text("section-flow")));
+  if (args.has("surge")) formulation.set("surge", ConfigNode::string(args.text("surge")));
   if (args.has("roll-damping")) {
     ConfigNode roll_damping = ConfigNode::map();
     roll_damping.set("model", ConfigNode::string(args.text("roll-damping")));

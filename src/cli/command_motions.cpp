@@ -56,6 +56,9 @@ std::string optionsHelp() {
          "                          couplings from Newman's energy relation (docs/theory/STRIP_THEORY.md)\n"
          "  --section-flow F        strip_2d (default) or unified: the heave flow with the 3D interaction of\n"
          "                          the unified slender-body theory (docs/theory/UNIFIED_THEORY.md)\n"
+         "  --surge S               none (default, 5 DOF) or slender_body: surge as a sixth mode; motions add\n"
+         "                          surge_amp, surge_phase_deg, coefficients the surge rows and columns\n"
+         "                          (docs/theory/SURGE.md)\n"
          "  --roll-damping M        viscous roll damping: ikeda, fraction_of_critical or none (default: the\n"
          "                          hull file's model.formulation.roll_damping, else fraction_of_critical)\n"
          "  --threads N             worker threads (default " + std::to_string(defaults.threads) + ")\n"
@@ -66,7 +69,7 @@ std::string optionsHelp() {
 }
 
 const std::set<std::string> kKnown = {"hull", "speed", "heading-deg", "drift-deg", "method", "omega", "strips",
-                                      "panels", "frequency-step", "no-rotation", "lateral-speed-squared", "diffraction", "wave-damping", "section-flow",
+                                      "panels", "frequency-step", "no-rotation", "lateral-speed-squared", "diffraction", "wave-damping", "section-flow", "surge",
                                       "roll-damping", "asm-variant", "drift-correction-solution", "threads", "help", "wavelength-lpp", "cache-dir", "no-cache", "resolved-only", "spread", kAcceptImplausibleHull};
 
 // One call: a deck of conditions (every speed x heading x drift angle) at the same frequencies.
@@ -221,10 +224,14 @@ int runMotions(int argc, char** argv) {
   const double length = model->description().hull.length_between_perpendiculars;
   const double g = model->description().water.gravity;
   printResultHeader(request.method, *model);
+  // the surge mode's columns come last, so that the 5-DOF columns keep their places
+  const bool surge = model->options().surge == SurgeMode::kSlenderBody;
   std::printf(
       "speed,heading_deg,drift_deg,omega,omega_e,wavelength_over_lpp,sway_amp,sway_phase_deg,heave_amp,heave_phase_deg,"
-      "roll_amp,roll_phase_deg,pitch_amp,pitch_phase_deg,yaw_amp,yaw_phase_deg,outside_validity,validity_reason%s\n",
-      request.spread ? ",sway_min,sway_max,heave_min,heave_max,roll_min,roll_max,pitch_min,pitch_max,yaw_min,yaw_max" : "");
+      "roll_amp,roll_phase_deg,pitch_amp,pitch_phase_deg,yaw_amp,yaw_phase_deg,outside_validity,validity_reason%s%s\n",
+      request.spread ? ",sway_min,sway_max,heave_min,heave_max,roll_min,roll_max,pitch_min,pitch_max,yaw_min,yaw_max" : "",
+      surge ? ",surge_amp,surge_phase_deg" : "");
+
   for (size_t i = 0; i < request.conditions.size(); ++i) {
     const ShipCondition& condition = request.conditions[i];
     const MotionSet motions = model->motions(request.method, condition, request.case_omegas[i]);
@@ -240,6 +247,7 @@ int runMotions(int argc, char** argv) {
       std::printf(",%d,%s", m.outside_validity ? 1 : 0, m.validity_reason.c_str());
       if (request.spread)
         for (int mode = 0; mode < 5; ++mode) std::printf(",%.8g,%.8g", spread.minimum[j](mode), spread.maximum[j](mode));
+      if (surge) std::printf(",%.8g,%.4f", std::abs(m.surge), std::arg(m.surge) * 180.0 / kPi);
       std::printf("\n");
       if (m.near_zero_encounter) flagged.push_back(m.omega);
     }
@@ -265,6 +273,15 @@ int runCoefficients(int argc, char** argv) {
       for (int k = 2; k <= 6; ++k) header += "," + std::string(name) + std::to_string(j) + std::to_string(k);
   for (int j = 2; j <= 6; ++j) header += ",F" + std::to_string(j) + "_re,F" + std::to_string(j) + "_im";
   header += ",outside_validity,validity_reason";
+  // with the surge mode, its rows and columns and force last (the 5-DOF columns keep their places)
+  const bool surge = model->options().surge == SurgeMode::kSlenderBody;
+  if (surge) {
+    for (const char* name : {"A", "B"}) {
+      for (int k = 1; k <= 6; ++k) header += "," + std::string(name) + "1" + std::to_string(k);
+      for (int j = 2; j <= 6; ++j) header += "," + std::string(name) + std::to_string(j) + "1";
+    }
+    header += ",F1_re,F1_im";
+  }
   printResultHeader(request.method, *model);
   std::printf("%s\n", header.c_str());
   for (size_t i = 0; i < request.conditions.size(); ++i) {
@@ -278,7 +295,15 @@ int runCoefficients(int argc, char** argv) {
         for (int j = 1; j < 6; ++j)
           for (int k = 1; k < 6; ++k) std::printf(",%.8g", (*m)(j, k));
       for (int j = 1; j < 6; ++j) std::printf(",%.8g,%.8g", f.exciting_force(j).real(), f.exciting_force(j).imag());
-      std::printf(",%d,%s\n", f.outside_validity ? 1 : 0, f.validity_reason.c_str());
+      std::printf(",%d,%s", f.outside_validity ? 1 : 0, f.validity_reason.c_str());
+      if (surge) {
+        for (const Matrix6d* m : {&f.added_mass, &f.damping}) {
+          for (int k = 0; k < 6; ++k) std::printf(",%.8g", (*m)(kSurge, k));
+          for (int j = 1; j < 6; ++j) std::printf(",%.8g", (*m)(j, kSurge));
+        }
+        std::printf(",%.8g,%.8g", f.exciting_force(kSurge).real(), f.exciting_force(kSurge).imag());
+      }
+      std::printf("\n");
       if (f.near_zero_encounter) flagged.push_back(f.omega);
     }
     warnNearZero(condition, flagged);

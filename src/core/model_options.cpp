@@ -88,7 +88,7 @@ void parseFormulation(const ConfigNode& node, const std::string& path, Seakeepin
   node.requireOnlyKeys({"diffraction", "longitudinal_froude_krylov", "asm_rotate_to_ship_axes",
                         "asm_lateral_speed_squared_added_mass", "asm_lateral_speed_squared_damping", "asm_variant",
                         "asm_free_surface_cross_flow", "drift_correction_solution", "drift_terms", "roll_damping", "wave_damping",
-                        "section_flow",
+                        "section_flow", "surge",
                         "methods"},
                        path);
   if (const ConfigNode* methods = node.find("methods")) parseMethodOptions(*methods, childPath(path, "methods"), o.method_options);
@@ -117,6 +117,7 @@ void parseFormulation(const ConfigNode& node, const std::string& path, Seakeepin
              o.wave_damping);
   readChoice(node, "section_flow", path, {SectionFlow::kStrip2d, SectionFlow::kUnified}, sectionFlowName,
              o.section_flow);
+  readChoice(node, "surge", path, {SurgeMode::kNone, SurgeMode::kSlenderBody}, surgeModeName, o.surge);
   readChoice(node, "drift_correction_solution", path,
              {DriftCorrectionSolution::kCoupled, DriftCorrectionSolution::kPerturbation}, driftCorrectionSolutionName,
              o.drift_correction_solution);
@@ -218,6 +219,7 @@ std::string describeResults(const SeakeepingOptions& o) {
   item("formulation.drift_correction_solution", driftCorrectionSolutionName(o.drift_correction_solution));
   item("formulation.wave_damping", waveDampingName(o.wave_damping));
   item("formulation.section_flow", sectionFlowName(o.section_flow));
+  item("formulation.surge", surgeModeName(o.surge));
   item("formulation.drift_terms.free_surface_cross_flow", flag(t.free_surface_cross_flow));
   item("formulation.drift_terms.roll_body_condition", flag(t.roll_body_condition));
   item("formulation.drift_terms.convective_pressure", flag(t.convective_pressure));

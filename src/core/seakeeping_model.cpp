@@ -77,8 +77,9 @@ ShipCoefficients inShipAxes(const DriftMethod& method, const SeakeepingOptions& 
 }
 
 // The largest |eigenvalue| of a 5x5 complex matrix.
-double spectralRadius(const Matrix5cd& m) {
-  return Eigen::ComplexEigenSolver<Matrix5cd>(m, false).eigenvalues().cwiseAbs().maxCoeff();
+template <int N>
+double spectralRadius(const Eigen::Matrix<cd, N, N>& m) {
+  return Eigen::ComplexEigenSolver<Eigen::Matrix<cd, N, N>>(m, false).eigenvalues().cwiseAbs().maxCoeff();
 }
 
 // a - b, entry by entry.
@@ -420,6 +421,7 @@ struct SeakeepingModel::Impl {
     input.diffraction = model.options_.diffraction;
     input.longitudinal_froude_krylov = model.options_.longitudinal_froude_krylov;
     input.section_flow = model.options_.section_flow;
+    input.surge = model.options_.surge == SurgeMode::kSlenderBody;
     return input;
   }
 
@@ -477,10 +479,11 @@ struct SeakeepingModel::Impl {
     std::vector<Matrix3cd> z;
     for (const auto& s : sections) z.push_back(s.coefficients);
     const double density = model.description_.water.density;
-    return radiationCoefficients(integrateRadiation(db, z, w, frame.speed) +
+    const bool surge = model.options_.surge == SurgeMode::kSlenderBody;
+    return radiationCoefficients(integrateRadiation(db, z, w, frame.speed, surge) +
                                      cut_mode_terms.radiation(db, sections, w, frame.speed, density) +
                                      sectionFlowRadiation(db, sections, w, frame.speed, model.description_.water,
-                                                          model.options_.section_flow),
+                                                          model.options_.section_flow, surge),
                                  w);
   }
 
@@ -620,6 +623,7 @@ SeakeepingModel::SeakeepingModel(const HullDescription& description, const Seake
   validateFloating(hydrostatics_);
   warnings_ = hullConsistencyWarnings(description_, *hull_, hydrostatics_);
   options_.section.roll_axis = Eigen::Vector2d(0.0, centreOfGravityHeight());
+  options_.section.surge = options_.surge == SurgeMode::kSlenderBody;  // every database solves the surge problem
   impl_->frequency_step = options_.frequency_step >= 0.0
                               ? options_.frequency_step
                               : 0.15 * std::sqrt(description_.water.gravity / hydrostatics_.max_waterline_breadth);
@@ -786,9 +790,11 @@ CoefficientSet SeakeepingModel::coefficients(StripMethod method, const ShipCondi
     if (n.encounter_frequency < 0.0) f.exciting_force = f.exciting_force.conjugate();  // exp(+i|omega_e|t)
     if (impl_->usesEnergyRelation(condition, options_))
       f.damping = withEnergyRelationRotations(f.damping, impl_->energyRelation(omegas[i]));
-    dropSurge(f.added_mass);
-    dropSurge(f.damping);
-    f.exciting_force(kSurge) = 0.0;
+    if (options_.surge == SurgeMode::kNone) {
+      dropSurge(f.added_mass);
+      dropSurge(f.damping);
+      f.exciting_force(kSurge) = 0.0;
+    }
   });
   return out;
 }
@@ -816,39 +822,57 @@ FrequencyMotions SeakeepingModel::motionsAt(StripMethod method, const PreparedRe
   const ShipCoefficients ship = inShipAxes(drift_method, options, condition, n, rotation);
   equations.added_mass = ship.added_mass;
   equations.damping = ship.damping;
-  equations.force = withoutSurge(ship.exciting_force);
+  equations.force = ship.exciting_force;
+  equations.surge = options.surge == SurgeMode::kSlenderBody;
   const bool first_order = drift_method.hasFirstOrderTerms();
   const bool coupled = options.drift_correction_solution == DriftCorrectionSolution::kCoupled;
   if (first_order && coupled) {
     // one set: A0 + tau A1, B0 + tau B1, F0 + tau F1 (the drift correction's strips are ship axes)
     equations.added_mass += n.tau * n.first_order.added_mass;
     equations.damping += n.tau * n.first_order.damping;
-    equations.force += n.tau * withoutSurge(n.first_order.exciting_force);
+    equations.force += n.tau * n.first_order.exciting_force;
     m.tau = n.tau;
   }
   if (impl_->usesEnergyRelation(condition, options))
     equations.damping = withEnergyRelationRotations(equations.damping, impl_->energyRelation(omega));
-  dropSurge(equations.added_mass);
-  dropSurge(equations.damping);
+  if (!equations.surge) {
+    dropSurge(equations.added_mass);
+    dropSurge(equations.damping);
+  }
   const RollDampedMotions roll =
       impl_->roll_damping->solveWithEquivalentRollDamping(equations, linear_roll, condition.speed);
   m.amplitude = roll.motions;
   m.roll_viscous_damping = roll.damping;
   m.roll_damping_not_converged = !roll.converged;
+  if (equations.surge) m.surge = solveAllMotions(equations, m.roll_viscous_damping)(kSurge);
   if (first_order && !coupled) {
     // set 2 (FORMULATION.md §4.3): the same stiffness, right-hand side F1 - (-w^2 A1 + i w B1) xi0
     Matrix6d a1 = n.first_order.added_mass, b1 = n.first_order.damping;
-    dropSurge(a1);
-    dropSurge(b1);
-    const Matrix5cd radiation1 = dynamicStiffness(Matrix6d::Zero(), a1, b1, Matrix6d::Zero(), omega_e);
-    m.zeroth_order = m.amplitude;
-    const Matrix5cd stiffness = dynamicStiffness(equations, m.roll_viscous_damping);
-    m.first_order = solveMotions(stiffness, Vector5cd(withoutSurge(n.first_order.exciting_force) - radiation1 * m.zeroth_order));
+    double ratio = 0.0;
+    if (equations.surge) {
+      const Matrix6cd radiation1 = fullDynamicStiffness(Matrix6d::Zero(), a1, b1, Matrix6d::Zero(), omega_e);
+      Vector6cd zeroth = Vector6cd::Zero();
+      zeroth(kSurge) = m.surge;
+      zeroth.tail<5>() = m.amplitude;
+      const Eigen::PartialPivLU<Matrix6cd> stiffness(fullDynamicStiffness(equations, m.roll_viscous_damping));
+      const Vector6cd first = stiffness.solve(Vector6cd(n.first_order.exciting_force - radiation1 * zeroth));
+      m.zeroth_order = m.amplitude;
+      m.first_order = first.tail<5>();
+      m.surge += n.tau * first(kSurge);
+      ratio = spectralRadius<6>(std::abs(n.tau) * Matrix6cd(stiffness.solve(radiation1)));
+    } else {
+      dropSurge(a1);
+      dropSurge(b1);
+      const Matrix5cd radiation1 = dynamicStiffness(Matrix6d::Zero(), a1, b1, Matrix6d::Zero(), omega_e);
+      m.zeroth_order = m.amplitude;
+      const Matrix5cd stiffness = dynamicStiffness(equations, m.roll_viscous_damping);
+      m.first_order = solveMotions(stiffness, Vector5cd(withoutSurge(n.first_order.exciting_force) - radiation1 * m.zeroth_order));
+      ratio = spectralRadius<5>(std::abs(n.tau) * Matrix5cd(stiffness.partialPivLu().solve(radiation1)));
+    }
     m.tau = n.tau;
     m.amplitude = m.zeroth_order + m.tau * m.first_order;
     // xi0 + tau xi1 are the first two terms of the Neumann series of (K0 + tau Z1)^-1 F; they
     // represent it only where the series' ratio, the spectral radius of tau K0^-1 Z1, is small
-    const double ratio = spectralRadius(std::abs(m.tau) * Matrix5cd(stiffness.partialPivLu().solve(radiation1)));
     if (m.validity_reason.empty() && ratio > kPerturbationSolutionLimit) {
       m.validity_reason = kValidityPerturbation;
       m.outside_validity = true;
@@ -856,6 +880,7 @@ FrequencyMotions SeakeepingModel::motionsAt(StripMethod method, const PreparedRe
   }
   if (omega_e < 0.0) {  // express with exp(+i |omega_e| t): the real motion is unchanged
     m.amplitude = m.amplitude.conjugate();
+    m.surge = std::conj(m.surge);
     m.zeroth_order = m.zeroth_order.conjugate();
     m.first_order = m.first_order.conjugate();
   }
@@ -881,6 +906,7 @@ MotionSet SeakeepingModel::motions(StripMethod method, const ShipCondition& cond
   out.method = method;
   out.condition = condition;
   out.model_options = formulation ? modelOptionsHash(options) : options_hash_;
+  out.surge_mode = options.surge == SurgeMode::kSlenderBody;
   out.frequencies.resize(omegas.size());
   parallelFor(static_cast<int>(omegas.size()), options_.threads,
               [&](int i) {

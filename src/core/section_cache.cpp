@@ -109,6 +109,7 @@ void putSectionData(Writer& w, const SectionFrequencyData& d) {
   w.putMatrix(d.first_order_potentials);
   w.putMatrix(d.diffraction_functionals);
   w.putMatrix(d.lever_potentials);
+  w.putMatrix(d.surge_potential);
 }
 
 SectionFrequencyData getSectionData(Reader& r) {
@@ -120,6 +121,7 @@ SectionFrequencyData getSectionData(Reader& r) {
   r.getMatrix(d.first_order_potentials);
   r.getMatrix(d.diffraction_functionals);
   r.getMatrix(d.lever_potentials);
+  r.getMatrix(d.surge_potential);
   return d;
 }
 
@@ -171,6 +173,20 @@ std::string firstOrderNodeSolverTag(const DriftCorrectionTerms& terms) {
   return "first_order:" + w.bytes();
 }
 
+namespace {
+void putContour(Writer& w, const SectionContour& contour) {
+  w.put<std::uint64_t>(contour.pieces.size());
+  for (const ContourPiece& piece : contour.pieces) {
+    w.put<std::uint8_t>(piece.closed ? 1 : 0);
+    w.put<std::uint64_t>(piece.points.size());
+    for (const Eigen::Vector2d& p : piece.points) {
+      w.put(p.x());
+      w.put(p.y());
+    }
+  }
+}
+}  // namespace
+
 std::string sectionCacheKey(const StripSet& strips, const SectionSolverOptions& options, const Water& water,
                             double frequency_step, const std::string& node_solver_tag) {
   Writer w;
@@ -191,6 +207,7 @@ std::string sectionCacheKey(const StripSet& strips, const SectionSolverOptions& 
   w.put(options.panels.wave_resolution);
   w.put(options.roll_axis.x());
   w.put(options.roll_axis.y());
+  w.put<std::uint8_t>(options.surge ? 1 : 0);
   w.put(strips.drift_angle);
   w.put(strips.reference_x);
   w.put<std::uint64_t>(strips.strips.size());
@@ -198,14 +215,11 @@ std::string sectionCacheKey(const StripSet& strips, const SectionSolverOptions& 
     w.put(s.position);
     w.put(s.spacing);
     w.put(s.centerline_offset);
-    w.put<std::uint64_t>(s.contour.pieces.size());
-    for (const ContourPiece& piece : s.contour.pieces) {
-      w.put<std::uint8_t>(piece.closed ? 1 : 0);
-      w.put<std::uint64_t>(piece.points.size());
-      for (const Eigen::Vector2d& p : piece.points) {
-        w.put(p.x());
-        w.put(p.y());
-      }
+    putContour(w, s.contour);
+    if (options.surge) {  // the surge problem's n_x comes from the neighbour cuts
+      w.put(s.slope_step);
+      putContour(w, s.contour_ahead);
+      putContour(w, s.contour_behind);
     }
   }
   return w.bytes();

@@ -34,16 +34,21 @@ void accumulate(SectionFrequencyData& sum, const SectionFrequencyData& node, dou
   add(sum.first_order_potentials, node.first_order_potentials, weight * first_order_scale);
   add(sum.diffraction_functionals, node.diffraction_functionals, weight);
   add(sum.lever_potentials, node.lever_potentials, weight);
+  add(sum.surge_potential, node.surge_potential, weight);
 }
 
 }  // namespace
 
-SectionFrequencyData solveRadiationNode(const SectionSolver& solver, double omega, const Water& water) {
-  const SectionHydrodynamics h = solver.solve(omega, water);
+SectionFrequencyData radiationNodeData(const SectionHydrodynamics& solution) {
   SectionFrequencyData out;
-  out.coefficients = h.complexCoefficients();
-  out.potentials = h.potentials;
+  out.coefficients = solution.complexCoefficients();
+  out.potentials = solution.potentials;
+  out.surge_potential = solution.surge_potential;
   return out;
+}
+
+SectionFrequencyData solveRadiationNode(const SectionSolver& solver, double omega, const Water& water) {
+  return radiationNodeData(solver.solve(omega, water));
 }
 
 SectionDatabase::SectionDatabase(const StripSet& strips, const SectionSolverOptions& options, const Water& water,
@@ -60,8 +65,11 @@ SectionDatabase::SectionDatabase(const StripSet& strips, const SectionSolverOpti
   // building a solver (panels, Rankine influence matrices) is itself worth doing in parallel
   parallelFor(static_cast<int>(solvers_.size()), threads_, [&](int i) {
     const StripSection& strip = strips_.strips[i];
-    if (!strip.contour.pieces.empty()) solvers_[i] = std::make_unique<const SectionSolver>(strip.contour, options);
+    if (!strip.contour.pieces.empty()) solvers_[i] = std::make_unique<SectionSolver>(strip.contour, options);
   });
+  if (options.surge)  // the surge problem's Neumann data, before any node is solved
+    for (size_t i = 0; i < solvers_.size(); ++i)
+      if (solvers_[i]) solvers_[i]->setLongitudinalNormals(longitudinalNormals(i));
 }
 
 const Eigen::VectorXd& SectionDatabase::longitudinalNormals(size_t i) const {
@@ -88,7 +96,7 @@ std::size_t nodeBytes(const std::vector<SectionFrequencyData>& node) {
   for (const auto& d : node)
     bytes += sizeof(std::complex<double>) *
              (d.potentials.size() + d.first_order_potentials.size() + d.diffraction_functionals.size() +
-              d.lever_potentials.size());
+              d.lever_potentials.size() + d.surge_potential.size());
   return bytes;
 }
 }  // namespace

@@ -100,17 +100,19 @@ SectionExcitation sectionExcitation(const SectionSolver& solver, const SectionFr
   if (levers) out.lever_diffraction = Eigen::VectorXcd::Zero(data.lever_potentials.cols());
   // lateral slope of the incident normal velocity: n_s sin mu + q cos mu with q = tan(beta) n_s
   const double lateral_slope = std::sin(wave_heading) + along_track_slope * std::cos(wave_heading);
+  const bool surge = longitudinal_normals && data.surge_potential.size() == panels.panelCount();
   for (int j = 0; j < panels.panelCount(); ++j) {
     const cd e = panel_integrals(j);
     for (int l = 0; l < 3; ++l) out.froude_krylov(l) -= water.density * water.gravity * normals(j, l) * e;
+    const Eigen::Vector2d& n = panels.normals[j];
+    // (n_z - i n_s sin mu - i q cos mu), q the along-axis normal: tan(beta) n_s of a prismatic
+    // hull's cut, or the hull's own n_x when given (longitudinal_slope.hpp)
+    const cd slope = longitudinal_normals
+                         ? cd(n.y(), -(n.x() * std::sin(wave_heading) + (*longitudinal_normals)(j) * std::cos(wave_heading)))
+                         : cd(n.y(), -n.x() * lateral_slope);
+    const cd weight = water.density * omega * encounter_frequency * slope * e;
+    if (surge) out.surge_diffraction += (conjugate ? std::conj(data.surge_potential(j)) : data.surge_potential(j)) * weight;
     if (model == DiffractionModel::kExactSectional) {
-      const Eigen::Vector2d& n = panels.normals[j];
-      // (n_z - i n_s sin mu - i q cos mu), q the along-axis normal: tan(beta) n_s of a prismatic
-      // hull's cut, or the hull's own n_x when given (longitudinal_slope.hpp)
-      const cd slope = longitudinal_normals
-                           ? cd(n.y(), -(n.x() * std::sin(wave_heading) + (*longitudinal_normals)(j) * std::cos(wave_heading)))
-                           : cd(n.y(), -n.x() * lateral_slope);
-      const cd weight = water.density * omega * encounter_frequency * slope * e;
       for (int l = 0; l < 3; ++l) {
         const cd phi = conjugate ? std::conj(data.potentials(j, l)) : data.potentials(j, l);
         out.diffraction(l) += phi * weight;

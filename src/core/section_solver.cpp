@@ -161,6 +161,12 @@ Eigen::MatrixXcd SectionSolver::solveRows(const Factorisation& f, const Eigen::M
   return f.normal_equations.solve(f.dipole.adjoint() * rhs);
 }
 
+void SectionSolver::setLongitudinalNormals(const Eigen::VectorXd& longitudinal_normals) {
+  if (longitudinal_normals.size() != panels_->panelCount() || !longitudinal_normals.allFinite())
+    throw std::invalid_argument("section solver: the longitudinal normals need one finite value per panel");
+  longitudinal_normals_ = longitudinal_normals;
+}
+
 Eigen::Vector2d SectionSolver::fieldPoint(int row) const { return fieldPointOf(*panels_, row); }
 
 Eigen::Matrix<cd, 3, Eigen::Dynamic> SectionSolver::pressureForceCoefficients(const Eigen::MatrixXcd& potentials,
@@ -220,6 +226,8 @@ SectionHydrodynamics SectionSolver::solve(const Factorisation& f, double omega, 
   out.omega = omega;
   out.wavenumber = f.wavenumber;
   out.potentials = solveRows(f, f.source * normals_.cast<cd>());
+  if (longitudinal_normals_.size() > 0)
+    out.surge_potential = solveRows(f, f.source * longitudinal_normals_.cast<cd>());
   const Matrix3cd z = pressureForceCoefficients(out.potentials, water.density);
   out.added_mass = z.real();
   out.damping = -out.omega * z.imag();

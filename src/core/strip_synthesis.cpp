@@ -25,28 +25,35 @@ Eigen::VectorXcd heaveVelocities(const SectionDatabase& database, int mode, cd t
 
 cd speedLever(double speed, double omega_e) { return cd(0.0, -speed / omega_e); }  // theta = U / (i omega_e)
 
-// The unified theory's addition to Z (unified_section_flow.hpp): columns heave and pitch,
-//   Z_jk += sum_i w_i L_j(x_i) z_psi(x_i) C_k(x_i).
-Matrix6cd unifiedRadiation(const SectionDatabase& database, const UnifiedSectionFlow& flow, double speed) {
+// The unified theory's addition to Z (unified_section_flow.hpp): columns heave and pitch (and
+// surge with the surge flow),
+//   Z_jk += sum_i w_i L_j(x_i) z_psi(x_i) C_k(x_i),
+// the surge row, with the surge flow, through psi's surge force z_psi,1 instead of the levers.
+Matrix6cd unifiedRadiation(const SectionDatabase& database, const UnifiedSectionFlow& flow, double speed, bool surge) {
   const cd theta = speedLever(speed, flow.encounterFrequency());
-  const double slope = alongTrackSlope(database);
+  const double slope = surge ? 0.0 : alongTrackSlope(database);
   const auto& strips = database.strips().strips;
   Matrix6cd z = Matrix6cd::Zero();
-  for (int mode : {kHeave, kPitch}) {
-    const Eigen::VectorXcd c = flow.homogeneousAmplitude(heaveVelocities(database, mode, theta, false));
-    for (size_t i = 0; i < strips.size(); ++i)
+  auto add_column = [&](int mode, const Eigen::VectorXcd& c) {
+    for (size_t i = 0; i < strips.size(); ++i) {
       z.col(mode) += strips[i].spacing * forceLevers(strips[i].position, theta, slope) * flow.homogeneousForce().col(i) * c(i);
-  }
+      if (surge) z(kSurge, mode) += strips[i].spacing * flow.homogeneousSurgeForce()(i) * c(i);
+    }
+  };
+  for (int mode : {kHeave, kPitch}) add_column(mode, flow.homogeneousAmplitude(heaveVelocities(database, mode, theta, false)));
+  if (surge) add_column(kSurge, flow.surgeAmplitude());
   return z;
 }
 
-// C^H_j per strip: the amplitude of psi in the Haskind potential of ship modes heave and pitch.
+// C^H_j per strip: the amplitude of psi in the Haskind potential of ship modes heave and pitch
+// (and surge, whose Haskind potential is phi_1, with the surge flow).
 Eigen::Matrix<cd, 6, Eigen::Dynamic> unifiedHaskindAmplitudes(const SectionDatabase& database,
-                                                             const UnifiedSectionFlow& flow, double speed) {
+                                                             const UnifiedSectionFlow& flow, double speed, bool surge) {
   const cd theta = speedLever(speed, flow.encounterFrequency());
   Eigen::Matrix<cd, 6, Eigen::Dynamic> c = Eigen::Matrix<cd, 6, Eigen::Dynamic>::Zero(6, database.strips().strips.size());
   for (int mode : {kHeave, kPitch})
     c.row(mode) = flow.homogeneousAmplitude(heaveVelocities(database, mode, theta, true)).transpose();
+  if (surge) c.row(kSurge) = flow.surgeAmplitude().transpose();
   return c;
 }
 
@@ -101,17 +108,20 @@ ShipCoefficients integrateStrips(const SectionDatabase& database, const std::vec
   const cd theta = speedLever(input.speed, omega_e);
   const double k = deepWaterWavenumber(input.omega, water.gravity);
   const double slope = alongTrackSlope(database);
+  const bool surge = input.surge;
+  const double lever_slope = surge ? 0.0 : slope;  // the surge flow has the cut's own n_x
   std::vector<Matrix3cd> sectional;
   for (const auto& s : sections) sectional.push_back(atSignedFrequency(s.coefficients, omega_e));
-  Matrix6cd z = integrateRadiation(database, sectional, omega_e, input.speed) +
+  Matrix6cd z = integrateRadiation(database, sectional, omega_e, input.speed, surge) +
                 cut_mode_terms.radiation(database, sections, omega_e, input.speed, water.density);
+  if (surge) z += surgeRadiation(database, stripSurgeCoefficients(database, sections, omega_e, water.density), omega_e, input.speed);
   const bool unified = input.section_flow == SectionFlow::kUnified;
   std::shared_ptr<const UnifiedSectionFlow> flow;
   Eigen::Matrix<cd, 6, Eigen::Dynamic> haskind_amplitude;
   if (unified) {
     flow = unifiedSectionFlow(database, sections, omega_e, water);
-    z += unifiedRadiation(database, *flow, input.speed);
-    haskind_amplitude = unifiedHaskindAmplitudes(database, *flow, input.speed);
+    z += unifiedRadiation(database, *flow, input.speed, surge);
+    haskind_amplitude = unifiedHaskindAmplitudes(database, *flow, input.speed, surge);
   }
   ShipCoefficients out = radiationCoefficients(z, omega_e);
   const auto& strips = database.strips().strips;
@@ -122,10 +132,12 @@ ShipCoefficients integrateStrips(const SectionDatabase& database, const std::vec
     // the unified flow's Haskind forces use the hull's complete longitudinal normal
     const SectionExcitation f =
         sectionExcitation(*solver, sections[i], k, input.wave_heading, input.omega, omega_e, input.diffraction, water, slope,
-                          unified ? &database.longitudinalNormals(i) : nullptr);
+                          unified || surge ? &database.longitudinalNormals(i) : nullptr);
     const cd phase = std::exp(cd(0.0, -k * x * std::cos(input.wave_heading)));
-    out.exciting_force += weight * phase * (forceLevers(x, 0.0) * f.froude_krylov + forceLevers(x, theta, slope) * f.diffraction);
+    out.exciting_force +=
+        weight * phase * (forceLevers(x, 0.0) * f.froude_krylov + forceLevers(x, theta, lever_slope) * f.diffraction);
     out.exciting_force(kSurge) += weight * phase * f.along_track_force;  // Gauss: exact, ends included
+    if (surge) out.exciting_force(kSurge) += weight * phase * f.surge_diffraction;
     out.exciting_force += weight * phase * cut_mode_terms.diffraction(f, slope);
     if (unified && input.diffraction == DiffractionModel::kExactSectional)  // Haskind with the corrected potentials
       out.exciting_force += weight * phase * haskind_amplitude.col(i) *
@@ -140,10 +152,10 @@ ShipCoefficients integrateStrips(const SectionDatabase& database, const std::vec
 }
 
 Matrix6cd integrateRadiation(const SectionDatabase& database, const std::vector<Matrix3cd>& sectional,
-                             double encounter_frequency, double speed) {
+                             double encounter_frequency, double speed, bool surge_flow) {
   requireEncounterFrequency(encounter_frequency);
   const cd theta = speedLever(speed, encounter_frequency);
-  const double slope = alongTrackSlope(database);
+  const double slope = surge_flow ? 0.0 : alongTrackSlope(database);
   Matrix6cd z_ship = Matrix6cd::Zero();
   const auto& strips = database.strips().strips;
   for (size_t i = 0; i < strips.size(); ++i) {
@@ -154,10 +166,53 @@ Matrix6cd integrateRadiation(const SectionDatabase& database, const std::vector<
   return z_ship;
 }
 
+std::vector<SectionSurgeCoefficients> stripSurgeCoefficients(const SectionDatabase& database,
+                                                             const std::vector<SectionFrequencyData>& sections,
+                                                             double encounter_frequency, double density) {
+  std::vector<SectionSurgeCoefficients> out(sections.size());
+  for (size_t i = 0; i < sections.size(); ++i) {
+    const SectionSolver* solver = database.solver(i);
+    if (!solver) continue;
+    if (sections[i].surge_potential.size() == 0)
+      throw std::logic_error("strip synthesis: surge needs sections solved with the surge problem");
+    SectionSurgeCoefficients& c = out[i];
+    c = sectionSurgeCoefficients(*solver, sections[i].potentials, sections[i].surge_potential,
+                                 database.longitudinalNormals(i), density);
+    if (encounter_frequency < 0.0) {  // the conjugate problem (PDStrip 11)
+      c.force_from_surge = c.force_from_surge.conjugate().eval();
+      c.surge_force = c.surge_force.conjugate().eval();
+      c.surge_surge = std::conj(c.surge_surge);
+    }
+  }
+  return out;
+}
+
+Matrix6cd surgeRadiation(const SectionDatabase& database, const std::vector<SectionSurgeCoefficients>& surge,
+                         double encounter_frequency, double speed) {
+  requireEncounterFrequency(encounter_frequency);
+  const cd theta = speedLever(speed, encounter_frequency);
+  const auto& strips = database.strips().strips;
+  Matrix6cd z = Matrix6cd::Zero();
+  for (size_t i = 0; i < strips.size(); ++i) {
+    if (!database.solver(i)) continue;
+    const double x = strips[i].position, w = strips[i].spacing;
+    z.row(kSurge) += w * surge[i].surge_force.transpose() * motionLevers(x, theta);
+    z.col(kSurge) += w * forceLevers(x, theta) * surge[i].force_from_surge;
+    z(kSurge, kSurge) += w * surge[i].surge_surge;
+  }
+  return z;
+}
+
 Matrix6cd sectionFlowRadiation(const SectionDatabase& database, const std::vector<SectionFrequencyData>& sections,
-                               double encounter_frequency, double speed, const Water& water, SectionFlow flow) {
-  if (flow != SectionFlow::kUnified) return Matrix6cd::Zero();
-  return unifiedRadiation(database, *unifiedSectionFlow(database, sections, encounter_frequency, water), speed);
+                               double encounter_frequency, double speed, const Water& water, SectionFlow flow,
+                               bool surge) {
+  Matrix6cd z = Matrix6cd::Zero();
+  if (surge)
+    z += surgeRadiation(database, stripSurgeCoefficients(database, sections, encounter_frequency, water.density),
+                        encounter_frequency, speed);
+  if (flow == SectionFlow::kUnified)
+    z += unifiedRadiation(database, *unifiedSectionFlow(database, sections, encounter_frequency, water), speed, surge);
+  return z;
 }
 
 ShipCoefficients radiationCoefficients(const Matrix6cd& z, double encounter_frequency) {

@@ -22,6 +22,23 @@ cd heaveSourceStrength(const SectionSolver& solver, const SectionFrequencyData& 
   return 0.5 * (plus(0) + minus(0));
 }
 
+// The symmetric Kochin function of a strip's surge potential (section_surge.hpp) at |omega_e|.
+cd surgeSourceStrength(const SectionSolver& solver, const SectionFrequencyData& data,
+                       const Eigen::VectorXd& longitudinal_normals, double wavenumber) {
+  Eigen::VectorXcd plus, minus;
+  kochinOf(solver.panels(), wavenumber, data.surge_potential, longitudinal_normals.cast<cd>(), plus, minus);
+  return 0.5 * (plus(0) + minus(0));
+}
+
+// z_13 = -rho int phi_3 n_x ds: the surge force of the heave potential at |omega_e|.
+cd heaveSurgeForce(const SectionSolver& solver, const SectionFrequencyData& data,
+                   const Eigen::VectorXd& longitudinal_normals, double density) {
+  cd z = 0.0;
+  for (int j = 0; j < solver.panels().panelCount(); ++j)
+    z -= density * longitudinal_normals(j) * solver.panels().lengths[j] * data.potentials(j, kSectionHeave);
+  return z;
+}
+
 // 1 / (sigma 2 i conj(Q)), sigma = sign(omega_e) (the sign of Im G2 at the signed frequency); 0
 // for a strip that radiates nothing.
 cd homogeneousScale(cd source_strength, double encounter_frequency) {
@@ -50,6 +67,8 @@ UnifiedSectionFlow::UnifiedSectionFlow(const SectionDatabase& database, const st
   std::vector<double> centres(n), widths(n);
   source_strength_ = Eigen::VectorXcd::Zero(n);
   homogeneous_force_ = Eigen::Matrix<cd, 3, Eigen::Dynamic>::Zero(3, n);
+  surge_source_strength_ = Eigen::VectorXcd::Zero(n);
+  homogeneous_surge_force_ = Eigen::VectorXcd::Zero(n);
   Eigen::VectorXcd homogeneous_source = Eigen::VectorXcd::Zero(n);  // Q_psi
   for (int i = 0; i < n; ++i) {
     centres[i] = strips[i].position;
@@ -64,6 +83,13 @@ UnifiedSectionFlow::UnifiedSectionFlow(const SectionDatabase& database, const st
     const Matrix3cd z = atSignedFrequency(sections[i].coefficients, omega_e);
     for (int l = 0; l < 3; ++l)
       homogeneous_force_(l, i) = (z(l, kSectionHeave) - std::conj(z(l, kSectionHeave))) * scale;
+    if (sections[i].surge_potential.size() == 0) continue;
+    const Eigen::VectorXd& longitudinal_normals = database.longitudinalNormals(i);
+    const cd surge_source = surgeSourceStrength(*solver, sections[i], longitudinal_normals, wavenumber);
+    surge_source_strength_(i) = conjugate ? std::conj(surge_source) : surge_source;
+    cd z13 = heaveSurgeForce(*solver, sections[i], longitudinal_normals, water.density);
+    if (conjugate) z13 = std::conj(z13);
+    homogeneous_surge_force_(i) = (z13 - std::conj(z13)) * scale;
   }
   interaction_ = lineSourceInteractionMatrix(centres, widths, wavenumber);
   if (conjugate) interaction_ = interaction_.conjugate().eval();
@@ -72,6 +98,10 @@ UnifiedSectionFlow::UnifiedSectionFlow(const SectionDatabase& database, const st
 
 Eigen::VectorXcd UnifiedSectionFlow::homogeneousAmplitude(const Eigen::VectorXcd& heave_velocity) const {
   return matching_.solve(interaction_ * heave_velocity.cwiseProduct(source_strength_));
+}
+
+Eigen::VectorXcd UnifiedSectionFlow::surgeAmplitude() const {
+  return matching_.solve(interaction_ * surge_source_strength_);
 }
 
 namespace {
@@ -85,6 +115,11 @@ std::vector<double> flowKey(const SectionDatabase& database, const std::vector<S
     key.push_back(strips[i].position);
     key.push_back(strips[i].spacing);
     key.push_back(database.solver(i) ? 1.0 : 0.0);
+    key.push_back(static_cast<double>(sections[i].surge_potential.size()));  // the surge flow's, if any
+    for (int j = 0; j < sections[i].surge_potential.size(); ++j) {
+      key.push_back(sections[i].surge_potential(j).real());
+      key.push_back(sections[i].surge_potential(j).imag());
+    }
     for (int l = 0; l < 3; ++l) {
       key.push_back(sections[i].coefficients(l, kSectionHeave).real());
       key.push_back(sections[i].coefficients(l, kSectionHeave).imag());

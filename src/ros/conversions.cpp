@@ -60,6 +60,13 @@ void fillRaos(const MotionSet& set, Msg& msg) {
     msg.roll_damping_not_converged.push_back(f.roll_damping_not_converged);
     msg.outside_validity.push_back(f.outside_validity);
   }
+  msg.surge_amplitude.clear();
+  msg.surge_phase.clear();
+  for (const FrequencyMotions& f : set.frequencies) {
+    if (!set.surge_mode) break;  // 5-DOF: the surge arrays stay empty
+    msg.surge_amplitude.push_back(std::abs(f.surge));
+    msg.surge_phase.push_back(std::arg(f.surge));
+  }
   for (int mode = 0; mode < 5; ++mode) {
     std::vector<double>& amplitude = *amplitudeFields(msg)[mode];
     std::vector<double>& phase = *phaseFields(msg)[mode];
@@ -90,6 +97,8 @@ std::string firstNonFiniteRao(const Msg& msg) {
     bad = nonFiniteIn(std::string(kModeNames[mode]) + "_amplitude", *amplitudeFields(msg)[mode]);
     if (bad.empty()) bad = nonFiniteIn(std::string(kModeNames[mode]) + "_phase", *phaseFields(msg)[mode]);
   }
+  if (bad.empty()) bad = nonFiniteIn("surge_amplitude", msg.surge_amplitude);
+  if (bad.empty()) bad = nonFiniteIn("surge_phase", msg.surge_phase);
   return bad;
 }
 

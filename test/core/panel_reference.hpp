@@ -72,15 +72,21 @@ inline drift_seakeeping::core::ShipCondition atRest(double heading_deg) {
   return c;
 }
 
+/// The amplitude of motion `mode` of `m`: 0..4 sway..yaw (MotionMode), 5 surge (zero without the
+/// surge mode).
+inline double motionAmplitude(const drift_seakeeping::core::FrequencyMotions& m, int mode) {
+  return mode == 5 ? std::abs(m.surge) : std::abs(m.amplitude(mode));
+}
+
 /// Largest |package| - |3D| of a motion RAO over the rows in % of the 3D peak of that mode and
 /// heading (3D with surge, 6 DOF, as docs/validation/VALIDATION.md), signed; `motions` at the
-/// rows' frequencies, `mode` 0..4 (sway..yaw), `column` the reference's amplitude column.
+/// rows' frequencies, `mode` 0..4 (sway..yaw) or 5 (surge), `column` the reference's amplitude column.
 inline double raoGap(const PanelReference& ref, const drift_seakeeping::core::MotionSet& motions,
                      const std::vector<size_t>& rows, int mode, const char* column) {
   double peak = 0.0, gap = 0.0;
   for (size_t r : rows) peak = std::max(peak, ref.table.number(r, column));
   for (size_t i = 0; i < rows.size(); ++i) {
-    const double d = std::abs(motions.frequencies[i].amplitude(mode)) - ref.table.number(rows[i], column);
+    const double d = motionAmplitude(motions.frequencies[i], mode) - ref.table.number(rows[i], column);
     if (std::abs(d) > std::abs(gap)) gap = d;
   }
   return 100.0 * gap / peak;
@@ -130,18 +136,19 @@ inline void expectHeadSeaCoefficientGaps(drift_seakeeping::core::SeakeepingModel
 }
 
 /// The RAO gaps of `model` (strip method, U = 0, the reference's frequencies from 0.2 rad/s)
-/// against `ref` (default the S-175's), bounds [%] per heading [deg] and mode sway..yaw (0: not
-/// checked, e.g. a mode that vanishes by symmetry), printed and expected within their bounds.
+/// against `ref` (default the S-175's), bounds [%] per heading [deg] and mode sway..yaw, and
+/// surge if a sixth is given (0: not checked, e.g. a mode that vanishes by symmetry), printed and
+/// expected within their bounds.
 inline void expectRaoGaps(drift_seakeeping::core::SeakeepingModel& model,
                           const std::map<double, std::vector<double>>& bounds,
                           const PanelReference& ref = s175PanelReference()) {
-  const char* columns[] = {"sway_amp", "heave_amp", "roll_amp", "pitch_amp", "yaw_amp"};
+  const char* columns[] = {"sway_amp", "heave_amp", "roll_amp", "pitch_amp", "yaw_amp", "surge_amp"};
   for (const auto& [heading, bound] : bounds) {
     const std::vector<size_t> rows = ref.rows(heading, 0.2);
     const drift_seakeeping::core::MotionSet m =
         model.motions(drift_seakeeping::core::StripMethod::kStrip, atRest(heading), ref.omegas(rows));
     std::printf("mu %3.0f:", heading);
-    for (int mode = 0; mode < 5; ++mode) {
+    for (int mode = 0; mode < static_cast<int>(std::min<size_t>(bound.size(), 6)); ++mode) {
       if (bound[mode] == 0.0) continue;
       const double gap = raoGap(ref, m, rows, mode, columns[mode]);
       std::printf("  %s %+.1f", columns[mode], gap);

@@ -121,6 +121,16 @@ TEST(ModelOptions, SectionFlow) {
   EXPECT_NE(modelOptionsHash(parse("formulation: {section_flow: unified}")), modelOptionsHash(SeakeepingOptions()));
 }
 
+TEST(ModelOptions, Surge) {
+  EXPECT_EQ(SeakeepingOptions().surge, SurgeMode::kNone);
+  EXPECT_EQ(parse("formulation: {surge: slender_body}").surge, SurgeMode::kSlenderBody);
+  EXPECT_EQ(parse("formulation: {surge: none}").surge, SurgeMode::kNone);
+  expectErrorAt("formulation: {surge: yes}", "model.formulation.surge");
+  const std::string described = describeModelOptions(parse("formulation: {surge: slender_body}"));
+  EXPECT_NE(described.find("formulation.surge=slender_body"), std::string::npos) << described;
+  EXPECT_NE(modelOptionsHash(parse("formulation: {surge: slender_body}")), modelOptionsHash(SeakeepingOptions()));
+}
+
 TEST(ModelOptions, WaveDamping) {
   EXPECT_EQ(SeakeepingOptions().wave_damping, WaveDamping::kStrip);
   EXPECT_EQ(parse("formulation: {wave_damping: energy_relation}").wave_damping, WaveDamping::kEnergyRelation);

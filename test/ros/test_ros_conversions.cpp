@@ -88,6 +88,28 @@ TEST(Conversions, MotionsResponseHasAmplitudeAndPhase) {
   EXPECT_EQ(firstNonFinite(res), "");
 }
 
+// Surge (formulation.surge: slender_body) travels in its own arrays, empty for a 5-DOF result.
+TEST(Conversions, SurgeArraysOnlyWithTheSurgeMode) {
+  ::drift_seakeeping::ComputeMotions::Response res;
+  toMessage(twoFrequencyResult(), res);
+  EXPECT_TRUE(res.surge_amplitude.empty());
+  EXPECT_TRUE(res.surge_phase.empty());
+  MotionSet r = twoFrequencyResult();
+  r.surge_mode = true;
+  r.frequencies[0].surge = cd(0.0, 0.9);
+  r.frequencies[1].surge = cd(-0.3, 0.0);
+  toMessage(r, res);
+  ASSERT_EQ(res.surge_amplitude.size(), 2u);
+  EXPECT_DOUBLE_EQ(res.surge_amplitude[0], 0.9);
+  EXPECT_DOUBLE_EQ(res.surge_phase[0], 0.5 * kPi);
+  EXPECT_DOUBLE_EQ(res.surge_phase[1], kPi);
+  InputState inputs;
+  auto msg = toMotionAmplitudes(r, inputs, nullptr, "ship");
+  EXPECT_EQ(msg.surge_amplitude, res.surge_amplitude);
+  r.frequencies[1].surge = cd(std::numeric_limits<double>::quiet_NaN(), 0.0);
+  EXPECT_EQ(firstNonFinite(toMotionAmplitudes(r, inputs, nullptr, "ship")), "surge_amplitude[1]");
+}
+
 TEST(Conversions, TopicMessageCarriesTheResultsConditionAndSignificantAmplitudes) {
   InputState inputs;
   inputs.drift_angle = 0.25;  // differs from the result's condition (speed 4, drift 0.1, mu 2.8):

@@ -25,9 +25,7 @@ Eigen::Matrix<double, Eigen::Dynamic, kLeverModes> leverNormals(const SectionSol
 SectionFrequencyData solveObliqueCutNode(const SectionSolver& solver, double omega, const Water& water) {
   const SectionSolver::Factorisation f = solver.factorise(deepWaterWavenumber(omega, water.gravity));
   const SectionHydrodynamics h = solver.solve(f, omega, water);
-  SectionFrequencyData out;
-  out.coefficients = h.complexCoefficients();
-  out.potentials = h.potentials;
+  SectionFrequencyData out = radiationNodeData(h);
   out.lever_potentials = solver.solveRows(f, f.source * leverNormals(solver).cast<cd>());
   return out;
 }

@@ -519,9 +519,7 @@ SectionFrequencyData solveFirstOrderNode(const SectionSolver& solver, double ome
                                          const DriftCorrectionTerms& terms) {
   const SectionSolver::Factorisation f = solver.factorise(deepWaterWavenumber(omega, water.gravity));
   const SectionHydrodynamics zeroth = solver.solve(f, omega, water);
-  SectionFrequencyData out;
-  out.coefficients = zeroth.complexCoefficients();
-  out.potentials = zeroth.potentials;
+  SectionFrequencyData out = radiationNodeData(zeroth);
   out.first_order_potentials = PanelPotentials::Zero(zeroth.potentials.rows(), 3);
   out.diffraction_functionals = diffractionFunctionals(solver, f);
   if (terms.free_surface_cross_flow) {
