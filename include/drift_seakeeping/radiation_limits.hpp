@@ -23,7 +23,8 @@
 namespace drift_seakeeping::core {
 
 /// Infinite-frequency added mass of `method` at drift angle beta [rad], about G in ship axes
-/// (6x6, [kg, kg m, kg m^2]; surge row and column zero, except ASM's along-track terms).
+/// (6x6, [kg, kg m, kg m^2]; surge row and column zero, except ASM's along-track terms, unless the
+/// model has the surge mode: then its 2D surge problem with phi = 0 on the free surface).
 Matrix6d infiniteFrequencyAddedMass(SeakeepingModel& model, StripMethod method, double drift_angle);
 
 /// (2/pi) PV int B(mu)/(mu^2 - omega^2) dmu of damping `damping[n]` at `omegas[n]` (increasing,

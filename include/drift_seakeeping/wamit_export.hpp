@@ -19,8 +19,9 @@
 // time factor exp(+i omega t) and its phases lead the incident-wave elevation at X = Y = 0; BETA
 // is measured from +x to the direction the waves travel, counter-clockwise. These are ours, so no
 // sign changes or conjugations are needed: the body origin is put at G (XBODY = (0, 0, KG - T))
-// so that phases relative to the crest above G are WAMIT's phases. Surge (I = 1) is not written
-// (strip theory has none; like a WAMIT run with IMODE(1) = 0); rows of .hst are all 36 entries.
+// so that phases relative to the crest above G are WAMIT's phases. Surge (I = 1) is written only
+// when the model has the surge mode (formulation.surge: slender_body); 5-DOF strip theory has none,
+// like a WAMIT run with IMODE(1) = 0. Rows of .hst are all 36 entries.
 //
 // Forward speed (WAMIT has none): the radiation coefficients depend on the encounter frequency
 // only, so the .1 rows are evaluated at encounter frequencies omega_e and PER = 2 pi / omega_e
@@ -91,6 +92,8 @@ struct WamitExport {
   /// frequency itself as the .1 encounter frequency) is above what the sections resolve
   /// (SeakeepingModel::maxEncounterFrequency) [rad/s].
   std::vector<double> unresolved_omegas;
+  /// The model has the surge mode: surge rows are written (IMODE(1) = 1).
+  bool surge = false;
 };
 
 /// What to compute for a WAMIT export.

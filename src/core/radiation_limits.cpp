@@ -24,6 +24,10 @@ Matrix6d infiniteFrequencyAddedMass(SeakeepingModel& model, StripMethod method, 
   std::vector<SectionFrequencyData> sections(database.strips().strips.size());
   std::vector<Matrix3cd> sectional(sections.size(), Matrix3cd::Zero());
   const bool oblique = alongTrackSlope(database) != 0.0;
+  // the surge mode's limit: the 2D surge problem with phi = 0 on the free surface (no waves, so no
+  // 3D interaction of the unified flow either)
+  const bool surge = model.options().surge == SurgeMode::kSlenderBody;
+  std::vector<SectionSurgeCoefficients> surge_coefficients(sections.size());
   for (size_t i = 0; i < sections.size(); ++i) {
     const SectionSolver* solver = database.solver(i);
     if (!solver) continue;
@@ -32,11 +36,17 @@ Matrix6d infiniteFrequencyAddedMass(SeakeepingModel& model, StripMethod method, 
     sections[i].coefficients = sectional[i];
     sections[i].potentials = h.potentials;
     if (oblique) sections[i].lever_potentials = solver->solveInfiniteFrequencyRows(leverNormals(*solver)).cast<cd>();
+    if (surge) {
+      const Eigen::VectorXd& nx = solver->longitudinalNormals();
+      const Eigen::VectorXcd surge_potential = solver->solveInfiniteFrequencyRows(Eigen::MatrixXd(nx)).col(0).cast<cd>();
+      surge_coefficients[i] = sectionSurgeCoefficients(*solver, h.potentials, surge_potential, nx, water.density);
+    }
   }
   // speed 0 makes theta = U/(i omega_e) = 0 at any omega_e > 0: the omega_e -> infinity levers
   const double any_frequency = 1.0;
-  const Matrix6cd z = integrateRadiation(database, sectional, any_frequency, 0.0) +
-                      leverRadiation(database, sections, any_frequency, 0.0, water.density);
+  Matrix6cd z = integrateRadiation(database, sectional, any_frequency, 0.0, surge) +
+                leverRadiation(database, sections, any_frequency, 0.0, water.density);
+  if (surge) z += surgeRadiation(database, surge_coefficients, any_frequency, 0.0);
   const Matrix6d rotation = model.rotationFor(method, drift_angle);
   return rotation * z.real() * rotation.transpose();
 }

@@ -20,7 +20,8 @@
 namespace drift_seakeeping::core {
 namespace {
 
-constexpr int kFirstWrittenDof = kSway;  // strip theory has no surge (IMODE(1) = 0)
+// The first mode written: surge with the surge mode, else sway (5-DOF strip theory, IMODE(1) = 0).
+int firstWrittenDof(const WamitExport& data) { return data.surge ? kSurge : kSway; }
 
 int rotationalCount(int i, int j) { return (i >= kRoll ? 1 : 0) + (j >= kRoll ? 1 : 0); }
 
@@ -125,6 +126,7 @@ WamitExport computeWamitExport(SeakeepingModel& model, const WamitRequest& reque
   out.restoring = model.hydrostatics().restoring;
   out.mass = model.hydrostatics().mass_matrix;
   out.mesh = model.hull().mesh();
+  out.surge = model.options().surge == SurgeMode::kSlenderBody;
   // frequencies whose encounter frequency (at any heading, and for the .1 rows of kWave the
   // frequency itself) the sections resolve; the others are listed in .info
   std::vector<double> resolved;
@@ -192,14 +194,14 @@ void writeWamitRadiation(std::ostream& out, const WamitExport& data) {
   // mass only
   for (const auto& [period, added_mass] :
        {std::pair{-1.0, &data.zero_frequency_added_mass}, std::pair{0.0, &data.infinite_frequency_added_mass}})
-    for (int i = kFirstWrittenDof; i < 6; ++i)
-      for (int j = kFirstWrittenDof; j < 6; ++j)
+    for (int i = firstWrittenDof(data); i < 6; ++i)
+      for (int j = firstWrittenDof(data); j < 6; ++j)
         line(out, "%16.9E %4d %4d %16.9E", period, i + 1, j + 1,
              (*added_mass)(i, j) / (rho * std::pow(data.ulen, wamitRadiationExponent(i, j))));
   for (const HydrodynamicsAtFrequency& f : data.radiation) {
     const double omega = f.omega;  // == omega_e
-    for (int i = kFirstWrittenDof; i < 6; ++i)
-      for (int j = kFirstWrittenDof; j < 6; ++j) {
+    for (int i = firstWrittenDof(data); i < 6; ++i)
+      for (int j = firstWrittenDof(data); j < 6; ++j) {
         const double scale = rho * std::pow(data.ulen, wamitRadiationExponent(i, j));
         line(out, "%16.9E %4d %4d %16.9E %16.9E", 2.0 * kPi / omega, i + 1, j + 1, f.added_mass(i, j) / scale,
              f.damping(i, j) / (scale * omega));
@@ -214,7 +216,7 @@ void writeWamitExcitation(std::ostream& out, const WamitExport& data) {
     for (const WamitHeading& h : data.headings) {
       const HydrodynamicsAtFrequency& f = h.forces[k];
       const double period = wamitExcitationPeriod(data, f.omega, f.encounter_frequency);
-      for (int i = kFirstWrittenDof; i < 6; ++i)
+      for (int i = firstWrittenDof(data); i < 6; ++i)
         writeComplexRow(out, period, degrees(h.heading), i,
                         f.exciting_force(i) / (rho_g * std::pow(data.ulen, wamitForceExponent(i))));
     }
@@ -226,9 +228,9 @@ void writeWamitMotions(std::ostream& out, const WamitExport& data) {
     for (const WamitHeading& h : data.headings) {
       const FrequencyMotions& m = h.motions[k];
       const double period = wamitExcitationPeriod(data, m.omega, m.encounter_frequency);
-      for (int i = kFirstWrittenDof; i < 6; ++i)  // amplitude holds sway..yaw
+      for (int i = firstWrittenDof(data); i < 6; ++i)  // amplitude holds sway..yaw, surge apart
         writeComplexRow(out, period, degrees(h.heading), i,
-                        m.amplitude(i - 1) * std::pow(data.ulen, wamitMotionExponent(i)));
+                        (i == kSurge ? m.surge : m.amplitude(i - 1)) * std::pow(data.ulen, wamitMotionExponent(i)));
     }
 }
 
@@ -285,7 +287,7 @@ void writeWamitPotentialControl(std::ostream& out, const WamitExport& data, cons
   line(out, " 1   NBODY");
   line(out, "%s", gdf_name.c_str());
   line(out, " 0.0 0.0 %.9g 0.0   XBODY(1-4)", data.reference_point.z());
-  line(out, " 0 1 1 1 1 1   IMODE(1-6)");
+  line(out, " %d 1 1 1 1 1   IMODE(1-6)", data.surge ? 1 : 0);
 }
 
 void writeWamitInfo(std::ostream& out, const WamitExport& data) {
@@ -302,9 +304,10 @@ void writeWamitInfo(std::ostream& out, const WamitExport& data) {
        data.reference_point.x(), data.reference_point.z());
   out << "body_axes: x forward, y to port, z up (WAMIT body axes), origin at G; XBODY = (0, 0, KG - T, 0)\n"
          "time_factor: exp(+i omega_e t), phases in degrees leading the incident-wave crest above G\n"
-         "wave_heading: BETA from +x to the direction the waves travel, counter-clockwise [deg]\n"
-         "modes_written: 2 sway, 3 heave, 4 roll, 5 pitch, 6 yaw (no surge: IMODE(1) = 0)\n"
-         "period_column_1: encounter period 2 pi / omega_e [s]; Bbar uses omega_e\n";
+         "wave_heading: BETA from +x to the direction the waves travel, counter-clockwise [deg]\n";
+  line(out, "modes_written: %s", data.surge ? "1 surge, 2 sway, 3 heave, 4 roll, 5 pitch, 6 yaw (formulation.surge: slender_body)"
+                                             : "2 sway, 3 heave, 4 roll, 5 pitch, 6 yaw (no surge: IMODE(1) = 0)");
+  out << "period_column_1: encounter period 2 pi / omega_e [s]; Bbar uses omega_e\n";
   line(out, "period_column_3: %s", wave ? "wave period 2 pi / omega [s]" : "encounter period 2 pi / |omega_e| [s]");
   line(out, "period_column_4: %s", wave ? "wave period 2 pi / omega [s]" : "encounter period 2 pi / |omega_e| [s]");
   line(out, "limit_rows_1: PER = 0 the infinite-frequency added mass (phi = 0 on the free surface, integrated "

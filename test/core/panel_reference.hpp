@@ -65,6 +65,21 @@ drift_seakeeping::core::SeakeepingModel& s175ReferenceModel(Choice choice,
   return *model;
 }
 
+/// The Wigley I (config/wigley_i.yaml) with the reference's roll damping rule (5 % of critical),
+/// a section flow and a surge mode.
+inline std::unique_ptr<drift_seakeeping::core::SeakeepingModel> wigleyOneReferenceModel(
+    drift_seakeeping::core::SectionFlow flow,
+    drift_seakeeping::core::SurgeMode surge = drift_seakeeping::core::SurgeMode::kNone) {
+  const std::string file = std::string(DS_CONFIG_DIR) + "/wigley_i.yaml";
+  drift_seakeeping::core::SeakeepingOptions options = drift_seakeeping::core::loadModelOptions(file);
+  options.roll_damping.model = drift_seakeeping::core::RollDampingModel::kFractionOfCritical;
+  options.roll_damping.fraction_of_critical = 0.05;
+  options.section_flow = flow;
+  options.surge = surge;
+  return std::make_unique<drift_seakeeping::core::SeakeepingModel>(drift_seakeeping::core::loadHullDescription(file),
+                                                                   options);
+}
+
 /// The ship at rest (U = 0, no drift) in waves of heading mu [deg].
 inline drift_seakeeping::core::ShipCondition atRest(double heading_deg) {
   drift_seakeeping::core::ShipCondition c;

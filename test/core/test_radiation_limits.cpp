@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <utility>
 #include <vector>
 
@@ -155,6 +156,31 @@ TEST(InfiniteFrequencyAddedMass, KramersKronigOnTheDefaultExportGrid) {
       }
     EXPECT_GT(kramersKronigResidual(narrow_omegas, narrow_a, narrow_b, a_inf).relative, 0.15);
   }
+}
+
+// With the surge mode the surge coefficients are causal too: A11(omega) - A11(inf) and the
+// Kramers-Kronig transform of B11 agree on the default export grid, as the other modes' do (every
+// mode within 5 % of its range; measured 4.0 %, yaw at 3 rad/s), A11(inf) from the 2D surge
+// problem with phi = 0 on the free surface; A(inf) is positive for surge and its coupling to
+// pitch has the sign of A15 at the grid's top. (With the unified flow the residual is 20 %, pitch
+// at 0.21 rad/s: docs/theory/UNIFIED_THEORY.md, "Assumptions and limits".)
+TEST(InfiniteFrequencyAddedMass, KramersKronigWithTheSurgeMode) {
+  SeakeepingOptions options = drift_seakeeping_test::s175Options();
+  options.surge = SurgeMode::kSlenderBody;
+  SeakeepingModel model(drift_seakeeping_test::s175Description(), options);
+  const std::vector<double> omegas = defaultWamitFrequencies(model);
+  const Matrix6d a_inf = infiniteFrequencyAddedMass(model, StripMethod::kStrip, 0.0);
+  EXPECT_GT(a_inf(kSurge, kSurge), 0.0);
+  const CoefficientSet c = model.coefficients(StripMethod::kStrip, {0.0, 0.0, 0.5 * kPi}, omegas);
+  std::vector<Matrix6d> a, b;
+  for (const HydrodynamicsAtFrequency& f : c.frequencies) {
+    a.push_back(f.added_mass);
+    b.push_back(f.damping);
+  }
+  EXPECT_GT(a_inf(kSurge, kPitch) * c.frequencies.back().added_mass(kSurge, kPitch), 0.0);
+  const KramersKronigResidual r = kramersKronigResidual(omegas, a, b, a_inf);
+  std::printf("surge mode: Kramers-Kronig residual %.4f (mode %d at %.3f rad/s)\n", r.relative, r.mode, r.omega);
+  EXPECT_LT(r.relative, 0.05) << "mode " << r.mode << " at " << r.omega;
 }
 
 // The drift correction's O(tau) added mass (tau = v omega_e / g times data carrying 1/K) is left

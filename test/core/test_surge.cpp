@@ -231,14 +231,8 @@ TEST(SurgeMode, LongWaveSurgeIsTheOrbitalMotion) {
 // unified 5.9, 5.8, 1.5: on this fine hull A15 is small and surge moves pitch by less than a
 // point, so the rest of its pitch gap is not surge). Bounds: these rounded up.
 TEST(SurgeMode, WigleyOneMotionsAgainstThreeDimensionalReference) {
-  const std::string file = std::string(DS_CONFIG_DIR) + "/wigley_i.yaml";
-  SeakeepingOptions options = loadModelOptions(file);
-  options.roll_damping.model = RollDampingModel::kFractionOfCritical;
-  options.roll_damping.fraction_of_critical = 0.05;
-  options.section_flow = SectionFlow::kUnified;
-  options.surge = SurgeMode::kSlenderBody;
-  SeakeepingModel wigley(loadHullDescription(file), options);
-  drift_seakeeping_test::expectRaoGaps(wigley, {{180.0, {0.0, 2.5, 0.0, 6.5, 0.0, 0.5}},
+  const auto wigley = drift_seakeeping_test::wigleyOneReferenceModel(SectionFlow::kUnified, SurgeMode::kSlenderBody);
+  drift_seakeeping_test::expectRaoGaps(*wigley, {{180.0, {0.0, 2.5, 0.0, 6.5, 0.0, 0.5}},
                                                 {150.0, {0.0, 3.0, 0.0, 6.0, 0.0, 1.0}},
                                                 {120.0, {0.0, 3.5, 0.0, 1.5, 0.0, 1.0}}},
                                        drift_seakeeping_test::wigleyOnePanelReference());

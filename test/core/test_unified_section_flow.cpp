@@ -353,13 +353,8 @@ TEST(UnifiedSectionFlow, FlaggedBeyondAQuarterOfTau) {
 // its 3D peak at every heading (strip_2d 6.3), pitch within 5.9 % (strip_2d 13.1); the bounds are
 // these rounded up. Sway and roll are 20-29 % low in both flows (their flow is not corrected).
 TEST(UnifiedSectionFlow, WigleyOneMotionsAgainstThreeDimensionalReference) {
-  const std::string file = std::string(DS_CONFIG_DIR) + "/wigley_i.yaml";
-  SeakeepingOptions options = loadModelOptions(file);
-  options.roll_damping.model = RollDampingModel::kFractionOfCritical;
-  options.roll_damping.fraction_of_critical = 0.05;
-  options.section_flow = SectionFlow::kUnified;
-  SeakeepingModel wigley(loadHullDescription(file), options);
-  drift_seakeeping_test::expectRaoGaps(wigley, {{180.0, {0.0, 2.5, 0.0, 6.5, 0.0}},
+  const auto wigley = drift_seakeeping_test::wigleyOneReferenceModel(SectionFlow::kUnified);
+  drift_seakeeping_test::expectRaoGaps(*wigley, {{180.0, {0.0, 2.5, 0.0, 6.5, 0.0}},
                                                 {150.0, {0.0, 3.0, 0.0, 6.5, 0.0}},
                                                 {120.0, {0.0, 3.5, 0.0, 2.0, 0.0}},
                                                 {90.0, {0.0, 2.5, 0.0, 0.0, 0.0}}},

@@ -214,6 +214,54 @@ TEST(WamitExport, ExcitationAndMotionFilesRecoverCliValues) {
   }
 }
 
+// With the surge mode (formulation.surge: slender_body) surge is mode 1 of every file: 36 .1 rows
+// per frequency, 6 .3 and .4 rows per frequency and heading, IMODE(1) = 1 in the .pot; the surge
+// rows recover the model's A11, F1 and surge RAO (to the 10 written digits).
+TEST(WamitExport, SurgeModeWritesSurgeRows) {
+  SeakeepingOptions options = quickOptions();
+  options.surge = SurgeMode::kSlenderBody;
+  SeakeepingModel model(s175(), options);
+  WamitRequest request;
+  request.method = StripMethod::kStrip;
+  request.headings = {kPi};
+  request.omegas = {0.4, 0.6};
+  const WamitExport data = computeWamitExport(model, request);
+  ASSERT_TRUE(data.surge);
+  const std::string dir = (std::filesystem::path(testing::TempDir()) / "wamit_export_surge").string();
+  writeWamitFileSet(dir, "s175", data);
+  const double rho = s175().water.density, rho_g = rho * s175().water.gravity;
+  const auto radiation = numericRows(dir + "/s175.1", 5, 4);
+  ASSERT_EQ(radiation.size(), (data.radiation.size() + 2) * 36);
+  const auto forces = complexRows(dir + "/s175.3", [&](int) { return rho_g; });  // ULEN 1 m
+  const auto motions = complexRows(dir + "/s175.4", [](int) { return 1.0; });
+  ASSERT_EQ(forces.size(), request.omegas.size() * 6);
+  const CoefficientSet set = model.coefficients(request.method, {0.0, 0.0, kPi}, request.omegas);
+  const MotionSet raos = model.motions(request.method, {0.0, 0.0, kPi}, request.omegas);
+  for (size_t k = 0; k < request.omegas.size(); ++k) {
+    const double period = 2.0 * kPi / request.omegas[k];
+    for (const auto& [key, value] : forces)
+      if (key.mode == 1 && std::abs(key.period - period) < 1e-7 * period)
+        EXPECT_LT(std::abs(value - set.frequencies[k].exciting_force(kSurge)), 1e-6 * std::abs(value)) << k;
+    for (const auto& [key, value] : motions)
+      if (key.mode == 1 && std::abs(key.period - period) < 1e-7 * period)
+        EXPECT_LT(std::abs(value - raos.frequencies[k].surge), 1e-6 * std::abs(value)) << k;
+  }
+  int surge_rows = 0;
+  for (const auto& row : radiation)
+    if (row[1] == 1.0 && row[2] == 1.0 && row[0] > 0.0) {
+      const double omega = 2.0 * kPi / row[0];
+      for (const HydrodynamicsAtFrequency& f : data.radiation)
+        if (std::abs(f.omega - omega) < 1e-9 * omega) {
+          EXPECT_LT(std::abs(row[3] * rho - f.added_mass(kSurge, kSurge)), 1e-6 * f.added_mass(kSurge, kSurge));
+          ++surge_rows;
+        }
+    }
+  EXPECT_EQ(surge_rows, static_cast<int>(data.radiation.size()));
+  std::ifstream pot(dir + "/s175.pot");
+  const std::string text((std::istreambuf_iterator<char>(pot)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find(" 1 1 1 1 1 1   IMODE(1-6)"), std::string::npos) << text;
+}
+
 // .hst: C = Cbar rho g L^k (k = 2, 3, 4) recovers the restoring matrix about G; all 36 entries.
 TEST(WamitExport, RestoringFileRecoversHydrostatics) {
   const Exported& e = exported();
