@@ -14,6 +14,7 @@
 
 #include <Eigen/Core>
 #include <memory>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -54,11 +55,15 @@ struct SeaStateEstimatorOptions {
   /// differences across the ends pull the spectrum down there, so it does not grow along the
   /// differences' null space (x linear in omega) where the motions say little, as at short waves.
   double ghost_log_level = -6.0;
-  /// No estimate below this significant wave height [m] (the motions are then mostly noise) ...
-  double min_significant_wave_height = 0.5;
-  /// ... or when the heave (first channel) variance of the two halves of the window differs by more
-  /// than this factor (sampling alone: about 1.3 at 2 sigma for a 20-minute window).
-  double max_variance_ratio = 2.0;
+  /// No estimate below this significant wave height [m] (the motions are then mostly noise): 0.5 m
+  /// plus the estimate's own scatter there (15-20 % in 20 minutes), so that seas below 0.5 m give
+  /// no estimate ...
+  double min_significant_wave_height = 0.6;
+  /// ... or when the motions' power in the two halves of the window differs by more than this
+  /// factor: the whitened band-power ratio of SeaStateEstimate::stationarity_ratio. The default,
+  /// sqrt(3), lies midway (in ln) between a stationary window (ratio 1) and a variance step of 3
+  /// between the halves.
+  double max_variance_ratio = 1.7320508075688772;
   /// Fewer usable bins than this: no estimate.
   int min_bins = 6;
   /// following_sea_ambiguity when more than this share of the estimated energy lies where
@@ -84,6 +89,11 @@ struct SeaStateEstimate {
   double hyperparameter = 0.0;            ///< u chosen
   int used_bins = 0, excluded_bins = 0;
   int iterations = 0;                     ///< Gauss-Newton iterations, all hyperparameters
+  /// Stationarity (estimate from a record only): the power of the second half of the window over
+  /// that of the first, each channel's Welch density at each bin the whole window's density holds at
+  /// least min_relative_power of its largest, divided by that density (whitened, so that every bin
+  /// counts alike) and summed over those bins and channels [-]; NaN when not computed.
+  double stationarity_ratio = std::numeric_limits<double>::quiet_NaN();
   /// Flags: low_response, non_stationary, few_bins, not_converged (no estimate);
   /// following_sea_ambiguity, spectrum_at_grid_edge (an estimate to be used with care);
   /// parametric_fit_failed (the parametric option threw; the estimate stands without it).
@@ -121,6 +131,7 @@ class SeaStateEstimator {
 
  private:
   void ensureModel(const CrossSpectra& spectra);
+  double stationarityRatio(const Eigen::MatrixXd& motions, double sample_rate, const CrossSpectra& whole) const;
 
   RaoFunction raos_;
   std::vector<MotionChannel> channels_;

@@ -27,6 +27,7 @@
 namespace drift_seakeeping::core {
 namespace {
 
+
 // The prior's rows: second differences of x in omega per direction, with a ghost node at the
 // level `ghost` one step beyond each end (the spectrum dies away outside the grid instead of
 // growing along the null space of the differences, x linear in omega), and cyclic second
@@ -115,16 +116,60 @@ void SeaStateEstimator::ensureModel(const CrossSpectra& spectra) {
   model_segment_samples_ = spectra.segment_samples;
 }
 
+// The whitened power ratio of the record's halves (SeaStateEstimate::stationarity_ratio): each
+// half's Welch density over the whole window's, at the bins of the encounter-frequency range where
+// the whole window holds at least min_relative_power of the channel's largest bin. Whitening
+// makes the sum one over many roughly independent bins (the raw variance is carried by the few
+// bins of the peak, so its ratio scatters much more). When a half is shorter than one Welch
+// segment, the plain variance ratio of the channels summed, each over its whole-window variance.
+double SeaStateEstimator::stationarityRatio(const Eigen::MatrixXd& motions, double sample_rate,
+                                            const CrossSpectra& whole) const {
+  const Eigen::Index half = motions.rows() / 2;
+  const int nc = static_cast<int>(motions.cols());
+  CrossSpectra first, second;
+  try {
+    first = welchCrossSpectra(motions.topRows(half), sample_rate, options_.welch);
+    second = welchCrossSpectra(motions.bottomRows(motions.rows() - half), sample_rate, options_.welch);
+  } catch (const std::invalid_argument&) {
+    first.frequencies.clear();
+  }
+  if (first.frequencies.size() == whole.frequencies.size() && second.frequencies.size() == whole.frequencies.size()) {
+    std::vector<double> peak(nc, 0.0);
+    for (const auto& d : whole.density)
+      for (int j = 0; j < nc; ++j) peak[j] = std::max(peak[j], d(j, j).real());
+    double p1 = 0.0, p2 = 0.0;
+    for (std::size_t b = 0; b < whole.frequencies.size(); ++b) {
+      const double w = whole.frequencies[b];
+      if (w < options_.min_encounter_frequency || w > options_.max_encounter_frequency) continue;
+      for (int j = 0; j < nc; ++j) {
+        const double level = whole.density[b](j, j).real();
+        if (!(peak[j] > 0.0) || level < options_.min_relative_power * peak[j]) continue;
+        p1 += first.density[b](j, j).real() / level;
+        p2 += second.density[b](j, j).real() / level;
+      }
+    }
+    if (p1 > 0.0 && p2 > 0.0) return p2 / p1;
+  }
+  auto variance = [](const Eigen::VectorXd& v) { return (v.array() - v.mean()).square().mean(); };
+  double v1 = 0.0, v2 = 0.0;
+  for (int j = 0; j < nc; ++j) {
+    const double all = variance(motions.col(j));
+    if (!(all > 0.0)) continue;
+    v1 += variance(motions.col(j).head(half)) / all;
+    v2 += variance(motions.col(j).tail(motions.rows() - half)) / all;
+  }
+  return v1 > 0.0 && v2 > 0.0 ? v2 / v1 : std::numeric_limits<double>::quiet_NaN();
+}
+
 SeaStateEstimate SeaStateEstimator::estimate(const Eigen::MatrixXd& motions, double sample_rate) {
   if (motions.cols() != static_cast<Eigen::Index>(channels_.size()))
     throw std::invalid_argument("estimator: the record has " + std::to_string(motions.cols()) +
                                 " columns, expected " + std::to_string(channels_.size()));
-  SeaStateEstimate out = estimate(welchCrossSpectra(motions, sample_rate, options_.welch));
-  // stationarity: the first channel's variance in the two halves of the window
-  const Eigen::Index half = motions.rows() / 2;
-  auto variance = [](const Eigen::VectorXd& v) { return (v.array() - v.mean()).square().mean(); };
-  const double v1 = variance(motions.col(0).head(half)), v2 = variance(motions.col(0).tail(motions.rows() - half));
-  if (v1 > 0.0 && v2 > 0.0 && std::max(v1 / v2, v2 / v1) > options_.max_variance_ratio) {
+  const CrossSpectra whole = welchCrossSpectra(motions, sample_rate, options_.welch);
+  SeaStateEstimate out = estimate(whole);
+  out.stationarity_ratio = stationarityRatio(motions, sample_rate, whole);
+  const double r = out.stationarity_ratio;
+  if (r > 0.0 && std::isfinite(r) && std::max(r, 1.0 / r) > options_.max_variance_ratio) {
     out.flags.push_back("non_stationary");
     if (out.valid) {
       out.valid = false;

@@ -9,10 +9,12 @@
 //    (docs/theory/SEA_STATE_ESTIMATION.md), on the right side of the ship;
 //  * summariseSpectrum against the closed forms of a sampled cos-2s JONSWAP sea (Hs, Tp, mean
 //    direction; the circular spread sqrt(2 (1 - R)), R = s / (s + 1) for cos-2s);
+//  * the stationarity statistic against its closed form (a half scaled by c gives c^2);
 //  * "no estimate" for a low sea, a non-stationary record and pure noise.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <random>
 
 #include "drift_seakeeping/conventions.hpp"
@@ -104,6 +106,31 @@ TEST(SeaStateEstimator, SummaryOfASampledSeaMatchesItsClosedForms) {
   EXPECT_NEAR(s.mean_direction, 2.0, 1e-9);
   // cos-2s: the mean resultant length is s / (s + 1); 5 deg bins smear it by cos(2.5 deg) at most
   EXPECT_NEAR(s.directional_spread, std::sqrt(2.0 * (1.0 - 6.0 / 7.0)), 0.01);
+}
+
+// The stationarity statistic is the whitened power ratio of the window's halves: a record whose
+// second half is its first half scaled by c gives c^2 (the Welch densities of the halves are then
+// exactly c^2 apart at every bin), to round-off; beyond sqrt(3) it withdraws the estimate.
+// A stationary simulated window gives a ratio near 1 (the benchmark's stationary head-to-beam
+// windows: 0.68-1.60); the bound is the threshold's half-way point in ln, 3^(1/4).
+TEST(SeaStateEstimator, StationarityRatioOfTheHalves) {
+  SeaStateEstimator estimator = estimatorFor(6.0, 0.0);
+  SeaSpectrum sea{2.0, 9.0, kPi * 0.8};
+  sea.spreading_exponent = 4.0;
+  const Eigen::MatrixXd x = simulate(sea, 6.0, 0.0, 1200.0, 11);
+  const Eigen::Index half = x.rows() / 2;
+  for (double c : {1.2, 1.8}) {
+    Eigen::MatrixXd y(2 * half, x.cols());
+    y << x.topRows(half), c * x.topRows(half);
+    const SeaStateEstimate e = estimator.estimate(y, kRate);
+    EXPECT_NEAR(e.stationarity_ratio, c * c, 1e-9 * c * c);
+    EXPECT_EQ(joinFlags(e.flags).find("non_stationary") != std::string::npos, c * c > std::sqrt(3.0)) << c;
+    EXPECT_EQ(e.valid, c * c < std::sqrt(3.0)) << joinFlags(e.flags);
+  }
+  const SeaStateEstimate stationary = estimator.estimate(x, kRate);
+  std::printf("stationary window: stationarity ratio %.3f\n", stationary.stationarity_ratio);
+  EXPECT_TRUE(stationary.valid) << joinFlags(stationary.flags);
+  EXPECT_LT(std::abs(std::log(stationary.stationarity_ratio)), 0.25 * std::log(3.0));
 }
 
 TEST(SeaStateEstimator, NoEstimateForLowSeasNonStationaryRecordsAndNoise) {
