@@ -76,7 +76,7 @@ ShipCoefficients inShipAxes(const DriftMethod& method, const SeakeepingOptions& 
   return out;
 }
 
-// The largest |eigenvalue| of a 5x5 complex matrix.
+// The largest |eigenvalue| of a square complex matrix (5x5, or 6x6 with the surge mode).
 template <int N>
 double spectralRadius(const Eigen::Matrix<cd, N, N>& m) {
   return Eigen::ComplexEigenSolver<Eigen::Matrix<cd, N, N>>(m, false).eigenvalues().cwiseAbs().maxCoeff();
@@ -849,7 +849,7 @@ FrequencyMotions SeakeepingModel::motionsAt(StripMethod method, const PreparedRe
     // set 2 (FORMULATION.md §4.3): the same stiffness, right-hand side F1 - (-w^2 A1 + i w B1) xi0
     Matrix6d a1 = n.first_order.added_mass, b1 = n.first_order.damping;
     double ratio = 0.0;
-    if (equations.surge) {
+    if (equations.surge) {  // six modes; the 5-DOF branch below is the one the default takes
       const Matrix6cd radiation1 = fullDynamicStiffness(Matrix6d::Zero(), a1, b1, Matrix6d::Zero(), omega_e);
       Vector6cd zeroth = Vector6cd::Zero();
       zeroth(kSurge) = m.surge;

@@ -8,6 +8,7 @@
 
 #include "drift_seakeeping/line_source_interaction.hpp"
 #include "drift_seakeeping/section_solver.hpp"
+#include "drift_seakeeping/section_surge.hpp"
 
 namespace drift_seakeeping::core {
 namespace {
@@ -28,15 +29,6 @@ cd surgeSourceStrength(const SectionSolver& solver, const SectionFrequencyData& 
   Eigen::VectorXcd plus, minus;
   kochinOf(solver.panels(), wavenumber, data.surge_potential, longitudinal_normals.cast<cd>(), plus, minus);
   return 0.5 * (plus(0) + minus(0));
-}
-
-// z_13 = -rho int phi_3 n_x ds: the surge force of the heave potential at |omega_e|.
-cd heaveSurgeForce(const SectionSolver& solver, const SectionFrequencyData& data,
-                   const Eigen::VectorXd& longitudinal_normals, double density) {
-  cd z = 0.0;
-  for (int j = 0; j < solver.panels().panelCount(); ++j)
-    z -= density * longitudinal_normals(j) * solver.panels().lengths[j] * data.potentials(j, kSectionHeave);
-  return z;
 }
 
 // 1 / (sigma 2 i conj(Q)), sigma = sign(omega_e) (the sign of Im G2 at the signed frequency); 0
@@ -87,7 +79,10 @@ UnifiedSectionFlow::UnifiedSectionFlow(const SectionDatabase& database, const st
     const Eigen::VectorXd& longitudinal_normals = database.longitudinalNormals(i);
     const cd surge_source = surgeSourceStrength(*solver, sections[i], longitudinal_normals, wavenumber);
     surge_source_strength_(i) = conjugate ? std::conj(surge_source) : surge_source;
-    cd z13 = heaveSurgeForce(*solver, sections[i], longitudinal_normals, water.density);
+    // z_13 = -rho int phi_3 n_x ds, the surge force of the heave potential at |omega_e|
+    cd z13 = sectionSurgeCoefficients(*solver, sections[i].potentials, sections[i].surge_potential,
+                                      longitudinal_normals, water.density)
+                 .surge_force(kSectionHeave);
     if (conjugate) z13 = std::conj(z13);
     homogeneous_surge_force_(i) = (z13 - std::conj(z13)) * scale;
   }
