@@ -707,9 +707,10 @@ void report(const std::vector<WindowResult>& results, const std::vector<double>&
 }
 
 // DS_BENCH_WINDOWS=1: one line per window and single sea (the true RAOs' estimate): the group,
-// the nominal sea, the estimate and its flags, to see where a group's errors come from.
+// the nominal sea, its realised Hs (the elevation at G), the estimate and its flags, to see where a
+// group's errors come from.
 void printWindows(const std::vector<WindowResult>& results) {
-  std::printf("group | seed | mu Hs Tp (nominal) | Hs Tp mu (estimate) | direction error [deg] | stationarity ratio | "
+  std::printf("group | seed | mu Hs Tp (nominal) | Hs (realised) | Hs Tp mu (estimate) | direction error [deg] | stationarity ratio | "
               "flags\n");
   for (const WindowResult& r : results) {
     if (r.c.sea.size() != 1 || r.estimates.empty()) continue;
@@ -717,9 +718,9 @@ void printWindows(const std::vector<WindowResult>& results) {
     const SeaStateEstimate& e = r.estimates[0];
     std::string flags;
     for (const std::string& f : e.flags) flags += (flags.empty() ? "" : ",") + f;
-    std::printf("%s | %llu | %6.1f %5.2f %5.2f | %5.2f %5.2f %6.1f | %+6.1f | %.3f | %s\n", r.c.group.c_str(),
+    std::printf("%s | %llu | %6.1f %5.2f %5.2f | %5.2f | %5.2f %5.2f %6.1f | %+6.1f | %.3f | %s\n", r.c.group.c_str(),
                 static_cast<unsigned long long>(r.c.seed), degrees(truth.mean_direction), truth.significant_wave_height,
-                truth.peak_period, e.significant_wave_height, e.peak_period, degrees(e.mean_direction),
+                truth.peak_period, r.realised_total_hs, e.significant_wave_height, e.peak_period, degrees(e.mean_direction),
                 degrees(wrapAngle(e.mean_direction - truth.mean_direction)), e.stationarity_ratio, flags.c_str());
   }
 }

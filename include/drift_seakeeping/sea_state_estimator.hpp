@@ -55,6 +55,18 @@ struct SeaStateEstimatorOptions {
   /// differences across the ends pull the spectrum down there, so it does not grow along the
   /// differences' null space (x linear in omega) where the motions say little, as at short waves.
   double ghost_log_level = -6.0;
+  /// The high-frequency tail where the motions say nothing (the ship filters short waves): in each
+  /// direction the grid nodes above the highest one whose encounter frequency falls in the used
+  /// bins (observedFrequencyCutoffs) get E_c (omega_c / omega)^tail_exponent, E_c that node's value
+  /// held to at most the continuation of the node below it (completeSpectralTail). 5: the omega^-5 asymptote of the design spectra (Pierson-Moskowitz,
+  /// JONSWAP, DNV-RP-C205); <= 0 leaves the prior's tail, which falls to the ghost level.
+  double tail_exponent = 5.0;
+  /// A channel quieter than this fraction of its variance in the isotropic sea of the best flat
+  /// level (over the used bins) is weighted as if it had that variance: its near-silence is data
+  /// (no roll in a head sea rules out oblique waves) and gives equations, where normalised by its
+  /// own tiny variance it would outweigh every other channel. <= 0: a channel is weighted by its own
+  /// variance, and one below 1e-12 of the largest gives no equations.
+  double quiet_channel_floor = 1e-2;
   /// No estimate below this significant wave height [m] (the motions are then mostly noise): 0.5 m
   /// plus the estimate's own scatter there (15-20 % in 20 minutes), so that seas below 0.5 m give
   /// no estimate ...
@@ -152,6 +164,21 @@ class SeaStateEstimator {
   double model_step_ = 0.0;
   int model_segment_samples_ = 0;
 };
+
+/// Per direction of `grid`, the highest frequency node whose encounter frequency |omega - a omega^2|
+/// (a = U cos(theta - beta) / g) lies in [lowest - step/2, highest + step/2] of the used encounter
+/// bins `used_encounter_frequencies` [rad/s]: the motions observe the spectrum up to there. -1 for
+/// a direction none of whose nodes is observed; the last node when the Doppler fold of following
+/// seas at speed brings it back into the band.
+std::vector<int> observedFrequencyCutoffs(const DirectionalGrid& grid, const std::vector<double>& used_encounter_frequencies,
+                                          double bin_step, double speed, double drift_angle, double gravity);
+
+/// Replaces the spectrum above each direction's cutoff node c (observedFrequencyCutoffs; -1 and the
+/// last node: unchanged) by E_c (omega_c / omega)^exponent, where E_c, the cutoff node's value at
+/// the edge of the data, is first held to at most the omega^-exponent continuation of the node
+/// below it.
+void completeSpectralTail(const DirectionalGrid& grid, const std::vector<int>& cutoffs, double exponent,
+                          Eigen::VectorXd& spectrum);
 
 /// Flags joined by ';' ("" when none).
 std::string joinFlags(const std::vector<std::string>& flags);

@@ -61,12 +61,63 @@ Prior smoothnessPrior(const DirectionalGrid& grid, double ghost) {
   return p;
 }
 
+// Each channel's variance over the used bins in the isotropic sea of the flat level that fits
+// `fit` best (zero when that level is not positive): Phi_jj of E = level summed over the bins.
+std::vector<double> isotropicChannelVariances(const CrossSpectrumModel& model, const CrossSpectrumFit& fit,
+                                              const std::vector<std::size_t>& used, double bin_step) {
+  const int nc = model.channels;
+  const Eigen::VectorXd ones = Eigen::VectorXd::Ones(fit.q.rows());
+  const double level = fit.gy.sum() / ones.dot(fit.q * ones);
+  std::vector<double> out(nc, 0.0);
+  if (!(level > 0.0)) return out;
+  for (int j = 0; j < nc; ++j)
+    for (std::size_t m : used) out[j] += level * model.kernels[m].row(j * nc + j).sum().real() * bin_step;
+  return out;
+}
+
 }  // namespace
 
 std::string joinFlags(const std::vector<std::string>& flags) {
   std::string out;
   for (const std::string& f : flags) out += (out.empty() ? "" : ";") + f;
   return out;
+}
+
+std::vector<int> observedFrequencyCutoffs(const DirectionalGrid& grid, const std::vector<double>& used_encounter_frequencies,
+                                          double bin_step, double speed, double drift_angle, double gravity) {
+  std::vector<int> cutoffs(grid.direction_count, -1);
+  if (used_encounter_frequencies.empty()) return cutoffs;
+  const auto [low_it, high_it] = std::minmax_element(used_encounter_frequencies.begin(), used_encounter_frequencies.end());
+  const double low = *low_it - 0.5 * bin_step, high = *high_it + 0.5 * bin_step;
+  for (int d = 0; d < grid.direction_count; ++d) {
+    const double a = speed * std::cos(grid.direction(d) - drift_angle) / gravity;
+    for (int i = grid.frequencyCount() - 1; i >= 0; --i) {
+      const double omega = grid.frequencies[i];
+      const double encounter = std::abs(omega - a * omega * omega);
+      if (encounter >= low && encounter <= high) {
+        cutoffs[d] = i;
+        break;
+      }
+    }
+  }
+  return cutoffs;
+}
+
+void completeSpectralTail(const DirectionalGrid& grid, const std::vector<int>& cutoffs, double exponent,
+                          Eigen::VectorXd& spectrum) {
+  const int nf = grid.frequencyCount();
+  for (int d = 0; d < grid.direction_count; ++d) {
+    const int c = cutoffs.at(d);
+    if (c < 0 || c + 1 >= nf) continue;
+    // the cutoff node, at the edge of the data where small RAOs let its value stray, is held to at
+    // most the omega^-p continuation of the node below it
+    double level = spectrum(grid.index(c, d));
+    if (c > 0)
+      level = std::min(level, spectrum(grid.index(c - 1, d)) * std::pow(grid.frequencies[c - 1] / grid.frequencies[c], exponent));
+    spectrum(grid.index(c, d)) = level;
+    for (int i = c + 1; i < nf; ++i)
+      spectrum(grid.index(i, d)) = level * std::pow(grid.frequencies[c] / grid.frequencies[i], exponent);
+  }
 }
 
 void summariseSpectrum(const DirectionalGrid& grid, const Eigen::VectorXd& spectrum, SeaStateEstimate& out) {
@@ -200,8 +251,9 @@ SeaStateEstimate SeaStateEstimator::estimate(const CrossSpectra& spectra) {
   for (const auto& d : spectra.density)
     for (int j = 0; j < nc; ++j) scale[j] += d(j, j).real() * spectra.frequency_step;
   // a channel without motion (roll in long-crested head seas simulated without noise: its variance
-  // below 1e-12 of the largest) gives no equations; normalised by its own tiny variance it would
-  // outweigh every other channel
+  // below 1e-12 of the largest) is inactive: it chooses no bins, and normalised by its own tiny
+  // variance it would outweigh every other channel, so its equations are weighted by the quiet-
+  // channel floor below (or, without the floor, it gives none)
   const double largest = *std::max_element(scale.begin(), scale.end());
   if (!(largest > 0.0)) return no_estimate("low_response");
   std::vector<bool> active(nc);
@@ -225,9 +277,11 @@ SeaStateEstimate SeaStateEstimator::estimate(const CrossSpectra& spectra) {
   for (std::size_t m = 0; m < model_bins_.size(); ++m) {
     const std::size_t b = model_bins_[m];
     double power = 0.0, coherence = nc == 1 ? 1.0 : 0.0;
-    for (int j = 0; j < nc; ++j) {
+    for (int j = 0; j < nc; ++j) {  // the active channels only: an inactive one's residue is its own peak
+      if (!active[j]) continue;
       power = std::max(power, peak[j] > 0.0 ? spectra.density[b](j, j).real() / peak[j] : 0.0);
-      for (int k = j + 1; k < nc; ++k) coherence = std::max(coherence, spectra.coherence(b, j, k));
+      for (int k = j + 1; k < nc; ++k)
+        if (active[k]) coherence = std::max(coherence, spectra.coherence(b, j, k));
     }
     if (power >= options_.min_relative_power && coherence >= coherence_threshold) used.push_back(m);
   }
@@ -240,7 +294,20 @@ SeaStateEstimate SeaStateEstimator::estimate(const CrossSpectra& spectra) {
   for (int j = 0; j < nc; ++j) equation_scale[j] = active[j] ? scale[j] : 0.0;
   std::vector<Eigen::MatrixXcd> measured(model_bins_.size());
   for (std::size_t m : used) measured[m] = spectra.density[model_bins_[m]];
-  const CrossSpectrumFit fit = crossSpectrumFit(*model_, measured, used, equation_scale);
+  CrossSpectrumFit fit = crossSpectrumFit(*model_, measured, used, equation_scale);
+  // a quiet channel (SeaStateEstimatorOptions::quiet_channel_floor) is weighted by the floor
+  if (options_.quiet_channel_floor > 0.0) {
+    const std::vector<double> reference = isotropicChannelVariances(*model_, fit, used, spectra.frequency_step);
+    bool changed = false;
+    for (int j = 0; j < nc; ++j) {
+      const double floor = options_.quiet_channel_floor * reference[j];
+      if (floor > equation_scale[j]) {
+        equation_scale[j] = floor;
+        changed = true;
+      }
+    }
+    if (changed) fit = crossSpectrumFit(*model_, measured, used, equation_scale);
+  }
   const int rows = fit.rows;
   const int n = grid_.size();
   const Eigen::MatrixXd& q = fit.q;
@@ -336,6 +403,14 @@ SeaStateEstimate SeaStateEstimator::estimate(const CrossSpectra& spectra) {
   out.abic = best_abic;
   out.hyperparameter = best_u;
   out.spectrum = best_x.array().exp().matrix();
+  if (options_.tail_exponent > 0.0) {  // SeaStateEstimatorOptions::tail_exponent
+    std::vector<double> used_frequencies;
+    for (std::size_t m : used) used_frequencies.push_back(model_->encounter_frequencies[m]);
+    completeSpectralTail(grid_,
+                         observedFrequencyCutoffs(grid_, used_frequencies, spectra.frequency_step, speed_,
+                                                  drift_angle_, gravity_),
+                         options_.tail_exponent, out.spectrum);
+  }
   summariseSpectrum(grid_, out.spectrum, out);
   out.valid = true;
   // flags

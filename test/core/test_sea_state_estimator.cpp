@@ -10,6 +10,10 @@
 //  * summariseSpectrum against the closed forms of a sampled cos-2s JONSWAP sea (Hs, Tp, mean
 //    direction; the circular spread sqrt(2 (1 - R)), R = s / (s + 1) for cos-2s);
 //  * the stationarity statistic against its closed form (a half scaled by c gives c^2);
+//  * the spectrum's tail above the observed band against its omega^-5 closed form, and the band's
+//    upper end against the Doppler map;
+//  * a long-crested head sea at rest, where roll, sway and yaw are silent: their silence keeps the
+//    estimate on the bow;
 //  * "no estimate" for a low sea, a non-stationary record and pure noise, and for an estimate
 //    steeper than waves can be.
 #include <gtest/gtest.h>
@@ -31,12 +35,17 @@ namespace {
 const std::vector<MotionChannel> kChannels = {kChannelHeave, kChannelRoll, kChannelPitch, kChannelSway, kChannelYaw};
 constexpr double kRate = 2.0;  // [Hz]: periods above 4 s, all the S-175 responds to
 
-Eigen::MatrixXd simulate(const SeaSpectrum& sea, double speed, double beta, double duration, std::uint64_t seed) {
-  auto& model = drift_seakeeping_test::s175();
+SeaSimulationOptions simulationOptions(std::uint64_t seed) {
   SeaSimulationOptions options;
   options.frequency_count = 150;
   options.direction_count = 24;
   options.seed = seed;
+  return options;
+}
+
+Eigen::MatrixXd simulate(const SeaSpectrum& sea, double speed, double beta, double duration, std::uint64_t seed) {
+  auto& model = drift_seakeeping_test::s175();
+  const SeaSimulationOptions options = simulationOptions(seed);
   const RaoFunction raos = modelRaoFunction(model, StripMethod::kAlternativeStrip, speed, beta, kChannels);
   Eigen::MatrixXd x = simulateMotions(waveComponents({sea}, options), raos, kChannels.size(), speed, beta, 9.81, kRate,
                                       static_cast<int>(duration * kRate));
@@ -89,6 +98,93 @@ TEST(SeaStateEstimator, HeadQuarteringSeaAtSpeedWithDrift) {
   EXPECT_NEAR(wrapAngle(e.mean_direction - sea.mean_direction) * 180.0 / kPi, 0.0, 25.0);
   EXPECT_LT(e.mean_direction, 0.0);  // starboard
   EXPECT_GT(e.used_bins, 10);
+}
+
+// The observed band's upper end per direction: the highest grid node whose encounter frequency
+// |omega - a omega^2|, a = U cos(theta - beta) / g, lies within half a bin of the used bins. Grid
+// 0.25-1.6 rad/s, 20 nodes (step 1.35/19); used bins 0.3-0.98 rad/s, 0.0245 apart.
+TEST(SeaStateEstimator, ObservedBandAndItsOmegaMinusFiveTail) {
+  const DirectionalGrid grid = makeDirectionalGrid(0.25, 1.6, 20, 24);
+  std::vector<double> used;
+  for (double w = 0.3; w <= 0.981; w += 0.0245) used.push_back(w);
+  const double top = used.back() + 0.5 * 0.0245;
+  auto highestNodeBelow = [&](double omega) {
+    int c = -1;
+    for (int i = 0; i < grid.frequencyCount(); ++i)
+      if (grid.frequencies[i] <= omega) c = i;
+    return c;
+  };
+  // at rest omega_e = omega in every direction
+  for (int c : observedFrequencyCutoffs(grid, used, 0.0245, 0.0, 0.0, 9.81)) EXPECT_EQ(c, highestNodeBelow(top));
+  // head seas at 8 m/s: omega + a omega^2 = top, a = 8 / g
+  const double a = 8.0 / 9.81;
+  const std::vector<int> at_speed = observedFrequencyCutoffs(grid, used, 0.0245, 8.0, 0.0, 9.81);
+  EXPECT_EQ(at_speed[12], highestNodeBelow((-1.0 + std::sqrt(1.0 + 4.0 * a * top)) / (2.0 * a)));  // theta = pi
+  EXPECT_LT(at_speed[12], at_speed[6]);  // beam seas (theta = pi/2): no Doppler shift
+  EXPECT_EQ(at_speed[6], highestNodeBelow(top));
+  // following seas: the Doppler fold brings the top node back into the band (|1.6 - a 1.6^2| =
+  // 0.49 rad/s), nothing is left unobserved
+  EXPECT_EQ(at_speed[0], grid.frequencyCount() - 1);
+  // a band above the grid observes no node
+  for (int c : observedFrequencyCutoffs(grid, {1.9, 2.0}, 0.0245, 0.0, 0.0, 9.81)) EXPECT_EQ(c, -1);
+
+  // the tail: E_c (omega_c / omega)^5, E_c at most the omega^-5 continuation of the node below
+  Eigen::VectorXd e = Eigen::VectorXd::Constant(grid.size(), 1.0);
+  std::vector<int> cutoffs(grid.direction_count, 10);
+  cutoffs[3] = -1;   // unobserved direction: unchanged
+  cutoffs[4] = 19;   // observed to the top: unchanged
+  completeSpectralTail(grid, cutoffs, 5.0, e);
+  const double w9 = grid.frequencies[9], w10 = grid.frequencies[10];
+  const double held = std::pow(w9 / w10, 5.0);  // < 1: the flat spectrum's node 10 is held to it
+  for (int i = 0; i < grid.frequencyCount(); ++i) {
+    const double expected = i < 10 ? 1.0 : held * std::pow(w10 / grid.frequencies[i], 5.0);
+    EXPECT_NEAR(e(grid.index(i, 0)), expected, 1e-12) << i;
+    EXPECT_EQ(e(grid.index(i, 3)), 1.0);
+    EXPECT_EQ(e(grid.index(i, 4)), 1.0);
+  }
+  // a node already below the continuation keeps its value
+  Eigen::VectorXd f = Eigen::VectorXd::Constant(grid.size(), 1.0);
+  f(grid.index(10, 0)) = 0.25;
+  completeSpectralTail(grid, cutoffs, 5.0, f);
+  EXPECT_DOUBLE_EQ(f(grid.index(12, 0)), 0.25 * std::pow(w10 / grid.frequencies[12], 5.0));
+}
+
+// A long-crested head sea at rest moves the symmetric ship in heave and pitch only. Weighted by
+// their own (zero) variance, roll, sway and yaw would give no equations, and the estimate could put
+// the sea 5-30 deg off the bow, where heave and pitch change little; with the quiet-channel floor
+// their silence rules those directions out, and the sea is placed on the bow with the spread of
+// one direction bin's smoothing. Hs: the ship does not feel waves above about 1 rad/s in head
+// seas (lambda < 62 m), where this Tp 7.7 s sea holds a quarter of its energy, and the omega^-5
+// tail restores some of it. The bound on Hs, 30 % of the realised sea, is the benchmark's worst
+// head-sea window (20 minutes, -15 %) twice over: it catches a tail that explodes or a spectrum
+// that collapses, not a seed.
+TEST(SeaStateEstimator, HeadSeaAtRestIsOnTheBow) {
+  SeaSpectrum sea{4.24, 7.7, kPi};
+  auto& model = drift_seakeeping_test::s175();
+  for (std::uint64_t seed : {1, 2, 3}) {
+    const Eigen::MatrixXd x = simulate(sea, 0.0, 0.0, 3600.0, seed);
+    double m0 = 0.0;  // the realised sea: its components' energy (their Rayleigh amplitudes scatter it)
+    for (const WaveComponent& c : waveComponents({sea}, simulationOptions(seed))) m0 += 0.5 * c.amplitude * c.amplitude;
+    const double realised = 4.0 * std::sqrt(m0);
+    SeaStateEstimator estimator = estimatorFor(0.0, 0.0);
+    const SeaStateEstimate e = estimator.estimate(x, kRate);
+    ASSERT_TRUE(e.valid) << joinFlags(e.flags);
+    SeaStateEstimatorOptions without_floor;
+    without_floor.quiet_channel_floor = 0.0;
+    SeaStateEstimator plain(modelRaoFunction(model, StripMethod::kAlternativeStrip, 0.0, 0.0, kChannels), kChannels,
+                            0.0, 0.0, 9.81, without_floor);
+    const SeaStateEstimate p = plain.estimate(x, kRate);
+    ASSERT_TRUE(p.valid) << joinFlags(p.flags);
+    std::printf("seed %d: realised Hs %.3f m; estimate Hs %.3f m, direction %.1f deg, spread %.1f deg; without the "
+                "floor %.3f m, %.1f deg, spread %.1f deg\n",
+                static_cast<int>(seed), realised, e.significant_wave_height, e.mean_direction * 180.0 / kPi,
+                e.directional_spread * 180.0 / kPi, p.significant_wave_height, p.mean_direction * 180.0 / kPi,
+                p.directional_spread * 180.0 / kPi);
+    EXPECT_LT(std::abs(wrapAngle(e.mean_direction - kPi)) * 180.0 / kPi, 0.5);
+    EXPECT_LT(e.directional_spread * 180.0 / kPi, 1.0);
+    EXPECT_GT(p.directional_spread * 180.0 / kPi, 5.0);  // the floor is what does it
+    EXPECT_NEAR(e.significant_wave_height / realised, 1.0, 0.3);
+  }
 }
 
 TEST(SeaStateEstimator, SummaryOfASampledSeaMatchesItsClosedForms) {
