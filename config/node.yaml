@@ -76,4 +76,6 @@ sea_state_source: parameter
 #   period: 60.0                 # [s] between estimates
 #   max_heading_change: 0.17453292519943295   # [rad] = 10 deg in a window, else non_stationary
 #   max_speed_change: 1.0        # [m/s] in a window, else non_stationary
+#   tail_exponent: 5.0           # omega^-p above the band the motions observe; 0: the prior's tail
+#   quiet_channel_floor: 0.01    # a quiet channel is weighted as this share of its isotropic-sea variance
 #   parametric_fit: false        # also publish the JONSWAP cos-2s fit (parametric_* fields)

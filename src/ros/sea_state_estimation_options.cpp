@@ -14,7 +14,7 @@ const std::string kPath = "sea_state_estimation";
 const std::vector<std::string> kKeys = {
     "enabled", "imu_point", "window", "period", "sample_rate", "max_gap", "max_heading_change",
     "max_speed_change", "segment_duration", "frequency_count", "direction_count", "hyperparameters",
-    "min_significant_wave_height", "max_steepness_ratio", "parametric_fit"};
+    "min_significant_wave_height", "max_steepness_ratio", "tail_exponent", "quiet_channel_floor", "parametric_fit"};
 
 std::string at(const std::string& key) { return childPath(kPath, key); }
 
@@ -81,6 +81,10 @@ void parseEstimator(const ConfigNode& node, SeaStateEstimationOptions& o) {
   requireNonNegative(e.min_significant_wave_height, at("min_significant_wave_height"), " m");
   e.max_steepness_ratio = numberOr(node, "max_steepness_ratio", kPath, e.max_steepness_ratio);
   requireNonNegative(e.max_steepness_ratio, at("max_steepness_ratio"), "");
+  e.tail_exponent = numberOr(node, "tail_exponent", kPath, e.tail_exponent);
+  requireNonNegative(e.tail_exponent, at("tail_exponent"), "");
+  e.quiet_channel_floor = numberOr(node, "quiet_channel_floor", kPath, e.quiet_channel_floor);
+  requireNonNegative(e.quiet_channel_floor, at("quiet_channel_floor"), "");
   if (const ConfigNode* fit = node.find("parametric_fit")) e.parametric_fit = fit->asBool(at("parametric_fit"));
 }
 
@@ -124,7 +128,8 @@ bool sameEstimationSettings(const SeaStateEstimationOptions& a, const SeaStateEs
          a.max_speed_change == b.max_speed_change && x.welch.segment_duration == y.welch.segment_duration &&
          x.frequency_count == y.frequency_count && x.direction_count == y.direction_count &&
          x.hyperparameters == y.hyperparameters && x.min_significant_wave_height == y.min_significant_wave_height &&
-         x.max_steepness_ratio == y.max_steepness_ratio && x.parametric_fit == y.parametric_fit;
+         x.max_steepness_ratio == y.max_steepness_ratio && x.tail_exponent == y.tail_exponent &&
+         x.quiet_channel_floor == y.quiet_channel_floor && x.parametric_fit == y.parametric_fit;
 }
 
 std::string describe(SeaStateSource source, const SeaStateEstimationOptions& o) {

@@ -219,6 +219,13 @@ TEST(SeaStateEstimationOptions, DefaultsValuesAndErrors) {
       parseSeaStateEstimation(parameters("sea_state_estimation: {max_steepness_ratio: 0}"), points);
   EXPECT_EQ(steep.estimator.max_steepness_ratio, 0.0);  // the rule off
   EXPECT_FALSE(sameEstimationSettings(steep, defaults));
+  EXPECT_EQ(defaults.estimator.tail_exponent, 5.0);
+  EXPECT_EQ(defaults.estimator.quiet_channel_floor, 0.01);
+  const SeaStateEstimationOptions plain = parseSeaStateEstimation(
+      parameters("sea_state_estimation: {tail_exponent: 0, quiet_channel_floor: 0}"), points);
+  EXPECT_EQ(plain.estimator.tail_exponent, 0.0);  // the prior's tail
+  EXPECT_EQ(plain.estimator.quiet_channel_floor, 0.0);  // quiet channels weighted by their own variance
+  EXPECT_FALSE(sameEstimationSettings(plain, defaults));
   const std::pair<const char*, const char*> bad[] = {
       {"{imu_point: mast}", "sea_state_estimation.imu_point: no point 'mast'"},
       {"{window: 0}", "sea_state_estimation.window: must be > 0"},
@@ -229,6 +236,8 @@ TEST(SeaStateEstimationOptions, DefaultsValuesAndErrors) {
       {"{hyperparameters: []}", "sea_state_estimation.hyperparameters: must not be empty"},
       {"{parametric_fit: 3}", "sea_state_estimation.parametric_fit:"},
       {"{max_steepness_ratio: -1}", "sea_state_estimation.max_steepness_ratio: must be >= 0"},
+      {"{tail_exponent: -5}", "sea_state_estimation.tail_exponent: must be >= 0"},
+      {"{quiet_channel_floor: .nan}", "sea_state_estimation.quiet_channel_floor:"},
       {"{windows: 600}", "sea_state_estimation"},
   };
   for (const auto& c : bad) {
