@@ -58,8 +58,9 @@ struct SeaStateEstimatorOptions {
   /// The high-frequency tail where the motions say nothing (the ship filters short waves): in each
   /// direction the grid nodes above the highest one whose encounter frequency falls in the used
   /// bins (observedFrequencyCutoffs) get E_c (omega_c / omega)^tail_exponent, E_c that node's value
-  /// held to at most the continuation of the node below it (completeSpectralTail). 5: the omega^-5 asymptote of the design spectra (Pierson-Moskowitz,
-  /// JONSWAP, DNV-RP-C205); <= 0 leaves the prior's tail, which falls to the ghost level.
+  /// held to at most the continuation of the node below it (completeSpectralTail). 5: the omega^-5
+  /// asymptote of the design spectra (Pierson-Moskowitz, JONSWAP, DNV-RP-C205); <= 0 leaves the
+  /// prior's tail, which falls to the ghost level.
   double tail_exponent = 5.0;
   /// A channel quieter than this fraction of its variance in the isotropic sea of the best flat
   /// level (over the used bins) is weighted as if it had that variance: its near-silence is data

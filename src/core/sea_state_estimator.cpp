@@ -61,13 +61,18 @@ Prior smoothnessPrior(const DirectionalGrid& grid, double ghost) {
   return p;
 }
 
+// The flat spectrum E = level that fits `fit` best: the minimiser of |G E - y|^2 along E = 1.
+double bestFlatLevel(const CrossSpectrumFit& fit) {
+  const Eigen::VectorXd ones = Eigen::VectorXd::Ones(fit.q.rows());
+  return fit.gy.sum() / ones.dot(fit.q * ones);
+}
+
 // Each channel's variance over the used bins in the isotropic sea of the flat level that fits
 // `fit` best (zero when that level is not positive): Phi_jj of E = level summed over the bins.
 std::vector<double> isotropicChannelVariances(const CrossSpectrumModel& model, const CrossSpectrumFit& fit,
                                               const std::vector<std::size_t>& used, double bin_step) {
   const int nc = model.channels;
-  const Eigen::VectorXd ones = Eigen::VectorXd::Ones(fit.q.rows());
-  const double level = fit.gy.sum() / ones.dot(fit.q * ones);
+  const double level = bestFlatLevel(fit);
   std::vector<double> out(nc, 0.0);
   if (!(level > 0.0)) return out;
   for (int j = 0; j < nc; ++j)
@@ -90,10 +95,9 @@ std::vector<int> observedFrequencyCutoffs(const DirectionalGrid& grid, const std
   const auto [low_it, high_it] = std::minmax_element(used_encounter_frequencies.begin(), used_encounter_frequencies.end());
   const double low = *low_it - 0.5 * bin_step, high = *high_it + 0.5 * bin_step;
   for (int d = 0; d < grid.direction_count; ++d) {
-    const double a = speed * std::cos(grid.direction(d) - drift_angle) / gravity;
     for (int i = grid.frequencyCount() - 1; i >= 0; --i) {
-      const double omega = grid.frequencies[i];
-      const double encounter = std::abs(omega - a * omega * omega);
+      const double encounter =
+          std::abs(encounterFrequency(grid.frequencies[i], speed, drift_angle, grid.direction(d), gravity));
       if (encounter >= low && encounter <= high) {
         cutoffs[d] = i;
         break;
@@ -315,7 +319,7 @@ SeaStateEstimate SeaStateEstimator::estimate(const CrossSpectra& spectra) {
   const double yy = fit.yy;
   // flat start: the level that fits the data best
   const Eigen::VectorXd ones = Eigen::VectorXd::Ones(n);
-  const double level = gy.sum() / ones.dot(q * ones);
+  const double level = bestFlatLevel(fit);
   if (!(level > 0.0)) return no_estimate("low_response");
   const double ghost = std::log(level) + options_.ghost_log_level;
   const Prior prior = smoothnessPrior(grid_, ghost);
